@@ -1,0 +1,1 @@
+"""The GPSR executor: plan compiler, executor node and dialogue, introspection, tracing, CLI."""

@@ -1,0 +1,1 @@
+"""Command understanding: arena vocabulary, grammar, tokens and templates to a task list (no ROS)."""

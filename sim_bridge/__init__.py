@@ -1,0 +1,1 @@
+"""The pybullet home and robot, one ROS 2 action server per skill, faults, and the scripted operator."""

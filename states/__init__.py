@@ -1,0 +1,1 @@
+"""Leaf states: one module per robot skill, each a ROS 2 action client state."""
