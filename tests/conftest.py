@@ -1,0 +1,11 @@
+"""Project-wide test settings: ROS 2 stays on loopback, in a domain of its own.
+
+scripts/test sets both already; this covers a bare ``pytest`` run too, so no
+test can ever send DDS traffic beyond this machine.
+"""
+
+import os
+
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
+os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
