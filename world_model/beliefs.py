@@ -1,0 +1,235 @@
+"""What the robot believes: items in the thesis's template, with provenance for every fact.
+
+The thesis (section 3.2.1) keeps the world as CLIPS facts of the template
+`(item (type) (name) (status) (attributes) (pose) (grasp) (zone) (possession) (num))`.
+`Item` is that template as a frozen dataclass, plus the evidence behind it
+(`Provenance`: seen by which skill, when and from where; told by the operator;
+prior from the arena file; the robot's own action) and what was last known
+when a belief is lost. These are the robot's beliefs, never the simulator's
+truth. Every change the `WorldModel` makes is a `BeliefEvent` carrying the
+item before and after, so tracing and the journal can follow it.
+
+The module also carries the plain-dict codec the journal stores items with.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from types import MappingProxyType
+from typing import Any
+
+from world_model.arena import Pose2D
+
+# Item types (the thesis's `type` slot).
+OBJECT = "object"
+PERSON = "person"
+LOCATION = "location"
+ROOM = "room"
+ROBOT = "robot"
+
+# Where a fact came from (Provenance.source).
+PRIOR = "prior"        # the arena file (start placement, a person's usual room)
+SEEN = "seen"          # a perception skill saw it
+NOT_FOUND = "not_found"  # a perception skill looked and did not see it
+TOLD = "told"          # the operator (or another person) said so
+ACTED = "acted"        # the robot's own action (took, placed, handed over)
+LOST = "lost"          # a person being followed or tracked was lost
+RESTORED = "restored"  # read back from a journal
+
+# Possession.kind values.
+HELD_BY_ROBOT = "robot"
+HELD_BY_PERSON = "person"
+ON_PLACEMENT = "placement"
+
+# Item.status values.
+STATUS_UNKNOWN = "unknown"      # no idea where it is
+STATUS_EXPECTED = "expected"    # a prior or a report: not yet confirmed by the robot
+STATUS_SEEN = "seen"            # confirmed by the robot (perception or its own action)
+STATUS_HELD = "held"            # in the robot's gripper
+STATUS_GIVEN = "given"          # handed to a person
+STATUS_MISSING = "missing"      # looked for where believed, not there
+STATUS_LOST = "lost"            # a person the robot lost sight of
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """The evidence for a belief: its source, the simulated time, who produced it (a skill
+    name, "operator", the arena file) and the robot's pose at that moment."""
+
+    source: str
+    time: float | None = None
+    by: str | None = None
+    robot_pose: Pose2D | None = None
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Possession:
+    """Who or what an object is with: the robot's gripper, a person, or a placement."""
+
+    kind: str  # HELD_BY_ROBOT | HELD_BY_PERSON | ON_PLACEMENT
+    holder: str
+
+
+@dataclass(frozen=True)
+class LastKnown:
+    """Where an item was believed to be before that belief was given up, and why it was held."""
+
+    zone: str | None
+    room: str | None
+    pose: Pose2D | None
+    provenance: Provenance
+
+
+def _frozen(mapping: Mapping[str, str] | None = None) -> Mapping[str, str]:
+    return MappingProxyType(dict(mapping or {}))
+
+
+@dataclass(frozen=True)
+class Item:
+    """One thing the robot believes in, in the thesis's template.
+
+    - type: object, person, location, room (or robot)
+    - name: canonical arena name (or a track id for an unidentified person)
+    - status: unknown, expected, seen, held, given, missing, lost
+    - attributes: category, kind, gender, posture, gesture ... (text)
+    - pose: believed pose in the arena frame, if known
+    - grasp: how it is held when the robot holds it ("gripper"), else None
+    - zone: the placement or room it is believed at (the thesis's `zone`)
+    - room: the room of that zone
+    - possession: the robot, a person or a placement it is with
+    - num: how many (1 for a named item)
+    - provenance: the evidence for the current belief
+    - last_known: the belief given up most recently (after "not found" or "lost")
+    - doubt: why the belief is contradicted, if it is
+    """
+
+    type: str
+    name: str
+    status: str = STATUS_UNKNOWN
+    attributes: Mapping[str, str] = field(default_factory=_frozen)
+    pose: Pose2D | None = None
+    grasp: str | None = None
+    zone: str | None = None
+    room: str | None = None
+    possession: Possession | None = None
+    num: int = 1
+    provenance: Provenance = Provenance(PRIOR)
+    last_known: LastKnown | None = None
+    doubt: str | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.attributes, MappingProxyType):
+            object.__setattr__(self, "attributes", _frozen(self.attributes))
+
+    @property
+    def known(self) -> bool:
+        """Whether the robot has any belief about where the item is."""
+        return self.status not in (STATUS_UNKNOWN, STATUS_MISSING, STATUS_LOST)
+
+    def evolve(self, **changes: Any) -> Item:
+        """A copy with some slots changed (items are immutable snapshots)."""
+        return replace(self, **changes)
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """The robot's belief about itself: pose and room, what it holds, and where the current
+    command was given (the thesis's `current_loc`, for "bring it to me")."""
+
+    pose: Pose2D | None = None
+    room: str | None = None
+    holding: tuple[str, ...] = ()
+    command_pose: Pose2D | None = None
+    command_room: str | None = None
+    time: float | None = None
+
+
+@dataclass(frozen=True)
+class Perception:
+    """One look by a perception skill: what it reported seeing (and not seeing) at a place."""
+
+    time: float
+    by: str
+    robot_pose: Pose2D | None
+    place: str | None
+    objects: tuple[str, ...] = ()
+    people: tuple[str, ...] = ()
+    missing: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class BeliefEvent:
+    """One change of belief: its kind (the update that made it), the item's name, the item (or
+    robot state) before and after, and the simulated time. `seq` orders events in one model."""
+
+    kind: str
+    item: str
+    before: Item | RobotState | None
+    after: Item | RobotState | None
+    time: float | None
+    seq: int = 0
+
+
+# --------------------------------------------------------------------------- codec
+
+
+def pose_to_dict(pose: Pose2D | None) -> dict[str, float] | None:
+    return None if pose is None else {"x": pose.x, "y": pose.y, "yaw": pose.yaw}
+
+
+def pose_from_dict(data: Mapping[str, Any] | None) -> Pose2D | None:
+    return None if data is None else Pose2D(float(data["x"]), float(data["y"]), float(data.get("yaw", 0.0)))
+
+
+def provenance_to_dict(p: Provenance) -> dict[str, Any]:
+    return {"source": p.source, "time": p.time, "by": p.by, "robot_pose": pose_to_dict(p.robot_pose), "note": p.note}
+
+
+def provenance_from_dict(d: Mapping[str, Any]) -> Provenance:
+    return Provenance(d["source"], d.get("time"), d.get("by"), pose_from_dict(d.get("robot_pose")), d.get("note", ""))
+
+
+def item_to_dict(item: Item) -> dict[str, Any]:
+    """A JSON-ready dict of an item (the journal's storage form)."""
+    last = item.last_known
+    return {
+        "type": item.type, "name": item.name, "status": item.status,
+        "attributes": dict(item.attributes), "pose": pose_to_dict(item.pose), "grasp": item.grasp,
+        "zone": item.zone, "room": item.room,
+        "possession": None if item.possession is None else {"kind": item.possession.kind,
+                                                             "holder": item.possession.holder},
+        "num": item.num, "provenance": provenance_to_dict(item.provenance),
+        "last_known": None if last is None else {
+            "zone": last.zone, "room": last.room, "pose": pose_to_dict(last.pose),
+            "provenance": provenance_to_dict(last.provenance)},
+        "doubt": item.doubt,
+    }
+
+
+def item_from_dict(d: Mapping[str, Any]) -> Item:
+    """The inverse of `item_to_dict`."""
+    poss = d.get("possession")
+    last = d.get("last_known")
+    return Item(
+        type=d["type"], name=d["name"], status=d["status"], attributes=d.get("attributes") or {},
+        pose=pose_from_dict(d.get("pose")), grasp=d.get("grasp"), zone=d.get("zone"), room=d.get("room"),
+        possession=None if poss is None else Possession(poss["kind"], poss["holder"]),
+        num=int(d.get("num", 1)), provenance=provenance_from_dict(d["provenance"]),
+        last_known=None if last is None else LastKnown(
+            last.get("zone"), last.get("room"), pose_from_dict(last.get("pose")),
+            provenance_from_dict(last["provenance"])),
+        doubt=d.get("doubt"),
+    )
+
+
+def robot_to_dict(state: RobotState) -> dict[str, Any]:
+    return {"pose": pose_to_dict(state.pose), "room": state.room, "holding": list(state.holding),
+            "command_pose": pose_to_dict(state.command_pose), "command_room": state.command_room,
+            "time": state.time}
+
+
+def robot_from_dict(d: Mapping[str, Any]) -> RobotState:
+    return RobotState(pose_from_dict(d.get("pose")), d.get("room"), tuple(d.get("holding") or ()),
+                      pose_from_dict(d.get("command_pose")), d.get("command_room"), d.get("time"))

@@ -1,0 +1,522 @@
+"""The world model: the robot's beliefs about an arena, and the one API skills update it through.
+
+A `WorldModel` starts from the arena's priors (objects on their start
+placements, people in their usual rooms, furniture where the map says) and
+changes only through its update methods, each of which names the evidence
+(the skill that saw it, the sim time, the robot's pose; the operator's word;
+the robot's own action). Every change produces a `BeliefEvent` that is handed
+to subscribers synchronously and in order, while the model's lock is held, so
+a journal that commits inside its callback has committed the change before the
+update returns ("acknowledged").
+
+Thread-safe: the executor calls it from ROS callback threads. Subscribers must
+be quick and must not wait for other threads that use the model.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, replace
+
+from world_model.arena import Arena, Pose2D
+from world_model.beliefs import (
+    ACTED,
+    HELD_BY_PERSON,
+    HELD_BY_ROBOT,
+    LOCATION,
+    LOST,
+    NOT_FOUND,
+    OBJECT,
+    ON_PLACEMENT,
+    PERSON,
+    PRIOR,
+    RESTORED,
+    ROOM,
+    SEEN,
+    STATUS_EXPECTED,
+    STATUS_GIVEN,
+    STATUS_HELD,
+    STATUS_LOST,
+    STATUS_MISSING,
+    STATUS_SEEN,
+    STATUS_UNKNOWN,
+    TOLD,
+    BeliefEvent,
+    Item,
+    LastKnown,
+    Perception,
+    Possession,
+    Provenance,
+    RobotState,
+)
+
+log = logging.getLogger(__name__)
+
+#: The name the executor uses for the remembered command position (the thesis's `current_loc`).
+COMMAND_POSITION = "current_loc"
+#: The item name the robot's own state is reported under in events.
+ROBOT_ITEM = "robot"
+
+Subscriber = Callable[[BeliefEvent], None]
+
+
+class WorldModelError(ValueError):
+    """An update or lookup named nothing the model knows, or made no sense; nothing changed."""
+
+
+@dataclass(frozen=True)
+class WorldSnapshot:
+    """Everything the model believes at one moment (for persistence and tests)."""
+
+    items: Mapping[str, Item]
+    robot: RobotState
+    time: float
+    seq: int
+    last_perception: Perception | None = None
+
+
+class WorldModel:
+    """The robot's beliefs about one arena. See the module docstring."""
+
+    def __init__(self, arena: Arena, people_priors: bool = True):
+        self.arena = arena
+        self._lock = threading.RLock()
+        self._subscribers: list[Subscriber] = []
+        self._seq = 0
+        self._now = 0.0
+        self._items: dict[str, Item] = {}
+        self._robot = RobotState(pose=arena.robot_start, room=arena.room_at(arena.robot_start.point))
+        self._last_perception: Perception | None = None
+        self._load_priors(people_priors)
+
+    # ------------------------------------------------------------------ priors
+
+    def _load_priors(self, people_priors: bool) -> None:
+        arena = self.arena
+        from_file = f"arena {arena.name}"
+        for room in arena.rooms.values():
+            self._items[room.name] = Item(ROOM, room.name, STATUS_EXPECTED, pose=room.stand_pose,
+                                          zone=None, room=room.name,
+                                          provenance=Provenance(PRIOR, None, from_file, note="map"))
+        for loc in arena.locations.values():
+            attributes = {"placement": str(loc.is_placement).lower(), "beacon": str(loc.is_beacon).lower(),
+                          "manipulable": str(loc.manipulable).lower()}
+            if loc.category:
+                attributes["category"] = loc.category
+            self._items[loc.name] = Item(LOCATION, loc.name, STATUS_EXPECTED, attributes,
+                                         pose=Pose2D(loc.center[0], loc.center[1], loc.yaw), zone=loc.room,
+                                         room=loc.room, provenance=Provenance(PRIOR, None, from_file, note="map"))
+        for spec in arena.objects.values():
+            attributes = {"category": spec.category, "kind": spec.kind}
+            place = spec.start
+            note = "start placement in the arena file"
+            if place is None:
+                place = arena.categories[spec.category].default_location
+                note = f"usual place of the {arena.display(spec.category)}"
+            if place is None:
+                self._items[spec.name] = Item(OBJECT, spec.name, STATUS_UNKNOWN, attributes,
+                                              provenance=Provenance(PRIOR, None, from_file, note="no known place"))
+                continue
+            loc = arena.locations[place]
+            self._items[spec.name] = Item(
+                OBJECT, spec.name, STATUS_EXPECTED, attributes, pose=Pose2D(*loc.center), zone=place,
+                room=loc.room, possession=Possession(ON_PLACEMENT, place),
+                provenance=Provenance(PRIOR, None, from_file, note=note))
+        for person in arena.people.values():
+            attributes = {"gender": person.gender, "posture": person.posture}
+            if person.gesture:
+                attributes["gesture"] = person.gesture
+            if people_priors and person.present:
+                self._items[person.name] = Item(
+                    PERSON, person.name, STATUS_EXPECTED, attributes, zone=person.room, room=person.room,
+                    provenance=Provenance(PRIOR, None, from_file, note="usual room"))
+            else:
+                self._items[person.name] = Item(PERSON, person.name, STATUS_UNKNOWN, attributes,
+                                                provenance=Provenance(PRIOR, None, from_file))
+
+    # ------------------------------------------------------------------ subscription
+
+    def subscribe(self, callback: Subscriber) -> Callable[[], None]:
+        """Call `callback(event)` for every later change; returns a function that unsubscribes."""
+        with self._lock:
+            self._subscribers.append(callback)
+
+        def unsubscribe() -> None:
+            with self._lock:
+                if callback in self._subscribers:
+                    self._subscribers.remove(callback)
+        return unsubscribe
+
+    def _emit(self, kind: str, name: str, before: Item | RobotState | None,
+              after: Item | RobotState | None, time: float | None) -> BeliefEvent:
+        self._seq += 1
+        event = BeliefEvent(kind, name, before, after, time, self._seq)
+        for callback in list(self._subscribers):
+            try:
+                callback(event)
+            except Exception:  # a broken subscriber must not break the robot's beliefs
+                log.exception("world model subscriber %r failed on %s", callback, kind)
+        return event
+
+    def _advance(self, time: float | None) -> None:
+        if time is not None:
+            if not isinstance(time, (int, float)) or isinstance(time, bool) or not math.isfinite(time):
+                raise WorldModelError(f"time must be a finite number of seconds, not {time!r}")
+            self._now = max(self._now, float(time))
+
+    def _set(self, kind: str, item: Item, time: float | None) -> Item:
+        before = self._items.get(item.name)
+        if before == item:
+            return item
+        self._items[item.name] = item
+        self._emit(kind, item.name, before, item, time)
+        return item
+
+    def _set_robot(self, kind: str, state: RobotState, time: float | None) -> RobotState:
+        before = self._robot
+        if before == state:
+            return state
+        self._robot = state
+        self._emit(kind, ROBOT_ITEM, before, state, time)
+        return state
+
+    # ------------------------------------------------------------------ name checks
+
+    def _object(self, name: str) -> Item:
+        canon = self.arena.resolve(name)
+        item = self._items.get(canon) if canon else None
+        if item is None or item.type != OBJECT:
+            raise WorldModelError(f"I know no object called '{name}'")
+        return item
+
+    def _place(self, name: str) -> tuple[str, str]:
+        """(canonical place, its room) for a placement, beacon or room."""
+        canon = self.arena.resolve(name)
+        if canon in self.arena.locations:
+            return canon, self.arena.locations[canon].room
+        if canon in self.arena.rooms:
+            return canon, canon
+        raise WorldModelError(f"I know no place called '{name}'")
+
+    def _person_name(self, name: str) -> str:
+        canon = self.arena.resolve(name)
+        if canon is not None and canon in self.arena.people:
+            return canon
+        if canon is not None:
+            raise WorldModelError(f"'{name}' is a {self.arena.kind_of(name)}, not a person")
+        # an unidentified person: a track id given by the people-finding skill
+        track = "_".join(name.strip().lower().split())
+        if not track:
+            raise WorldModelError("a person needs a name or a track id")
+        return track
+
+    def _robot_pose(self, pose: Pose2D | None) -> Pose2D | None:
+        return pose if pose is not None else self._robot.pose
+
+    def _place_pose(self, place: str) -> Pose2D:
+        if place in self.arena.locations:
+            loc = self.arena.locations[place]
+            return Pose2D(loc.center[0], loc.center[1], loc.yaw)
+        return self.arena.rooms[place].stand_pose
+
+    def _record_perception(self, time: float, by: str, robot_pose: Pose2D | None, place: str | None,
+                           obj: str | None = None, person: str | None = None, missing: str | None = None) -> None:
+        last = self._last_perception
+        if last is None or last.time != time or last.by != by:
+            last = Perception(time, by, robot_pose, place)
+        self._last_perception = replace(
+            last,
+            objects=last.objects + ((obj,) if obj and obj not in last.objects else ()),
+            people=last.people + ((person,) if person and person not in last.people else ()),
+            missing=last.missing + ((missing,) if missing and missing not in last.missing else ()))
+
+    # ------------------------------------------------------------------ updates: objects
+
+    def seen_at(self, obj: str, location: str, time: float, pose: Pose2D | None = None,
+                by_skill: str = "find_objects", robot_pose: Pose2D | None = None) -> Item:
+        """Perception saw `obj` at `location` (a placement or a room), optionally at `pose`."""
+        with self._lock:
+            self._advance(time)
+            item = self._object(obj)
+            place, room = self._place(location)
+            rpose = self._robot_pose(robot_pose)
+            on = Possession(ON_PLACEMENT, place) if place in self.arena.locations else None
+            after = item.evolve(status=STATUS_SEEN, pose=pose or self._place_pose(place), grasp=None,
+                                zone=place, room=room, possession=on, doubt=None,
+                                provenance=Provenance(SEEN, time, by_skill, rpose))
+            self._release_from_robot(item.name, time)
+            self._record_perception(time, by_skill, rpose, place, obj=item.name)
+            return self._set("seen", after, time)
+
+    def perceived(self, place: str, time: float, objects: Iterable[str] = (), people: Iterable[str] = (),
+                  by_skill: str = "find_objects", robot_pose: Pose2D | None = None) -> Perception:
+        """One complete look at `place`: the objects and people it found (possibly none).
+        Records the perception even when nothing was seen ("describe what you see")."""
+        with self._lock:
+            self._advance(time)
+            canon, _room = self._place(place)
+            rpose = self._robot_pose(robot_pose)
+            self._last_perception = Perception(time, by_skill, rpose, canon)
+            for obj in objects:
+                self.seen_at(obj, canon, time, by_skill=by_skill, robot_pose=rpose)
+            for person in people:
+                self.person_seen(person, None, time, room=self.arena.room_of(canon), by_skill=by_skill,
+                                 robot_pose=rpose)
+            assert self._last_perception is not None
+            return self._last_perception
+
+    def not_found_at(self, obj: str, location: str, time: float, by_skill: str = "find_objects",
+                     robot_pose: Pose2D | None = None) -> Item:
+        """Perception looked for `obj` at `location` and did not see it. If the robot believed it
+        was there, the belief is given up (status missing, kept as `last_known`)."""
+        with self._lock:
+            self._advance(time)
+            item = self._object(obj)
+            place, _room = self._place(location)
+            rpose = self._robot_pose(robot_pose)
+            self._record_perception(time, by_skill, rpose, place, missing=item.name)
+            believed_here = item.zone == place or (place in self.arena.rooms and item.room == place
+                                                   and item.status not in (STATUS_HELD, STATUS_GIVEN))
+            if not believed_here:
+                return item
+            evidence = Provenance(NOT_FOUND, time, by_skill, rpose, note=f"looked at {place}")
+            after = item.evolve(status=STATUS_MISSING, pose=None, zone=None, room=None, possession=None,
+                                grasp=None, provenance=evidence,
+                                last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
+                                doubt=f"not found at {place}, where I believed it was")
+            return self._set("not_found", after, time)
+
+    def taken(self, obj: str, time: float, by_skill: str = "grasp") -> Item:
+        """The robot grasped `obj`: it is now in the robot's gripper."""
+        with self._lock:
+            self._advance(time)
+            item = self._object(obj)
+            rpose = self._robot.pose
+            after = item.evolve(status=STATUS_HELD, pose=rpose, grasp="gripper", zone=None, room=self._robot.room,
+                                possession=Possession(HELD_BY_ROBOT, ROBOT_ITEM), doubt=None,
+                                last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
+                                provenance=Provenance(ACTED, time, by_skill, rpose, note="taken"))
+            if item.name not in self._robot.holding:
+                self._set_robot("robot_holding", replace(self._robot, holding=self._robot.holding + (item.name,),
+                                                         time=time), time)
+            return self._set("taken", after, time)
+
+    def placed_on(self, obj: str, location: str, time: float, by_skill: str = "release") -> Item:
+        """The robot put `obj` down on `location`."""
+        with self._lock:
+            self._advance(time)
+            item = self._object(obj)
+            place, room = self._place(location)
+            rpose = self._robot.pose
+            on = Possession(ON_PLACEMENT, place) if place in self.arena.locations else None
+            after = item.evolve(status=STATUS_SEEN, pose=self._place_pose(place), grasp=None, zone=place,
+                                room=room, possession=on, doubt=None,
+                                provenance=Provenance(ACTED, time, by_skill, rpose, note="placed"))
+            self._release_from_robot(item.name, time)
+            return self._set("placed", after, time)
+
+    def handed_to(self, obj: str, person: str, time: float, by_skill: str = "release") -> Item:
+        """The robot handed `obj` to `person` (a name or a track id, or "operator")."""
+        with self._lock:
+            self._advance(time)
+            item = self._object(obj)
+            who = "operator" if person.strip().lower() == "operator" else self._person_name(person)
+            holder = self._items.get(who)
+            rpose = self._robot.pose
+            after = item.evolve(status=STATUS_GIVEN, grasp=None, zone=None,
+                                room=(holder.room if holder and holder.room else self._robot.room),
+                                pose=holder.pose if holder and holder.pose else rpose,
+                                possession=Possession(HELD_BY_PERSON, who), doubt=None,
+                                provenance=Provenance(ACTED, time, by_skill, rpose, note="handed over"))
+            self._release_from_robot(item.name, time)
+            return self._set("handed", after, time)
+
+    def told_by_operator(self, name: str, location: str, time: float, by: str = "operator") -> Item:
+        """Someone told the robot where an object or a person is. Recorded as expected (not
+        confirmed); if it contradicts what the robot saw, the item carries a doubt."""
+        with self._lock:
+            self._advance(time)
+            canon = self.arena.resolve(name)
+            item = self._items.get(canon) if canon else None
+            if item is None or item.type not in (OBJECT, PERSON):
+                raise WorldModelError(f"I know no object or person called '{name}'")
+            place, room = self._place(location)
+            doubt = None
+            if item.provenance.source == SEEN and item.zone not in (None, place):
+                doubt = f"{by} said {place}, but I saw it at {item.zone}"
+            on = Possession(ON_PLACEMENT, place) if item.type == OBJECT and place in self.arena.locations else None
+            after = item.evolve(status=STATUS_EXPECTED, zone=place, room=room, possession=on, grasp=None,
+                                pose=self._place_pose(place) if item.type == OBJECT else None,
+                                doubt=doubt, last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
+                                provenance=Provenance(TOLD, time, by, self._robot.pose))
+            if item.type == OBJECT:
+                self._release_from_robot(item.name, time)
+            return self._set("told", after, time)
+
+    def _release_from_robot(self, obj: str, time: float | None) -> None:
+        if obj in self._robot.holding:
+            holding = tuple(h for h in self._robot.holding if h != obj)
+            self._set_robot("robot_holding", replace(self._robot, holding=holding, time=time), time)
+
+    # ------------------------------------------------------------------ updates: people
+
+    def person_seen(self, name: str, pose: Pose2D | None, time: float, room: str | None = None,
+                    by_skill: str = "find_people", robot_pose: Pose2D | None = None,
+                    attributes: Mapping[str, str] | None = None) -> Item:
+        """Perception saw a person (a known name, or a track id for someone not recognised) at
+        `pose` in `room` (derived from the pose when not given)."""
+        with self._lock:
+            self._advance(time)
+            who = self._person_name(name)
+            if room is None and pose is not None:
+                room = self.arena.room_at(pose.point)
+            if room is not None:
+                canon_room = self.arena.resolve(room)
+                if canon_room not in self.arena.rooms:
+                    raise WorldModelError(f"I know no room called '{room}'")
+                room = canon_room
+            before = self._items.get(who)
+            base = before or Item(PERSON, who, attributes={"identified": "no"})
+            merged = dict(base.attributes)
+            merged.update(attributes or {})
+            rpose = self._robot_pose(robot_pose)
+            after = base.evolve(status=STATUS_SEEN, pose=pose, zone=room, room=room, attributes=merged,
+                                doubt=None, provenance=Provenance(SEEN, time, by_skill, rpose))
+            self._record_perception(time, by_skill, rpose, room, person=who)
+            return self._set("person_seen", after, time)
+
+    def person_lost(self, name: str, time: float, by_skill: str = "follow") -> Item:
+        """The robot lost sight of a person (following, guiding, tracking)."""
+        with self._lock:
+            self._advance(time)
+            who = self._person_name(name)
+            item = self._items.get(who)
+            if item is None:
+                raise WorldModelError(f"I know nothing about a person called '{name}'")
+            after = item.evolve(status=STATUS_LOST, pose=None, zone=None, room=None,
+                                last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
+                                provenance=Provenance(LOST, time, by_skill, self._robot.pose))
+            return self._set("person_lost", after, time)
+
+    # ------------------------------------------------------------------ updates: the robot
+
+    def set_robot_pose(self, pose: Pose2D, time: float, room: str | None = None) -> RobotState:
+        """The robot's localisation reports `pose` (its belief, which may drift)."""
+        with self._lock:
+            self._advance(time)
+            room = room if room is not None else self.arena.room_at(pose.point)
+            return self._set_robot("robot_pose", replace(self._robot, pose=pose, room=room, time=time), time)
+
+    def remember_command_position(self, time: float, pose: Pose2D | None = None,
+                                  room: str | None = None) -> RobotState:
+        """Remember where the current command was given (default: where the robot is now), the
+        thesis's `current_loc`, so "bring it to me" has a destination."""
+        with self._lock:
+            self._advance(time)
+            where = pose if pose is not None else self._robot.pose
+            if where is None:
+                raise WorldModelError("the robot's pose is unknown, so there is no position to remember")
+            room = room if room is not None else self.arena.room_at(where.point)
+            state = replace(self._robot, command_pose=where, command_room=room, time=time)
+            return self._set_robot("command_position", state, time)
+
+    # ------------------------------------------------------------------ reads
+
+    @property
+    def now(self) -> float:
+        """The latest simulated time any update carried."""
+        with self._lock:
+            return self._now
+
+    @property
+    def robot(self) -> RobotState:
+        with self._lock:
+            return self._robot
+
+    @property
+    def last_perception(self) -> Perception | None:
+        with self._lock:
+            return self._last_perception
+
+    def item(self, name: str) -> Item | None:
+        """The belief about a name (any alias, case), or None."""
+        with self._lock:
+            canon = self.arena.resolve(name)
+            if canon is None:
+                canon = "_".join(name.strip().lower().split())
+            return self._items.get(canon)
+
+    def items(self, type: str | None = None) -> list[Item]:
+        """All items, or those of one type, in a stable order."""
+        with self._lock:
+            return [i for i in self._items.values() if type is None or i.type == type]
+
+    def pose_of(self, name: str) -> Pose2D | None:
+        """Believed pose of a person, object, location or room ("current_loc": the remembered
+        command position), or None when the robot does not know it."""
+        with self._lock:
+            if name.strip().lower() in (COMMAND_POSITION, "current loc"):
+                return self._robot.command_pose
+            item = self.item(name)
+            if item is None:
+                return None
+            if item.type == OBJECT:
+                if item.status == STATUS_HELD:
+                    return self._robot.pose
+                if item.status == STATUS_GIVEN and item.possession is not None:
+                    holder = self._items.get(item.possession.holder)
+                    if holder is not None and holder.pose is not None and holder.known:
+                        return holder.pose
+                    return item.pose
+            if not item.known:
+                return None
+            return item.pose
+
+    def location_of(self, obj: str) -> str | None:
+        """The placement or room where an object (or person) is believed to be; None when it is
+        unknown, missing, held by the robot or given to someone (see `item().possession`)."""
+        with self._lock:
+            item = self.item(obj)
+            if item is None or not item.known or item.status in (STATUS_HELD, STATUS_GIVEN):
+                return None
+            return item.zone
+
+    def stand_pose_of(self, name: str) -> Pose2D | None:
+        """Where the robot should stand to deal with a thing: a location's stand pose, a room's
+        stand pose, the stand pose of the placement an object is on, or a spot 0.8 m in front of
+        a person, facing them."""
+        with self._lock:
+            canon = self.arena.resolve(name)
+            if canon in self.arena.locations:
+                return self.arena.locations[canon].stand_pose
+            if canon in self.arena.rooms:
+                return self.arena.rooms[canon].stand_pose
+            item = self.item(name)
+            if item is None or not item.known:
+                return None
+            if item.type == OBJECT and item.zone is not None:
+                return self.stand_pose_of(item.zone)
+            if item.type == PERSON and item.pose is not None:
+                p = item.pose
+                return Pose2D(p.x + 0.8 * math.cos(p.yaw), p.y + 0.8 * math.sin(p.yaw), p.yaw + math.pi)
+            return None
+
+    # ------------------------------------------------------------------ snapshot / restore
+
+    def snapshot(self) -> WorldSnapshot:
+        with self._lock:
+            return WorldSnapshot(dict(self._items), self._robot, self._now, self._seq, self._last_perception)
+
+    def restore(self, snapshot: WorldSnapshot) -> None:
+        """Replace all beliefs by a snapshot's; emits a "restored" event for each changed item."""
+        with self._lock:
+            self._now = max(self._now, snapshot.time)
+            for item in snapshot.items.values():
+                self._set(RESTORED, item, snapshot.time)
+            self._set_robot(RESTORED, snapshot.robot, snapshot.time)
+            if snapshot.last_perception is not None:
+                self._last_perception = snapshot.last_perception
+            self._seq = max(self._seq, snapshot.seq)
