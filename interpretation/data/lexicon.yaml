@@ -1,0 +1,85 @@
+# The grammar's own words: what the command grammars say, independent of any
+# arena. The arena adds the nouns (rooms, placements, beacons, objects,
+# categories, names, gestures, aliases); everything here is the language the
+# commands are built from.
+#
+# verbs: each phrase with the verb classes it belongs to. The classes are the
+# grammars' verb rules ($vbgoto, $vbtake, $vbdeliver, $vbplace, $vbfind,
+# $vbspeak, $vbfollow, $vbguide of the 2015 and 2016 GPSR grammars) plus
+# "answer". A phrase may belong to several classes ("take" is a take-verb, a
+# deliver-verb and a guide-verb); the templates decide which reading fits.
+# Multi-word phrases become one token joined by underscores (look for ->
+# look_for), as in the thesis's keyword substitution.
+verbs:
+  go: [goto]
+  go to: [goto]
+  navigate: [goto]
+  navigate to: [goto]
+  reach: [goto]
+  get into: [goto]
+  enter: [goto]
+  move to: [goto]
+  take: [take, deliver, guide]
+  grasp: [take]
+  get: [take]
+  pick up: [take]
+  grab: [take]
+  bring: [deliver]
+  carry: [deliver]
+  deliver: [deliver, place]
+  give: [deliver]
+  hand: [deliver]
+  put: [place]
+  place: [place]
+  find: [find]
+  look for: [find]
+  locate: [find]
+  search for: [find]
+  tell: [speak]
+  say: [speak]
+  speak: [speak]
+  answer: [answer]
+  follow: [follow]
+  guide: [guide]
+  escort: [guide]
+
+# Things the robot can be asked to say or do in talk (noun type
+# "information"), and the "question" it can be asked to answer (noun type
+# "question"). canonical word: phrases that say it. A phrase starting with an
+# article is also understood without it ("tell time", "answer question").
+information:
+  your_name: [your name]
+  the_name_of_your_team: [the name of your team]
+  the_time: [the time]
+  what_time_is_it: [what time is it]
+  the_date: [the date]
+  what_day_is_today: [what day is today]
+  what_day_is_tomorrow: [what day is tomorrow]
+  the_day_of_the_month: [the day of the month]
+  the_day_of_the_week: [the day of the week]
+  something_about_yourself: [something about yourself]
+  your_teams_name: [your team's name, your teams name]
+  your_teams_country: [your team's country, your teams country]
+  your_teams_affiliation: [your team's affiliation, your teams affiliation]
+  a_joke: [a joke]
+questions:
+  a_question: [a question, the question]
+
+# People that are not named (noun type "person"). "man" and "man_call" are
+# the thesis's words (Appendix D): a person, and a person calling the robot.
+people:
+  man: [a person, person, someone, somebody, the person]
+  man_call: [the calling person, a calling person, calling person]
+
+# Function words the syntax tags.
+prepositions: [to, from, in, at, on, into, inside, of, onto, off, for, with]
+pronouns:
+  it: [it]
+  her: [her]
+  him: [him]
+  them: [them]
+  me: [me, us]
+sequence: [and, then, also, after, afterwards]
+# Words that carry nothing for the interpretation; dropped from the syntax.
+fillers: [the, a, an, please, robot, which, who, is, are, there, you, could, can, would,
+          will, kindly, now, just, next, finally, first, some, any, one, my, way]

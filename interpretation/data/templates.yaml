@@ -1,0 +1,185 @@
+# Interpretation templates (thesis section 3.1.3, figure 3-3), as data.
+#
+# A command is cut into clauses, one action each (see syntax.py). Every
+# clause is compared with every template whose verb fits; the best score
+# wins. A template lists:
+#
+#   params: the expected syntactic structure, in order. Each param is a slot:
+#     slot      its name; the conceptual dependency refers to it as -Name-
+#     syntax    vrb | noun | prep | pron, or "context" for a slot that is
+#               never said and always comes from an earlier clause
+#     verbs     for vrb: the verb classes it accepts (data/lexicon.yaml)
+#     types     for noun: the noun types it accepts
+#     words     the keywords it accepts (prep, pron, or particular nouns)
+#     not_words keywords it refuses
+#     optional  true: the clause may leave it out (costs nothing)
+#     context   when the clause does not say it, take it from what an earlier
+#               clause of the command provided under this key (an implicit
+#               argument: "go to the bar, ... hand it to emma" -> at the bar)
+#     refers    a pronoun standing for what an earlier clause provided ("it"
+#               -> the object taken before, "her" -> the person found before)
+#     says      how to name this slot to a person in an error message
+#     missing   what the robot says it did not understand when it is absent
+#     weight    its share of the score (default: vrb, noun, pron, context 1;
+#               prep 0.5)
+#   conceptual_dependency: the tasks the template produces, thesis style:
+#     [action_type, [params]]; -Slot- is the slot's keyword, -Slot?- the same
+#     but left out when the slot is empty; other words are literal.
+#   provides: what this clause offers later clauses (key: -Slot-).
+#   absorbable: true for a clause that only prepares a later one (going to a
+#     place, finding a person): when the very next clause takes an implicit
+#     argument from it, its own tasks are dropped — the next clause's tasks
+#     already include them (the thesis's "go to the kitchen and look for the
+#     coke" -> update_object_location coke kitchen, get_object coke kitchen).
+#
+# Scoring: score = matched weight / (matched weight + weight of the clause's
+# tokens no slot used; unknown words 1, a spare preposition 0.25). A clause's
+# best template must score at least `threshold`; among equal scores the one
+# that used more of the command (higher matched weight) wins; equal score and
+# weight with different tasks is an ambiguity, hence an interpretation error.
+
+threshold: 0.75
+leftover_weight: {unk: 1.0, noun: 1.0, vrb: 1.0, pron: 1.0, prep: 0.25}
+
+templates:
+  - name: go_to_place
+    description: go to a room, a placement or a beacon
+    params:
+      - {slot: Action_go, syntax: vrb, verbs: [goto]}
+      - {slot: To, syntax: prep, words: [to, into, in, inside], optional: true}
+      - {slot: Place, syntax: noun, types: [room, placement, beacon], says: place,
+         missing: where to go}
+    conceptual_dependency:
+      - [go_to_location, [-Place-]]
+    provides: {place: -Place-}
+    absorbable: true
+
+  - name: take_object_from
+    description: take an object from a placement (or the place the robot was sent to)
+    params:
+      - {slot: Action_take, syntax: vrb, verbs: [take]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to take}
+      - {slot: From, syntax: prep, words: [from, on, in, at, off], optional: true}
+      - {slot: Source, syntax: noun, types: [placement, room, beacon], context: place,
+         says: placement, missing: where to take it from}
+    conceptual_dependency:
+      - [update_object_location, [-Object-, -Source-]]
+      - [get_object, [-Object-, -Source-]]
+    provides: {object: -Object-}
+
+  - name: take_object
+    description: take an object whose place was not said (the robot asks for it)
+    params:
+      - {slot: Action_take, syntax: vrb, verbs: [take]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to take}
+    conceptual_dependency:
+      - [get_object, [-Object-]]
+    provides: {object: -Object-}
+
+  - name: find_object_in
+    description: look for an object in a room or on a placement, and take it
+    params:
+      - {slot: Action_find, syntax: vrb, verbs: [find]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to look for}
+      - {slot: In, syntax: prep, words: [in, on, at, from], optional: true}
+      - {slot: Place, syntax: noun, types: [room, placement, beacon], context: place,
+         says: room, missing: where to look}
+    conceptual_dependency:
+      - [update_object_location, [-Object-, -Place-]]
+      - [get_object, [-Object-, -Place-]]
+    provides: {object: -Object-}
+
+  - name: find_object
+    description: look for an object whose place was not said
+    params:
+      - {slot: Action_find, syntax: vrb, verbs: [find]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to look for}
+    conceptual_dependency:
+      - [get_object, [-Object-]]
+    provides: {object: -Object-}
+
+  - name: find_person
+    description: find a person (anyone) in a room or at a beacon
+    params:
+      - {slot: Action_find, syntax: vrb, verbs: [find]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to look for the person}
+    conceptual_dependency:
+      - [find_person_in_room, [-Place-]]
+    provides: {person: -Person-, person_place: -Place-}
+    absorbable: true
+
+  - name: find_named_person
+    description: find a named person (or the calling person) in a room or at a beacon
+    params:
+      - {slot: Action_find, syntax: vrb, verbs: [find]}
+      - {slot: Person, syntax: noun, types: [person], not_words: [man], says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to look for -Person-}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-]]
+    provides: {person: -Person-, person_place: -Place-}
+    absorbable: true
+
+  - name: talk
+    description: say something or answer a question (to the person found, or the operator)
+    params:
+      - {slot: Action_talk, syntax: vrb, verbs: [speak, answer]}
+      - {slot: Info, syntax: noun, types: [information, question], says: thing to say,
+         missing: what to say}
+    conceptual_dependency:
+      - [wait_for_user_instruction, [-Info-]]
+
+  - name: follow_person
+    description: follow the person found before (to a room, if said)
+    params:
+      - {slot: Action_follow, syntax: vrb, verbs: [follow]}
+      - {slot: Person, syntax: pron, words: [her, him, them], refers: person, says: person,
+         missing: whom to follow}
+      - {slot: PersonPlace, syntax: context, context: person_place,
+         missing: where that person is}
+      - {slot: To, syntax: prep, words: [to, into], optional: true}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], optional: true,
+         says: room}
+    conceptual_dependency:
+      - [update_object_location, [-Person-, -PersonPlace-]]
+      - [get_object, [-Person-, "-Destination?-"]]
+
+  - name: deliver_to_me
+    description: bring the object taken before back to the operator
+    params:
+      - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
+      - {slot: Object, syntax: pron, words: [it], refers: object, missing: what to bring}
+      - {slot: To, syntax: prep, words: [to], optional: true}
+      - {slot: Me, syntax: pron, words: [me], missing: to whom}
+    conceptual_dependency:
+      - [save_position, [current_loc]]
+      - [deliver_in_position, [-Object-, current_loc]]
+
+  - name: deliver_to_person
+    description: hand the object taken before to a person in a room or at a beacon
+    params:
+      - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
+      - {slot: Object, syntax: pron, words: [it], refers: object, missing: what to bring}
+      - {slot: To, syntax: prep, words: [to], optional: true}
+      - {slot: Person, syntax: noun, types: [person], says: person, missing: to whom}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to find -Person-}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-]]
+      - [handover_object, [-Object-]]
+
+  - name: deliver_to_placement
+    description: put the object taken before on a placement
+    params:
+      - {slot: Action_place, syntax: vrb, verbs: [deliver, place]}
+      - {slot: Object, syntax: pron, words: [it], refers: object, missing: what to put there}
+      - {slot: On, syntax: prep, words: [to, on, onto, in, at, into], optional: true}
+      - {slot: Place, syntax: noun, types: [placement], says: placement,
+         missing: where to put it}
+    conceptual_dependency:
+      - [put_object_in_location, [-Place-, -Object-]]

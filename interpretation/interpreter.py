@@ -1,0 +1,266 @@
+"""The interpreter: text -> tokens -> syntax -> clauses -> templates -> task list.
+
+Built once per arena (the phrase matcher is compiled here); ``interpret`` then
+only tokenizes, matches and scores. It never raises for any input: a command
+it cannot understand gives an ``InterpretationError`` with a reason.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .paraphrase import paraphrase
+from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
+from .syntax import Clause, clauses, syntax_tags
+from .tasks import TaskList
+from .templates import ContextValue, Match, Miss, Template, TemplateSet
+from .tokens import Token, Tokenizer
+from .vocabulary import NOUN_TYPES, Lexicon, Vocabulary, display
+
+MAX_CHARS = 1000
+MAX_CLAUSES = 12
+
+_WILDCARD_TYPES = frozenset(NOUN_TYPES)
+
+
+@dataclass
+class _ClauseOutcome:
+    match: Match
+    tasks: list[tuple[str, tuple[str, ...]]]
+    absorbed: bool = False
+
+
+class _Failure(Exception):
+    """Internal: a reading that failed, with the reason (never leaves this module)."""
+
+    def __init__(self, reason: str, readings: list[ClauseReading] | None = None) -> None:
+        super().__init__(reason)
+        self.reason = reason
+        self.readings = readings or []
+
+
+class Interpreter:
+    """Understands commands with one arena's vocabulary.
+
+    ``Interpreter(arena).interpret(text)`` returns an ``InterpretationResult``
+    (task list, template, score, tokens, syntax, paraphrase) or an
+    ``InterpretationError`` (reason). ``fallback`` is an optional callable
+    (see ``interpretation.fallback``) tried when the grammar path fails; its
+    results are marked ``low_confidence``.
+    """
+
+    def __init__(
+        self,
+        arena: Any,
+        *,
+        templates: TemplateSet | Path | str | None = None,
+        lexicon: Lexicon | Path | str | None = None,
+        fallback: Callable[[Interpreter, str], InterpretationResult | None] | None = None,
+    ) -> None:
+        lex = lexicon if isinstance(lexicon, Lexicon) else (
+            Lexicon.load(lexicon) if lexicon is not None else Lexicon.load()
+        )
+        self.vocabulary = Vocabulary.from_arena(arena, lex)
+        self.tokenizer = Tokenizer(self.vocabulary)
+        if isinstance(templates, TemplateSet):
+            self.templates = templates
+        else:
+            self.templates = TemplateSet.load(templates) if templates else TemplateSet.load()
+        self.fallback = fallback
+        self._candidates: dict[frozenset[str], list[Template]] = {}
+
+    # -- public -----------------------------------------------------------------
+
+    def interpret(self, text: Any) -> Interpretation:
+        """Interpret one command; never raises."""
+        try:
+            return self._interpret(text)
+        except Exception as exc:  # noqa: BLE001 - the contract: nothing escapes to the caller
+            shown = text if isinstance(text, str) else repr(text)
+            return InterpretationError(
+                text=shown[:MAX_CHARS],
+                reason=f"I could not understand that command (internal error: {type(exc).__name__}).",
+            )
+
+    def tokenize(self, text: str) -> list[Token]:
+        """Keyword substitution only (for tools and the fallback)."""
+        return self.tokenizer.tokenize(text)
+
+    def read_tokens(self, text: str, tokens: list[Token]) -> Interpretation:
+        """Interpret an already-substituted token stream (the fallback builds one)."""
+        syntax = tuple(syntax_tags(tokens))
+        try:
+            return self._read(text, tokens, syntax)
+        except _Failure as failure:
+            return InterpretationError(text, failure.reason, tuple(tokens), syntax,
+                                       tuple(failure.readings))
+
+    # -- the pipeline -------------------------------------------------------------
+
+    def _interpret(self, text: Any) -> Interpretation:
+        if not isinstance(text, str):
+            return InterpretationError(repr(text)[:MAX_CHARS], "A command must be text.")
+        stripped = text.strip()
+        if not stripped:
+            return InterpretationError(text, "I did not hear a command. Please tell me what to do.")
+        if len(stripped) > MAX_CHARS:
+            return InterpretationError(
+                text[:MAX_CHARS],
+                f"That is too long for one command ({len(stripped)} characters). "
+                "Please give me one to three things to do at a time.",
+            )
+        tokens = self.tokenizer.tokenize(stripped)
+        result = self.read_tokens(stripped, tokens)
+        if not result.ok and self.fallback is not None:
+            proposal = self.fallback(self, stripped)
+            if proposal is not None:
+                return proposal
+        return result
+
+    def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
+        parts = clauses(tokens)
+        if not parts:
+            raise _Failure("I did not hear a command. Please tell me what to do.")
+        if len(parts) > MAX_CLAUSES:
+            raise _Failure(f"That is {len(parts)} things at once; please give me at most "
+                           f"{MAX_CLAUSES} at a time.")
+        context: dict[str, ContextValue] = {}
+        outcomes: list[_ClauseOutcome] = []
+        readings: list[ClauseReading] = []
+        for index, clause in enumerate(parts):
+            try:
+                outcome = self._read_clause(index, clause, context)
+            except _Failure as failure:
+                failure.readings = readings
+                raise
+            for cv in outcome.match.context_used:
+                if cv.clause == index - 1 and outcomes[cv.clause].match.template.absorbable:
+                    outcomes[cv.clause].absorbed = True
+            outcomes.append(outcome)
+            readings.append(ClauseReading(clause.text, outcome.match.template.name,
+                                          outcome.match.score))
+            for key, slot in outcome.match.template.provides:
+                value = outcome.match.bindings.get(slot)
+                if value is not None:
+                    context[key] = ContextValue(value, outcome.match.types.get(slot, frozenset()),
+                                                index)
+        readings = [ClauseReading(r.text, r.template, r.score, o.absorbed)
+                    for r, o in zip(readings, outcomes, strict=True)]
+        pairs = [task for o in outcomes if not o.absorbed for task in o.tasks]
+        task_list = TaskList.of(pairs)
+        return InterpretationResult(
+            text=text,
+            tasks=task_list,
+            template="+".join(o.match.template.name for o in outcomes),
+            score=min(o.match.score for o in outcomes),
+            tokens=tuple(tokens),
+            syntax=syntax,
+            paraphrase=paraphrase(task_list, self.vocabulary),
+            clauses=tuple(readings),
+        )
+
+    def _templates_for(self, verbs: frozenset[str]) -> list[Template]:
+        found = self._candidates.get(verbs)
+        if found is None:
+            found = self.templates.for_verbs(verbs)
+            self._candidates[verbs] = found
+        return found
+
+    def _read_clause(self, index: int, clause: Clause,
+                     context: dict[str, ContextValue]) -> _ClauseOutcome:
+        toks = clause.tokens
+        if not clause.has_verb:
+            raise _Failure(self._no_verb_reason(clause))
+        candidates = self._templates_for(clause.verb_classes)
+        matches: list[Match] = []
+        misses: list[Miss] = []
+        for template in candidates:
+            m = self.templates.match(template, toks, context)
+            if isinstance(m, Match):
+                matches.append(m)
+            else:
+                misses.append(m)
+        best: Match | None = None
+        for m in matches:
+            if best is None or (m.score, m.weight) > (best.score, best.weight):
+                best = m
+        if best is None or best.score < self.templates.threshold:
+            raise _Failure(self._diagnose(clause, context, best, misses))
+        tasks = best.template.tasks(best.bindings)
+        if tasks is None:
+            raise _Failure(f"I understood '{clause.text}' only in part.")
+        for m in matches:
+            if m is not best and m.score == best.score and m.weight == best.weight:
+                other = m.template.tasks(m.bindings)
+                if other != tasks:
+                    raise _Failure(
+                        f"'{clause.text}' can mean two things to me ({best.template.name} or "
+                        f"{m.template.name}); please say it another way."
+                    )
+        return _ClauseOutcome(best, tasks)
+
+    # -- reasons a person can act on ------------------------------------------------
+
+    def _no_verb_reason(self, clause: Clause) -> str:
+        for t in clause.tokens:
+            if t.tag == "noun":
+                kind = next((k for k in NOUN_TYPES if k in t.types), "thing")
+                return (f"I understood the {kind} '{display(t.word)}' but not what to do "
+                        "with it.")
+        unknown = [t.text for t in clause.tokens if t.tag == "unk"]
+        if unknown:
+            return self._unknown_words_reason(unknown)
+        return f"I did not understand what to do in '{clause.text}'."
+
+    @staticmethod
+    def _unknown_words_reason(unknown: list[str]) -> str:
+        symbols = [u for u in unknown if not any(c.isalnum() for c in u)]
+        words = [u for u in unknown if u not in symbols]
+        if words:
+            shown = ", ".join(f"'{w[:40]}'" for w in dict.fromkeys(words))
+            plural = "words" if len(dict.fromkeys(words)) > 1 else "word"
+            return f"I don't know the {plural} {shown}."
+        shown = " ".join(dict.fromkeys(s[:10] for s in symbols))
+        return f"I don't understand the characters '{shown}' in a command."
+
+    def _diagnose(self, clause: Clause, context: dict[str, ContextValue],
+                  best: Match | None, misses: list[Miss]) -> str:
+        unknown = [t for t in clause.tokens if t.tag == "unk"]
+        if unknown:
+            # Would the clause fit if the unknown word were a noun? Then say what kind.
+            wild = tuple(
+                Token(t.text, t.text.lower(), "noun", _WILDCARD_TYPES)
+                if t.tag == "unk" and t.text.isalpha() else t
+                for t in clause.tokens
+            )
+            for template in self._templates_for(clause.verb_classes):
+                m = self.templates.match(template, wild, context)
+                if isinstance(m, Match) and m.score >= self.templates.threshold:
+                    for slot in template.params:
+                        bound = m.bindings.get(slot.name)
+                        for t in unknown:
+                            if bound == t.text.lower() and slot.says:
+                                return f"I don't know the {slot.says} '{t.text[:40]}'."
+            return self._unknown_words_reason([t.text for t in unknown])
+        if misses:
+            miss = max(misses, key=lambda x: x.weight)
+            if best is None or miss.weight >= best.weight:
+                if miss.reason == "refers":
+                    pron = next((t.text for t in clause.tokens
+                                 if t.tag == "pron" and miss.slot.accepts(t)), "it")
+                    return (f"I don't know what '{pron}' stands for in '{clause.text}': "
+                            "please name it.")
+                what = miss.slot.missing or f"the {miss.slot.says or miss.slot.name.lower()}"
+                for name, value in miss.bindings.items():
+                    what = what.replace(f"-{name}-", display(value))
+                return f"I understood '{clause.text}' but not {what}."
+        if best is not None:
+            used = set(best.bindings.values())
+            extra = [t.text for t in clause.tokens if t.word not in used and t.tag != "prep"]
+            if extra:
+                shown = ", ".join(f"'{e}'" for e in extra)
+                return f"I understood part of '{clause.text}', but not what {shown} means there."
+        return f"I did not understand '{clause.text}'."

@@ -1,0 +1,100 @@
+"""What the interpreter returns: a task list with how it was found, or an error.
+
+Both are plain dataclasses with ``ok`` and ``to_dict()``; an error is a value,
+never raised, so a caller always gets something it can say to a person.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .tasks import TaskList
+from .tokens import Token
+
+
+@dataclass(frozen=True)
+class ClauseReading:
+    """How one clause of the command was read: its text, template and score."""
+
+    text: str
+    template: str
+    score: float
+    absorbed: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"text": self.text, "template": self.template, "score": round(self.score, 4),
+                "absorbed": self.absorbed}
+
+
+@dataclass(frozen=True)
+class InterpretationResult:
+    """A command understood: its task list, and the tokens, syntax and templates behind it.
+
+    ``template`` names the templates of the clauses in order, joined by "+";
+    ``score`` is the lowest clause score (the weakest part of the reading).
+    ``low_confidence`` is set when the task list comes from the trained-parser
+    fallback rather than the grammar: the executor must always confirm it.
+    """
+
+    text: str
+    tasks: TaskList
+    template: str
+    score: float
+    tokens: tuple[Token, ...]
+    syntax: tuple[str, ...]
+    paraphrase: str
+    clauses: tuple[ClauseReading, ...] = ()
+    low_confidence: bool = False
+
+    ok = True
+
+    @property
+    def words(self) -> list[str]:
+        """The thesis's WORDS list (keywords after substitution)."""
+        return [t.word for t in self.tokens if t.tag != "det"]
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON output (tasks in the JSON contract's form)."""
+        return {
+            "ok": True,
+            "text": self.text,
+            "tasks": self.tasks.to_list(),
+            "sexpr": self.tasks.to_sexpr(),
+            "template": self.template,
+            "score": round(self.score, 4),
+            "paraphrase": self.paraphrase,
+            "words": self.words,
+            "syntax": list(self.syntax),
+            "tokens": [t.to_dict() for t in self.tokens],
+            "clauses": [c.to_dict() for c in self.clauses],
+            "low_confidence": self.low_confidence,
+        }
+
+
+@dataclass(frozen=True)
+class InterpretationError:
+    """A command not understood, with a reason a person can act on. Returned, not raised."""
+
+    text: str
+    reason: str
+    tokens: tuple[Token, ...] = ()
+    syntax: tuple[str, ...] = ()
+    clauses: tuple[ClauseReading, ...] = field(default_factory=tuple)
+
+    ok = False
+    low_confidence = False
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for JSON output."""
+        return {
+            "ok": False,
+            "text": self.text,
+            "error": self.reason,
+            "syntax": list(self.syntax),
+            "tokens": [t.to_dict() for t in self.tokens],
+            "clauses": [c.to_dict() for c in self.clauses],
+        }
+
+
+Interpretation = InterpretationResult | InterpretationError

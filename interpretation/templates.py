@@ -1,0 +1,273 @@
+"""Templates (thesis figure 3-3): expected syntax, scoring and conceptual dependency.
+
+The templates are data (``data/templates.yaml``, documented there). This
+module reads them and scores one clause against one template: slots are
+matched in order to the clause's tokens, implicit arguments come from the
+context earlier clauses left, and the conceptual dependency's ``-Slot-``
+references become the task params.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .tokens import Token
+from .vocabulary import DATA_DIR
+
+TEMPLATES_PATH = DATA_DIR / "templates.yaml"
+
+DEFAULT_WEIGHTS = {"vrb": 1.0, "noun": 1.0, "pron": 1.0, "prep": 0.5, "context": 1.0}
+
+
+class TemplateError(ValueError):
+    """A templates file that does not have the documented form."""
+
+
+@dataclass(frozen=True, slots=True)
+class Slot:
+    """One param of a template: what token it expects and where else its value may come from."""
+
+    name: str
+    syntax: str
+    verbs: frozenset[str] = frozenset()
+    types: frozenset[str] = frozenset()
+    words: frozenset[str] = frozenset()
+    not_words: frozenset[str] = frozenset()
+    optional: bool = False
+    context: str | None = None
+    refers: str | None = None
+    says: str = ""
+    missing: str = ""
+    weight: float = 1.0
+
+    def accepts(self, tok: Token) -> bool:
+        """Whether a token can fill this slot."""
+        if tok.tag != self.syntax:
+            return False
+        if self.verbs and not (self.verbs & tok.verbs):
+            return False
+        if self.types and not (self.types & tok.types):
+            return False
+        if self.words and tok.word not in self.words:
+            return False
+        return tok.word not in self.not_words
+
+    def accepts_context(self, value: ContextValue) -> bool:
+        """Whether an earlier clause's value can fill this slot."""
+        if self.types and value.types and not (self.types & value.types):
+            return False
+        return value.word not in self.not_words
+
+
+@dataclass(frozen=True, slots=True)
+class ContextValue:
+    """What an earlier clause provided: a keyword, its noun types, and which clause."""
+
+    word: str
+    types: frozenset[str]
+    clause: int
+
+
+@dataclass(frozen=True)
+class Template:
+    """One template: its slots, its conceptual dependency and what it provides."""
+
+    name: str
+    description: str
+    params: tuple[Slot, ...]
+    conceptual_dependency: tuple[tuple[str, tuple[str, ...]], ...]
+    provides: tuple[tuple[str, str], ...] = ()
+    absorbable: bool = False
+    verb_classes: frozenset[str] = frozenset()
+
+    def tasks(self, bindings: Mapping[str, str]) -> list[tuple[str, tuple[str, ...]]] | None:
+        """The conceptual dependency with its slots filled; None if a required one is empty."""
+        out = []
+        for action_type, params in self.conceptual_dependency:
+            values: list[str] = []
+            for p in params:
+                if len(p) > 2 and p[0] == "-" and p[-1] == "-":
+                    ref = p[1:-1]
+                    optional = ref.endswith("?")
+                    ref = ref.rstrip("?")
+                    value = bindings.get(ref)
+                    if value is None:
+                        if optional:
+                            continue
+                        return None
+                    values.append(value)
+                else:
+                    values.append(p)
+            out.append((action_type, tuple(values)))
+        return out
+
+
+@dataclass
+class Match:
+    """How well a clause fits a template, and what it binds."""
+
+    template: Template
+    score: float
+    weight: float
+    bindings: dict[str, str]
+    types: dict[str, frozenset[str]]
+    context_used: list[ContextValue] = field(default_factory=list)
+
+
+@dataclass
+class Miss:
+    """A template the clause could not fill: the slot that stayed empty, how far it got."""
+
+    template: Template
+    slot: Slot
+    weight: float
+    bindings: dict[str, str]
+    reason: str  # "missing" | "refers"
+
+
+@dataclass(frozen=True)
+class TemplateSet:
+    """All templates with the scoring constants."""
+
+    templates: tuple[Template, ...]
+    threshold: float
+    leftover_weight: dict[str, float]
+
+    @classmethod
+    def load(cls, path: Path | str = TEMPLATES_PATH) -> TemplateSet:
+        """Read a templates file (the package's by default)."""
+        with open(path, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh)
+        if not isinstance(data, dict) or not isinstance(data.get("templates"), list):
+            raise TemplateError(f"{path}: needs a 'templates' list")
+        templates = tuple(_template(t, path) for t in data["templates"])
+        return cls(
+            templates=templates,
+            threshold=float(data.get("threshold", 0.75)),
+            leftover_weight={str(k): float(v) for k, v in data.get("leftover_weight", {}).items()},
+        )
+
+    def for_verbs(self, verb_classes: frozenset[str]) -> list[Template]:
+        """The templates whose verb slot accepts one of these verb classes."""
+        return [t for t in self.templates if not t.verb_classes or t.verb_classes & verb_classes]
+
+    def match(self, template: Template, tokens: tuple[Token, ...],
+              context: Mapping[str, ContextValue]) -> Match | Miss:
+        """Score one clause against one template (greedy, slots in order)."""
+        pos = 0
+        n = len(tokens)
+        used = [False] * n
+        matched = 0.0
+        bindings: dict[str, str] = {}
+        types: dict[str, frozenset[str]] = {}
+        context_used: list[ContextValue] = []
+        for slot in template.params:
+            if slot.syntax == "context":
+                cv = context.get(slot.context or "")
+                if cv is None or not slot.accepts_context(cv):
+                    return Miss(template, slot, matched, bindings, "missing")
+                bindings[slot.name] = cv.word
+                types[slot.name] = cv.types
+                context_used.append(cv)
+                matched += slot.weight
+                continue
+            j = pos
+            while j < n and not slot.accepts(tokens[j]):
+                j += 1
+            if j < n:
+                tok = tokens[j]
+                used[j] = True
+                pos = j + 1
+                matched += slot.weight
+                if slot.refers:
+                    cv = context.get(slot.refers)
+                    if cv is None:
+                        return Miss(template, slot, matched, bindings, "refers")
+                    bindings[slot.name] = cv.word
+                    types[slot.name] = cv.types
+                    context_used.append(cv)
+                else:
+                    bindings[slot.name] = tok.word
+                    types[slot.name] = tok.types
+                continue
+            if slot.context:
+                cv = context.get(slot.context)
+                if cv is not None and slot.accepts_context(cv):
+                    bindings[slot.name] = cv.word
+                    types[slot.name] = cv.types
+                    context_used.append(cv)
+                    matched += slot.weight
+                    continue
+            if slot.optional:
+                continue
+            return Miss(template, slot, matched, bindings, "missing")
+        leftover = 0.0
+        lw = self.leftover_weight
+        for k in range(n):
+            if not used[k]:
+                leftover += lw.get(tokens[k].tag, 1.0)
+        total = matched + leftover
+        score = matched / total if total > 0 else 0.0
+        return Match(template, score, matched, bindings, types, context_used)
+
+
+def _frozen(value: Any) -> frozenset[str]:
+    if value is None:
+        return frozenset()
+    if isinstance(value, str):
+        return frozenset([value])
+    return frozenset(str(v) for v in value)
+
+
+def _template(raw: Any, path: Path | str) -> Template:
+    if not isinstance(raw, dict) or "name" not in raw:
+        raise TemplateError(f"{path}: every template needs a name")
+    name = str(raw["name"])
+    slots = []
+    for p in raw.get("params", []):
+        if not isinstance(p, dict) or "slot" not in p or "syntax" not in p:
+            raise TemplateError(f"{path}: template {name}: every param needs slot and syntax")
+        syntax = str(p["syntax"])
+        slots.append(
+            Slot(
+                name=str(p["slot"]),
+                syntax=syntax,
+                verbs=_frozen(p.get("verbs")),
+                types=_frozen(p.get("types")),
+                words=_frozen(p.get("words")),
+                not_words=_frozen(p.get("not_words")),
+                optional=bool(p.get("optional", False)),
+                context=p.get("context"),
+                refers=p.get("refers"),
+                says=str(p.get("says", "")),
+                missing=str(p.get("missing", "")),
+                weight=float(p.get("weight", DEFAULT_WEIGHTS.get(syntax, 1.0))),
+            )
+        )
+    cd = []
+    for item in raw.get("conceptual_dependency", []):
+        if not isinstance(item, list) or len(item) != 2 or not isinstance(item[1], list):
+            raise TemplateError(f"{path}: template {name}: tasks are [action_type, [params]]")
+        cd.append((str(item[0]), tuple(str(x) for x in item[1])))
+    provides = tuple(
+        (str(k), str(v).strip("-")) for k, v in (raw.get("provides") or {}).items()
+    )
+    verb_classes: frozenset[str] = frozenset()
+    for s in slots:
+        if s.syntax == "vrb":
+            verb_classes = s.verbs
+            break
+    return Template(
+        name=name,
+        description=str(raw.get("description", "")),
+        params=tuple(slots),
+        conceptual_dependency=tuple(cd),
+        provides=provides,
+        absorbable=bool(raw.get("absorbable", False)),
+        verb_classes=verb_classes,
+    )

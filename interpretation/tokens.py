@@ -1,0 +1,151 @@
+"""Keyword substitution: a command's text becomes a stream of tokens.
+
+A blank spaCy English pipeline tokenizes; one ``PhraseMatcher`` on the lower
+case form, compiled once per vocabulary, finds every known phrase, multi-word
+ones included (``look for`` -> ``look_for``, ``kitchen table`` ->
+``kitchen_table``); ``filter_spans`` keeps the longest. Words outside the
+vocabulary are function words (tagged by the lexicon), a slip of a function
+word (``form`` for ``from``, corrected), punctuation, or unknown.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import spacy
+from spacy.matcher import PhraseMatcher
+from spacy.util import filter_spans
+
+from .vocabulary import Entry, Vocabulary
+
+# Punctuation that separates actions; any other symbol is not understood.
+SEQUENCE_MARKS = frozenset({",", ".", ";", ":", "!", "?"})
+
+
+@dataclass(frozen=True, slots=True)
+class Token:
+    """One keyword of the command.
+
+    ``text`` is what was said, ``word`` the keyword it stands for (canonical,
+    ``look_for``), ``tag`` the syntax tag (``vrb``, ``noun``, ``prep``,
+    ``pron``, ``seq``, ``det`` for words that carry nothing, ``unk``), ``types``
+    a noun's types, ``verbs`` a verb's classes, ``corrected`` the word as
+    heard when it was a slip that was corrected.
+    """
+
+    text: str
+    word: str
+    tag: str
+    types: frozenset[str] = frozenset()
+    verbs: frozenset[str] = frozenset()
+    corrected: str | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        """Plain data for JSON output."""
+        out: dict[str, object] = {"text": self.text, "word": self.word, "tag": self.tag}
+        if self.types:
+            out["types"] = sorted(self.types)
+        if self.verbs:
+            out["verbs"] = sorted(self.verbs)
+        if self.corrected is not None:
+            out["corrected"] = self.corrected
+        return out
+
+
+def _damerau1(a: str, b: str) -> bool:
+    """True when a and b differ by at most one edit (insert, delete, substitute, swap)."""
+    if a == b:
+        return True
+    la, lb = len(a), len(b)
+    if abs(la - lb) > 1:
+        return False
+    if la == lb:
+        diff = [i for i in range(la) if a[i] != b[i]]
+        if len(diff) == 1:
+            return True
+        return (len(diff) == 2 and diff[1] == diff[0] + 1
+                and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    if la > lb:
+        a, b = b, a
+    # b is one longer: deleting one char of b must give a
+    i = 0
+    while i < len(a) and a[i] == b[i]:
+        i += 1
+    return a[i:] == b[i + 1:]
+
+
+class Tokenizer:
+    """Turns text into tokens with one vocabulary; build once, call per command."""
+
+    # corrected slips are only tried on words at least this long ("tp" is not "to")
+    MIN_SLIP_LENGTH = 3
+
+    def __init__(self, vocabulary: Vocabulary) -> None:
+        self.vocabulary = vocabulary
+        self.nlp = spacy.blank("en")
+        self.matcher = PhraseMatcher(self.nlp.vocab, attr="LOWER")
+        self._entries: dict[int, Entry] = {}
+        make_doc = self.nlp.make_doc
+        for i, entry in enumerate(vocabulary.entries.values()):
+            key = f"E{i}"
+            self.matcher.add(key, [make_doc(entry.phrase)])
+            self._entries[self.nlp.vocab.strings[key]] = entry
+        self._function = vocabulary.lexicon.function_words()
+        # slips are corrected to content-bearing function words only
+        self._slip_targets = [
+            w for w, (tag, _) in self._function.items()
+            if (tag in ("prep", "pron", "seq") and len(w) >= 2) or w == "the"
+        ]
+        self._slips: dict[str, str | None] = {}
+
+    def _slip(self, lower: str) -> str | None:
+        """The function word a slightly misspoken word most likely is, or None."""
+        if lower in self._slips:
+            return self._slips[lower]
+        found = None
+        if len(lower) >= self.MIN_SLIP_LENGTH and lower.isalpha():
+            for target in self._slip_targets:
+                if target[0] == lower[0] and _damerau1(lower, target):
+                    found = target
+                    break
+        if len(self._slips) < 10_000:
+            self._slips[lower] = found
+        return found
+
+    def tokenize(self, text: str) -> list[Token]:
+        """Keyword substitution of one command."""
+        doc = self.nlp.make_doc(text)
+        spans = filter_spans(self.matcher(doc, as_spans=True))
+        by_start = {span.start: span for span in spans}
+        tokens: list[Token] = []
+        function = self._function
+        i = 0
+        n = len(doc)
+        while i < n:
+            span = by_start.get(i)
+            if span is not None:
+                entry = self._entries[span.label]
+                tokens.append(Token(span.text, entry.word, entry.tag, entry.types, entry.verbs))
+                i = span.end
+                continue
+            tok = doc[i]
+            i += 1
+            if tok.is_space:
+                continue
+            surface = tok.text
+            lower = tok.lower_
+            known = function.get(lower)
+            if known is not None:
+                tokens.append(Token(surface, known[1], known[0]))
+            elif lower in SEQUENCE_MARKS:
+                tokens.append(Token(surface, lower, "seq"))
+            elif lower in ("'s", "'"):
+                tokens.append(Token(surface, lower, "det"))
+            else:
+                slip = self._slip(lower)
+                if slip is not None:
+                    tag, word = function[slip]
+                    tokens.append(Token(surface, word, tag, corrected=surface))
+                else:
+                    tokens.append(Token(surface, lower, "unk"))
+        return tokens

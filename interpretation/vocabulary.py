@@ -1,0 +1,215 @@
+"""What words the interpreter knows: the grammar's lexicon plus an arena's nouns.
+
+The lexicon (``data/lexicon.yaml``) is the language of the commands: verbs
+with their classes, talk phrases, unnamed people and function words. The
+arena gives every noun: rooms, placements, beacons, objects, categories,
+names, gestures and aliases. Nothing about a particular arena is written in
+code: a new arena file gives a new vocabulary.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+DATA_DIR = Path(__file__).parent / "data"
+LEXICON_PATH = DATA_DIR / "lexicon.yaml"
+
+# Noun types, as in the thesis's syntax (figure 3-2) plus the arena's kinds.
+NOUN_TYPES = (
+    "person",
+    "room",
+    "placement",
+    "beacon",
+    "object",
+    "category",
+    "gesture",
+    "question",
+    "information",
+)
+
+
+def canonical(phrase: str) -> str:
+    """A phrase as a param word: lower case, apostrophes dropped, words joined by '_'."""
+    return "_".join(phrase.lower().replace("'", "").replace("_", " ").split())
+
+
+def display(word: str) -> str:
+    """A param word as people say it (``kitchen_table`` -> ``kitchen table``)."""
+    return word.replace("_", " ")
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One phrase the matcher substitutes by a keyword (the thesis's keyword substitution).
+
+    ``tag`` is the syntax tag (``vrb`` or ``noun``); ``types`` the noun types
+    (a location can be both a placement and a beacon); ``verbs`` the verb
+    classes of a verb.
+    """
+
+    phrase: str
+    word: str
+    tag: str
+    types: frozenset[str] = frozenset()
+    verbs: frozenset[str] = frozenset()
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    """The grammar's words, read from a YAML data file."""
+
+    verbs: dict[str, frozenset[str]]
+    information: dict[str, tuple[str, ...]]
+    questions: dict[str, tuple[str, ...]]
+    people: dict[str, tuple[str, ...]]
+    prepositions: frozenset[str]
+    pronouns: dict[str, str]
+    sequence: frozenset[str]
+    fillers: frozenset[str]
+
+    @classmethod
+    def load(cls, path: Path | str = LEXICON_PATH) -> Lexicon:
+        """Read a lexicon file (the package's by default)."""
+        with open(path, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh)
+        pronouns: dict[str, str] = {}
+        for word, phrases in data.get("pronouns", {}).items():
+            for p in phrases:
+                pronouns[str(p).lower()] = str(word)
+        return cls(
+            verbs={str(k).lower(): frozenset(v) for k, v in data.get("verbs", {}).items()},
+            information=_phrase_table(data.get("information", {})),
+            questions=_phrase_table(data.get("questions", {})),
+            people=_phrase_table(data.get("people", {})),
+            prepositions=frozenset(str(p).lower() for p in data.get("prepositions", [])),
+            pronouns=pronouns,
+            sequence=frozenset(str(p).lower() for p in data.get("sequence", [])),
+            fillers=frozenset(str(p).lower() for p in data.get("fillers", [])),
+        )
+
+    def function_words(self) -> dict[str, tuple[str, str]]:
+        """Every single function word -> (syntax tag, word)."""
+        table: dict[str, tuple[str, str]] = {}
+        for w in self.fillers:
+            table[w] = ("det", w)
+        for w in self.sequence:
+            table[w] = ("seq", w)
+        for w in self.prepositions:
+            table[w] = ("prep", w)
+        for w, meaning in self.pronouns.items():
+            table[w] = ("pron", meaning)
+        return table
+
+
+def _phrase_table(raw: Mapping[str, Iterable[str]]) -> dict[str, tuple[str, ...]]:
+    return {str(k): tuple(str(p).lower() for p in v) for k, v in raw.items()}
+
+
+def _names(collection: Any) -> list[str]:
+    """Names from a mapping keyed by name, or a sequence of named things or strings."""
+    if collection is None:
+        return []
+    if isinstance(collection, Mapping):
+        return [str(k) for k in collection]
+    out = []
+    for item in collection:
+        out.append(str(getattr(item, "name", item)))
+    return out
+
+
+@dataclass
+class Vocabulary:
+    """Every phrase the interpreter substitutes, with its keyword, tag and types.
+
+    Built once per arena; the token matcher is compiled from ``entries``.
+    ``kinds`` maps each canonical noun word to its noun types, for paraphrases
+    and error messages.
+    """
+
+    lexicon: Lexicon
+    entries: dict[str, Entry] = field(default_factory=dict)
+    kinds: dict[str, frozenset[str]] = field(default_factory=dict)
+    genders: dict[str, str] = field(default_factory=dict)
+    arena_name: str = ""
+
+    def add(self, phrase: str, word: str, tag: str, types: Iterable[str] = (),
+            verbs: Iterable[str] = ()) -> None:
+        """Add a phrase; a phrase already known gets the new types added to its own."""
+        phrase = " ".join(phrase.lower().replace("_", " ").split())
+        if not phrase:
+            return
+        old = self.entries.get(phrase)
+        new_types = frozenset(types)
+        new_verbs = frozenset(verbs)
+        if old is not None:
+            if old.word != word and old.tag == tag == "noun":
+                # two names spelled alike: the first (the arena's own name) wins
+                return
+            new_types |= old.types
+            new_verbs |= old.verbs
+            if old.tag == "noun":
+                tag, word = old.tag, old.word
+        self.entries[phrase] = Entry(phrase, word, tag, new_types, new_verbs)
+        if tag == "noun":
+            self.kinds[word] = self.kinds.get(word, frozenset()) | new_types
+
+    def add_noun(self, name: str, noun_type: str) -> None:
+        """Add an arena noun under its display form and its canonical form."""
+        word = canonical(name)
+        self.add(display(word), word, "noun", (noun_type,))
+
+    @classmethod
+    def from_arena(cls, arena: Any, lexicon: Lexicon | None = None) -> Vocabulary:
+        """Build the vocabulary of an arena (``world_model.arena.Arena``)."""
+        lex = lexicon or Lexicon.load()
+        vocab = cls(lexicon=lex, arena_name=str(getattr(arena, "name", "")))
+        vocab._add_lexicon()
+        for name in _names(getattr(arena, "rooms", None)):
+            vocab.add_noun(name, "room")
+        for name in _names(getattr(arena, "placements", None)):
+            vocab.add_noun(name, "placement")
+        for name in _names(getattr(arena, "beacons", None)):
+            vocab.add_noun(name, "beacon")
+        for name in _names(getattr(arena, "objects", None)):
+            vocab.add_noun(name, "object")
+        for name in _names(getattr(arena, "categories", None)):
+            vocab.add_noun(name, "category")
+        people = getattr(arena, "people", None) or {}
+        for name in _names(people):
+            vocab.add_noun(name, "person")
+        if isinstance(people, Mapping):
+            for name, spec in people.items():
+                gender = getattr(spec, "gender", None)
+                if gender:
+                    vocab.genders[canonical(name)] = str(gender)
+        for name in getattr(arena, "gestures", None) or ():
+            vocab.add_noun(str(name), "gesture")
+        aliases = getattr(arena, "aliases", None) or {}
+        for alias, target in aliases.items():
+            word = canonical(str(target))
+            types = vocab.kinds.get(word)
+            if types:
+                vocab.add(str(alias), word, "noun", types)
+        return vocab
+
+    def _add_lexicon(self) -> None:
+        lex = self.lexicon
+        for phrase, classes in lex.verbs.items():
+            self.add(phrase, canonical(phrase), "vrb", verbs=classes)
+        for table, noun_type in ((lex.information, "information"), (lex.questions, "question"),
+                                 (lex.people, "person")):
+            for word, phrases in table.items():
+                for phrase in phrases:
+                    self.add(phrase, word, "noun", (noun_type,))
+                    first, _, rest = phrase.partition(" ")
+                    if first in ("the", "a", "an") and rest:
+                        self.add(rest, word, "noun", (noun_type,))
+
+    def types_of(self, word: str) -> frozenset[str]:
+        """The noun types of a canonical noun word (empty if unknown)."""
+        return self.kinds.get(word, frozenset())
