@@ -222,6 +222,12 @@ class WorldModel:
             return Pose2D(loc.center[0], loc.center[1], loc.yaw)
         return self.arena.rooms[place].stand_pose
 
+    def _at(self, place: str | None) -> str:
+        """"on the desk" / "in the kitchen", for reasons kept in `Item.doubt`."""
+        if place in self.arena.locations:
+            return f"on the {self.arena.display(place)}"
+        return f"in the {self.arena.display(place or 'unknown place')}"
+
     def _record_perception(self, time: float, by: str, robot_pose: Pose2D | None, place: str | None,
                            obj: str | None = None, person: str | None = None, missing: str | None = None) -> None:
         last = self._last_perception
@@ -286,7 +292,7 @@ class WorldModel:
             after = item.evolve(status=STATUS_MISSING, pose=None, zone=None, room=None, possession=None,
                                 grasp=None, provenance=evidence,
                                 last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
-                                doubt=f"not found at {place}, where I believed it was")
+                                doubt=f"it was not {self._at(place)}, where I believed it was")
             return self._set("not_found", after, time)
 
     def taken(self, obj: str, time: float, by_skill: str = "grasp") -> Item:
@@ -346,7 +352,7 @@ class WorldModel:
             place, room = self._place(location)
             doubt = None
             if item.provenance.source == SEEN and item.zone not in (None, place):
-                doubt = f"{by} said {place}, but I saw it at {item.zone}"
+                doubt = f"I saw it {self._at(item.zone)}"
             on = Possession(ON_PLACEMENT, place) if item.type == OBJECT and place in self.arena.locations else None
             after = item.evolve(status=STATUS_EXPECTED, zone=place, room=room, possession=on, grasp=None,
                                 pose=self._place_pose(place) if item.type == OBJECT else None,
