@@ -1,0 +1,93 @@
+"""Command generator: grammars expanded with an arena's vocabulary, with ground truth.
+
+``generate(grammar, arena, count, seed)`` returns ``GeneratedCommand``s: the
+text, the derivation that produced it, its ground-truth task list (from the
+derivation, by ``data/ground_truth.yaml``, not by the interpreter) and the
+staging facts (objects on placements, people at places).
+
+Grammars by name (the data files are copied under ``interpretation/data``
+with the generator's licence):
+
+- ``thesis``       the 2015 GPSR Category II grammar (the thesis's, Appendix A)
+- ``thesis-srgs``  the same grammar as the thesis printed it, in SRGS XML
+- ``2016-cat1``    the 2016 Leipzig Category I grammar
+- or a path to a grammar file (GPSRCmdGen text, or ``.grxml`` SRGS).
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..tasks import TaskList
+from ..vocabulary import DATA_DIR
+from .expand import Expander, ExpansionError
+from .grammar import Grammar, GrammarError, load_grammar
+from .truth import Staging, TruthError, TruthTable, staging_of
+
+GRAMMARS: dict[str, tuple[Path, str | None]] = {
+    "thesis": (DATA_DIR / "gpsrcmdgen" / "2015" / "Category2Grammar.txt", None),
+    "thesis-srgs": (DATA_DIR / "grammar_thesis.grxml", "complex"),
+    "2016-cat1": (DATA_DIR / "gpsrcmdgen" / "2016_leipzig" / "Category1Grammar.txt", None),
+}
+
+__all__ = [
+    "GRAMMARS", "ExpansionError", "GeneratedCommand", "GrammarError", "TruthError",
+    "generate", "grammar_by_name",
+]
+
+
+@dataclass(frozen=True)
+class GeneratedCommand:
+    """One generated command with everything needed to check and stage it."""
+
+    text: str
+    derivation: dict[str, Any]
+    tasks: TaskList
+    objects: dict[str, str]
+    people: dict[str, str]
+    grammar: str
+    index: int
+
+    @property
+    def staging(self) -> Staging:
+        return Staging(self.objects, self.people)
+
+    def to_dict(self) -> dict[str, Any]:
+        """One JSONL record."""
+        return {
+            "text": self.text,
+            "grammar": self.grammar,
+            "index": self.index,
+            "tasks": self.tasks.to_list(),
+            "objects": self.objects,
+            "people": self.people,
+            "derivation": self.derivation,
+        }
+
+
+def grammar_by_name(grammar: str) -> Grammar:
+    """A shipped grammar by name, or a grammar file by path."""
+    if grammar in GRAMMARS:
+        path, root = GRAMMARS[grammar]
+        return load_grammar(path, name=grammar, root=root)
+    return load_grammar(grammar)
+
+
+def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
+             truth: TruthTable | None = None) -> list[GeneratedCommand]:
+    """``count`` commands of a grammar with an arena's words; the same seed, the same list."""
+    g = grammar if isinstance(grammar, Grammar) else grammar_by_name(grammar)
+    table = truth or TruthTable.load()
+    expander = Expander(g, arena)
+    rng = random.Random(seed)
+    out = []
+    for index in range(count):
+        text, tree = expander.expand(rng)
+        tasks = table.tasks_of(tree)
+        staging = staging_of(tasks, arena)
+        out.append(GeneratedCommand(text, tree, tasks, staging.objects, staging.people,
+                                    g.name, index))
+    return out

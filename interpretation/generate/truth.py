@@ -1,0 +1,191 @@
+"""Ground truth of a generated command, from its derivation (``data/ground_truth.yaml``).
+
+Independent of the interpreter: it reads the rule tree the generator built,
+not the words, with a mapping table of its own. Also derives the facts a
+simulator needs to stage a world in which the command makes sense: which
+object is on which placement, which person is at which place.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ..tasks import TaskList
+from ..vocabulary import DATA_DIR, canonical
+
+TRUTH_PATH = DATA_DIR / "ground_truth.yaml"
+
+UNNAMED_PEOPLE = ("man", "man_call")
+
+
+class TruthError(ValueError):
+    """A derivation the mapping table cannot turn into tasks."""
+
+
+@dataclass(frozen=True)
+class _Case:
+    when: tuple[str, ...]
+    when_text: tuple[str, ...]
+    tasks: tuple[tuple[str, tuple[str, ...]], ...]
+    sets: tuple[tuple[str, str], ...]
+    prepares: bool
+
+
+@dataclass
+class TruthTable:
+    """Task rule name -> cases, read from the mapping file."""
+
+    rules: dict[str, list[_Case]] = field(default_factory=dict)
+
+    @classmethod
+    def load(cls, path: Path | str = TRUTH_PATH) -> TruthTable:
+        with open(path, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh)
+        rules: dict[str, list[_Case]] = {}
+        for name, cases in data["task_rules"].items():
+            rules[str(name)] = [
+                _Case(
+                    when=tuple(c.get("when", ())),
+                    when_text=tuple(c.get("when_text", ())),
+                    tasks=tuple((str(a), tuple(str(p) for p in ps)) for a, ps in c["tasks"]),
+                    sets=tuple((str(k), str(v)) for k, v in (c.get("sets") or {}).items()),
+                    prepares=bool(c.get("prepares", False)),
+                )
+                for c in cases
+            ]
+        return cls(rules)
+
+    def tasks_of(self, derivation: dict[str, Any]) -> TaskList:
+        """The task list a derivation means."""
+        nodes = list(self._task_nodes(derivation))
+        context: dict[str, tuple[str, int]] = {}
+        produced: list[list[tuple[str, tuple[str, ...]]]] = []
+        prepared: list[bool] = []
+        for index, node in enumerate(nodes):
+            wildcards = _wildcards(node)
+            said = set(_words(node, keep_verbs=True))
+            case = next(
+                (c for c in self.rules[node["rule"]]
+                 if all(k in wildcards for k in c.when) and all(w in said for w in c.when_text)),
+                None,
+            )
+            if case is None:
+                raise TruthError(f"no case of {node['rule']} fits")
+            used_from: set[int] = set()
+
+            def value(ref: str, node: dict[str, Any] = node, wildcards: dict[str, str] = wildcards,
+                      used_from: set[int] = used_from) -> str:
+                if ref == "$info":
+                    return canonical(" ".join(_words(node)))
+                if ref.startswith("$"):
+                    kind = ref[1:]
+                    if kind not in wildcards:
+                        raise TruthError(f"{node['rule']}: no {{{kind}}} in its derivation")
+                    return wildcards[kind]
+                if ref.startswith("@"):
+                    key = ref[1:]
+                    if key not in context:
+                        raise TruthError(f"{node['rule']}: nothing earlier set {key}")
+                    word, source = context[key]
+                    used_from.add(source)
+                    return word
+                return ref
+
+            tasks = [(a, tuple(value(p) for p in ps)) for a, ps in case.tasks]
+            for source in used_from:
+                if source == index - 1 and prepared[source]:
+                    produced[source] = []
+            produced.append(tasks)
+            prepared.append(case.prepares)
+            for key, ref in case.sets:
+                context[key] = (value(ref), index)
+        return TaskList.of(task for group in produced for task in group)
+
+    def _task_nodes(self, node: dict[str, Any]) -> Any:
+        if "rule" in node and node["rule"] in self.rules:
+            yield node
+            return
+        for child in node.get("children", ()):
+            yield from self._task_nodes(child)
+
+
+def _wildcards(node: dict[str, Any]) -> dict[str, str]:
+    """First value of each wildcard kind in a subtree (location kinds by what they name)."""
+    found: dict[str, str] = {}
+    stack = [node]
+    order: list[dict[str, Any]] = []
+    while stack:
+        n = stack.pop()
+        order.append(n)
+        stack.extend(reversed(n.get("children", ())))
+    for n in order:
+        kind = n.get("wildcard")
+        if kind and kind not in found:
+            found[kind] = n["value"]
+    return found
+
+
+def _words(node: dict[str, Any], keep_verbs: bool = False) -> list[str]:
+    """The words of a subtree, leaving out verb rules (``$vb...``) and the question wildcard."""
+    if not keep_verbs and node.get("rule", "").startswith("vb"):
+        return []
+    if "text" in node:
+        return [node["text"]]
+    if "wildcard" in node:
+        return [] if node["wildcard"] in ("question", "void") else [node["value"]]
+    out: list[str] = []
+    for child in node.get("children", ()):
+        out.extend(_words(child, keep_verbs))
+    return out
+
+
+@dataclass(frozen=True)
+class Staging:
+    """What must be true in the world for the command to make sense."""
+
+    objects: dict[str, str]
+    people: dict[str, str]
+
+
+def staging_of(tasks: TaskList, arena: Any) -> Staging:
+    """Objects on placements and people at places, as the task list presumes them.
+
+    An object looked for in a room is put on a placement of that room (its
+    category's usual place when that is in the room). Unnamed people
+    (``man``, ``man_call``) are keyed by those words.
+    """
+    objects: dict[str, str] = {}
+    people: dict[str, str] = {}
+    placements = arena.placements
+    for t in tasks:
+        p = t.params
+        if t.action_type == "update_object_location" and len(p) == 2:
+            thing, place = p
+            if thing in arena.objects:
+                objects.setdefault(thing, _placement_for(thing, place, arena, placements))
+            elif thing in arena.people or thing in UNNAMED_PEOPLE:
+                people.setdefault(thing, place)
+        elif t.action_type == "find_person_in_room":
+            if len(p) == 1:
+                people.setdefault("man", p[0])
+            elif len(p) == 2:
+                people.setdefault(p[0], p[1])
+    return Staging(objects, people)
+
+
+def _placement_for(obj: str, place: str, arena: Any, placements: dict[str, Any]) -> str:
+    if place in placements:
+        return place
+    if place in arena.rooms:
+        category = arena.categories.get(arena.objects[obj].category)
+        default = getattr(category, "default_location", None)
+        if default in placements and placements[default].room == place:
+            return str(default)
+        in_room = sorted(n for n, loc in placements.items() if loc.room == place)
+        if in_room:
+            return in_room[0]
+    return place
