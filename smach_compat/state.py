@@ -15,6 +15,25 @@ from .exceptions import InvalidStateError
 __all__ = ["State", "CBState", "cb_interface", "CBInterface"]
 
 
+class _DeclarationEpoch:
+    """Counts declaration changes (register_*) of any State after construction.
+
+    Containers cache each child's userdata view and their own consistency
+    check; the cache is valid while this count is unchanged. Declarations
+    rarely change after construction, so one process-wide counter suffices.
+    """
+
+    value = 0
+
+
+def declaration_epoch() -> int:
+    return _DeclarationEpoch.value
+
+
+def _declarations_changed() -> None:
+    _DeclarationEpoch.value += 1
+
+
 def _names(kind: str, names: Iterable[str]) -> list[str]:
     # A bare string would silently become a set of characters.
     if isinstance(names, str):
@@ -51,12 +70,15 @@ class State:
     # -- declarations -------------------------------------------------------
     def register_outcomes(self, new_outcomes: Iterable[str]) -> None:
         self._outcomes.update(dict.fromkeys(_names("outcomes", new_outcomes)))
+        _declarations_changed()
 
     def register_input_keys(self, keys: Iterable[str]) -> None:
         self._input_keys.update(dict.fromkeys(_names("input_keys", keys)))
+        _declarations_changed()
 
     def register_output_keys(self, keys: Iterable[str]) -> None:
         self._output_keys.update(dict.fromkeys(_names("output_keys", keys)))
+        _declarations_changed()
 
     def register_io_keys(self, keys: Iterable[str]) -> None:
         keys = _names("io_keys", keys)

@@ -10,7 +10,7 @@ from typing import Any
 from . import log
 from .container import Container
 from .exceptions import InvalidStateError, InvalidTransitionError, InvalidUserCodeError
-from .state import State
+from .state import State, declaration_epoch
 from .user_data import Remapper, UserData
 
 __all__ = ["StateMachine"]
@@ -25,7 +25,7 @@ class StateMachine(Container):
     machine's outcomes, or to ``None`` (terminate with the same-named outcome).
     """
 
-    _TRANSIENT = ("_lock",)
+    _TRANSIENT = ("_lock", "_views", "_checked_key")
 
     def __init__(
         self,
@@ -46,6 +46,8 @@ class StateMachine(Container):
         # add_auto: the last state's outcomes still waiting for the next state.
         self._last_added_label: str | None = None
         self._connector_outcomes: list[str] = []
+        # Bumped by every change of this machine's structure (cache key).
+        self._version = 0
         self._init_transient()
 
     def _init_transient(self) -> None:
@@ -53,6 +55,10 @@ class StateMachine(Container):
         # another thread never lands between "child returned" and "next chosen".
         # Reentrant: callbacks run under it and may preempt this machine.
         self._lock = threading.RLock()
+        # Children's userdata views, kept across runs while the structure,
+        # the declarations (epoch) and the userdata object are unchanged.
+        self._views: dict[str, Remapper] = {}
+        self._checked_key: tuple[Any, ...] | None = None
 
     # -- construction ----------------------------------------------------------
     @staticmethod
@@ -123,6 +129,7 @@ class StateMachine(Container):
             transitions.setdefault(outcome, None)
         if self._initial_state_label is None:
             self._initial_state_label = label
+        self._version += 1
         self._states[label] = state
         self._transitions[label] = transitions
         self._remappings[label] = dict(remapping or {})
@@ -183,6 +190,7 @@ class StateMachine(Container):
                     f"Cannot start in '{initial_states[0]}': not a state of this machine"
                 )
             self._initial_state_label = initial_states[0]
+            self._version += 1
         if userdata is not None:
             self.userdata.update(userdata)
 
@@ -212,7 +220,11 @@ class StateMachine(Container):
             parent_ud = UserData()
         lock = self._lock
         with lock:
-            self.check_consistency()
+            key = (self._version, declaration_epoch(), self.userdata)
+            if self._checked_key != key:
+                self._views = {}
+                self.check_consistency()
+                self._checked_key = key
             if self._is_running:
                 raise InvalidStateError("State machine is already running")
             self._is_running = True
@@ -234,7 +246,7 @@ class StateMachine(Container):
         ud = self.userdata
         debug = log.debug_enabled()
         shutdown = log.is_shutdown
-        views: dict[str, Remapper] = {}
+        views = self._views
 
         self._copy_input_keys(parent_ud, ud)
         label: str = self._initial_state_label  # type: ignore[assignment]
@@ -250,13 +262,15 @@ class StateMachine(Container):
         while True:
             view = views.get(label)
             if view is None:
-                view = views[label] = Remapper(
+                view = Remapper(
                     ud,
                     state.get_registered_input_keys(),
                     state.get_registered_output_keys(),
                     remappings[label],
                     label,
                 )
+                if isinstance(state, State):  # else its declarations may change unseen
+                    views[label] = view
             if self._preempt_requested and self._preempted_state is not state:
                 # Preempted between states: the next one starts preempted.
                 self._preempted_state = state
