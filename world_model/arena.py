@@ -394,8 +394,6 @@ class _Loader:
             if spec.category not in categories:
                 self.fail(f"object '{spec.name}'", "category",
                           f"is in category '{spec.category}', which the arena does not define")
-        if self.problems:
-            raise ArenaError(self.source, self.problems)
         arena = Arena(
             name=name or Path(self.source).stem, source=self.source, rooms=rooms, doors=doors,
             locations=locations, objects=objects, categories=categories, people=people,
