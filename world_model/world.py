@@ -414,6 +414,10 @@ class WorldModel:
         with self._lock:
             self._advance(time)
             room = room if room is not None else self.arena.room_at(pose.point)
+            if pose == self._robot.pose and room == self._robot.room:
+                # standing still: localisation repeats itself; not a change of belief
+                self._robot = replace(self._robot, time=time)
+                return self._robot
             return self._set_robot("robot_pose", replace(self._robot, pose=pose, room=room, time=time), time)
 
     def remember_command_position(self, time: float, pose: Pose2D | None = None,
