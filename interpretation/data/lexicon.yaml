@@ -83,3 +83,30 @@ sequence: [and, then, also, after, afterwards]
 # Words that carry nothing for the interpretation; dropped from the syntax.
 fillers: [the, a, an, please, robot, which, who, is, are, there, you, could, can, would,
           will, kindly, now, just, next, finally, first, some, any, one, my, way]
+
+# Only for the optional trained-pipeline fallback (interpretation/fallback.py):
+# verbs outside the grammar, by lemma, with the verb classes they stand for.
+fallback_verbs:
+  fetch: [take, deliver]
+  grab: [take]
+  collect: [take]
+  retrieve: [take]
+  walk: [goto]
+  drive: [goto]
+  head: [goto]
+  come: [goto]
+  seek: [find]
+  search: [find]
+  spot: [find]
+  meet: [find]
+  drop: [place]
+  leave: [place]
+  set: [place]
+  pass: [deliver]
+  offer: [deliver]
+  inform: [speak]
+  ask: [answer]
+  respond: [answer]
+  reply: [answer]
+  accompany: [follow]
+  chase: [follow]

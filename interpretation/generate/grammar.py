@@ -220,7 +220,7 @@ def parse_srgs(text: str, name: str = "grammar", root: str | None = None) -> Gra
         tree = ET.fromstring(text)
     except ET.ParseError as exc:
         raise GrammarError(f"{name}: not XML: {exc}") from None
-    grammar = Grammar(name=name, root=root or tree.get("root", "main"))
+    grammar = Grammar(name=name, root=root or tree.get("root") or "main")
     for rule in tree:
         if _local(rule.tag) != "rule":
             continue

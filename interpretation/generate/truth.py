@@ -155,7 +155,8 @@ def staging_of(tasks: TaskList, arena: Any) -> Staging:
     """Objects on placements and people at places, as the task list presumes them.
 
     An object looked for in a room is put on a placement of that room (its
-    category's usual place when that is in the room). Unnamed people
+    category's usual place when that is in the room), or stays the room when
+    the room has no placement (it is then on the floor). Unnamed people
     (``man``, ``man_call``) are keyed by those words.
     """
     objects: dict[str, str] = {}

@@ -1,0 +1,7 @@
+"""``python -m interpretation``: see ``interpretation.cli``."""
+
+import sys
+
+from .cli import main
+
+sys.exit(main())
