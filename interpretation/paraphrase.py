@@ -103,7 +103,7 @@ def _single(t: Task, vocab: Vocabulary | None, last_object: str | None) -> str:
             return "wait for an instruction"
         if p[0] == "a_question":
             return "answer a question"
-        return f"tell {display(p[0])}"
+        return f"tell {_as_robot(display(p[0]))}"
     if a == "put_object_in_location" and len(p) == 2:
         thing = "it" if p[1] == last_object else f"the {display(p[1])}"
         return f"put {thing} on the {display(p[0])}"
@@ -114,6 +114,12 @@ def _single(t: Task, vocab: Vocabulary | None, last_object: str | None) -> str:
     if a == "save_position":
         return "remember where you are"
     return " ".join([display(a)] + [display(x) for x in p])
+
+
+def _as_robot(phrase: str) -> str:
+    """The operator's "your name" is the robot's "my name"."""
+    swap = {"your": "my", "yourself": "myself", "yours": "mine", "teams": "team's"}
+    return " ".join(swap.get(w, w) for w in phrase.split())
 
 
 def join(parts: list[str]) -> str:

@@ -40,3 +40,12 @@ def test_chapter_3_worked_example(interpreter: Interpreter) -> None:
         "(task (plan user_speech) (action_type wait_for_user_instruction) (params a_question)"
         " (step 2))"
     )
+
+
+def test_every_action_type_is_documented() -> None:
+    from interpretation.templates import TemplateSet
+
+    doc = (Path(__file__).parents[2] / "interpretation" / "ACTION_TYPES.md").read_text()
+    produced = {a for t in TemplateSet.load().templates for a, _ in t.conceptual_dependency}
+    for action_type in produced:
+        assert f"`{action_type}`" in doc, action_type
