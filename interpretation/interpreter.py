@@ -175,6 +175,9 @@ class Interpreter:
         if not clause.has_verb:
             raise _Failure(self._no_verb_reason(clause))
         candidates = self._templates_for(clause.verb_classes)
+        if not candidates:
+            verb = next(t.text for t in toks if t.tag == "vrb")
+            raise _Failure(f"I know the verb '{verb}', but I have no plan for '{clause.text}' yet.")
         matches: list[Match] = []
         misses: list[Miss] = []
         for template in candidates:
