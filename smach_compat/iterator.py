@@ -174,15 +174,15 @@ class Iterator(Container):
         first = True
         for item in items:
             with self._lock:
-                if not first and self._transition_cbs:
-                    self.call_transition_cbs()  # the loop edge label -> label
-                first = False
                 if self._preempt_requested:
                     if _PREEMPTED in self._outcomes:
                         self.service_preempt()
                         outcome = _PREEMPTED
                         break
                     state.request_preempt()
+                if not first and self._transition_cbs:
+                    self.call_transition_cbs()  # the loop edge label -> label
+                first = False
             ud[self._items_label] = item
             try:
                 child_outcome = state.execute(view)
