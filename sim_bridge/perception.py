@@ -1,0 +1,124 @@
+"""Simulated perception: render the head camera with TinyRenderer and decide from the
+segmentation mask what is seen.
+
+An object counts as seen when enough of its pixels are in the mask: at least `MIN_PIXELS` and
+a fair share of the pixels it would cover unoccluded at that distance, so an object hidden
+behind another (or out of view) is not seen, and looking from elsewhere matters. A person is
+seen when their body shows; their face (and so their name) only when the head shows and they
+face the camera. Nothing here reads positions the camera could not see.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from sim_bridge.scene import Scene
+
+WIDTH, HEIGHT = 160, 120
+FOV_DEG = 45.0  # vertical; about 58 degrees horizontal at 4:3
+NEAR, FAR = 0.05, 15.0
+MIN_PIXELS = 6
+#: Share of its unoccluded projected area an object must show to be recognised.
+VISIBLE_SHARE = 0.3
+#: Objects farther than this are too small to recognise.
+OBJECT_RANGE = 3.2
+FACE_RANGE = 5.0
+PERSON_MIN_PIXELS = 40
+
+
+@dataclass
+class Frame:
+    """One rendered camera frame: RGB (H x W x 3, uint8) and the segmentation mask."""
+
+    rgb: np.ndarray
+    mask: np.ndarray
+    eye: tuple[float, float, float]
+
+
+@dataclass
+class Seen:
+    """Something perception saw in a frame."""
+
+    kind: str  # "object" | "person"
+    name: str
+    position: tuple[float, float, float]
+    pixels: int
+    share: float  # of its expected unoccluded pixel count
+    face_visible: bool = False
+    distance: float = 0.0
+
+
+def focal_pixels() -> float:
+    return (HEIGHT / 2.0) / math.tan(math.radians(FOV_DEG) / 2.0)
+
+
+def render(client: int, eye: tuple[float, float, float], target: tuple[float, float, float],
+           up: tuple[float, float, float]) -> Frame:
+    """Render the camera headless with TinyRenderer: RGB and the segmentation mask."""
+    view = pb.computeViewMatrix(eye, target, up, physicsClientId=client)
+    proj = pb.computeProjectionMatrixFOV(FOV_DEG, WIDTH / HEIGHT, NEAR, FAR, physicsClientId=client)
+    _, _, rgba, _, seg = pb.getCameraImage(
+        WIDTH, HEIGHT, view, proj, renderer=pb.ER_TINY_RENDERER,
+        flags=pb.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX, shadow=0, physicsClientId=client)
+    rgb = np.asarray(rgba, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3].copy()
+    mask = np.asarray(seg, dtype=np.int64).reshape(HEIGHT, WIDTH)
+    return Frame(rgb, mask, eye)
+
+
+def pixel_counts(mask: np.ndarray) -> dict[tuple[int, int], int]:
+    """Pixels per (body, link) in a segmentation mask (link -1 is the base)."""
+    valid = mask[mask >= 0]
+    values, counts = np.unique(valid, return_counts=True)
+    out: dict[tuple[int, int], int] = {}
+    for v, n in zip(values.tolist(), counts.tolist(), strict=False):
+        body = v & ((1 << 24) - 1)
+        link = (v >> 24) - 1
+        out[(body, link)] = out.get((body, link), 0) + n
+    return out
+
+
+def analyse(frame: Frame, scene: Scene, now: float) -> list[Seen]:
+    """What the frame shows: objects and people, nearest first."""
+    counts = pixel_counts(frame.mask)
+    by_body: dict[int, dict[int, int]] = {}
+    for (body, link), n in counts.items():
+        by_body.setdefault(body, {})[link] = n
+    f = focal_pixels()
+    seen: list[Seen] = []
+    ex, ey, ez = frame.eye
+    for body, links in by_body.items():
+        thing = scene.things.get(body)
+        if thing is None:
+            continue
+        if thing.kind == "object":
+            pos, _ = scene.object_pose(thing.name)
+            d = math.dist(frame.eye, pos)
+            spec = scene.object_specs[thing.name]
+            width = max(spec.size[0], spec.size[1])
+            expected = max(1.0, width * spec.size[2] * f * f / max(d * d, 1e-6))
+            n = links.get(-1, 0)
+            share = n / expected
+            if n >= MIN_PIXELS and share >= VISIBLE_SHARE and d <= OBJECT_RANGE:
+                seen.append(Seen("object", thing.name, pos, n, min(share, 1.0), distance=d))
+        elif thing.kind in ("person", "operator"):
+            st = scene.people[thing.name]
+            if not st.present(now):
+                continue
+            total = sum(links.values())
+            if total < PERSON_MIN_PIXELS:
+                continue
+            head = st.head_point()
+            d = math.dist(frame.eye, head)
+            expected_head = math.pi * 0.11 * 0.11 * f * f / max(d * d, 1e-6)
+            head_share = links.get(0, 0) / max(expected_head, 1.0)
+            to_camera = math.atan2(ey - st.pose.y, ex - st.pose.x)
+            facing = abs((to_camera - st.pose.yaw + math.pi) % (2 * math.pi) - math.pi) < math.radians(95)
+            face = head_share >= 0.4 and facing and d <= FACE_RANGE
+            seen.append(Seen(thing.kind, thing.name, (st.pose.x, st.pose.y, st.height / 2), total,
+                             min(1.0, head_share), face_visible=face, distance=d))
+    seen.sort(key=lambda s: s.distance)
+    return seen

@@ -1,0 +1,425 @@
+"""The home in pybullet, built from an arena: floor, walls with door gaps, door panels,
+furniture boxes, objects as simple shapes on their placements, people as capsules.
+
+The scene owns the bodies and knows which body is which thing (`Scene.things`), where objects
+stand and who holds them. It does not step physics and does not move the robot: the
+`Simulation` does that under its lock. All geometry comes from the arena file, so another arena
+is another home without code changes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import pybullet as pb
+
+from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_segments
+from world_model.arena import Arena, Location, ObjectSpec, PersonSpec, Pose2D
+from world_model.geometry import Point, contains
+
+WALL_HEIGHT = 2.0
+#: A person's body radius (the arena keeps standing spots this far from furniture).
+PERSON_RADIUS = 0.22
+#: Seconds a door panel takes to slide open.
+DOOR_OPENING_TIME = 1.0
+
+
+def quat_yaw(yaw: float) -> tuple[float, float, float, float]:
+    return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
+
+
+def yaw_of(quat: tuple[float, ...] | list[float]) -> float:
+    x, y, z, w = quat
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+@dataclass
+class Thing:
+    """What a body in the scene is: kind ("wall", "door", "furniture", "object", "person",
+    "operator", "obstacle", "robot") and name."""
+
+    kind: str
+    name: str
+
+
+@dataclass
+class DoorState:
+    """A door panel: closed until `opens_at` (None: no panel, always open)."""
+
+    name: str
+    body: int | None
+    center: Point
+    along: Point  # unit vector along the wall
+    width: float
+    opens_at: float | None
+    opened_at: float | None = None
+
+    def is_open(self, now: float) -> bool:
+        return self.body is None or (self.opens_at is not None and now >= self.opens_at)
+
+    def opening(self, now: float) -> float:
+        """0 closed .. 1 fully open."""
+        if self.body is None:
+            return 1.0
+        if self.opens_at is None or now < self.opens_at:
+            return 0.0
+        return min(1.0, (now - self.opens_at) / DOOR_OPENING_TIME)
+
+
+@dataclass
+class PersonState:
+    """A person in the scene: where they stand, what they do, whether they are there yet."""
+
+    name: str
+    body: int
+    spec: PersonSpec
+    pose: Pose2D
+    posture: str
+    gesture: str | None
+    present_from: float | None  # sim time they appear (None: present now)
+    absent: bool = False
+    route: tuple[Pose2D, ...] = ()
+    holding: list[str] = field(default_factory=list)
+
+    @property
+    def height(self) -> float:
+        return 1.25 if self.posture == "sitting" else 1.72
+
+    def present(self, now: float) -> bool:
+        return not self.absent and (self.present_from is None or now >= self.present_from)
+
+    def hand_point(self) -> tuple[float, float, float]:
+        c, s = math.cos(self.pose.yaw), math.sin(self.pose.yaw)
+        return (self.pose.x + 0.35 * c, self.pose.y + 0.35 * s, 0.9 if self.posture == "standing" else 0.7)
+
+    def head_point(self) -> tuple[float, float, float]:
+        return (self.pose.x, self.pose.y, self.height - 0.12)
+
+
+FAR_AWAY = (100.0, 100.0)
+
+
+class Scene:
+    """Bodies of the home in one pybullet client."""
+
+    def __init__(self, client: int, arena: Arena):
+        self.client = client
+        self.arena = arena
+        self.things: dict[int, Thing] = {}
+        self.objects: dict[str, int] = {}
+        self.object_specs: dict[str, ObjectSpec] = {}
+        self.people: dict[str, PersonState] = {}
+        self.doors: dict[str, DoorState] = {}
+        self.obstacles: dict[str, tuple[int, Obstacle]] = {}
+        self.held_by_person: dict[str, tuple[str, int]] = {}  # object -> (person, constraint)
+        self.wall_segments = wall_segments(
+            [r.outline for r in arena.rooms.values()], [(d.center, d.width) for d in arena.doors.values()]
+        )
+        self._build()
+
+    # ------------------------------------------------------------------ building
+    def _box(self, half: tuple[float, float, float], pos: tuple[float, float, float], yaw: float,
+             rgba: tuple[float, float, float, float], mass: float = 0.0) -> int:
+        c = self.client
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=c)
+        return pb.createMultiBody(mass, col, vis, basePosition=pos, baseOrientation=quat_yaw(yaw),
+                                  physicsClientId=c)
+
+    def _build(self) -> None:
+        c = self.client
+        plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
+        floor = pb.createMultiBody(0, plane, physicsClientId=c)
+        self.things[floor] = Thing("floor", "floor")
+        for (ax, ay), (bx, by) in self.wall_segments:
+            length = math.hypot(bx - ax, by - ay)
+            body = self._box((length / 2 + WALL_THICKNESS / 2, WALL_THICKNESS / 2, WALL_HEIGHT / 2),
+                             ((ax + bx) / 2, (ay + by) / 2, WALL_HEIGHT / 2), math.atan2(by - ay, bx - ax),
+                             (0.85, 0.85, 0.8, 1.0))
+            self.things[body] = Thing("wall", "wall")
+        for door in self.arena.doors.values():
+            along = self._wall_direction(door.center)
+            panel: int | None = None
+            if door.opens_at is not None or door.is_entrance:
+                panel = self._box((door.width / 2, WALL_THICKNESS / 4, WALL_HEIGHT / 2 - 0.05),
+                                 (door.center[0], door.center[1], WALL_HEIGHT / 2), math.atan2(along[1], along[0]),
+                                 (0.55, 0.35, 0.2, 1.0))
+                self.things[panel] = Thing("door", door.name)
+            self.doors[door.name] = DoorState(door.name, panel, door.center, along, door.width, door.opens_at)
+        for loc in self.arena.locations.values():
+            body = self._box((loc.size[0] / 2, loc.size[1] / 2, loc.height / 2),
+                             (loc.center[0], loc.center[1], loc.height / 2), loc.yaw, (0.6, 0.45, 0.3, 1.0))
+            self.things[body] = Thing("furniture", loc.name)
+        for spec in self.arena.objects.values():
+            self.object_specs[spec.name] = spec
+            self.objects[spec.name] = self._make_object(spec)
+            self.things[self.objects[spec.name]] = Thing("object", spec.name)
+        for person in self.arena.people.values():
+            self._add_person(person.name, person)
+        op = self.arena.operator_pose
+        operator = PersonSpec("operator", "female", self.arena.room_at(op.point) or "", op)
+        self._add_person("operator", operator, kind="operator")
+
+    def _wall_direction(self, point: Point) -> Point:
+        best = (math.inf, (1.0, 0.0))
+        for room in self.arena.rooms.values():
+            pts = room.outline
+            for i in range(len(pts)):
+                (ax, ay), (bx, by) = pts[i], pts[(i + 1) % len(pts)]
+                length = math.hypot(bx - ax, by - ay)
+                if length < 1e-9:
+                    continue
+                ux, uy = (bx - ax) / length, (by - ay) / length
+                t = max(0.0, min(length, (point[0] - ax) * ux + (point[1] - ay) * uy))
+                d = math.hypot(point[0] - (ax + ux * t), point[1] - (ay + uy * t))
+                if d < best[0]:
+                    best = (d, (ux, uy))
+        return best[1]
+
+    def _make_object(self, spec: ObjectSpec) -> int:
+        c = self.client
+        sx, sy, sz = spec.size
+        color = _color_for(spec.name)
+        if spec.shape == "cylinder":
+            col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=sx / 2, height=sz, physicsClientId=c)
+            vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=sx / 2, length=sz, rgbaColor=color, physicsClientId=c)
+        elif spec.shape == "sphere":
+            col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=max(sx, sy, sz) / 2, physicsClientId=c)
+            vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=max(sx, sy, sz) / 2, rgbaColor=color, physicsClientId=c)
+        else:
+            half = (sx / 2, sy / 2, sz / 2)
+            col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=c)
+            vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=color, physicsClientId=c)
+        body = pb.createMultiBody(spec.mass, col, vis, basePosition=(*FAR_AWAY, -5.0), physicsClientId=c)
+        # sleeping lets objects at rest cost nothing per step (pybullet keeps bodies awake by default)
+        pb.changeDynamics(body, -1, lateralFriction=1.0, rollingFriction=0.001, spinningFriction=0.001,
+                          activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=c)
+        return body
+
+    def _add_person(self, name: str, spec: PersonSpec, kind: str = "person") -> None:
+        c = self.client
+        posture = spec.posture if spec.posture in ("standing", "sitting") else "standing"
+        height = 1.25 if posture == "sitting" else 1.72
+        body_len = height - 0.24 - 2 * PERSON_RADIUS
+        body_col = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=PERSON_RADIUS, height=body_len, physicsClientId=c)
+        body_vis = pb.createVisualShape(pb.GEOM_CAPSULE, radius=PERSON_RADIUS, length=body_len,
+                                        rgbaColor=_color_for("shirt" + name), physicsClientId=c)
+        head_col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.11, physicsClientId=c)
+        head_vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.11, rgbaColor=(0.95, 0.8, 0.65, 1.0), physicsClientId=c)
+        arm_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(0.04, 0.04, 0.3), rgbaColor=(0.95, 0.8, 0.65, 1.0),
+                                       physicsClientId=c)
+        center_z = (height - 0.24) / 2
+        arm_pos, arm_orn = _gesture_arm(spec.gesture, height - center_z)
+        body = pb.createMultiBody(
+            0, body_col, body_vis, basePosition=(*FAR_AWAY, center_z),
+            linkMasses=[0.0, 0.0], linkCollisionShapeIndices=[head_col, -1], linkVisualShapeIndices=[head_vis, arm_vis],
+            linkPositions=[(0.0, 0.0, height - 0.12 - center_z), arm_pos],
+            linkOrientations=[(0, 0, 0, 1), arm_orn],
+            linkInertialFramePositions=[(0, 0, 0), (0, 0, 0)], linkInertialFrameOrientations=[(0, 0, 0, 1)] * 2,
+            linkParentIndices=[0, 0], linkJointTypes=[pb.JOINT_FIXED, pb.JOINT_FIXED],
+            linkJointAxis=[(0, 0, 1), (0, 0, 1)], physicsClientId=c)
+        self.things[body] = Thing(kind, name)
+        state = PersonState(name, body, spec, spec.pose, posture, spec.gesture, spec.arrives_at,
+                            absent=not spec.present, route=spec.route)
+        self.people[name] = state
+        self.pose_person(name, spec.pose)
+
+    # ------------------------------------------------------------------ objects
+    def object_pose(self, name: str) -> tuple[tuple[float, float, float], float]:
+        pos, orn = pb.getBasePositionAndOrientation(self.objects[name], physicsClientId=self.client)
+        return (pos[0], pos[1], pos[2]), yaw_of(orn)
+
+    def object_in_scene(self, name: str) -> bool:
+        return self.object_pose(name)[0][2] > -1.0
+
+    def remove_object(self, name: str) -> None:
+        """Take an object out of the scene (far below the floor, asleep)."""
+        self.release_from_person(name)
+        body = self.objects[name]
+        idx = list(self.objects).index(name)
+        pb.resetBasePositionAndOrientation(body, (FAR_AWAY[0] + idx, FAR_AWAY[1], -5.0), (0, 0, 0, 1),
+                                           physicsClientId=self.client)
+        pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
+        pb.changeDynamics(body, -1, mass=0.0, physicsClientId=self.client)
+
+    def _activate(self, name: str) -> None:
+        pb.changeDynamics(self.objects[name], -1, mass=self.object_specs[name].mass, physicsClientId=self.client)
+
+    def place_object(self, name: str, placement: str, beside: tuple[str, ...] = ()) -> bool:
+        """Stand an object on a placement's top at a free spot; False when there is no room."""
+        loc = self.arena.locations[placement]
+        spec = self.object_specs[name]
+        spot = self.free_spot(loc, spec, exclude=name)
+        if spot is None:
+            return False
+        self.release_from_person(name)
+        body = self.objects[name]
+        self._activate(name)
+        pb.resetBasePositionAndOrientation(body, (spot[0], spot[1], loc.height + spec.size[2] / 2 + 0.002),
+                                           quat_yaw(loc.yaw), physicsClientId=self.client)
+        pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
+        return True
+
+    def free_spot(self, loc: Location, spec: ObjectSpec, exclude: str = "") -> Point | None:
+        """A spot on the placement's top, away from objects already there: candidates along the
+        middle line of the top, from the centre outwards."""
+        half_w = loc.size[0] / 2 - max(spec.size[:2]) / 2 - 0.02
+        if half_w < 0:
+            half_w = 0.0
+        c, s = math.cos(loc.yaw), math.sin(loc.yaw)
+        others = [self.object_pose(n)[0] for n in self.objects if n != exclude and self.location_of(n) == loc.name]
+        radius = max(spec.size[:2]) / 2
+        step = 0.05
+        offsets = [0.0]
+        k = 1
+        while k * step <= half_w + 1e-9:
+            offsets += [k * step, -k * step]
+            k += 1
+        for depth in (0.0, -loc.size[1] / 4, loc.size[1] / 4):
+            for u in offsets:
+                x = loc.center[0] + c * u - s * depth
+                y = loc.center[1] + s * u + c * depth
+                if all(math.hypot(x - o[0], y - o[1]) >= radius + 0.06 for o in others):
+                    return (x, y)
+        return None
+
+    def location_of(self, name: str) -> str | None:
+        """The placement an object stands on (its centre above the top, within the footprint)."""
+        (x, y, z), _ = self.object_pose(name)
+        if z < -1.0:
+            return None
+        for loc in self.arena.locations.values():
+            if contains(loc.footprint, (x, y)) and loc.height - 0.02 <= z <= loc.height + 0.4:
+                return loc.name
+        return None
+
+    def give_to_person(self, obj: str, person: str) -> None:
+        """Put an object into a person's hand (a fixed constraint to the person's body)."""
+        st = self.people[person]
+        hx, hy, hz = st.hand_point()
+        body = self.objects[obj]
+        self._activate(obj)
+        pb.resetBasePositionAndOrientation(body, (hx, hy, hz), (0, 0, 0, 1), physicsClientId=self.client)
+        base_pos, base_orn = pb.getBasePositionAndOrientation(st.body, physicsClientId=self.client)
+        inv_pos, inv_orn = pb.invertTransform(base_pos, base_orn)
+        local, _ = pb.multiplyTransforms(inv_pos, inv_orn, (hx, hy, hz), (0, 0, 0, 1))
+        cid = pb.createConstraint(st.body, -1, body, -1, pb.JOINT_FIXED, (0, 0, 0), local, (0, 0, 0),
+                                  physicsClientId=self.client)
+        pb.changeConstraint(cid, maxForce=200.0, physicsClientId=self.client)
+        self.held_by_person[obj] = (person, cid)
+        st.holding.append(obj)
+
+    def release_from_person(self, obj: str) -> None:
+        if obj in self.held_by_person:
+            person, cid = self.held_by_person.pop(obj)
+            pb.removeConstraint(cid, physicsClientId=self.client)
+            if obj in self.people[person].holding:
+                self.people[person].holding.remove(obj)
+
+    # ------------------------------------------------------------------ people
+    def pose_person(self, name: str, pose: Pose2D) -> None:
+        st = self.people[name]
+        st.pose = pose
+        height = st.height
+        z = (height - 0.24) / 2
+        pb.resetBasePositionAndOrientation(st.body, (pose.x, pose.y, z), quat_yaw(pose.yaw), physicsClientId=self.client)
+
+    def hide_person(self, name: str) -> None:
+        st = self.people[name]
+        idx = list(self.people).index(name)
+        pb.resetBasePositionAndOrientation(st.body, (FAR_AWAY[0] + idx, FAR_AWAY[1] + 5, -10.0), (0, 0, 0, 1),
+                                           physicsClientId=self.client)
+
+    def update_people(self, now: float) -> None:
+        """Show the people who are present, hide the others."""
+        for name, st in self.people.items():
+            pos, _ = pb.getBasePositionAndOrientation(st.body, physicsClientId=self.client)
+            shown = pos[2] > -1.0
+            if st.present(now) and not shown:
+                self.pose_person(name, st.pose)
+            elif not st.present(now) and shown:
+                self.hide_person(name)
+
+    def person_obstacles(self, now: float, exclude: tuple[str, ...] = ()) -> list[Obstacle]:
+        return [Obstacle.disc(n, st.pose.point, PERSON_RADIUS) for n, st in self.people.items()
+                if st.present(now) and n not in exclude]
+
+    # ------------------------------------------------------------------ doors
+    def update_doors(self, now: float) -> None:
+        for door in self.doors.values():
+            if door.body is None:
+                continue
+            f = door.opening(now)
+            if f > 0 and door.opened_at is None:
+                door.opened_at = now
+            shift = f * (door.width + 0.05)
+            pos = (door.center[0] + door.along[0] * shift, door.center[1] + door.along[1] * shift, WALL_HEIGHT / 2)
+            # an open panel slides into the wall (and is lowered out of the way of the doorway)
+            z = WALL_HEIGHT / 2 if f < 1.0 else -WALL_HEIGHT
+            pb.resetBasePositionAndOrientation(door.body, (pos[0], pos[1], z),
+                                               quat_yaw(math.atan2(door.along[1], door.along[0])),
+                                               physicsClientId=self.client)
+
+    def door_obstacles(self, now: float) -> list[Obstacle]:
+        """Closed doors as obstacles (thin boxes filling the gap)."""
+        out = []
+        for door in self.doors.values():
+            if not door.is_open(now):
+                out.append(Obstacle.box(door.name, door.center, (door.width + 0.1, WALL_THICKNESS),
+                                        math.atan2(door.along[1], door.along[0])))
+        return out
+
+    # ------------------------------------------------------------------ obstacles
+    def add_obstacle_box(self, name: str, center: Point, size: tuple[float, float, float], yaw: float = 0.0) -> None:
+        """A box on the floor the robot's map does not know (a blocked path)."""
+        self.remove_obstacle(name)
+        body = self._box((size[0] / 2, size[1] / 2, size[2] / 2), (center[0], center[1], size[2] / 2), yaw,
+                         (0.2, 0.2, 0.7, 1.0))
+        self.things[body] = Thing("obstacle", name)
+        self.obstacles[name] = (body, Obstacle.box(name, center, (size[0], size[1]), yaw))
+
+    def remove_obstacle(self, name: str) -> None:
+        if name in self.obstacles:
+            body, _ = self.obstacles.pop(name)
+            self.things.pop(body, None)
+            pb.removeBody(body, physicsClientId=self.client)
+
+    def add_occluder(self, name: str, center: tuple[float, float, float], size: tuple[float, float, float],
+                     yaw: float) -> None:
+        """A static box standing on furniture that hides what is behind it."""
+        self.remove_obstacle(name)
+        body = self._box((size[0] / 2, size[1] / 2, size[2] / 2), center, yaw, (0.9, 0.9, 0.2, 1.0))
+        self.things[body] = Thing("obstacle", name)
+        self.obstacles[name] = (body, Obstacle(name))
+
+    def clear_obstacles(self) -> None:
+        for name in list(self.obstacles):
+            self.remove_obstacle(name)
+
+    def floor_obstacles(self) -> list[Obstacle]:
+        return [ob for _, ob in self.obstacles.values() if ob.polygon or ob.radius > 0]
+
+    def static_obstacles(self) -> list[Obstacle]:
+        return [Obstacle.box(loc.name, loc.center, loc.size, loc.yaw) for loc in self.arena.locations.values()]
+
+
+def _gesture_arm(gesture: str | None, head_offset: float) -> tuple[tuple[float, float, float], tuple[float, ...]]:
+    """Where the visual arm link of a gesturing person goes (relative to the body centre)."""
+    shoulder = head_offset - 0.3
+    g = (gesture or "").replace(" ", "_")
+    if g in ("waving", "rising_right_arm"):
+        return (0.0, -0.3, shoulder + 0.3), (0, 0, 0, 1)
+    if g == "rising_left_arm":
+        return (0.0, 0.3, shoulder + 0.3), (0, 0, 0, 1)
+    if g == "pointing_left":
+        return (0.0, 0.5, shoulder), pb.getQuaternionFromEuler((math.pi / 2, 0, 0))
+    if g == "pointing_right":
+        return (0.0, -0.5, shoulder), pb.getQuaternionFromEuler((math.pi / 2, 0, 0))
+    return (0.0, -0.26, shoulder - 0.3), (0, 0, 0, 1)
+
+
+def _color_for(name: str) -> tuple[float, float, float, float]:
+    """A stable colour per name (no randomness, so renders are reproducible)."""
+    h = sum((i + 1) * ord(ch) for i, ch in enumerate(name))
+    return (0.2 + (h % 7) / 10.0, 0.2 + (h // 7 % 7) / 10.0, 0.2 + (h // 49 % 7) / 10.0, 1.0)

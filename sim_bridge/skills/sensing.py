@@ -1,0 +1,153 @@
+"""Head and perception skills: look, find objects, find people.
+
+Finding renders the head camera (every frame goes to the `on_frame` listeners, so the node
+publishes it) and decides from the segmentation mask; perception faults drop what would have
+been recognised, per attempt.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from sim_bridge import perception
+from sim_bridge.robot import HEAD_PAN, HEAD_TILT, PAN_LIMITS, TILT_LIMITS, JointMotion
+from sim_bridge.simulation import Simulation as Sim
+from sim_bridge.simulation import SkillContext, SkillResult
+from sim_bridge.skills.navigation import _reason_of
+
+#: Head pans tried in turn when looking for people (radians from the current heading).
+PEOPLE_SCAN = (0.0, 0.75, -0.75)
+
+
+def _point_head(sim: Sim, ctx: SkillContext, pan: float, tilt: float) -> str:
+    pan = max(PAN_LIMITS[0], min(PAN_LIMITS[1], pan))
+    tilt = max(TILT_LIMITS[0], min(TILT_LIMITS[1], tilt))
+    return sim.run_motion(JointMotion(targets={HEAD_PAN: pan, HEAD_TILT: tilt}), 10.0, ctx, head=True)
+
+
+def look(sim: Sim, ctx: SkillContext, pan: float = 0.0, tilt: float = 0.0, use_target: bool = False,
+         target_x: float = 0.0, target_y: float = 0.0, target_z: float = 0.0) -> SkillResult:
+    """Point the head at angles or at a map point."""
+    if use_target:
+        with sim.lock:
+            pan, tilt = sim.robot.look_angles((target_x, target_y, target_z))
+    if not all(math.isfinite(v) for v in (pan, tilt)):
+        return SkillResult.fail("INVALID_GOAL", "pan and tilt must be numbers", pan=0.0, tilt=0.0)
+    status = _point_head(sim, ctx, pan, tilt)
+    with sim.lock:
+        now_pan, now_tilt = sim.robot.joint(HEAD_PAN), sim.robot.joint(HEAD_TILT)
+    if status != "done":
+        reason, text = _reason_of(status)
+        return SkillResult.fail(reason, f"head motion {text}", pan=now_pan, tilt=now_tilt)
+    clipped = abs(now_pan - pan) > 1e-3 or abs(now_tilt - tilt) > 1e-3
+    return SkillResult.ok("head at the limit of its range" if clipped else "looking", pan=now_pan, tilt=now_tilt)
+
+
+def _object_detection(sim: Sim, seen: perception.Seen) -> dict[str, Any]:
+    spec = sim.arena.objects[seen.name]
+    x, y, z = seen.position
+    return dict(name=seen.name, kind="object", category=spec.category, x=x, y=y, z=z,
+                location=sim.scene.location_of(seen.name) or "", room=sim.room_at((x, y)), gesture="",
+                face_visible=False, pixel_count=seen.pixels,
+                confidence=round(seen.share * (0.9 if spec.kind == "known" else 0.7), 3))
+
+
+def find_objects(sim: Sim, ctx: SkillContext, names: list[str] | None = None, category: str = "",
+                 location: str = "", timeout: float = 0.0) -> SkillResult:
+    """Render the head camera (pointed at the placement's top when one is named) and report
+    what is seen; success when every named object (or one of the category, or anything) is."""
+    wanted = []
+    for n in names or []:
+        canon = sim.arena.resolve(n)
+        if canon is None or canon not in sim.arena.objects:
+            return SkillResult.fail("NOT_FOUND", f"I do not know an object called {n!r}", detections=[])
+        wanted.append(canon)
+    cat = sim.arena.resolve(category) if category else ""
+    if category and cat not in sim.arena.categories:
+        return SkillResult.fail("NOT_FOUND", f"I do not know a category called {category!r}", detections=[])
+    if location:
+        loc = sim.arena.resolve(location)
+        if loc is None or loc not in sim.arena.locations:
+            return SkillResult.fail("NOT_FOUND", f"I know no placement called {location!r}", detections=[])
+        spec = sim.arena.locations[loc]
+        with sim.lock:
+            pan, tilt = sim.robot.look_angles((spec.center[0], spec.center[1], spec.height))
+        status = _point_head(sim, ctx, pan, tilt)
+        if status != "done":
+            reason, text = _reason_of(status)
+            return SkillResult.fail(reason, f"pointing the head {text}", detections=[])
+    frame = sim.render()
+    ctx.feedback({"frames_rendered": 1})
+    with sim.lock:
+        seen = [s for s in perception.analyse(frame, sim.scene, sim.now) if s.kind == "object"]
+        detections = [_object_detection(sim, s) for s in seen]
+        missed = sim.faults.attempt_fails("object_recognition")
+
+    def matches(d: dict[str, Any]) -> bool:
+        if wanted:
+            return d["name"] in wanted
+        if cat:
+            return d["category"] == cat
+        return True
+
+    if missed:
+        detections = [d for d in detections if not matches(d)]
+    found = [d for d in detections if matches(d)]
+    what = ", ".join(sim.arena.display(w) for w in wanted) or (f"any {cat}" if cat else "any object")
+    if wanted and all(any(d["name"] == w for d in found) for w in wanted) or (not wanted and found):
+        return SkillResult.ok(f"I see {', '.join(sim.arena.display(d['name']) for d in found)}",
+                              detections=detections)
+    return SkillResult.fail("NOT_FOUND", f"I do not see {what}", detections=detections)
+
+
+def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", room: str = "",
+                timeout: float = 0.0) -> SkillResult:
+    """Render up to three head pans and report the people seen; names only where faces show."""
+    who = ""
+    if name:
+        who = sim.arena.resolve(name) or ("operator" if name == "operator" else "")
+        if not who or (who not in sim.scene.people):
+            return SkillResult.fail("NOT_FOUND", f"I do not know a person called {name!r}", detections=[])
+    want_gesture = gesture.replace("_", " ").strip().lower()
+    with sim.lock:
+        unrecognised = sim.faults.attempt_fails("face_recognition")
+        base_pan = sim.robot.joint(HEAD_PAN)
+    detections: dict[str, dict[str, Any]] = {}
+    frames = 0
+
+    def matches(d: dict[str, Any]) -> bool:
+        return (not who or d["name"] == who) and (not want_gesture or d["gesture"] == want_gesture)
+
+    for offset in PEOPLE_SCAN:
+        status = _point_head(sim, ctx, base_pan + offset, 0.15)
+        if status not in ("done",):
+            reason, text = _reason_of(status)
+            return SkillResult.fail(reason, f"looking around {text}", detections=list(detections.values()))
+        frame = sim.render()
+        frames += 1
+        ctx.feedback({"frames_rendered": frames})
+        with sim.lock:
+            for s in perception.analyse(frame, sim.scene, sim.now):
+                if s.kind not in ("person", "operator"):
+                    continue
+                st = sim.scene.people[s.name]
+                face = s.face_visible and not unrecognised
+                d = dict(name=s.name if face else "", kind="person", category="", x=st.pose.x, y=st.pose.y,
+                         z=s.position[2], location="", room=sim.room_at(st.pose.point),
+                         gesture=(st.gesture or "").replace("_", " "), face_visible=face, pixel_count=s.pixels,
+                         confidence=round(0.5 + 0.5 * s.share, 3) if face else 0.5)
+                prev = detections.get(s.name)
+                if prev is None or (face and not prev["face_visible"]):
+                    detections[s.name] = d
+        if any(matches(d) for d in detections.values()):
+            break
+    found = [d for d in detections.values() if matches(d)]
+    ordered = sorted(detections.values(), key=lambda d: d["pixel_count"], reverse=True)
+    if found:
+        names = ", ".join(sim.arena.display(d["name"]) if d["name"] else "someone" for d in found)
+        return SkillResult.ok(f"I see {names}", detections=ordered)
+    what = sim.arena.display(who) if who else "anybody"
+    if want_gesture:
+        what += f" {want_gesture}"
+    return SkillResult.fail("NOT_FOUND", f"I do not see {what}", detections=ordered)
