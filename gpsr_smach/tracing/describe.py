@@ -95,7 +95,7 @@ def _interpretation(data: Mapping[str, Any]) -> str:
 
 def _transition(data: Mapping[str, Any]) -> str:
     if data.get("to_state") is None:
-        return f"{data.get('container')} ends: {data.get('outcome')}"
+        return f"{data.get('container')}/{data.get('from_state')} returned {data.get('outcome')}"
     if data.get("from_state") is None:
         return f"{data.get('active')}  (start)"
     return f"{data.get('active')}  ({data.get('from_state')}: {data.get('outcome')})"

@@ -9,6 +9,7 @@ naming a skill (``navigate``, ``grasp`` ...).
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 #: Timeline of simulated time (a duration, seconds since the simulation started).
@@ -109,7 +110,7 @@ def documented(path: str) -> EntityPath | None:
     return None
 
 
-def undocumented(paths: set[str] | list[str]) -> list[str]:
+def undocumented(paths: Iterable[str]) -> list[str]:
     """The paths among `paths` that are neither documented nor rerun's own, sorted."""
     return sorted(p for p in (normalize(x) for x in paths)
                   if not is_rerun_internal(p) and documented(p) is None)

@@ -1,23 +1,28 @@
 """The compiled machine as a graph of nodes and edges, for rerun's graph view.
 
-Built only from smach's public API (``get_children()``,
-``get_internal_edges()``, ``get_initial_states()``,
-``get_registered_outcomes()``), so it works on the project's core and on
-upstream smach alike. Node ids are state paths (``GPSR/TASK_1/NAVIGATE``),
-the same paths the executor's transition events name; a container's own
-outcomes are nodes too (``GPSR/TASK_1#succeeded``) so that edges leaving a
-container have somewhere to go.
+Built with the introspection module's structure walk, which uses only smach's
+public API (``get_children()``, ``get_internal_edges()``,
+``get_initial_states()``, ``get_registered_outcomes()``), so it works on the
+project's core and on upstream smach alike. Node ids are state paths
+(``SM_ROOT/TASK_1/NAVIGATE``), the same paths `instrument()`'s events name when
+given the same root; a container's own outcomes are nodes too
+(``SM_ROOT/TASK_1#succeeded``) so that edges leaving a container have somewhere
+to go.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
+
+from gpsr_smach.introspection.tree import child_path, is_container, walk
 
 STATE_NODE = "state"
 CONTAINER_NODE = "container"
 OUTCOME_NODE = "outcome"
+#: The root path `gpsr_smach.introspection.instrument` uses unless told otherwise.
+DEFAULT_ROOT = "SM_ROOT"
 
 
 @dataclass(frozen=True)
@@ -41,7 +46,7 @@ class GraphEdge:
 
 @dataclass(frozen=True)
 class MachineGraph:
-    """A whole machine: its root label, nodes and edges, in a stable order."""
+    """A whole machine: its root path, nodes and edges, in a stable order."""
 
     root: str
     nodes: tuple[GraphNode, ...]
@@ -64,53 +69,52 @@ def outcome_node_id(container_path: str, outcome: str) -> str:
     return f"{container_path}#{outcome}"
 
 
-def _is_container(state: Any) -> bool:
-    return callable(getattr(state, "get_children", None))
-
-
 def _outcomes(state: Any) -> list[str]:
-    getter: Callable[[], Any] | None = getattr(state, "get_registered_outcomes", None)
-    return sorted(str(o) for o in getter()) if getter else []
+    getter = getattr(state, "get_registered_outcomes", None)
+    return sorted(str(o) for o in getter()) if callable(getter) else []
 
 
-def build_machine_graph(machine: Any, root: str = "GPSR") -> MachineGraph:
+def build_machine_graph(machine: Any, root: str = DEFAULT_ROOT) -> MachineGraph:
     """Walk `machine` (a smach container) into a `MachineGraph` whose root node is `root`."""
     nodes: list[GraphNode] = [GraphNode(root, root, CONTAINER_NODE, None)]
     edges: list[GraphEdge] = []
-    _walk(machine, root, nodes, edges)
+    for container in walk(machine, root):
+        _add_container(container.path, container.container, nodes, edges)
+    # walk() gives parents before children, so a child container's own nodes come after its
+    # siblings; order nodes by path so that each container's nodes stay together.
+    nodes.sort(key=lambda n: (n.id != root, n.id))
     index = {n.id: i for i, n in enumerate(nodes)}
     return MachineGraph(root, tuple(nodes), tuple(edges), index)
 
 
-def _walk(container: Any, path: str, nodes: list[GraphNode], edges: list[GraphEdge]) -> None:
-    children: dict[str, Any] = dict(container.get_children())
-    for outcome in _outcomes(container):
+def _add_container(path: str, container: Any, nodes: list[GraphNode],
+                   edges: list[GraphEdge]) -> None:
+    children: dict[str, Any] = {str(k): v for k, v in container.get_children().items()}
+    outcomes = _outcomes(container)
+    for outcome in outcomes:
         nodes.append(GraphNode(outcome_node_id(path, outcome), outcome, OUTCOME_NODE, path))
-    for label in children:
-        child = children[label]
-        child_path = f"{path}/{label}"
-        kind = CONTAINER_NODE if _is_container(child) else STATE_NODE
-        nodes.append(GraphNode(child_path, str(label), kind, path))
-        if kind == CONTAINER_NODE:
-            _walk(child, child_path, nodes, edges)
+    for label, child in children.items():
+        kind = CONTAINER_NODE if is_container(child) else STATE_NODE
+        nodes.append(GraphNode(child_path(path, label), label, kind, path))
     try:
-        initial = list(container.get_initial_states())
-    except Exception:  # some containers (Concurrence) have no notion of one
+        initial = [str(s) for s in container.get_initial_states()]
+    except Exception:  # a container without a notion of an initial state
         initial = []
     for label in initial:
         if label in children:
-            edges.append(GraphEdge(path, f"{path}/{label}", "start"))
-    known_outcomes = set(_outcomes(container))
+            edges.append(GraphEdge(path, child_path(path, label), "start"))
+    known = set(outcomes)
     for outcome, source, target in container.get_internal_edges():
+        source = str(source)
         if source not in children:
             continue
-        if target is not None and target in children:
-            target_id = f"{path}/{target}"
+        if target is not None and str(target) in children:
+            target_id = child_path(path, str(target))
         else:
             # None (or a container outcome) ends the container with that outcome.
             name = str(target if target is not None else outcome)
-            if name not in known_outcomes:
-                known_outcomes.add(name)
+            if name not in known:
+                known.add(name)
                 nodes.append(GraphNode(outcome_node_id(path, name), name, OUTCOME_NODE, path))
             target_id = outcome_node_id(path, name)
-        edges.append(GraphEdge(f"{path}/{source}", target_id, str(outcome)))
+        edges.append(GraphEdge(child_path(path, source), target_id, str(outcome)))

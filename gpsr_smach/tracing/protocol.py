@@ -27,11 +27,12 @@ class Recorder(Protocol):
                               tokens: Sequence[Any] = (), paraphrase: str = "", error: str = "",
                               sim_time: float | None = None) -> None: ...
     def record_interpretation_result(self, result: Any, sim_time: float | None = None) -> None: ...
-    def record_machine(self, machine: Any, root: str = "GPSR",
+    def record_machine(self, machine: Any, root: str = "SM_ROOT",
                        sim_time: float | None = None) -> None: ...
     def record_transition(self, container_path: str, from_state: str | None, outcome: str | None,
                           to_state: str | None, sim_time: float | None = None) -> None: ...
     def record_transition_event(self, event: Any, sim_time: float | None = None) -> None: ...
+    def record_machine_event(self, event: Any, sim_time: float | None = None) -> None: ...
     def record_action_goal(self, skill: str, goal: Mapping[str, Any], goal_id: str | None = None,
                            sim_time: float | None = None) -> str: ...
     def record_action_feedback(self, skill: str, feedback: Mapping[str, Any],
@@ -79,7 +80,7 @@ class NullRecorder:
     def record_interpretation_result(self, result: Any, sim_time: float | None = None) -> None:
         pass
 
-    def record_machine(self, machine: Any, root: str = "GPSR",
+    def record_machine(self, machine: Any, root: str = "SM_ROOT",
                        sim_time: float | None = None) -> None:
         pass
 
@@ -88,6 +89,9 @@ class NullRecorder:
         pass
 
     def record_transition_event(self, event: Any, sim_time: float | None = None) -> None:
+        pass
+
+    def record_machine_event(self, event: Any, sim_time: float | None = None) -> None:
         pass
 
     def record_action_goal(self, skill: str, goal: Mapping[str, Any], goal_id: str | None = None,

@@ -390,7 +390,7 @@ class TraceRecorder:
 
     # ------------------------------------------------------------------ machine and states
 
-    def record_machine(self, machine: Any, root: str = "GPSR",
+    def record_machine(self, machine: Any, root: str = "SM_ROOT",
                        sim_time: float | None = None) -> None:
         """The compiled machine as a graph (its node ids are the state paths under `root`)."""
         try:
@@ -461,10 +461,24 @@ class TraceRecorder:
                               self._sim_time)
 
     def record_transition_event(self, event: Any, sim_time: float | None = None) -> None:
-        """Adapter for the introspection module's TransitionEvent (its `time` is not used:
-        pass the sim time, or it is the last one known)."""
+        """Adapter for `gpsr_smach.introspection.TransitionEvent`. Its `time` comes from the
+        clock given to `instrument()` (wall time unless told otherwise), so it is not used:
+        pass `sim_time` (e.g. ``sim_time=event.time`` with a sim clock), or the last known
+        sim time applies."""
         self.record_transition(event.container_path, event.from_state, event.outcome,
                                event.to_state, sim_time)
+
+    def record_machine_event(self, event: Any, sim_time: float | None = None) -> None:
+        """A sink for `instrument(machine, sink)`'s events: a StartEvent makes each initial
+        state active (a transition with `from_state` None), a TransitionEvent is recorded as
+        it is, a TerminationEvent adds nothing (its TransitionEvent to None came first)."""
+        if hasattr(event, "initial_states"):
+            for state in event.initial_states:
+                self.record_transition(event.container_path, None, None, str(state), sim_time)
+        elif hasattr(event, "terminal_states"):
+            return
+        else:
+            self.record_transition_event(event, sim_time)
 
     # ------------------------------------------------------------------ actions
 
