@@ -57,7 +57,7 @@ class StateMachine(Container):
         self._lock = threading.RLock()
         # Children's userdata views, kept across runs while the structure,
         # the declarations (epoch) and the userdata object are unchanged.
-        self._views: dict[str, Remapper] = {}
+        self._views: dict[str, tuple[State, Remapper]] = {}
         self._checked_key: tuple[Any, ...] | None = None
 
     # -- construction ----------------------------------------------------------
@@ -260,8 +260,10 @@ class StateMachine(Container):
 
         container_outcome: str | None = None
         while True:
-            view = views.get(label)
-            if view is None:
+            entry = views.get(label)
+            if entry is not None and entry[0] is state:
+                view = entry[1]
+            else:
                 view = Remapper(
                     ud,
                     state.get_registered_input_keys(),
@@ -270,7 +272,7 @@ class StateMachine(Container):
                     label,
                 )
                 if isinstance(state, State):  # else its declarations may change unseen
-                    views[label] = view
+                    views[label] = (state, view)
             if self._preempt_requested and self._preempted_state is not state:
                 # Preempted between states: the next one starts preempted.
                 self._preempted_state = state

@@ -170,3 +170,11 @@ def test_transition_cb_fires_per_finished_child_and_termination_once() -> None:
     cc.execute()
     assert events[0] == ("start", ["A", "B"]) and events[-1] == ("end", "aborted")
     assert sorted(e[1] for e in events[1:-1]) == [0, 1]
+
+
+def test_concurrence_deepcopies_and_runs() -> None:
+    import copy
+
+    cc = concurrence({"A": Returns(), "B": Returns()},
+                     outcome_map={"succeeded": {"A": "done", "B": "done"}})
+    assert copy.deepcopy(cc).execute() == "succeeded"

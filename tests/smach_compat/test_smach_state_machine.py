@@ -345,3 +345,34 @@ def test_structure_changes_after_a_run_are_seen() -> None:
     sm.set_initial_state(["C"])
     sm.execute()
     assert sm.userdata.late == 1
+
+
+def test_duck_typed_child_states_run() -> None:
+    class Duck:
+        """Not a smach.State: only the methods a container calls."""
+
+        def get_registered_outcomes(self) -> tuple[str, ...]:
+            return ("done",)
+
+        def get_registered_input_keys(self) -> tuple[str, ...]:
+            return ()
+
+        def get_registered_output_keys(self) -> tuple[str, ...]:
+            return ()
+
+        def execute(self, ud: Any) -> str:
+            return "done"
+
+        def preempt_requested(self) -> bool:
+            return False
+
+        def request_preempt(self) -> None:
+            pass
+
+        def recall_preempt(self) -> None:
+            pass
+
+    sm = smach.StateMachine(outcomes=["done"])
+    with sm:
+        smach.StateMachine.add("DUCK", Duck())  # type: ignore[arg-type]
+    assert sm.execute() == "done" and sm.execute() == "done"
