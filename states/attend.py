@@ -1,0 +1,24 @@
+"""Attend: align the base with a piece of furniture so the arm can work on it."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from states.action_state import ActionState, Lazy, resolve
+from states.errors import GoalUnavailable
+from states.interfaces import Attend
+from states.skill_context import SkillContext
+
+
+class AttendState(ActionState):
+    """Align with ``location`` (a placement; a callable is resolved from the beliefs)."""
+
+    def __init__(self, ctx: SkillContext, location: Lazy[str], **kwargs: Any) -> None:
+        super().__init__(ctx, "attend", **kwargs)
+        self.location = location
+
+    def make_goal(self) -> Any:
+        location = resolve(self.location)
+        if not location:
+            raise GoalUnavailable("NOT_FOUND", "I do not know which furniture to align with")
+        return Attend.Goal(location=str(location))

@@ -1,0 +1,64 @@
+"""Find people: look for a person (anyone, a named one, or one making a gesture).
+
+People seen go into the beliefs with their pose (`WorldModel.person_seen`); the person the
+search was for is kept as `found` (a name, or a track id for someone not recognised) and
+handed to ``on_found`` so later states (approach, hand over) know whom to deal with.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from states.action_state import ActionState, Lazy, resolve
+from states.interfaces import FindPeople
+from states.skill_context import SkillContext
+from world_model.arena import Pose2D
+from world_model.world import WorldModelError
+
+
+class FindPeopleState(ActionState):
+    """Look for ``name`` ("" for anyone) making ``gesture`` ("" for any) in ``room``."""
+
+    def __init__(self, ctx: SkillContext, name: Lazy[str] = "", gesture: str = "",
+                 room: Lazy[str] = "", on_found: Callable[[str], None] | None = None,
+                 **kwargs: Any) -> None:
+        super().__init__(ctx, "find_people", **kwargs)
+        self.name, self.gesture, self.room = name, gesture, room
+        self.on_found = on_found
+        self.found: str | None = None
+        self._count = 0
+
+    def make_goal(self) -> Any:
+        return FindPeople.Goal(name=str(resolve(self.name) or ""), gesture=self.gesture,
+                               room=str(resolve(self.room) or ""))
+
+    def on_success(self, result: Any) -> None:
+        world, now = self.ctx.world, self.ctx.belief_time()
+        wanted = str(resolve(self.name) or "")
+        self.found = None
+        for det in getattr(result, "detections", []) or []:
+            if det.kind and det.kind != "person":
+                continue
+            who = det.name
+            if not who:
+                self._count += 1
+                who = f"person_{self._count}"
+            yaw = 0.0
+            robot = world.robot.pose
+            if robot is not None:  # people face the robot that found them
+                import math
+                yaw = math.atan2(robot.y - det.y, robot.x - det.x)
+            attributes = {"gesture": det.gesture} if det.gesture else None
+            try:
+                world.person_seen(who, Pose2D(det.x, det.y, yaw), now, room=det.room or None,
+                                  attributes=attributes)
+            except WorldModelError:
+                continue
+            if self.found is None and (not wanted or who == wanted) and \
+                    (not self.gesture or det.gesture == self.gesture):
+                self.found = who
+        if self.found is None and result.detections:
+            self.found = result.detections[0].name or "person_1"
+        if self.found is not None and self.on_found is not None:
+            self.on_found(self.found)

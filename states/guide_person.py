@@ -1,0 +1,32 @@
+"""Guide a person: drive to a place with the person following."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from states.action_state import ActionState, Lazy, resolve
+from states.interfaces import GuidePerson
+from states.skill_context import SkillContext
+from world_model.world import WorldModelError
+
+
+class GuidePersonState(ActionState):
+    """Guide ``person`` to ``place``; when they arrive, the beliefs put them there."""
+
+    def __init__(self, ctx: SkillContext, place: str, person: Lazy[str] = "", **kwargs: Any) -> None:
+        super().__init__(ctx, "guide_person", **kwargs)
+        self.place, self.person = place, person
+        self._who = ""
+
+    def make_goal(self) -> Any:
+        self._who = str(resolve(self.person) or "")
+        return GuidePerson.Goal(person=self._who, place=self.place)
+
+    def on_success(self, result: Any) -> None:
+        if self._who and getattr(result, "person_arrived", False):
+            world = self.ctx.world
+            try:
+                world.person_seen(self._who, None, self.ctx.belief_time(),
+                                  room=world.arena.room_of(self.place), by_skill="guide_person")
+            except WorldModelError:
+                pass

@@ -1,0 +1,33 @@
+"""Listen: hear what is said to the robot next; the text is kept as `heard`."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from states.action_state import ActionState
+from states.interfaces import Listen
+from states.skill_context import SkillContext
+
+
+class ListenState(ActionState):
+    """Listen for up to ``timeout`` sim seconds (0: the server's default), with ``expected``
+    phrases as hints; the text heard is `heard` and goes to ``on_heard``."""
+
+    def __init__(self, ctx: SkillContext, timeout: float = 0.0, expected: tuple[str, ...] = (),
+                 on_heard: Callable[[str, str], None] | None = None, **kwargs: Any) -> None:
+        super().__init__(ctx, "listen", **kwargs)
+        self.timeout, self.expected = timeout, expected
+        self.on_heard = on_heard
+        self.heard = ""
+
+    def make_goal(self) -> Any:
+        self.heard = ""
+        return Listen.Goal(timeout=float(self.timeout), expected=list(self.expected))
+
+    def on_success(self, result: Any) -> None:
+        self.heard = str(getattr(result, "text", "") or "")
+        speaker = str(getattr(result, "speaker", "") or "")
+        self.ctx.emit("speech", "listen", self.label, {"speaker": speaker or "operator", "text": self.heard})
+        if self.on_heard is not None:
+            self.on_heard(self.heard, speaker)

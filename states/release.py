@@ -1,0 +1,38 @@
+"""Release: open the gripper, placing the held object on a placement or handing it over."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from states.action_state import ActionState, Lazy, resolve
+from states.interfaces import Release
+from states.skill_context import SkillContext
+from world_model.world import WorldModelError
+
+
+class ReleaseState(ActionState):
+    """Release ``object_name`` onto ``location`` or to ``person`` ("operator" for the one who
+    gave the command); the world model records where it went."""
+
+    def __init__(self, ctx: SkillContext, object_name: str, location: Lazy[str] = "",
+                 person: Lazy[str] = "", **kwargs: Any) -> None:
+        super().__init__(ctx, "release", **kwargs)
+        self.object_name, self.location, self.person = object_name, location, person
+        self._target: tuple[str, str] = ("", "")
+
+    def make_goal(self) -> Any:
+        location, person = str(resolve(self.location) or ""), str(resolve(self.person) or "")
+        self._target = (location, person)
+        return Release.Goal(object_name=self.object_name, location=location, person=person)
+
+    def on_success(self, result: Any) -> None:
+        world, now = self.ctx.world, self.ctx.belief_time()
+        location, person = self._target
+        landed = getattr(result, "landed_on", "") or location or person
+        try:
+            if person and landed in (person, "operator") or (person and not location):
+                world.handed_to(self.object_name, landed or person, now)
+            elif landed and landed != "floor":
+                world.placed_on(self.object_name, landed, now)
+        except WorldModelError:
+            pass

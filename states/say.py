@@ -1,0 +1,23 @@
+"""Say: speak a sentence (the simulator publishes it on /gpsr/speech/robot)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from states.action_state import ActionState, Lazy, resolve
+from states.interfaces import Say
+from states.skill_context import SkillContext
+
+
+class SayState(ActionState):
+    """Say ``text`` (a callable is evaluated when the state runs); a "speech" event is emitted."""
+
+    def __init__(self, ctx: SkillContext, text: Lazy[str], **kwargs: Any) -> None:
+        kwargs.setdefault("attempts", 1)
+        super().__init__(ctx, "say", **kwargs)
+        self.text = text
+
+    def make_goal(self) -> Any:
+        text = str(resolve(self.text) or "")
+        self.ctx.emit("speech", "say", self.label, {"speaker": "robot", "text": text})
+        return Say.Goal(text=text)

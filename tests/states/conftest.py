@@ -1,0 +1,135 @@
+"""Fake in-process skill servers for the leaf-state tests.
+
+One rclpy context per test module: a client node (the skill context's) and a server node
+with scriptable skill servers, both spun by one MultiThreadedExecutor in a thread.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from typing import Any
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+from rclpy.action import ActionServer, CancelResponse, GoalResponse  # noqa: E402
+from rclpy.callback_groups import ReentrantCallbackGroup  # noqa: E402
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+
+from states.skill_context import SKILLS, SkillConfig, SkillContext, SkillLimits, skill_server_name  # noqa: E402
+from world_model.arena import load_arena  # noqa: E402
+from world_model.world import WorldModel  # noqa: E402
+
+Behaviour = Callable[[Any, Any], Any]
+"""(goal_handle, Action) -> result (the handle is already succeeded/aborted/canceled by it)."""
+
+
+def succeed(**fields: Any) -> Behaviour:
+    def run(handle: Any, action: Any) -> Any:
+        handle.succeed()
+        return action.Result(success=True, reason="OK", message="done", **fields)
+    return run
+
+
+def abort(reason: str = "NOT_FOUND", message: str = "nothing there") -> Behaviour:
+    def run(handle: Any, action: Any) -> Any:
+        handle.abort()
+        return action.Result(success=False, reason=reason, message=message)
+    return run
+
+
+def fail_softly(reason: str = "NOT_FOUND") -> Behaviour:
+    """SUCCEEDED at the action level but success=false (a skill that did not do its job)."""
+    def run(handle: Any, action: Any) -> Any:
+        handle.succeed()
+        return action.Result(success=False, reason=reason, message="soft failure")
+    return run
+
+
+def slow(seconds: float, then: Behaviour | None = None) -> Behaviour:
+    """Work for `seconds` wall time, honouring cancel."""
+    def run(handle: Any, action: Any) -> Any:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            if handle.is_cancel_requested:
+                handle.canceled()
+                return action.Result(success=False, reason="CANCELLED", message="cancelled")
+            time.sleep(0.01)
+        return (then or succeed())(handle, action)
+    return run
+
+
+@dataclass
+class FakeSkills:
+    """Scriptable servers for every skill: set ``script[skill]`` to a list of behaviours
+    (one per goal, the last repeats) or ``reject[skill] = True``."""
+
+    node: Any
+    script: dict[str, list[Behaviour]] = field(default_factory=dict)
+    reject: dict[str, bool] = field(default_factory=dict)
+    goals: dict[str, list[Any]] = field(default_factory=dict)
+    servers: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        group = ReentrantCallbackGroup()
+        for skill, action in SKILLS.items():
+            self.servers[skill] = ActionServer(
+                self.node, action, skill_server_name(skill),
+                execute_callback=self._execute(skill, action),
+                goal_callback=self._goal(skill),
+                cancel_callback=lambda _h: CancelResponse.ACCEPT, callback_group=group)
+
+    def _goal(self, skill: str) -> Callable[[Any], Any]:
+        def cb(goal: Any) -> Any:
+            self.goals.setdefault(skill, []).append(goal)
+            return GoalResponse.REJECT if self.reject.get(skill) else GoalResponse.ACCEPT
+        return cb
+
+    def _execute(self, skill: str, action: Any) -> Callable[[Any], Any]:
+        def cb(handle: Any) -> Any:
+            plan = self.script.get(skill) or [succeed()]
+            behaviour = plan.pop(0) if len(plan) > 1 else plan[0]
+            return behaviour(handle, action)
+        return cb
+
+    def kill(self, skill: str) -> None:
+        """The server vanishes (as when its process dies): its goals never end."""
+        self.servers.pop(skill).destroy()
+
+
+@dataclass
+class Rig:
+    ctx: SkillContext
+    fake: FakeSkills
+    world: WorldModel
+
+
+@pytest.fixture()
+def rig() -> Iterator[Rig]:
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    client_node = rclpy.create_node("states_test_client", context=context)
+    server_node = rclpy.create_node("states_test_servers", context=context)
+    executor = MultiThreadedExecutor(num_threads=6, context=context)
+    executor.add_node(client_node)
+    executor.add_node(server_node)
+    fake = FakeSkills(server_node)
+    world = WorldModel(load_arena("leipzig_2016"))
+    config = SkillConfig(attempts=4, limits=SkillLimits(sim_timeout=5.0, wall_timeout=5.0,
+                                                        server_wait=2.0, cancel_wait=1.0))
+    ctx = SkillContext(client_node, world, config)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    assert not ctx.wait_for_servers(10.0)
+    try:
+        yield Rig(ctx, fake, world)
+    finally:
+        executor.shutdown(timeout_sec=2.0)
+        ctx.destroy()
+        client_node.destroy_node()
+        server_node.destroy_node()
+        rclpy.try_shutdown(context=context)
+        spinner.join(timeout=2.0)

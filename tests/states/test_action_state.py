@@ -1,0 +1,158 @@
+"""The generic action state against fake in-process servers: every outcome, bounded waits,
+cancel on preempt, attempts with a retry hook, and a server that vanishes mid-goal."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+pytest.importorskip("rclpy")
+
+import smach_compat as smach  # noqa: E402
+from states import action_state as A  # noqa: E402
+from states.action_state import ActionState  # noqa: E402
+from states.errors import GoalUnavailable  # noqa: E402
+from states.interfaces import Navigate, Say  # noqa: E402
+from states.skill_context import SkillContext, SkillLimits  # noqa: E402
+
+from .conftest import Rig, abort, fail_softly, slow, succeed  # noqa: E402
+
+pytestmark = pytest.mark.timeout(60)
+
+
+def run(state: smach.State) -> str:
+    return state.execute(smach.UserData())
+
+
+def test_succeeded(rig: Rig) -> None:
+    state = ActionState(rig.ctx, "say", Say.Goal(text="hello"))
+    assert run(state) == A.SUCCEEDED
+    assert state.record.reason == "OK" and state.record.attempts == 1
+    assert rig.fake.goals["say"][0].text == "hello"
+
+
+def test_aborted_is_not_preempted(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [abort("UNREACHABLE", "no path")]
+    state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"))
+    assert run(state) == A.ABORTED
+    assert (state.record.reason, state.record.message) == ("UNREACHABLE", "no path")
+
+
+def test_success_false_counts_as_aborted(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [fail_softly("BLOCKED")]
+    state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"))
+    assert run(state) == A.ABORTED and state.record.reason == "BLOCKED"
+
+
+def test_rejected_does_not_hang(rig: Rig) -> None:
+    rig.fake.reject["say"] = True
+    started = time.monotonic()
+    state = ActionState(rig.ctx, "say", Say.Goal(text="x"))
+    assert run(state) == A.REJECTED
+    assert time.monotonic() - started < 2.0
+
+
+def test_cancelled_by_the_server(rig: Rig) -> None:
+    def cancel(handle, action):  # type: ignore[no-untyped-def]
+        handle.abort()  # a server cannot cancel unasked; use canceled() after a request only
+        return action.Result(success=False, reason="CANCELLED", message="")
+    rig.fake.script["say"] = [cancel]
+    assert run(ActionState(rig.ctx, "say", Say.Goal(text="x"))) == A.ABORTED
+
+
+def test_timeout_is_bounded_by_the_wall_cap(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [slow(5.0)]
+    limits = SkillLimits(sim_timeout=100.0, wall_timeout=0.5, server_wait=1.0, cancel_wait=1.0)
+    state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=limits)
+    started = time.monotonic()
+    assert run(state) == A.TIMEOUT
+    assert time.monotonic() - started < 2.0
+    assert state.record.reason == "TIMEOUT"
+
+
+def test_unavailable_when_no_server(rig: Rig) -> None:
+    ctx = SkillContext(rig.ctx.node, rig.world, rig.ctx.config, namespace="/gpsr/test_nowhere",
+                       skills={"say": Say})
+    limits = SkillLimits(sim_timeout=5.0, wall_timeout=5.0, server_wait=0.5)
+    state = ActionState(ctx, "say", Say.Goal(text="x"), limits=limits)
+    started = time.monotonic()
+    assert run(state) == A.UNAVAILABLE
+    assert time.monotonic() - started < 3.0
+    ctx.destroy()
+
+
+def test_server_dying_mid_goal_times_out(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [slow(30.0)]
+    limits = SkillLimits(sim_timeout=100.0, wall_timeout=3.0, server_wait=1.0)
+    state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=limits)
+    threading.Timer(0.4, rig.fake.kill, ("navigate",)).start()
+    started = time.monotonic()
+    outcome = run(state)
+    assert outcome in (A.TIMEOUT, A.UNAVAILABLE)
+    assert time.monotonic() - started < 5.0
+
+
+def test_preempt_cancels_the_goal(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [slow(10.0)]
+    state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"))
+    threading.Timer(0.3, state.request_preempt).start()
+    started = time.monotonic()
+    assert run(state) == A.PREEMPTED
+    assert time.monotonic() - started < 2.0
+    assert not state.preempt_requested()  # serviced
+
+
+def test_preempt_inside_a_machine(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [slow(10.0)]
+    sm = smach.StateMachine(outcomes=["done", "preempted", "failed"])
+    with sm:
+        smach.StateMachine.add("GO", ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen")),
+                               transitions={"succeeded": "done", "preempted": "preempted",
+                                            "aborted": "failed", "cancelled": "failed",
+                                            "rejected": "failed", "timeout": "failed",
+                                            "unavailable": "failed"})
+    threading.Timer(0.3, sm.request_preempt).start()
+    assert sm.execute() == "preempted"
+
+
+def test_attempts_and_retry_hook(rig: Rig) -> None:
+    rig.fake.script["find_objects"] = [abort(), abort(), abort(), succeed()]
+    calls: list[int] = []
+
+    def hook(attempt: int, record: A.ActionRecord) -> bool:
+        calls.append(attempt)
+        return True
+    state = ActionState(rig.ctx, "find_objects", attempts=4, retry_hook=hook)
+    assert run(state) == A.SUCCEEDED
+    assert calls == [2, 3, 4] and state.record.attempts == 4
+    assert [o for o, _ in state.record.history] == ["aborted"] * 3 + ["succeeded"]
+
+
+def test_budget_exhausted(rig: Rig) -> None:
+    rig.fake.script["find_objects"] = [abort()]
+    state = ActionState(rig.ctx, "find_objects", attempts=3)
+    assert run(state) == A.ABORTED and state.record.attempts == 3
+
+
+def test_no_retry_for_reasons_a_retry_cannot_fix(rig: Rig) -> None:
+    rig.fake.script["release"] = [abort("NOT_HOLDING", "empty gripper")]
+    state = ActionState(rig.ctx, "release", attempts=4)
+    assert run(state) == A.ABORTED and state.record.attempts == 1
+
+
+def test_goal_unavailable_fails_without_a_call(rig: Rig) -> None:
+    def goal() -> None:
+        raise GoalUnavailable("NOT_FOUND", "I do not know where the soup is")
+    state = ActionState(rig.ctx, "navigate", goal, attempts=1)
+    assert run(state) == A.ABORTED
+    assert state.record.message == "I do not know where the soup is"
+    assert "navigate" not in rig.fake.goals
+
+
+def test_observers_see_goal_feedback_result(rig: Rig) -> None:
+    events: list[str] = []
+    rig.ctx.observers.append(lambda e: events.append(e.kind))
+    assert run(ActionState(rig.ctx, "say", Say.Goal(text="hi"))) == A.SUCCEEDED
+    assert events[0] == "goal" and events[-1] == "result"
