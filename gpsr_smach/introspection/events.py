@@ -230,6 +230,8 @@ class _ContainerObserver:
         inst = self.inst
         if inst is not None:
             inst._flush(self.path, None)
+            if isinstance(terminal_states, str):  # upstream's Iterator passes a bare label
+                terminal_states = [terminal_states]
             inst._emit(TerminationEvent(self.path, tuple(map(str, terminal_states)),
                                         None if outcome is None else str(outcome), inst.clock()))
 
