@@ -113,8 +113,11 @@ def _in_subprocess(workload: str) -> float:
     env["PYTHONPATH"] = str(root) + os.pathsep + env.get("PYTHONPATH", "")
     out = subprocess.run(
         [sys.executable, str(Path(__file__).resolve()), "--worker", workload],
-        check=True, capture_output=True, text=True, env=env, timeout=600,
+        capture_output=True, text=True, env=env, timeout=600,
     )
+    if out.returncode != 0:
+        last = (out.stderr.strip().splitlines() or ["(no output)"])[-1]
+        raise SystemExit(f"bench_hsm: the {workload} workload failed: {last}")
     return float(out.stdout.strip().splitlines()[-1])
 
 
