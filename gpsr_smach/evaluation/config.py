@@ -1,0 +1,158 @@
+"""The evaluation's settings and the command line that sets them (``scripts/evaluate``)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+GRAMMARS = ("thesis", "2016-cat1")
+PROFILES = ("ideal", "thesis_sim", "thesis_real")
+RECOVERY_CHOICES = ("on", "off", "both")
+RUNNERS = ("ros", "fake")
+
+#: ROS domain ids workers may claim, unless --domains or GPSR_EVAL_DOMAINS says otherwise
+#: (the same range and lock files as scripts/_ros_env.sh).
+DEFAULT_DOMAINS = (10, 100)
+
+
+@dataclass(frozen=True)
+class EvaluationConfig:
+    """Everything one evaluation run needs to be repeated."""
+
+    commands: int = 100
+    grammar: str = "thesis"
+    arena: str = "leipzig_2016"
+    profile: str = "thesis_sim"
+    recovery: str = "both"
+    seed: int = 0
+    workers: int = 2
+    out: Path = Path("evaluation-results")
+    #: Wall-clock cap of one command (staging excluded), seconds.
+    command_timeout_s: float = 90.0
+    #: Wall-clock cap for a worker's nodes to come up, seconds.
+    startup_timeout_s: float = 60.0
+    domains: tuple[int, int] = DEFAULT_DOMAINS
+    runner: str = "ros"
+    progress: bool = True
+    #: The attempts budget passed to the executor (DESIGN.md: 4 by default).
+    attempts: int = 4
+
+    @property
+    def recovery_modes(self) -> tuple[bool, ...]:
+        """The recovery settings to run, "on" first."""
+        return {"on": (True,), "off": (False,), "both": (True, False)}[self.recovery]
+
+    def command_line(self) -> str:
+        """The ``scripts/evaluate`` command that repeats this run (output folder included)."""
+        parts = [
+            "scripts/evaluate", f"--commands {self.commands}", f"--grammar {self.grammar}",
+            f"--arena {self.arena}", f"--profile {self.profile}", f"--recovery {self.recovery}",
+            f"--seed {self.seed}", f"--workers {self.workers}", f"--out {self.out}",
+        ]
+        if self.runner != "ros":
+            parts.append(f"--runner {self.runner}")
+        return " ".join(parts)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must not be negative, got {value}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be more than 0, got {value}")
+    return value
+
+
+def parse_domains(text: str) -> tuple[int, int]:
+    """``"LO-HI"`` -> (LO, HI), both ROS domain ids (0..232), LO <= HI."""
+    try:
+        lo_text, hi_text = text.split("-", 1)
+        lo, hi = int(lo_text), int(hi_text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected LO-HI (like 50-59), got {text!r}") from None
+    if not 0 <= lo <= hi <= 232:
+        raise argparse.ArgumentTypeError(f"domain ids must satisfy 0 <= LO <= HI <= 232, got {text!r}")
+    return lo, hi
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="scripts/evaluate",
+        description="Run generated GPSR commands end to end in simulation and count per-skill "
+                    "attempts in the layout of the thesis's table 5-14.",
+    )
+    parser.add_argument("--commands", type=_positive_int, default=100, metavar="N",
+                        help="how many generated commands (default 100)")
+    parser.add_argument("--grammar", choices=GRAMMARS, default="thesis",
+                        help="the generator's grammar (default thesis)")
+    parser.add_argument("--arena", default="leipzig_2016", metavar="FILE",
+                        help="an arena file, or a shipped arena's name (default leipzig_2016)")
+    parser.add_argument("--profile", choices=PROFILES, default="thesis_sim",
+                        help="the simulator's fault profile (default thesis_sim)")
+    parser.add_argument("--recovery", choices=RECOVERY_CHOICES, default="both",
+                        help="the executor's recovery behaviours (default both: on, then off)")
+    parser.add_argument("--seed", type=_seed, default=0, metavar="N",
+                        help="seeds the generator and the simulator's faults (default 0)")
+    parser.add_argument("--workers", type=_positive_int, default=2, metavar="N",
+                        help="parallel workers, each with its own ROS domain, simulator and "
+                             "executor (default 2)")
+    parser.add_argument("--out", type=Path, default=Path("evaluation-results"), metavar="DIR",
+                        help="output folder (default evaluation-results)")
+    parser.add_argument("--timeout", type=_positive_float, default=90.0, metavar="S",
+                        dest="command_timeout_s",
+                        help="wall-clock cap of one command in seconds (default 90)")
+    parser.add_argument("--attempts", type=_positive_int, default=4, metavar="N",
+                        help="the executor's attempts budget per skill call (default 4)")
+    parser.add_argument("--domains", type=parse_domains, default=None, metavar="LO-HI",
+                        help="ROS domain ids the workers may claim (default $GPSR_EVAL_DOMAINS "
+                             "or 10-100)")
+    parser.add_argument("--runner", choices=RUNNERS, default="ros",
+                        help="ros: the real nodes; fake: a ROS-free stand-in (pipeline checks)")
+    parser.add_argument("--no-progress", dest="progress", action="store_false",
+                        help="no progress bar")
+    return parser
+
+
+def parse_config(argv: list[str] | None = None) -> EvaluationConfig:
+    """Settings from a command line; exits with status 2 and a message on bad arguments."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    domains = args.domains
+    if domains is None:
+        env = os.environ.get("GPSR_EVAL_DOMAINS", "")
+        try:
+            domains = parse_domains(env) if env else DEFAULT_DOMAINS
+        except argparse.ArgumentTypeError as exc:
+            parser.error(f"GPSR_EVAL_DOMAINS: {exc}")
+    if domains[1] - domains[0] + 1 < args.workers and args.runner == "ros":
+        parser.error(f"--workers {args.workers} needs as many ROS domain ids, "
+                     f"--domains {domains[0]}-{domains[1]} has {domains[1] - domains[0] + 1}")
+    return EvaluationConfig(
+        commands=args.commands, grammar=args.grammar, arena=args.arena, profile=args.profile,
+        recovery=args.recovery, seed=args.seed, workers=args.workers, out=args.out,
+        command_timeout_s=args.command_timeout_s, domains=domains, runner=args.runner,
+        progress=args.progress, attempts=args.attempts,
+    )

@@ -1,0 +1,155 @@
+"""What the evaluation keeps of one command run: the command summary plus timings.
+
+A ``CommandRecord`` is built from the executor's command summary (the
+contract of DESIGN.md, with the extra ``attempts`` list of skill attempts), or,
+when the run itself broke (a node died, the wall-clock cap hit), from the
+reason the harness saw. Everything downstream (metrics, CSV, report) reads
+only these records, so it can be tested from synthetic summaries.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Command outcomes of the command summary contract.
+COMMAND_OUTCOMES = ("succeeded", "failed", "cancelled", "not_understood")
+
+#: Task outcomes of the command summary contract.
+TASK_OUTCOMES = ("succeeded", "failed", "skipped", "cancelled")
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One attempt of one skill call, as the executor's summary lists it."""
+
+    step: int
+    skill: str
+    success: bool
+    reason: str
+    #: What a release did ("place" or "handover") when the executor says; "" when it does not.
+    mode: str = ""
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Attempt:
+        success = bool(data.get("success", False))
+        return cls(
+            step=int(data.get("step", 0) or 0),
+            skill=str(data.get("skill", "")),
+            success=success,
+            reason=str(data.get("reason") or ("OK" if success else "INTERNAL")),
+            mode=str(data.get("mode") or data.get("target_kind") or ""),
+        )
+
+
+@dataclass(frozen=True)
+class TaskResult:
+    """The outcome of one task of a command."""
+
+    step: int
+    action_type: str
+    outcome: str
+    reason: str
+    message: str = ""
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> TaskResult:
+        return cls(
+            step=int(data.get("step", 0) or 0),
+            action_type=str(data.get("action_type", "")),
+            outcome=str(data.get("outcome", "failed")),
+            reason=str(data.get("reason") or ""),
+            message=str(data.get("message") or ""),
+        )
+
+
+@dataclass
+class CommandRecord:
+    """One command of an evaluation run, with its outcome and how long it took."""
+
+    index: int
+    recovery: bool
+    text: str
+    outcome: str
+    #: Why the command did not succeed: the first failed task's reason, the harness's
+    #: reason (INTERNAL, TIMEOUT), or "OK" when it succeeded.
+    reason: str
+    message: str = ""
+    tasks: list[dict[str, Any]] = field(default_factory=list)
+    outcomes: list[TaskResult] = field(default_factory=list)
+    attempts: list[Attempt] = field(default_factory=list)
+    #: Whether the summary carried an ``attempts`` list (False: skill figures are unknown).
+    has_attempts: bool = False
+    wall_s: float = 0.0
+    sim_s: float = 0.0
+    stage_wall_s: float = 0.0
+    worker: int = 0
+    summary: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def succeeded(self) -> bool:
+        return self.outcome == "succeeded"
+
+
+def first_failure_reason(outcomes: list[TaskResult]) -> str:
+    """The reason of the first task that did not succeed, or "" if all did."""
+    for task in outcomes:
+        if task.outcome != "succeeded":
+            return task.reason or task.outcome.upper()
+    return ""
+
+
+def record_from_summary(index: int, recovery: bool, summary: dict[str, Any], *,
+                        wall_s: float = 0.0, sim_s: float = 0.0, stage_wall_s: float = 0.0,
+                        worker: int = 0) -> CommandRecord:
+    """A record from a command summary (the executor's ``summary_json``, parsed)."""
+    outcomes = [TaskResult.from_dict(o) for o in summary.get("outcomes") or []]
+    raw_attempts = summary.get("attempts")
+    attempts = [Attempt.from_dict(a) for a in raw_attempts or []]
+    outcome = str(summary.get("outcome", "failed"))
+    if outcome == "succeeded":
+        reason = "OK"
+    elif outcome == "not_understood":
+        reason = "NOT_UNDERSTOOD"
+    else:
+        reason = first_failure_reason(outcomes) or str(summary.get("reason") or outcome.upper())
+    return CommandRecord(
+        index=index,
+        recovery=recovery,
+        text=str(summary.get("text", "")),
+        outcome=outcome,
+        reason=reason,
+        message=str(summary.get("message") or ""),
+        tasks=list(summary.get("tasks") or []),
+        outcomes=outcomes,
+        attempts=attempts,
+        has_attempts=isinstance(raw_attempts, list),
+        wall_s=wall_s,
+        sim_s=sim_s,
+        stage_wall_s=stage_wall_s,
+        worker=worker,
+        summary=summary,
+    )
+
+
+def broken_record(index: int, recovery: bool, text: str, tasks: list[dict[str, Any]],
+                  reason: str, message: str, *, wall_s: float = 0.0, worker: int = 0
+                  ) -> CommandRecord:
+    """A record of a command the harness could not run to its end (node died, cap hit)."""
+    summary = {"text": text, "tasks": tasks, "outcomes": [], "outcome": "failed",
+               "reason": reason, "message": message}
+    return CommandRecord(index=index, recovery=recovery, text=text, outcome="failed",
+                         reason=reason, message=message, tasks=list(tasks), wall_s=wall_s,
+                         worker=worker, summary=summary)
+
+
+def parse_summary_json(text: str) -> dict[str, Any] | None:
+    """The summary from ``summary_json``, or None when it is empty or not a JSON object."""
+    if not text:
+        return None
+    try:
+        data = json.loads(text)
+    except ValueError:
+        return None
+    return data if isinstance(data, dict) else None
