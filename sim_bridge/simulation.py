@@ -124,6 +124,7 @@ class Simulation:
         self.on_frame: list[Callable[[perception.Frame], None]] = []
         self._hurry = 0
         self._running = False
+        self._closed = False
         self._thread: threading.Thread | None = None
         self._truth_grid: OccupancyGrid | None = None
         self._last_slow = -1.0
@@ -187,6 +188,8 @@ class Simulation:
             self.cond.notify_all()
 
     def close(self) -> None:
+        """Stop for good: waiting skills return at once, then pybullet disconnects."""
+        self._closed = True
         self.stop()
         with self.lock:
             if pb.isConnected(self.client):
@@ -274,7 +277,7 @@ class Simulation:
                     return "cancelled"
                 if self.now >= end:
                     return "timeout"
-                if time.monotonic() > wall_end:
+                if time.monotonic() > wall_end or self._closed:
                     return "wall_timeout"
                 if self._thread is None:  # no sim thread (tests): step here
                     for _ in range(8):
@@ -600,18 +603,17 @@ class Simulation:
         with self.lock:
             if clear_faults:
                 self.clear_faults()
-            if faults:
-                self.faults.apply(faults)
             if scripts is not None:
                 self.scripts_raw = scripts
             if staging.reset:
                 self.reset()
-            elif faults:
-                self.apply_faults()
             for obj, where in staging.objects.items():
                 problems += self._stage_object(obj, where)
             for person, where in staging.people.items():
                 problems += self._stage_person(person, where)
+            if faults:
+                self.faults.apply(faults)
+                self.apply_faults()
             if scripts is not None and not staging.reset:
                 self.set_scripts(scripts)
             if staging.robot:

@@ -156,7 +156,7 @@ def grasp(sim: Sim, ctx: SkillContext, object_name: str = "") -> SkillResult:
         missed = sim.faults.attempt_fails("grasp_object")
         if not missed:
             sim.robot.attach(name, sim.scene.objects[name])
-            sim.held_since = sim.now
+            sim.held_since = math.inf  # no slip while the grasp itself runs
         lift = sim.robot.joint(ARM_LIFT)
         slip = sim.faults.slip_for(name)
     status = _run(sim, ctx, JointMotion(targets={ARM_LIFT: lift + 0.05}))
@@ -169,6 +169,7 @@ def grasp(sim: Sim, ctx: SkillContext, object_name: str = "") -> SkillResult:
     sim.sleep(0.3, ctx)
     with sim.lock:
         held = sim.robot.held or ""
+        sim.held_since = sim.now  # a slip's timer runs from the end of the grasp
     if missed:
         return SkillResult.fail("SLIPPED", f"the gripper closed but missed the {sim.arena.display(name)}",
                                 held_object=held)

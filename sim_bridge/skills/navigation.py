@@ -179,6 +179,9 @@ def attend(sim: Sim, ctx: SkillContext, location: str = "") -> SkillResult:
             return SkillResult.fail("OUT_OF_REACH", f"the {sim.arena.display(name)} is {edge:.1f} m away: "
                                     "navigate there first", distance=edge)
         near = _nearest_on_polygon(loc.footprint, (x, y))
+        if any(_crosses((x, y), near, a, b) for a, b in sim.scene.wall_segments):
+            return SkillResult.fail("OUT_OF_REACH", f"a wall stands between me and the {sim.arena.display(name)}: "
+                                    "navigate there first", distance=edge)
         d = math.dist((x, y), near)
         face = math.atan2(near[1] - y, near[0] - x)
         stand = BASE_RADIUS + ATTEND_GAP
@@ -192,6 +195,15 @@ def attend(sim: Sim, ctx: SkillContext, location: str = "") -> SkillResult:
         reason, text = _reason_of(status)
         return SkillResult.fail(reason, f"attending the {sim.arena.display(name)} {text}", distance=edge)
     return SkillResult.ok(f"at the {sim.arena.display(name)}", distance=edge)
+
+
+def _crosses(p1: Point, p2: Point, q1: Point, q2: Point) -> bool:
+    """Whether segments p1-p2 and q1-q2 properly intersect."""
+    def orient(a: Point, b: Point, c: Point) -> float:
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    d1, d2 = orient(q1, q2, p1), orient(q1, q2, p2)
+    d3, d4 = orient(p1, p2, q1), orient(p1, p2, q2)
+    return d1 * d2 < 0 and d3 * d4 < 0
 
 
 def _nearest_on_polygon(poly: tuple[Point, ...], p: Point) -> Point:

@@ -1,0 +1,208 @@
+"""The simulation and its skills without ROS: stepped in the test's own thread."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from sim_bridge import skills
+from sim_bridge.scenario import Staging, load_scenario
+from sim_bridge.simulation import Simulation, SkillContext
+from world_model.arena import load_arena
+
+SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
+
+
+@pytest.fixture(scope="module")
+def arena():
+    return load_arena("leipzig_2016")
+
+
+@pytest.fixture
+def sim(arena):
+    s = Simulation(arena, profile="ideal", seed=1)
+    yield s
+    s.close()
+
+
+def run(sim, skill, **kw):
+    return skills.SKILLS[skill](sim, SkillContext(), **kw)
+
+
+def scenario_sim(arena, name):
+    sc = load_scenario(SCENARIOS / f"{name}.yaml", arena)
+    s = Simulation(arena, profile=sc.profile or "ideal", seed=sc.seed or 0)
+    s.stage(sc.staging, faults=sc.faults, scripts={"operator": sc.operator, "people": sc.people})
+    return s
+
+
+def test_door_closed_then_open(sim):
+    assert run(sim, "navigate", place="waiting_pose").reason == "UNREACHABLE"
+    r = run(sim, "wait_for_door")
+    assert r.success and r.data["opened_at"] == pytest.approx(2.0, abs=0.2)
+    r = run(sim, "navigate", place="waiting_pose")
+    assert r.success and r.data["room"] == "living_room"
+
+
+def test_robot_drives_in_sim_time_never_jumps(sim):
+    sim.stage(Staging(robot="corridor"))
+    t0 = sim.now
+    r = run(sim, "navigate", place="desk")
+    assert r.success
+    # 0.8 m/s at most: the time taken is at least distance / speed
+    assert sim.now - t0 >= r.data["distance_travelled"] / 0.8 - 0.05
+    assert math.dist(sim.robot.base_pose()[:2], sim.arena.locations["desk"].stand_pose.point) < 0.2
+
+
+def test_unknown_and_wrong_kind_places(sim):
+    assert run(sim, "navigate", place="garage").reason == "NOT_FOUND"
+    assert run(sim, "navigate", place="coke").reason == "INVALID_GOAL"
+    assert run(sim, "navigate", x=50.0, y=50.0).reason == "UNREACHABLE"
+
+
+def test_fetch_and_place(sim):
+    sim.stage(Staging(robot="kitchen_table", objects={"coke": "kitchen_table"}))
+    assert run(sim, "find_objects", names=["coke"], location="kitchen_table").success
+    assert run(sim, "release", location="kitchen_table").reason == "NOT_HOLDING"
+    assert run(sim, "grasp", object_name="coke").data["held_object"] == "coke"
+    assert run(sim, "navigate", place="cabinet").success
+    r = run(sim, "release", location="cabinet")
+    assert r.success and r.data["landed_on"] == "cabinet"
+    assert sim.scene.location_of("coke") == "cabinet"
+
+
+def test_out_of_reach_from_afar(sim):
+    sim.stage(Staging(robot="corridor"))
+    assert run(sim, "grasp", object_name="coke").reason == "OUT_OF_REACH"
+    assert run(sim, "attend", location="kitchen_table").reason == "OUT_OF_REACH"
+
+
+def test_hidden_object_found_only_after_moving(arena):
+    sim = scenario_sim(arena, "sim_hidden_coke")
+    try:
+        r = run(sim, "find_objects", names=["coke"], location="kitchen_table")
+        assert r.reason == "NOT_FOUND"
+        # a lateral move: stand at the table's side instead
+        table = arena.locations["kitchen_table"]
+        assert run(sim, "navigate", x=table.center[0] + 1.0, y=table.center[1] + 0.75, yaw=-2.4,
+                   use_yaw=True).success
+        assert run(sim, "find_objects", names=["coke"], location="kitchen_table").success
+    finally:
+        sim.close()
+
+
+def test_blocked_path(arena):
+    sim = scenario_sim(arena, "sim_blocked_kitchen_door")
+    try:
+        r = run(sim, "navigate", place="kitchen_table")
+        assert r.reason in ("BLOCKED", "OK")  # the planner may route through the dining arch
+        first = r.reason
+        r2 = run(sim, "navigate", place="dining_table")
+        assert r2.success, r2.message
+        if first == "BLOCKED":
+            assert sim.known_obstacles
+    finally:
+        sim.close()
+
+
+def test_grasp_slips_on_the_way(arena):
+    sim = scenario_sim(arena, "sim_grasp_slips")
+    try:
+        assert run(sim, "grasp", object_name="coke").success
+        run(sim, "navigate", place="cabinet")
+        assert sim.robot.held is None
+        assert run(sim, "release", location="cabinet").reason == "NOT_HOLDING"
+    finally:
+        sim.close()
+
+
+def test_person_arrives_later(arena):
+    sim = scenario_sim(arena, "sim_person_arrives_late")
+    try:
+        spot = dict(use_target=True, target_x=5.1, target_y=4.95, target_z=1.5)  # where anna should be
+        run(sim, "look", **spot)
+        assert run(sim, "find_people", name="anna").reason == "NOT_FOUND"
+        sim.step(61.0)
+        run(sim, "look", **spot)
+        r = run(sim, "find_people", name="anna")
+        assert r.success, r.message
+        assert any(d["name"] == "anna" and d["face_visible"] for d in r.data["detections"])
+    finally:
+        sim.close()
+
+
+def test_found_person_asks_and_checks(arena):
+    sim = scenario_sim(arena, "sim_person_arrives_late")
+    try:
+        sim.step(61.0)
+        assert run(sim, "navigate", x=4.0, y=4.95, tolerance=0.5).success
+        run(sim, "say", text="hello anna, what is your question?")
+        r = run(sim, "listen", timeout=5.0)
+        assert r.data["speaker"] == "anna" and "capital" in r.data["text"]
+        run(sim, "say", text="the capital of germany is berlin")
+        r = run(sim, "listen", timeout=5.0)
+        assert r.data["text"].startswith("that is right")
+    finally:
+        sim.close()
+
+
+def test_drift_to_the_wrong_room(arena):
+    sim = scenario_sim(arena, "sim_lost_in_living_room")
+    try:
+        r = run(sim, "navigate", place="living_table")
+        truth_room = sim.room_at(sim.robot.base_pose()[:2])
+        assert sim.drift_active
+        assert sim.room_at(sim.believed_pose().point) == "corridor" or r.data["room"] == "corridor" \
+            or truth_room != r.data["room"]
+    finally:
+        sim.close()
+
+
+def test_operator_script(arena):
+    sim = scenario_sim(arena, "sim_operator_dialogue")
+    try:
+        run(sim, "say", text="did you say bring the soup? say robot yes or robot no")
+        assert run(sim, "listen").data["text"] == "robot no"
+        run(sim, "say", text="did you say bring the soup? say robot yes or robot no")
+        assert run(sim, "listen").data["text"] == "robot yes"
+        run(sim, "say", text="where can i find the soup?")
+        assert run(sim, "listen").data["text"] == "the soup is on the desk"
+        run(sim, "say", text="could you please repeat")
+        assert run(sim, "listen", timeout=3.0).reason == "NO_SPEECH"
+        run(sim, "say", text="I am ready for your command")
+        assert run(sim, "listen").data["text"] == "bring me the soup from the desk"
+        run(sim, "say", text="I am ready for your command")
+        assert run(sim, "listen", timeout=3.0).reason == "NO_SPEECH"  # no command left
+    finally:
+        sim.close()
+
+
+def outcomes(arena, seed):
+    s = Simulation(arena, profile="thesis_real", seed=seed)
+    try:
+        s.stage(Staging(robot="kitchen_table", objects={"coke": "kitchen_table"}))
+        out = []
+        for _ in range(4):
+            out.append(run(s, "find_objects", names=["coke"], location="kitchen_table").reason)
+            r = run(s, "grasp", object_name="coke")
+            out.append(r.reason)
+            if r.success:
+                out.append(run(s, "release", location="kitchen_table").reason)
+        return out
+    finally:
+        s.close()
+
+
+def test_same_seed_same_outcomes(arena):
+    a, b = outcomes(arena, 11), outcomes(arena, 11)
+    assert a == b
+    assert any(outcomes(arena, s) != a for s in (12, 13, 14))
+
+
+def test_every_scenario_loads(arena):
+    files = sorted(SCENARIOS.glob("sim_*.yaml"))
+    assert len(files) >= 8
+    for f in files:
+        load_scenario(f, arena)
