@@ -9,6 +9,7 @@ time and entity path.
 from __future__ import annotations
 
 import json
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -43,12 +44,16 @@ class TraceEvent:
 
 @dataclass(frozen=True)
 class Trace:
-    """A whole recording: its run header, its events in step order, and every entity path in it."""
+    """A whole recording: its run header, its events in step order, and every entity path in it.
+
+    `complete` is False when the file has no footer: its writer did not close it (it was
+    killed, or is still writing); what it wrote so far is still read."""
 
     path: str
     run: dict[str, Any]
     events: tuple[TraceEvent, ...]
     entity_paths: frozenset[str] = field(default_factory=frozenset)
+    complete: bool = True
 
     def of_kind(self, *kinds: str) -> list[TraceEvent]:
         return [e for e in self.events if e.kind in kinds]
@@ -66,8 +71,11 @@ def _column(batch: pa.RecordBatch, name: str) -> list[Any] | None:
 def read_trace(path: str | Path) -> Trace:
     """All events of the trace at `path`; raises `TraceReadError` when it cannot be read."""
     try:
-        store = RrdReader(str(path)).stream().collect()
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            store = RrdReader(str(path)).stream().collect()
         chunks = list(store.stream())
+        complete = not any("no footer" in str(w.message) for w in caught)
     except Exception as exc:
         raise TraceReadError(f"{path}: not a readable rerun recording: {exc}") from exc
     events: list[TraceEvent] = []
@@ -92,4 +100,4 @@ def read_trace(path: str | Path) -> Trace:
             sim_time = None if times is None or times[i] is None else times[i] / 1e9
             events.append(TraceEvent(int(steps[i] or 0), sim_time, entity, data))
     events.sort(key=lambda e: e.step)
-    return Trace(str(path), run, tuple(events), frozenset(paths))
+    return Trace(str(path), run, tuple(events), frozenset(paths), complete)

@@ -24,7 +24,10 @@ SUMMED_UP = ("pose", "action_feedback")
 def format_timeline(trace: Trace) -> str:
     """The readable timeline of `trace` (ends with a newline)."""
     header = describe({"kind": "run", **trace.run}) if trace.run else trace.path
-    lines = [f"trace {header}", f"{'sim_time':>10}  {'step':>5}  {'event':<9}  what"]
+    lines = [f"trace {header}"]
+    if not trace.complete:
+        lines.append("(incomplete: the writer did not close the file; shown as far as written)")
+    lines.append(f"{'sim_time':>10}  {'step':>5}  {'event':<9}  what")
     poses = []
     feedback = 0
     for event in trace.events:
