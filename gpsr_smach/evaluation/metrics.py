@@ -82,6 +82,8 @@ class RunMetrics:
     attempt_failure_reasons: Counter[str] = field(default_factory=Counter)
     #: Commands whose summary carried no attempts list.
     commands_without_attempts: int = 0
+    #: Commands whose world could not be staged in full (the simulator's or our reason).
+    staging_problems: int = 0
     wall_s: float = 0.0
     sim_s: float = 0.0
 
@@ -113,6 +115,7 @@ class RunMetrics:
             "task_failure_reasons": dict(self.task_failure_reasons.most_common()),
             "attempt_failure_reasons": dict(self.attempt_failure_reasons.most_common()),
             "commands_without_attempts": self.commands_without_attempts,
+            "staging_problems": self.staging_problems,
             "wall_s": self.wall_s,
             "sim_s": self.sim_s,
         }
@@ -135,6 +138,8 @@ def aggregate(records: list[CommandRecord], recovery: bool) -> RunMetrics:
             tally.add(task.outcome == "succeeded")
             if task.outcome != "succeeded":
                 m.task_failure_reasons[f"{task.action_type}: {task.reason or task.outcome.upper()}"] += 1
+        if rec.staging_problem:
+            m.staging_problems += 1
         if not rec.has_attempts:
             m.commands_without_attempts += 1
         for attempt in rec.attempts:

@@ -85,6 +85,8 @@ class CommandRecord:
     sim_s: float = 0.0
     stage_wall_s: float = 0.0
     worker: int = 0
+    #: What the simulator could not stage for this command ("" when all of it was staged).
+    staging_problem: str = ""
     summary: dict[str, Any] = field(default_factory=dict)
 
     @property

@@ -90,6 +90,11 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
         lines += [f"**{r.commands_without_attempts} of {r.commands} commands (recovery "
                   f"{'on' if r.recovery else 'off'}) carried no attempts list; their skills are "
                   "not counted.**", ""]
+    for r in runs:
+        if r.staging_problems:
+            lines += [f"{r.staging_problems} command(s) (recovery {'on' if r.recovery else 'off'}) "
+                      "ran in a world not staged in full (see `staging_problem` in commands.csv).",
+                      ""]
     lines += ["## Tasks by action type", ""] + task_table(runs)
     lines += ["## Why things failed", ""]
     for r in runs:

@@ -3,13 +3,29 @@
 Before every command the world goes back to the arena's start and the objects
 and people the command names are put where the command says they are (the
 generator's staging facts), so a failure is the robot's, not a missing coke's.
+
+Two things the generator's facts leave open are settled here:
+
+- an unnamed person ("a person": ``man``; "the calling person": ``man_call``)
+  is played by one of the arena's people not named in the command — a waving
+  one for the calling person — chosen by the command's index, so it is the
+  same person on every run;
+- an object whose placement is full at the start gets room: the other objects
+  standing there (and not named by the command) are taken out of the scene
+  (``clear``), which the worker asks for only after a "no room" answer.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
 
 from .jobs import CommandJob
+
+#: The generator's placeholders for people it does not name.
+UNNAMED_PERSON = "man"
+CALLING_PERSON = "man_call"
 
 
 @dataclass(frozen=True)
@@ -19,12 +35,75 @@ class StagingRequest:
     reset: bool
     objects: tuple[str, ...]
     people: tuple[str, ...]
+    #: What could not be staged before asking the simulator (e.g. an object "in" a room
+    #: without any placement).
+    problems: tuple[str, ...] = ()
 
 
-def staging_for(job: CommandJob) -> StagingRequest:
-    """Reset, then ``object=placement`` and ``name=place`` entries in a stable order."""
+def stand_in(placeholder: str, index: int, arena: Any, named: Iterable[str]) -> str | None:
+    """The arena person who plays an unnamed person of command ``index``, or None."""
+    taken = set(named)
+    people = getattr(arena, "people", {}) or {}
+    pool = sorted(n for n in people if n not in taken)
+    if placeholder == CALLING_PERSON:
+        waving = [n for n in pool if getattr(people[n], "gesture", None) == "waving"]
+        pool = waving or pool
+    return pool[index % len(pool)] if pool else None
+
+
+def placement_in(obj: str, place: str, arena: Any) -> str | None:
+    """Where an object said to be at ``place`` stands: the placement itself, or, for a room,
+    the object's category placement if it is in that room, else the room's first manipulable
+    placement by name; None for a room without placements."""
+    rooms = getattr(arena, "rooms", {}) or {}
+    if place not in rooms:
+        return place
+    locations = getattr(arena, "locations", {}) or {}
+    in_room = sorted(n for n, loc in locations.items()
+                     if loc.room == place and getattr(loc, "manipulable", True))
+    spec = (getattr(arena, "objects", {}) or {}).get(obj)
+    category = getattr(spec, "category", None)
+    for name in in_room:
+        if category is not None and getattr(locations[name], "category", None) == category:
+            return name
+    return in_room[0] if in_room else None
+
+
+def staging_for(job: CommandJob, arena: Any = None, clear: Iterable[str] = ()) -> StagingRequest:
+    """Reset, ``object=absent`` for ``clear``, ``object=placement`` and ``name=place`` entries.
+
+    Without an arena, unnamed people are passed on as the generator wrote them.
+    """
+    people: dict[str, str] = {}
+    named = [p for p in job.people if p not in (UNNAMED_PERSON, CALLING_PERSON)]
+    for person, place in sorted(job.people.items()):
+        if person in (UNNAMED_PERSON, CALLING_PERSON) and arena is not None:
+            actor = stand_in(person, job.index, arena, named + list(people))
+            if actor is None:
+                continue
+            person = actor
+        people[person] = place
+    cleared = tuple(f"{obj}=absent" for obj in sorted(set(clear)) if obj not in job.objects)
+    objects: list[str] = []
+    problems: list[str] = []
+    for obj, place in sorted(job.objects.items()):
+        where = placement_in(obj, place, arena) if arena is not None else place
+        if where is None:
+            problems.append(f"objects.{obj}: no placement in room {place!r}, left where it was")
+            continue
+        objects.append(f"{obj}={where}")
     return StagingRequest(
         reset=True,
-        objects=tuple(f"{obj}={place}" for obj, place in sorted(job.objects.items())),
-        people=tuple(f"{name}={place}" for name, place in sorted(job.people.items())),
+        objects=cleared + tuple(objects),
+        people=tuple(f"{name}={place}" for name, place in people.items()),
+        problems=tuple(problems),
     )
+
+
+def crowding_objects(job: CommandJob, entities: Iterable[Any], arena: Any = None) -> list[str]:
+    """Objects (from ground-truth entities) standing on a placement the command stages onto."""
+    targets = {placement_in(obj, place, arena) if arena is not None else place
+               for obj, place in job.objects.items()}
+    return sorted(e.name for e in entities
+                  if getattr(e, "kind", "") == "object" and getattr(e, "location", "") in targets
+                  and e.name not in job.objects)

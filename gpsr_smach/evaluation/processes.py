@@ -1,0 +1,85 @@
+"""The child processes of a worker: the simulator and the executor nodes.
+
+Each runs in a session of its own (so it and anything it spawns can be ended
+together, and a Ctrl-C of the evaluation reaches them only through us), with
+the worker's ROS domain and discovery on loopback, its output in a log file.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+def console_script(name: str) -> str:
+    """The console script next to this Python (the venv's), else on PATH."""
+    beside = Path(sys.executable).parent / name
+    if beside.exists():
+        return str(beside)
+    found = shutil.which(name)
+    if found is None:
+        raise FileNotFoundError(f"console script {name!r} is not installed (run scripts/setup)")
+    return found
+
+
+def ros_env(domain_id: int) -> dict[str, str]:
+    """The environment of a node in this domain, discovery on this machine only."""
+    env = dict(os.environ)
+    env["ROS_DOMAIN_ID"] = str(domain_id)
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
+    env.setdefault("PYTHONUNBUFFERED", "1")
+    return env
+
+
+@dataclass
+class NodeProcess:
+    """One node process started with ``--ros-args -p name:=value ...``."""
+
+    name: str
+    argv: list[str]
+    domain_id: int
+    log_path: Path
+    proc: subprocess.Popen[bytes] | None = field(default=None, init=False)
+
+    def start(self) -> None:
+        self.log_path.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.log_path, "ab") as log:
+            self.proc = subprocess.Popen(self.argv, stdin=subprocess.DEVNULL, stdout=log,
+                                         stderr=subprocess.STDOUT, env=ros_env(self.domain_id),
+                                         start_new_session=True)
+
+    @property
+    def alive(self) -> bool:
+        return self.proc is not None and self.proc.poll() is None
+
+    @property
+    def pid(self) -> int | None:
+        return self.proc.pid if self.proc is not None else None
+
+    def stop(self, grace_s: float = 5.0) -> None:
+        """SIGINT (a clean ROS shutdown), then SIGTERM, then SIGKILL, to its session only."""
+        proc, self.proc = self.proc, None
+        if proc is None:
+            return
+        for sig, wait_s in ((signal.SIGINT, grace_s), (signal.SIGTERM, 2.0), (signal.SIGKILL, 2.0)):
+            if proc.poll() is not None:
+                break
+            try:
+                os.killpg(proc.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                proc.wait(timeout=wait_s)
+            except subprocess.TimeoutExpired:
+                continue
+        # anything it left in its session
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass

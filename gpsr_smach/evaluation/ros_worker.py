@@ -1,0 +1,318 @@
+"""One evaluation worker on ROS: its own domain, simulator and executor, and an action client.
+
+Per command: stage the world from the command's ground truth (``/gpsr/sim/stage``:
+reset, objects, people), read the sim clock (``/gpsr/sim/ground_truth``), send the
+text to ``/gpsr/execute_command`` and wait for the command summary, read the clock
+again. Every wait is bounded in wall time. When a node has died (or the executor
+does not answer within the per-command cap and a cancel), the command is recorded
+as failed with reason INTERNAL (TIMEOUT for the cap), the worker's nodes are
+restarted, and the run goes on.
+
+The client side lives in the evaluation process: one rclpy context per worker,
+initialised with the worker's domain id, spun by the worker's thread only.
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+import os
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .config import EvaluationConfig
+from .domains import DomainLease, claim_domain, preferred_domain
+from .jobs import CommandJob
+from .processes import NodeProcess, console_script
+from .records import CommandRecord, broken_record, parse_summary_json, record_from_summary
+from .staging import StagingRequest, crowding_objects, staging_for
+
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+import rclpy  # noqa: E402
+from rclpy.action import ActionClient  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.task import Future  # noqa: E402
+
+from gpsr_interfaces.action import ExecuteCommand  # noqa: E402
+from gpsr_interfaces.srv import GetGroundTruth, Stage  # noqa: E402
+
+#: Wall-clock caps of the small calls, seconds.
+SERVICE_TIMEOUT_S = 15.0
+ACCEPT_TIMEOUT_S = 10.0
+CANCEL_TIMEOUT_S = 5.0
+
+
+class Wait(enum.Enum):
+    """How a bounded wait ended."""
+
+    DONE = "done"
+    TIMEOUT = "timeout"
+    DIED = "died"
+    STOPPED = "stopped"
+
+
+def simulator_argv(config: EvaluationConfig, seed: int) -> list[str]:
+    return [console_script("simulator"), "--ros-args",
+            "-p", f"arena:={config.arena}", "-p", f"profile:={config.profile}",
+            "-p", f"seed:={seed}"]
+
+
+def executor_argv(config: EvaluationConfig, recovery: bool, seed: int) -> list[str]:
+    flag = "true" if recovery else "false"
+    return [console_script("executor"), "--ros-args",
+            "-p", "use_sim_time:=true",
+            "-p", f"arena:={config.arena}", "-p", f"profile:={config.profile}",
+            "-p", f"seed:={seed}", "-p", f"recovery:={flag}",
+            "-p", f"attempts:={config.attempts if recovery else 1}",
+            "-p", "confirm:=false"]
+
+
+@dataclass
+class RosWorker:
+    """A worker's nodes and client; ``run`` never raises for a command that went wrong."""
+
+    index: int
+    recovery: bool
+    config: EvaluationConfig
+    lease: DomainLease
+    #: The arena (world_model.arena.Arena), for who plays unnamed people.
+    arena: Any = None
+    stop_event: threading.Event = field(default_factory=threading.Event)
+    log_dir: Path = Path("logs")
+    restarts: int = 0
+    _nodes: list[NodeProcess] = field(default_factory=list)
+    _context: Any = None
+    _node: Any = None
+    _executor: Any = None
+    _action: Any = None
+    _stage: Any = None
+    _truth: Any = None
+
+    # ------------------------------------------------------------ life cycle
+    @property
+    def domain_id(self) -> int:
+        return self.lease.domain_id
+
+    def start(self) -> None:
+        """Start both nodes and the client; raises RuntimeError if they do not come up."""
+        tag = f"worker{self.index}_recovery_{'on' if self.recovery else 'off'}"
+        # every worker's simulator gets its own fault seed, fixed by the run's seed
+        seed = self.config.seed * 100 + self.index
+        self._nodes = [
+            NodeProcess("simulator", simulator_argv(self.config, seed), self.domain_id,
+                        self.log_dir / f"{tag}_simulator.log"),
+            NodeProcess("executor", executor_argv(self.config, self.recovery, seed),
+                        self.domain_id, self.log_dir / f"{tag}_executor.log"),
+        ]
+        for node in self._nodes:
+            node.start()
+        if self._context is None:
+            self._open_client()
+        deadline = time.monotonic() + self.config.startup_timeout_s
+        while True:
+            ready = (self._stage.service_is_ready() and self._truth.service_is_ready()
+                     and self._action.server_is_ready())
+            if ready:
+                return
+            dead = [n.name for n in self._nodes if not n.alive]
+            if dead:
+                raise RuntimeError(f"{', '.join(dead)} exited while starting "
+                                   f"(see {self.log_dir}/{tag}_*.log)")
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"nodes not ready after {self.config.startup_timeout_s:.0f} s "
+                                   f"(see {self.log_dir}/{tag}_*.log)")
+            if self.stop_event.is_set():
+                raise RuntimeError("stopped while starting")
+            self._executor.spin_once(timeout_sec=0.1)
+
+    def _open_client(self) -> None:
+        self._context = rclpy.Context()
+        rclpy.init(context=self._context, domain_id=self.domain_id)
+        self._node = rclpy.create_node(f"gpsr_evaluation_{self.index}", context=self._context)
+        self._executor = SingleThreadedExecutor(context=self._context)
+        self._executor.add_node(self._node)
+        self._action = ActionClient(self._node, ExecuteCommand, "/gpsr/execute_command")
+        self._stage = self._node.create_client(Stage, "/gpsr/sim/stage")
+        self._truth = self._node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
+
+    def _stop_nodes(self) -> None:
+        for node in reversed(self._nodes):
+            node.stop()
+        self._nodes = []
+
+    def restart(self) -> None:
+        self.restarts += 1
+        self._stop_nodes()
+        self.start()
+
+    def close(self) -> None:
+        self._stop_nodes()
+        if self._context is not None:
+            try:
+                self._executor.shutdown(timeout_sec=1.0)
+                self._node.destroy_node()
+            finally:
+                rclpy.try_shutdown(context=self._context)
+                self._context = None
+        self.lease.release()
+
+    # ------------------------------------------------------------ waits
+    def _nodes_alive(self) -> bool:
+        return all(n.alive for n in self._nodes)
+
+    def _wait(self, future: Future, timeout_s: float) -> Wait:
+        deadline = time.monotonic() + timeout_s
+        while not future.done():
+            if self.stop_event.is_set():
+                return Wait.STOPPED
+            if not self._nodes_alive():
+                return Wait.DIED
+            if time.monotonic() > deadline:
+                return Wait.TIMEOUT
+            self._executor.spin_once(timeout_sec=0.05)
+        return Wait.DONE
+
+    def _sim_time(self) -> float | None:
+        future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
+        if self._wait(future, SERVICE_TIMEOUT_S) is not Wait.DONE:
+            return None
+        return float(future.result().sim_time)
+
+    # ------------------------------------------------------------ one command
+    def run(self, job: CommandJob) -> CommandRecord:
+        if not self._nodes_alive():
+            try:
+                self.restart()
+            except RuntimeError as exc:
+                return self._broken(job, "INTERNAL", f"nodes could not restart: {exc}", 0.0)
+        t0 = time.monotonic()
+        how, staging_problem = self._stage_world(job)
+        if how is not Wait.DONE:
+            return self._fail_and_restart(job, how, "staging", time.monotonic() - t0)
+        sim_start = self._sim_time()
+        stage_wall = time.monotonic() - t0
+
+        t1 = time.monotonic()
+        goal_future = self._action.send_goal_async(ExecuteCommand.Goal(text=job.text))
+        how = self._wait(goal_future, ACCEPT_TIMEOUT_S)
+        if how is not Wait.DONE:
+            return self._fail_and_restart(job, how, "sending the goal", time.monotonic() - t1)
+        handle = goal_future.result()
+        if not handle.accepted:
+            return self._broken(job, "INTERNAL", "the executor rejected the command goal",
+                                time.monotonic() - t1)
+        result_future = handle.get_result_async()
+        how = self._wait(result_future, self.config.command_timeout_s)
+        if how is Wait.TIMEOUT:
+            cancel = handle.cancel_goal_async()
+            self._wait(cancel, CANCEL_TIMEOUT_S)
+            settled = self._wait(result_future, CANCEL_TIMEOUT_S)
+            wall = time.monotonic() - t1
+            record = self._broken(job, "TIMEOUT", f"no result within the "
+                                  f"{self.config.command_timeout_s:.0f} s wall-clock cap", wall)
+            if settled is not Wait.DONE:
+                self._restart_quietly()
+            return record
+        if how is not Wait.DONE:
+            return self._fail_and_restart(job, how, "running the command", time.monotonic() - t1)
+        wall = time.monotonic() - t1
+        result = result_future.result().result
+        sim_end = self._sim_time()
+        sim_s = (sim_end - sim_start) if sim_start is not None and sim_end is not None else 0.0
+        summary = parse_summary_json(result.summary_json) or _summary_from_result(job, result)
+        record = record_from_summary(job.index, self.recovery, summary, wall_s=wall, sim_s=sim_s,
+                                     stage_wall_s=stage_wall, worker=self.index)
+        record.staging_problem = staging_problem
+        return record
+
+    def _stage_world(self, job: CommandJob) -> tuple[Wait, str]:
+        """Stage the command's world; on "no room" clear the crowded placements and retry once."""
+        request = staging_for(job, self.arena)
+        how, problem = self._call_stage(request)
+        if how is Wait.DONE and "no room" in problem:
+            future = self._truth.call_async(GetGroundTruth.Request(names=[]))
+            how = self._wait(future, SERVICE_TIMEOUT_S)
+            if how is not Wait.DONE:
+                return how, problem
+            crowd = crowding_objects(job, future.result().entities, self.arena)
+            how, problem = self._call_stage(staging_for(job, self.arena, clear=crowd))
+        return how, "; ".join(p for p in (*request.problems, problem) if p)
+
+    def _call_stage(self, staged: StagingRequest) -> tuple[Wait, str]:
+        future = self._stage.call_async(Stage.Request(
+            reset=staged.reset, clear_faults=True, objects=list(staged.objects),
+            people=list(staged.people)))
+        how = self._wait(future, SERVICE_TIMEOUT_S)
+        if how is not Wait.DONE:
+            return how, ""
+        result = future.result()
+        return how, ("" if result.success else str(result.message))
+
+    def _broken(self, job: CommandJob, reason: str, message: str, wall: float) -> CommandRecord:
+        return broken_record(job.index, self.recovery, job.text, job.tasks, reason, message,
+                             wall_s=wall, worker=self.index)
+
+    def _fail_and_restart(self, job: CommandJob, how: Wait, doing: str,
+                          wall: float) -> CommandRecord:
+        if how is Wait.STOPPED:
+            return self._broken(job, "CANCELLED", f"evaluation stopped while {doing}", wall)
+        dead = [n.name for n in self._nodes if not n.alive]
+        what = (f"{' and '.join(dead)} died while {doing}" if dead
+                else f"no answer while {doing} within its wall-clock cap")
+        record = self._broken(job, "INTERNAL", what, wall)
+        self._restart_quietly()
+        return record
+
+    def _restart_quietly(self) -> None:
+        try:
+            self.restart()
+        except RuntimeError:
+            pass  # the next command tries again and records why
+
+
+def _summary_from_result(job: CommandJob, result: Any) -> dict[str, Any]:
+    """A command summary from the result's fields, when ``summary_json`` is empty."""
+    outcomes = [{"step": o.step, "action_type": o.action_type, "outcome": o.outcome,
+                 "reason": o.reason, "message": o.message} for o in result.outcomes]
+    return {"text": job.text, "tasks": job.tasks, "outcomes": outcomes,
+            "outcome": result.outcome, "message": result.message}
+
+
+@dataclass
+class RosWorkerFactory:
+    """Claims a domain and starts a worker's nodes; called in the worker's thread."""
+
+    config: EvaluationConfig
+    arena: Any = None
+
+    def __post_init__(self) -> None:
+        if self.arena is None:
+            from world_model.arena import load_arena
+
+            self.arena = load_arena(self.config.arena)
+
+    def __call__(self, index: int, recovery: bool, stop: threading.Event) -> RosWorker:
+        # an already-set ROS_DOMAIN_ID is honoured for the first worker (tests set one)
+        prefer = preferred_domain() if index == 0 else None
+        lo, hi = self.config.domains
+        lease = claim_domain(lo, hi, prefer=prefer)
+        worker = RosWorker(index=index, recovery=recovery, config=self.config, lease=lease,
+                           arena=self.arena,
+                           stop_event=stop, log_dir=self.config.out / "logs")
+        try:
+            worker.start()
+        except BaseException:
+            worker.close()
+            raise
+        return worker
+
+
+def describe(worker: RosWorker) -> str:
+    """One line about a worker, for logs."""
+    pids = {n.name: n.pid for n in worker._nodes}
+    return json.dumps({"worker": worker.index, "domain": worker.domain_id, "pids": pids,
+                       "restarts": worker.restarts})
