@@ -108,6 +108,7 @@ class ActionState(smach.State):
         self._goal = goal
         self._wake = threading.Event()
         self._ud: Any = None
+        self._helper: smach.State | None = None
         self.record = ActionRecord(skill, self.label)
 
     # ------------------------------------------------------------------ for subclasses
@@ -138,6 +139,20 @@ class ActionState(smach.State):
     def request_preempt(self) -> None:
         smach.State.request_preempt(self)
         self._wake.set()
+        helper = self._helper
+        if helper is not None:
+            helper.request_preempt()
+
+    def run_helper(self, state: smach.State) -> str:
+        """Run another state inside this one (a viewpoint change before a retry); a preempt of
+        this state is forwarded to it."""
+        if self.preempt_requested():
+            return PREEMPTED
+        self._helper = state
+        try:
+            return str(state.execute(smach.UserData()))
+        finally:
+            self._helper = None
 
     def execute(self, ud: Any) -> str:
         self._ud = ud

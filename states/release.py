@@ -28,11 +28,12 @@ class ReleaseState(ActionState):
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()
         location, person = self._target
-        landed = getattr(result, "landed_on", "") or location or person
+        landed = str(getattr(result, "landed_on", "") or "")
         try:
-            if person and landed in (person, "operator") or (person and not location):
-                world.handed_to(self.object_name, landed or person, now)
-            elif landed and landed != "floor":
-                world.placed_on(self.object_name, landed, now)
+            if location:
+                if landed and landed != "floor":
+                    world.placed_on(self.object_name, landed, now)
+            else:
+                world.handed_to(self.object_name, landed or person or "operator", now)
         except WorldModelError:
             pass

@@ -1,0 +1,290 @@
+"""The plan compiler: a task list + the world model -> one nested SMACH plan machine.
+
+The plan machine ``PLAN`` has one container per task, labelled by step and action_type
+(``STEP_2_GET_OBJECT``), in task order. Each task container holds:
+
+- ``CHECK_PRECONDITIONS``: the variant's preconditions (the robot holds what it is to hand
+  over, a person was found); unmet, the task is skipped after ``ANNOUNCE_SKIP``;
+- the subtask states the task decomposes into (`decomposition.yaml`, the variant chosen by
+  the number and kind of params), chained on ``succeeded``;
+- ``ANNOUNCE_FAILURE``: any other outcome of a subtask ends there, the robot says what it
+  could not do and why, and the task ends ``failed``; the plan goes on with the next task.
+
+Task outcomes: succeeded, failed, skipped, preempted. The plan ends ``succeeded`` when every
+task succeeded, ``failed`` otherwise, ``preempted`` when cancelled. A task's record (outcome,
+reason, message) is kept in the `PlanContext` by a termination callback of its container.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import smach_compat as smach
+from gpsr_smach.behaviours import Behaviours
+from gpsr_smach.decomposition import Decomposition, Subtask, Variant
+from gpsr_smach.errors import CompileError
+from gpsr_smach.explain import (
+    display,
+    failure_phrase,
+    failure_sentence,
+    plan_sentence,
+    subtask_phrase,
+)
+from gpsr_smach.plan_context import (
+    TASK_CANCELLED,
+    TASK_FAILED,
+    TASK_SKIPPED,
+    TASK_SUCCEEDED,
+    PlanContext,
+    TaskRun,
+)
+from gpsr_smach.subtasks import BuildEnv, build, canon, finish_transitions, kind_of
+from states.say import SayState
+from states.skill_context import SkillContext
+
+TASK_OUTCOMES = ["succeeded", "failed", "skipped", "preempted"]
+PLAN_OUTCOMES = ["succeeded", "failed", "preempted"]
+PLAN_LABEL = "PLAN"
+
+
+def task_label(task: Any) -> str:
+    """``STEP_<n>_<ACTION_TYPE>``."""
+    return f"STEP_{int(task.step)}_{str(task.action_type).upper()}"
+
+
+@dataclass
+class CompiledPlan:
+    """A compiled plan: its machine, context (records), tasks and explanation."""
+
+    machine: smach.StateMachine
+    context: PlanContext
+    tasks: list[Any]
+    labels: list[str]
+    sentences: list[str]
+    subtasks: dict[str, list[Subtask]]
+
+    @property
+    def explanation(self) -> str:
+        """The robot's plan explanation, in plain sentences."""
+        return plan_sentence(self.sentences)
+
+    def to_text(self) -> str:
+        from gpsr_smach.introspection import to_text
+        return to_text(self.machine, PLAN_LABEL)
+
+    def to_dot(self) -> str:
+        from gpsr_smach.introspection import to_dot
+        return to_dot(self.machine, PLAN_LABEL)
+
+    def outcomes(self) -> list[dict[str, Any]]:
+        return [self.context.runs[int(t.step)].to_dict() for t in self.tasks]
+
+
+class PlanCompiler:
+    """Compiles task lists on one skill context (its world model gives the beliefs)."""
+
+    def __init__(self, ctx: SkillContext, behaviours: Behaviours | None = None,
+                 decomposition: Decomposition | None = None) -> None:
+        self.ctx = ctx
+        self.behaviours = behaviours or Behaviours()
+        self.decomposition = decomposition or Decomposition.load()
+        self._tasks: list[Any] = []
+
+    @property
+    def arena(self) -> Any:
+        return self.ctx.world.arena
+
+    # ------------------------------------------------------------------ variants
+
+    def variant(self, task: Any) -> Variant:
+        """The decomposition variant of a task; `CompileError` when there is none."""
+        params = [str(p) for p in task.params]
+        if task.action_type not in self.decomposition.variants:
+            raise CompileError(f"I do not know how to do '{task.action_type}'")
+        found = self.decomposition.variant_for(task.action_type, params, lambda w: kind_of(self.arena, w))
+        if found is None:
+            raise CompileError(f"I do not know how to do '{task.action_type}' with {params or 'no params'}")
+        return found
+
+    def subtasks_of(self, task: Any, tasks: Sequence[Any]) -> tuple[list[Subtask], dict[str, Any]]:
+        subtasks, requires = self.variant(task).bind([str(p) for p in task.params])
+        later = [t.action_type for t in tasks if int(t.step) > int(task.step)]
+        receives = "handover_object" in later
+        kept = [s for s in subtasks if s.only_if is None or (s.only_if == "receives" and receives)]
+        return kept, requires
+
+    # ------------------------------------------------------------------ compile
+
+    def compile(self, tasks: Iterable[Any]) -> CompiledPlan:
+        """One plan machine for the task list (see the module docstring)."""
+        task_list = list(tasks)
+        if not task_list:
+            raise CompileError("the task list is empty")
+        plan = PlanContext(task_list)
+        self._tasks = task_list
+        decomposed = {task_label(t): self.subtasks_of(t, task_list) for t in task_list}
+        labels = [task_label(t) for t in task_list]
+        if len(set(labels)) != len(labels):
+            raise CompileError("two tasks have the same step")
+        machine = smach.StateMachine(outcomes=PLAN_OUTCOMES)
+        sentences: list[str] = []
+        with machine:
+            for i, task in enumerate(task_list):
+                label = labels[i]
+                subtasks, requires = decomposed[label]
+                run = TaskRun(task, label)
+                plan.runs[int(task.step)] = run
+                container = self._task_machine(task, subtasks, requires, plan, run, task_list)
+                nxt = labels[i + 1] if i + 1 < len(labels) else "FINISH"
+                smach.StateMachine.add(label, container, transitions={
+                    "succeeded": nxt, "skipped": nxt,
+                    "failed": nxt if self.behaviours.go_on else "failed",
+                    "preempted": "preempted"})
+                sentences.extend(self._phrases(task, subtasks))
+
+            @smach.cb_interface(outcomes=["succeeded", "failed"])
+            def finish(_ud: Any) -> str:
+                done = all(r.outcome == TASK_SUCCEEDED for r in plan.runs.values())
+                return "succeeded" if done else "failed"
+            smach.StateMachine.add("FINISH", smach.CBState(finish),
+                                   transitions={"succeeded": "succeeded", "failed": "failed"})
+        return CompiledPlan(machine, plan, task_list, labels, sentences,
+                            {k: v[0] for k, v in decomposed.items()})
+
+    def _task_machine(self, task: Any, subtasks: list[Subtask], requires: dict[str, Any],
+                      plan: PlanContext, run: TaskRun, tasks: Sequence[Any]) -> smach.StateMachine:
+        arena, world, behaviours = self.arena, self.ctx.world, self.behaviours
+        receives = any(t.action_type == "handover_object" and int(t.step) > int(task.step) for t in tasks)
+        env = BuildEnv(self.ctx, behaviours, plan, run, receives_later=receives)
+        built = [build(env, s) for s in subtasks]
+        labels = _unique([label for label, _ in built])
+        for (_, state), label, sub in zip(built, labels, subtasks, strict=True):
+            run.phrases[label] = failure_phrase(arena, sub, self._where(task, sub))
+            if hasattr(state, "label"):
+                state.label = label
+            if isinstance(state, smach.StateMachine):
+                for inner in state.get_children():
+                    run.aliases[str(inner)] = label
+        sm = smach.StateMachine(outcomes=TASK_OUTCOMES)
+        announce = behaviours.announce_failures
+        failed_to = "ANNOUNCE_FAILURE" if announce else "failed"
+
+        @smach.cb_interface(outcomes=["ok", "unmet"])
+        def check(_ud: Any) -> str:
+            run.reset()
+            if not behaviours.preconditions:
+                return "ok"
+            held = canon(arena, requires.get("holding")) if requires.get("holding") else None
+            if held and held not in world.robot.holding:
+                run.fail("CHECK_PRECONDITIONS", "NOT_HOLDING",
+                         f"I cannot {_task_verb(task, arena)} because I do not have the {display(arena, held)}")
+                return "unmet"
+            if requires.get("person_found") and not plan.person_found:
+                run.fail("CHECK_PRECONDITIONS", "NOT_FOUND",
+                         f"I cannot {_task_verb(task, arena)} because I did not find the person")
+                return "unmet"
+            return "ok"
+
+        def failure_text() -> str:
+            failure = run.failure
+            if failure is None:
+                return "I could not do it. I will go on with the next task."
+            what = run.phrases.get(failure.label, "do it")
+            return failure_sentence(what, failure.reason)
+
+        def skip_text() -> str:
+            failure = run.failure
+            return (failure.message if failure else "I cannot do this task") + ". I will skip it."
+
+        first = labels[0] if labels else "succeeded"
+        with sm:
+            smach.StateMachine.add("CHECK_PRECONDITIONS", smach.CBState(check),
+                                   transitions={"ok": first, "unmet": "ANNOUNCE_SKIP" if announce else "skipped"})
+            for i, (label, (_, state)) in enumerate(zip(labels, built, strict=True)):
+                nxt = labels[i + 1] if i + 1 < len(labels) else "succeeded"
+                smach.StateMachine.add(label, state, transitions=finish_transitions(state, nxt, failed_to))
+            if announce:
+                fail_say = SayState(self.ctx, failure_text, label="ANNOUNCE_FAILURE")
+                smach.StateMachine.add("ANNOUNCE_FAILURE", fail_say,
+                                       transitions=finish_transitions(fail_say, "failed", "failed"))
+                skip_say = SayState(self.ctx, skip_text, label="ANNOUNCE_SKIP")
+                smach.StateMachine.add("ANNOUNCE_SKIP", skip_say,
+                                       transitions=finish_transitions(skip_say, "skipped", "skipped"))
+        sm.register_termination_cb(_record_outcome, [run])
+        return sm
+
+    def _where(self, task: Any, sub: Subtask) -> str | None:
+        """The place a find is about, for "I could not find the soup in the office"."""
+        if sub.name != "find-object":
+            return None
+        if sub.arg(1):
+            return sub.arg(1)
+        params = [str(p) for p in task.params]
+        return params[1] if len(params) > 1 else None
+
+    def _phrases(self, task: Any, subtasks: list[Subtask]) -> list[str]:
+        out: list[str] = []
+        params = [str(p) for p in task.params]
+        for sub in subtasks:
+            if sub.name == "ask_for" and self.ctx.world.location_of(canon(self.arena, sub.arg(0))) is not None:
+                continue
+            if sub.name == "go_to" and len(params) > 1:
+                continue  # the task before already went to the place the command named
+            phrase = subtask_phrase(self.arena, sub)
+            if sub.name == "drop manipulator" and sub.arg(1) == "person":
+                named = self._person_named_before(task)
+                if named:
+                    phrase = f"hand it to {named}"
+            if phrase and (not out or out[-1] != phrase):
+                out.append(phrase)
+        return out
+
+    def _person_named_before(self, task: Any) -> str | None:
+        named = None
+        for other in self._tasks:
+            if int(other.step) >= int(task.step):
+                break
+            params = [str(p) for p in other.params]
+            if other.action_type == "find_person_in_room" and len(params) == 2:
+                named = display(self.arena, params[0])
+        return named
+
+
+def _record_outcome(_ud: Any, _terminal: Any, outcome: Any, run: TaskRun) -> None:
+    """Termination callback of a task container: keep its outcome, reason and message."""
+    mapping = {"succeeded": TASK_SUCCEEDED, "failed": TASK_FAILED, "skipped": TASK_SKIPPED,
+               "preempted": TASK_CANCELLED}
+    run.outcome = mapping.get(str(outcome), TASK_FAILED)
+    failure = run.failure
+    if run.outcome == TASK_SUCCEEDED:
+        run.reason, run.message = "", "done"
+    elif run.outcome == TASK_CANCELLED:
+        run.reason, run.message = "CANCELLED", "the command was cancelled"
+    elif failure is not None:
+        run.reason = failure.reason
+        what = run.phrases.get(failure.label)
+        run.message = failure.message if run.outcome == TASK_SKIPPED or not what else \
+            f"I could not {what}: {failure.message}" if failure.message else f"I could not {what}"
+    else:
+        run.reason, run.message = "INTERNAL", "the task failed"
+
+
+def _task_verb(task: Any, arena: Any) -> str:
+    params = [str(p) for p in task.params]
+    obj = display(arena, params[0]) if params else "it"
+    verbs = {"handover_object": f"hand over the {obj}", "deliver_in_position": f"deliver the {obj}",
+             "put_object_in_location": f"put the {display(arena, params[1]) if len(params) > 1 else 'object'} "
+                                       f"on the {obj}"}
+    return verbs.get(task.action_type, "do this")
+
+
+def _unique(labels: list[str]) -> list[str]:
+    seen: dict[str, int] = {}
+    out = []
+    for label in labels:
+        n = seen.get(label, 0) + 1
+        seen[label] = n
+        out.append(label if n == 1 else f"{label}_{n}")
+    return out

@@ -1,0 +1,145 @@
+"""Plain sentences about a plan: what the robot will do, and why a task failed.
+
+``plan_sentence`` joins the subtask phrases of every task into the robot's plan
+explanation ("First I will go to the kitchen table, then look for the coke there, ...");
+``failure_sentence`` words a failed task ("I could not find the soup in the office").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
+from world_model.arena import Arena
+
+INSTRUCTIONS = {
+    "a_question": "answer a question", "your_name": "tell my name", "the_name_of_your_team": "tell my team's name",
+    "your_teams_name": "tell my team's name", "the_time": "tell the time", "what_time_is_it": "tell the time",
+    "the_date": "tell the date", "what_day_is_today": "tell what day it is",
+    "what_day_is_tomorrow": "tell what day tomorrow is", "the_day_of_the_month": "tell the day of the month",
+    "the_day_of_the_week": "tell the day of the week", "something_about_yourself": "tell something about myself",
+    "your_teams_country": "tell my team's country", "your_teams_affiliation": "tell my team's affiliation",
+    "a_joke": "tell a joke",
+}
+
+BECAUSE = {
+    "BLOCKED": "because the way is blocked",
+    "UNREACHABLE": "because I found no way there",
+    "OUT_OF_REACH": "because it was out of my reach",
+    "SLIPPED": "because it slipped out of my gripper",
+    "NO_SPEECH": "because I heard nothing",
+    "TIMEOUT": "because it took too long",
+    "NOT_HOLDING": "because I am not holding it",
+    "INTERNAL": "because one of my skills is not working",
+    "BUSY": "because one of my skills is busy",
+    "INVALID_GOAL": "because I did not know how",
+}
+
+
+def display(arena: Arena, word: str | None) -> str:
+    if not word:
+        return ""
+    canon = arena.resolve(word) or word
+    if arena.kind_of(canon) == "person":
+        return arena.display(canon).title()
+    return arena.display(canon)
+
+
+def _the(arena: Arena, word: str | None) -> str:
+    """ "the kitchen table", "anna", "you" (the operator), "a person"."""
+    if not word:
+        return "it"
+    if word in ("operator", "me"):
+        return "you"
+    if word in PERSON_WORDS:
+        return "the person calling me" if word == "man_call" else "the person"
+    if word == COMMAND_POSITION:
+        return "where you gave me the command"
+    canon = arena.resolve(word)
+    if canon is not None and arena.kind_of(canon) == "person":
+        return arena.display(canon).title()
+    return f"the {display(arena, word)}"
+
+
+def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) -> str | None:
+    """What the robot will do for one subtask, in the infinitive ("look for the coke there");
+    None for steps not worth saying (aligning, moving the arm)."""
+    name, a1, a2 = sub.name, sub.arg(0), sub.arg(1)
+    if name in ("go_to_place", "go_to_placement"):
+        if a1 == COMMAND_POSITION:
+            return "go back to where you gave me the command"
+        return f"go to {_the(arena, a1)}"
+    if name == "go_to":
+        return f"go to where {_the(arena, a1)} is"
+    if name == "go_to_person":
+        return "go to them" if a1 in PERSON_WORDS or not a1 else f"go to {_the(arena, a1)}"
+    if name == "find-object":
+        if a1 in PERSON_WORDS:
+            where = f" in {_the(arena, a2)}" if a2 else ""
+            return f"look for {'the person calling me' if a1 == 'man_call' else 'a person'}{where}"
+        if a1 and arena.kind_of(a1) == "person":
+            return f"look for {_the(arena, a1)}" + (f" in {_the(arena, a2)}" if a2 else "")
+        return f"look for {_the(arena, a1)} there"
+    if name == "find-object-man":
+        who = "the person calling me" if a1 == "man_call" else (
+            _the(arena, a1) if a1 not in PERSON_WORDS else "a person")
+        to = f" to {_the(arena, a2)}" if a2 else ""
+        return f"find {who} and follow them{to}"
+    if name == "ask_for":
+        return f"ask you where {_the(arena, a1)} is"
+    if name == "grab manipulator":
+        return f"pick up {_the(arena, a1)}"
+    if name == "drop manipulator":
+        if a2 in ("operator", "me"):
+            return "give it to you"
+        if a2 in PERSON_WORDS:
+            return "hand it over"
+        if a2 and arena.kind_of(a2) == "person":
+            return f"hand it to {_the(arena, a2)}"
+        return f"put it on {_the(arena, a2)}"
+    if name == "user_instruction":
+        return INSTRUCTIONS.get(a1 or "", f"say {display(arena, a1)}" if a1 else "say that I am ready")
+    return None
+
+
+def plan_sentence(phrases: Sequence[str]) -> str:
+    """ "First I will A, then B, ... and finally Z." """
+    said = [p for p in phrases if p]
+    if not said:
+        return "I have nothing to do."
+    if len(said) == 1:
+        return f"I will {said[0]}."
+    if len(said) == 2:
+        return f"First I will {said[0]}, and then {said[1]}."
+    return f"First I will {said[0]}, then " + ", then ".join(said[1:-1]) + f", and finally {said[-1]}."
+
+
+def failure_phrase(arena: Arena, sub: Subtask, where: str | None = None) -> str:
+    """What the robot could not do, for "I could not ..." ("find the soup in the office")."""
+    name, a1, a2 = sub.name, sub.arg(0), sub.arg(1)
+    at = f" in {_the(arena, where)}" if where else ""
+    if name in ("go_to_place", "go_to_placement", "go_to"):
+        return f"get to {_the(arena, a1)}" if name != "go_to" else f"get to {_the(arena, a1)}"
+    if name == "go_to_person":
+        return "get to the person"
+    if name == "find-object":
+        return f"find {'anybody' if a1 in PERSON_WORDS else _the(arena, a1)}{at}"
+    if name == "find-object-man":
+        return "find the person to follow" if not a2 else f"follow the person to {_the(arena, a2)}"
+    if name == "ask_for":
+        return f"learn where {_the(arena, a1)} is"
+    if name == "attend":
+        return f"get close to {_the(arena, a1)}"
+    if name in ("move manipulator", "grab manipulator"):
+        return f"take {_the(arena, a1)}" if a1 not in ("person", "operator", "place") else "reach out my arm"
+    if name == "drop manipulator":
+        return f"hand over {_the(arena, a1)}" if a2 in PERSON_WORDS or (
+            a2 and arena.kind_of(a2) == "person") else f"put {_the(arena, a1)} on {_the(arena, a2)}"
+    if name == "user_instruction":
+        return INSTRUCTIONS.get(a1 or "", "do what you asked")
+    return "do it"
+
+
+def failure_sentence(what: str, reason: str) -> str:
+    because = BECAUSE.get(reason, "")
+    return f"I could not {what}{' ' + because if because else ''}. I will go on with the next task."

@@ -1,0 +1,96 @@
+"""What one run of a plan shares between its states: per-task records and failures, the
+person the robot is dealing with, what it heard.
+
+Leaf states report through callbacks (`TaskRun.note`), the compiler's announcement states
+read the failure back, and the executor turns the records into the command summary.
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass, field
+from typing import Any
+
+from states.action_state import PREEMPTED, SUCCEEDED, ActionRecord
+
+# Task outcomes (the command summary's words).
+TASK_SUCCEEDED = "succeeded"
+TASK_FAILED = "failed"
+TASK_SKIPPED = "skipped"
+TASK_CANCELLED = "cancelled"
+
+
+@dataclass
+class Failure:
+    """Why a subtask failed: the state's label, a reason code and the skill's message."""
+
+    label: str
+    reason: str
+    message: str
+    outcome: str = "aborted"
+
+
+@dataclass
+class TaskRun:
+    """One task's run: its label, the phrase of each subtask state, its failure and outcome."""
+
+    task: Any
+    label: str
+    phrases: dict[str, str] = field(default_factory=dict)
+    aliases: dict[str, str] = field(default_factory=dict)  # inner state label -> subtask label
+    failure: Failure | None = None
+    outcome: str = ""
+    reason: str = ""
+    message: str = ""
+    records: list[ActionRecord] = field(default_factory=list)
+
+    @property
+    def step(self) -> int:
+        return int(self.task.step)
+
+    @property
+    def action_type(self) -> str:
+        return str(self.task.action_type)
+
+    def note(self, record: ActionRecord) -> None:
+        """A leaf state's callback: keep its record, and the failure if it failed."""
+        self.records.append(record)
+        if record.outcome not in (SUCCEEDED, PREEMPTED):
+            label = self.aliases.get(record.label, record.label)
+            self.failure = Failure(label, record.reason, record.message, record.outcome)
+
+    def fail(self, label: str, reason: str, message: str) -> None:
+        self.failure = Failure(self.aliases.get(label, label), reason, message)
+
+    def reset(self) -> None:
+        self.failure, self.outcome, self.reason, self.message = None, "", "", ""
+        self.records.clear()
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"step": self.step, "action_type": self.action_type, "outcome": self.outcome or TASK_CANCELLED,
+                "reason": self.reason, "message": self.message}
+
+
+class PlanContext:
+    """The shared state of one plan run (thread-safe for the few fields that need it)."""
+
+    def __init__(self, tasks: list[Any]) -> None:
+        self.tasks = list(tasks)
+        self.runs: dict[int, TaskRun] = {}
+        self._lock = threading.Lock()
+        self.person: str | None = None       # the person found last (a name or a track id)
+        self.person_found = False
+        self.heard = ""
+        self.answer = ""
+
+    def run_of(self, step: int) -> TaskRun:
+        return self.runs[step]
+
+    def found_person(self, who: str) -> None:
+        with self._lock:
+            self.person, self.person_found = who, True
+
+    def reset(self) -> None:
+        self.person, self.person_found, self.heard, self.answer = None, False, "", ""
+        for run in self.runs.values():
+            run.reset()

@@ -1,0 +1,137 @@
+"""Perception retries from other viewpoints, and the search of a room for an object.
+
+A retry hook (`states.action_state.RetryHook`) runs before attempt 2, 3, ... of a
+perception skill and moves the robot's view: for an object on a piece of furniture, turn
+the head, step sideways, go to the other side of the furniture; for a person in a room,
+turn around, step sideways one way, then the other. When the object is only believed to be
+in a room, the retries first visit the room's other placements. The viewpoint states run
+inside the perception state (`ActionState.run_helper`), so a preempt reaches them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from states.action_state import ActionRecord, ActionState
+from states.look import LookState
+from states.navigate import NavigateState, NavTarget
+from states.skill_context import SkillContext
+from world_model.arena import Arena, Pose2D
+
+LATERAL_STEP = 0.4     # metres sideways, for objects
+PERSON_STEP = 0.8      # metres sideways, for people
+HEAD_TURN = 0.35       # radians
+
+
+@dataclass
+class ObjectSearch:
+    """Where an object is searched: the placements to try, in order, and the one now."""
+
+    candidates: list[str] = field(default_factory=list)
+    index: int = 0
+
+    @property
+    def current(self) -> str | None:
+        return self.candidates[self.index] if self.index < len(self.candidates) else None
+
+    def advance(self) -> str | None:
+        if self.index + 1 < len(self.candidates):
+            self.index += 1
+            return self.current
+        return None
+
+
+def placements_to_search(arena: Arena, zone: str | None, obj: str | None) -> list[str]:
+    """The placements where an object believed at ``zone`` may be: the zone itself when it
+    is a placement; a room's placements, its category's usual place first."""
+    if not zone:
+        return []
+    if zone in arena.locations:
+        return [zone]
+    if zone not in arena.rooms:
+        return []
+    here = [name for name, loc in arena.locations.items() if loc.room == zone and loc.is_placement]
+    spec = arena.objects.get(obj or "")
+    usual = arena.categories[spec.category].default_location if spec and spec.category in arena.categories else None
+    if usual in here:
+        here.remove(usual)
+        here.insert(0, usual)
+    return here or [zone]
+
+
+def _offset(pose: Pose2D, sideways: float) -> Pose2D:
+    side = pose.yaw + math.pi / 2
+    return Pose2D(pose.x + sideways * math.cos(side), pose.y + sideways * math.sin(side), pose.yaw)
+
+
+class ObjectViewpoints:
+    """Retry hook of an object search: next placement of the room first, then head turn,
+    lateral step, the other side of the furniture, the other lateral step."""
+
+    def __init__(self, ctx: SkillContext, search: ObjectSearch, use_viewpoints: bool,
+                 attend: Callable[[str], ActionState] | None = None) -> None:
+        self.ctx, self.search, self.use_viewpoints = ctx, search, use_viewpoints
+        self.owner: ActionState | None = None
+        self.attend = attend
+        self._changes = 0
+
+    def __call__(self, attempt: int, record: ActionRecord) -> bool:
+        owner = self.owner
+        if owner is None:
+            return True
+        nxt = self.search.advance()
+        if nxt is not None:  # a room search: go to the next placement
+            owner.run_helper(NavigateState(self.ctx, NavTarget(place=nxt), label="NEXT_PLACEMENT"))
+            if self.attend is not None:
+                owner.run_helper(self.attend(nxt))
+            return True
+        if not self.use_viewpoints:
+            return True
+        place = self.search.current
+        arena = self.ctx.world.arena
+        loc = arena.locations.get(place or "")
+        change = self._changes % 4
+        self._changes += 1
+        if loc is None or change == 0:
+            owner.run_helper(LookState(self.ctx, pan=HEAD_TURN if self._changes % 2 else -HEAD_TURN,
+                                       tilt=0.5, label="TURN_HEAD"))
+            return True
+        stand = loc.stand_pose
+        if change == 1:
+            target = _offset(stand, LATERAL_STEP)
+        elif change == 2:
+            cx, cy = loc.center
+            target = Pose2D(2 * cx - stand.x, 2 * cy - stand.y, stand.yaw + math.pi)
+        else:
+            target = _offset(stand, -LATERAL_STEP)
+        owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
+        return True
+
+
+class PersonViewpoints:
+    """Retry hook of a people search: turn around, step sideways one way, then the other."""
+
+    def __init__(self, ctx: SkillContext, use_viewpoints: bool) -> None:
+        self.ctx, self.use_viewpoints = ctx, use_viewpoints
+        self.owner: ActionState | None = None
+        self._changes = 0
+
+    def __call__(self, attempt: int, record: ActionRecord) -> bool:
+        owner = self.owner
+        if owner is None or not self.use_viewpoints:
+            return True
+        pose = self.ctx.world.robot.pose
+        if pose is None:
+            return True
+        change = self._changes % 3
+        self._changes += 1
+        if change == 0:
+            target = Pose2D(pose.x, pose.y, pose.yaw + math.pi)
+        elif change == 1:
+            target = _offset(pose, PERSON_STEP)
+        else:
+            target = _offset(pose, -2 * PERSON_STEP)
+        owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
+        return True

@@ -1,0 +1,480 @@
+"""Subtask builders: one thesis subtask (go_to_place, find-object, grab manipulator, ...) ->
+one SMACH state (a skill leaf, or a small machine of them).
+
+Everything the robot needs to know at run time (where an object is, where the person it
+found stands, where the command was given) is read from the world model when the state
+runs, never fixed at compile time and never taken from the simulator.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import smach_compat as smach
+from gpsr_smach.behaviours import Behaviours
+from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
+from gpsr_smach.errors import CompileError
+from gpsr_smach.plan_context import PlanContext, TaskRun
+from gpsr_smach.recovery import (
+    ObjectSearch,
+    ObjectViewpoints,
+    PersonViewpoints,
+    placements_to_search,
+)
+from states.action_state import FAILURES, PREEMPTED, SUCCEEDED, ActionState
+from states.attend import AttendState
+from states.errors import GoalUnavailable
+from states.find_objects import FindObjectsState
+from states.find_people import FindPeopleState
+from states.follow_person import FollowPersonState
+from states.grasp import GraspState
+from states.listen import ListenState
+from states.move_arm import MoveArmState
+from states.navigate import NavigateState, NavTarget
+from states.release import ReleaseState
+from states.say import SayState
+from states.skill_context import SkillContext
+from world_model.arena import Arena
+from world_model.beliefs import OBJECT, STATUS_HELD
+from world_model.world import WorldModelError
+
+#: Outcomes of the composite subtasks (small machines and checks).
+SUB_OUTCOMES = ["succeeded", "failed", "preempted"]
+ARRIVED = 0.35  # metres: the robot counts as already at a pose
+
+
+@dataclass
+class BuildEnv:
+    """What a builder needs: the skills, the beliefs, the switches and the task's records."""
+
+    ctx: SkillContext
+    behaviours: Behaviours
+    plan: PlanContext
+    run: TaskRun
+    receives_later: bool = False
+    search: ObjectSearch = field(default_factory=ObjectSearch)
+
+    @property
+    def arena(self) -> Arena:
+        return self.ctx.world.arena
+
+    @property
+    def budget(self) -> int:
+        return self.behaviours.budget
+
+
+def kind_of(arena: Arena, word: str) -> str:
+    """The kind of a param word: person, object, place, current_loc or other."""
+    if word == COMMAND_POSITION:
+        return "current_loc"
+    if word in PERSON_WORDS:
+        return "person"
+    kind = arena.kind_of(word)
+    if kind == "person":
+        return "person"
+    if kind in ("object", "category"):
+        return "object"
+    if kind in ("room", "placement", "beacon", "door"):
+        return "place"
+    return "other"
+
+
+def canon(arena: Arena, word: str | None) -> str:
+    if not word:
+        return ""
+    return arena.resolve(word) or word
+
+
+def is_arena_person(arena: Arena, word: str | None) -> bool:
+    return bool(word) and arena.kind_of(word or "") == "person"
+
+
+def finish_transitions(state: smach.State, next_label: str, failed: str) -> dict[str, str]:
+    """succeeded -> next, preempted -> preempted, every other outcome -> ``failed``."""
+    out: dict[str, str] = {}
+    for outcome in state.get_registered_outcomes():
+        if outcome == SUCCEEDED:
+            out[outcome] = next_label
+        elif outcome == PREEMPTED:
+            out[outcome] = PREEMPTED
+        else:
+            out[outcome] = failed
+    return out
+
+
+# ---------------------------------------------------------------------------- navigation
+
+
+def already_there(env: BuildEnv) -> Callable[[NavTarget], bool] | None:
+    if not env.behaviours.skip_navigation:
+        return None
+    world, arena = env.ctx.world, env.arena
+
+    def check(target: NavTarget) -> bool:
+        robot = world.robot
+        if robot.pose is None:
+            return False
+        if target.place:
+            place = canon(arena, target.place)
+            if place in arena.rooms:
+                return robot.room == place
+            if place in arena.locations:
+                return robot.pose.distance_to(arena.locations[place].stand_pose) < ARRIVED
+            return False
+        return target.pose is not None and robot.pose.distance_to(target.pose) < ARRIVED
+    return check
+
+
+def _navigate(env: BuildEnv, label: str, target: Any) -> ActionState:
+    return NavigateState(env.ctx, target, already_there=already_there(env), attempts=env.budget,
+                         on_record=env.run.note, label=label)
+
+
+def build_go_to_place(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    place = sub.arg(0)
+    world = env.ctx.world
+
+    def target() -> NavTarget:
+        if place == COMMAND_POSITION:
+            pose = world.robot.command_pose
+            if pose is None:
+                raise GoalUnavailable("NOT_FOUND", "I do not remember where the command was given")
+            return NavTarget(pose=pose, use_yaw=True, description="the command position")
+        if not place:
+            raise GoalUnavailable("INVALID_GOAL", "the task names no place")
+        return NavTarget(place=canon(env.arena, place))
+    return _navigate(env, label, target)
+
+
+def build_go_to(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """Go to where the object is believed to be (a placement; in a room: its likeliest one)."""
+    obj = canon(env.arena, sub.arg(0))
+    world, search = env.ctx.world, env.search
+
+    def target() -> NavTarget:
+        zone = world.location_of(obj)
+        if zone is None:
+            item = world.item(obj)
+            if item is not None and item.status == STATUS_HELD:
+                raise GoalUnavailable("INVALID_GOAL", f"I already hold the {env.arena.display(obj)}")
+            raise GoalUnavailable("NOT_FOUND", f"I do not know where the {env.arena.display(obj)} is")
+        candidates = placements_to_search(env.arena, zone, obj)
+        if search.candidates != candidates:
+            search.candidates, search.index = candidates, 0
+        return NavTarget(place=search.current or zone)
+    return _navigate(env, label, target)
+
+
+def _person_arg(env: BuildEnv, word: str | None) -> Callable[[], str]:
+    """The person a skill deals with: a named arena person, else the one found last (by name
+    when recognised, "" = whoever is in front when not)."""
+    def who() -> str:
+        if is_arena_person(env.arena, word):
+            return canon(env.arena, word)
+        person = env.plan.person
+        return person if is_arena_person(env.arena, person) else ""
+    return who
+
+
+def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    world = env.ctx.world
+
+    def target() -> NavTarget:
+        who = env.plan.person if not is_arena_person(env.arena, sub.arg(0)) else canon(env.arena, sub.arg(0))
+        pose = world.stand_pose_of(who) if who else None
+        if pose is None:
+            raise GoalUnavailable("NOT_FOUND", "I do not know where the person is")
+        return NavTarget(pose=pose, use_yaw=True, description=who or "the person")
+    return _navigate(env, label, target)
+
+
+# ---------------------------------------------------------------------------- perception
+
+
+def _find_person(env: BuildEnv, who: str | None, room: str | None, label: str) -> ActionState:
+    hook = PersonViewpoints(env.ctx, env.behaviours.viewpoints)
+    world = env.ctx.world
+    name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
+    gesture = "waving" if who == "man_call" else ""
+
+    def where() -> str:
+        r = canon(env.arena, room) if room else ""
+        if r in env.arena.rooms:
+            return r
+        return str(world.robot.room or env.arena.room_of(r) or "")
+    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=where, on_found=env.plan.found_person,
+                            attempts=env.budget, retry_hook=hook, on_record=env.run.note, label=label)
+    hook.owner = state
+    return state
+
+
+def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    what, where = sub.arg(0), sub.arg(1)
+    if what in PERSON_WORDS or is_arena_person(env.arena, what):
+        return _find_person(env, what, where, label)
+    obj = canon(env.arena, what)
+    world, search = env.ctx.world, env.search
+
+    def location() -> str:
+        if search.current:
+            return search.current
+        zone = world.location_of(obj)
+        if zone:
+            search.candidates, search.index = placements_to_search(env.arena, zone, obj), 0
+        return search.current or zone or ""
+
+    hook = ObjectViewpoints(env.ctx, search, env.behaviours.viewpoints,
+                            attend=lambda place: AttendState(env.ctx, place, label="ATTEND"))
+    state = FindObjectsState(env.ctx, names=[obj], location=location, attempts=max(env.budget, 1),
+                             retry_hook=hook, on_record=env.run.note, label=label)
+    hook.owner = state
+    return state
+
+
+def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    word = canon(env.arena, sub.arg(0))
+    world, search = env.ctx.world, env.search
+
+    def location() -> str:
+        if word in env.arena.locations:
+            return word
+        if search.current in env.arena.locations:
+            return search.current or ""
+        zone = world.location_of(word)
+        if zone in env.arena.locations:
+            return zone or ""
+        raise GoalUnavailable("NOT_FOUND", f"I do not know on which furniture the {env.arena.display(word)} is")
+    return AttendState(env.ctx, location, attempts=env.budget, on_record=env.run.note, label=label)
+
+
+# ---------------------------------------------------------------------------- the arm
+
+
+def build_move_manipulator(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    what, where = sub.arg(0), sub.arg(1)
+    common: dict[str, Any] = {"attempts": env.budget, "on_record": env.run.note, "label": label}
+    if what == "place":
+        return MoveArmState(env.ctx, "place", location=canon(env.arena, where), **common)
+    if what in ("operator", "me"):
+        return MoveArmState(env.ctx, "handover", person="operator", **common)
+    if what in PERSON_WORDS or is_arena_person(env.arena, what):
+        return MoveArmState(env.ctx, "handover", person=_person_arg(env, what), **common)
+    return MoveArmState(env.ctx, "reach", object_name=canon(env.arena, what), **common)
+
+
+def build_grab(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    return GraspState(env.ctx, canon(env.arena, sub.arg(0)), attempts=env.budget, on_record=env.run.note,
+                      label=label)
+
+
+def build_drop(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    obj, to = canon(env.arena, sub.arg(0)), sub.arg(1)
+    common: dict[str, Any] = {"attempts": env.budget, "on_record": env.run.note, "label": label}
+    if to in ("operator", "me"):
+        return ReleaseState(env.ctx, obj, person="operator", **common)
+    if to in PERSON_WORDS or is_arena_person(env.arena, to):
+        return ReleaseState(env.ctx, obj, person=lambda: _person_arg(env, to)() or "", **common)
+    return ReleaseState(env.ctx, obj, location=canon(env.arena, to), **common)
+
+
+# ---------------------------------------------------------------------------- people
+
+
+def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """find-object-man: find the person (anyone, a named one, or the one calling) in the room
+    the robot is in, then follow them (to the place, if given)."""
+    who, to = sub.arg(0), sub.arg(1)
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    find = _find_person(env, who, None, "FIND_PERSON")
+    room = canon(env.arena, to) if to else ""
+    if room and room not in env.arena.rooms:
+        room = env.arena.room_of(room) or ""
+    follow = FollowPersonState(env.ctx, person=lambda: env.plan.person or "", until_room=room, attempts=1,
+                               on_record=env.run.note, label="FOLLOW_PERSON")
+    with sm:
+        smach.StateMachine.add("FIND_PERSON", find, transitions=finish_transitions(find, "FOLLOW_PERSON", "failed"))
+        smach.StateMachine.add("FOLLOW_PERSON", follow, transitions=finish_transitions(follow, "succeeded", "failed"))
+    return sm
+
+
+def _heard_place(arena: Arena, text: str) -> str | None:
+    """The place named in an answer ("it is on the desk" -> desk), placements first."""
+    words = re.findall(r"[a-z0-9']+", text.lower())
+    found: list[tuple[int, int, str]] = []
+    for n in (3, 2, 1):
+        for i in range(len(words) - n + 1):
+            canon_ = arena.resolve(" ".join(words[i:i + n]))
+            kind = arena.kind_of(canon_) if canon_ else None
+            if canon_ and kind in ("placement", "beacon", "room"):
+                found.append((0 if kind != "room" else 1, i, canon_))
+    return min(found)[2] if found else None
+
+
+def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """ask_for: when the beliefs do not say where the object is, ask (say), listen, and
+    record the answer as told by the operator."""
+    obj = canon(env.arena, sub.arg(0))
+    name = env.arena.display(obj)
+    world, run, plan = env.ctx.world, env.run, env.plan
+
+    @smach.cb_interface(outcomes=["known", "unknown", "failed"])
+    def check(_ud: Any) -> str:
+        if world.location_of(obj) is not None:
+            return "known"
+        item = world.item(obj)
+        if item is not None and item.status == STATUS_HELD:
+            return "known"
+        if not env.behaviours.ask_for:
+            run.fail(label, "NOT_FOUND", f"I do not know where the {name} is")
+            return "failed"
+        return "unknown"
+
+    def heard(text: str, _speaker: str) -> None:
+        plan.heard = text
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"])
+    def understand(_ud: Any) -> str:
+        place = _heard_place(env.arena, plan.heard)
+        if place is None:
+            run.fail(label, "NOT_FOUND", f"I did not understand where the {name} is")
+            return "failed"
+        try:
+            world.told_by_operator(obj, place, env.ctx.belief_time())
+        except WorldModelError as exc:
+            run.fail(label, "NOT_FOUND", str(exc))
+            return "failed"
+        return "succeeded"
+
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    ask = SayState(env.ctx, f"Where is the {name}?", on_record=run.note, label="ASK")
+    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN")
+    with sm:
+        smach.StateMachine.add("CHECK_KNOWN", smach.CBState(check),
+                               transitions={"known": "succeeded", "unknown": "ASK", "failed": "failed"})
+        smach.StateMachine.add("ASK", ask, transitions=finish_transitions(ask, "LISTEN", "failed"))
+        smach.StateMachine.add("LISTEN", listen, transitions=finish_transitions(listen, "UNDERSTAND", "failed"))
+        smach.StateMachine.add("UNDERSTAND", smach.CBState(understand),
+                               transitions={"succeeded": "succeeded", "failed": "failed"})
+    return sm
+
+
+def instruction_reply(arena: Arena, instruction: str, now: _dt.datetime | None = None) -> str:
+    """What the robot says for a wait_for_user_instruction that is not a question."""
+    now = now or _dt.datetime.now()
+    facts = arena.robot_facts
+    name, team = facts.get("name", "a robot"), facts.get("team", "my team")
+    replies = {
+        "your_name": f"My name is {name}.",
+        "the_name_of_your_team": f"My team is {team}.", "your_teams_name": f"My team is {team}.",
+        "your_teams_country": f"My team is from {facts.get('country', 'far away')}.",
+        "your_teams_affiliation": f"My team belongs to the {facts.get('lab', 'university')}.",
+        "the_time": f"It is {now:%H:%M}.", "what_time_is_it": f"It is {now:%H:%M}.",
+        "the_date": f"Today is {now:%B} {now.day}, {now.year}.",
+        "what_day_is_today": f"Today is {now:%A}.",
+        "the_day_of_the_week": f"Today is {now:%A}.",
+        "what_day_is_tomorrow": f"Tomorrow is {(now + _dt.timedelta(days=1)):%A}.",
+        "the_day_of_the_month": f"Today is the {now.day} of {now:%B}.",
+        "something_about_yourself": f"I am {name}, a service robot of team {team}.",
+        "a_joke": "Why did the robot go on holiday? It needed to recharge its batteries.",
+    }
+    return replies.get(instruction, "I am ready.")
+
+
+def answer_question(arena: Arena, text: str) -> str | None:
+    """The arena's answer to the question most like ``text`` (word overlap), or None."""
+    words = set(re.findall(r"[a-z0-9]+", text.lower()))
+    best: tuple[float, str] | None = None
+    for q in arena.questions:
+        qwords = set(re.findall(r"[a-z0-9]+", q.text.lower()))
+        if not qwords:
+            continue
+        score = len(words & qwords) / len(qwords)
+        if best is None or score > best[0]:
+            best = (score, str(q.answer))
+    return best[1] if best is not None and best[0] >= 0.5 else None
+
+
+def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    instruction = sub.arg(0) or ""
+    run, plan = env.run, env.plan
+    if instruction != "a_question":
+        return SayState(env.ctx, lambda: instruction_reply(env.arena, instruction), on_record=run.note,
+                        label=label)
+
+    def heard(text: str, _speaker: str) -> None:
+        plan.heard = text
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"])
+    def think(_ud: Any) -> str:
+        answer = answer_question(env.arena, plan.heard)
+        plan.answer = answer or "I am sorry, I do not know the answer to that question."
+        return "succeeded"
+
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    ready = SayState(env.ctx, "I am ready for your question.", on_record=run.note, label="SAY_READY")
+    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN")
+    reply = SayState(env.ctx, lambda: plan.answer, on_record=run.note, label="ANSWER")
+    with sm:
+        smach.StateMachine.add("SAY_READY", ready, transitions=finish_transitions(ready, "LISTEN", "failed"))
+        smach.StateMachine.add("LISTEN", listen, transitions=finish_transitions(listen, "THINK", "failed"))
+        smach.StateMachine.add("THINK", smach.CBState(think), transitions={"succeeded": "ANSWER",
+                                                                           "failed": "failed"})
+        smach.StateMachine.add("ANSWER", reply, transitions=finish_transitions(reply, "succeeded", "failed"))
+    return sm
+
+
+def build_update_belief(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """The command said where the object is: the robot believes it (told, not seen)."""
+    obj, place = canon(env.arena, sub.arg(0)), canon(env.arena, sub.arg(1))
+    world = env.ctx.world
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"])
+    def update(_ud: Any) -> str:
+        item = world.item(obj)
+        if item is None or item.type != OBJECT or item.status == STATUS_HELD:
+            return "succeeded"
+        if world.location_of(obj) == place:
+            return "succeeded"
+        try:
+            world.told_by_operator(obj, place, env.ctx.belief_time(), by="command")
+        except WorldModelError:
+            pass
+        return "succeeded"
+    return smach.CBState(update)
+
+
+#: Thesis subtask name -> (state label, builder).
+Builder = Callable[[BuildEnv, Subtask, str], smach.State]
+BUILDERS: dict[str, tuple[str, Builder]] = {
+    "go_to_place": ("GO_TO_PLACE", build_go_to_place),
+    "go_to_placement": ("GO_TO_PLACEMENT", build_go_to_place),
+    "go_to": ("GO_TO", build_go_to),
+    "go_to_person": ("GO_TO_PERSON", build_go_to_person),
+    "find-object": ("FIND_OBJECT", build_find_object),
+    "find-object-man": ("FIND_AND_FOLLOW", build_find_and_follow),
+    "attend": ("ATTEND", build_attend),
+    "ask_for": ("ASK_FOR", build_ask_for),
+    "move manipulator": ("MOVE_ARM", build_move_manipulator),
+    "grab manipulator": ("GRASP", build_grab),
+    "drop manipulator": ("RELEASE", build_drop),
+    "user_instruction": ("USER_INSTRUCTION", build_user_instruction),
+    "update_belief": ("UPDATE_BELIEF", build_update_belief),
+}
+
+
+def build(env: BuildEnv, sub: Subtask) -> tuple[str, smach.State]:
+    """The label and state of one subtask."""
+    found = BUILDERS.get(sub.name)
+    if found is None:
+        raise CompileError(f"no state is known for the subtask '{sub.name}'")
+    label, builder = found
+    if sub.name == "find-object" and (sub.arg(0) in PERSON_WORDS or is_arena_person(env.arena, sub.arg(0))):
+        label = "FIND_PERSON"
+    return label, builder(env, sub, label)
+
+
+__all__ = ["BUILDERS", "BuildEnv", "build", "kind_of", "finish_transitions", "FAILURES", "SUB_OUTCOMES"]

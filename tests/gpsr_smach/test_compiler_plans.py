@@ -1,0 +1,135 @@
+"""The plan compiler without ROS: structure, variants, labels, rendering, explanation, and a
+run on fake skill states (every leaf replaced by a scripted stand-in)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+import yaml
+
+from gpsr_smach.behaviours import Behaviours
+from gpsr_smach.compiler import PlanCompiler, task_label
+from gpsr_smach.decomposition import Decomposition
+from gpsr_smach.errors import CompileError
+from interpretation.tasks import TaskList
+from states.skill_context import SKILLS, SkillConfig
+from world_model.arena import load_arena
+from world_model.world import WorldModel
+
+
+class FakeContext:
+    """Enough of a SkillContext to build states (no ROS)."""
+
+    def __init__(self, world: WorldModel) -> None:
+        self.world = world
+        self.config = SkillConfig()
+        self.observers: list[Any] = []
+
+    def action_type(self, skill: str) -> Any:
+        return SKILLS[skill]
+
+    def emit(self, *args: Any) -> None:
+        pass
+
+    def sim_now(self) -> float:
+        return 0.0
+
+    def belief_time(self) -> float:
+        return self.world.now
+
+
+@pytest.fixture()
+def compiler() -> PlanCompiler:
+    world = WorldModel(load_arena("leipzig_2016"))
+    return PlanCompiler(FakeContext(world))  # type: ignore[arg-type]
+
+
+def tasks(*pairs: tuple[str, list[str]]) -> TaskList:
+    return TaskList.of(pairs)
+
+
+DELIVERY = tasks(("update_object_location", ["coke", "kitchen_table"]), ("get_object", ["coke", "kitchen_table"]),
+                 ("find_person_in_room", ["anna", "kitchen"]), ("handover_object", ["coke"]))
+
+
+def test_one_container_per_task_labelled_by_step(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(DELIVERY)
+    assert list(plan.machine.get_children()) == [
+        "STEP_1_UPDATE_OBJECT_LOCATION", "STEP_2_GET_OBJECT", "STEP_3_FIND_PERSON_IN_ROOM",
+        "STEP_4_HANDOVER_OBJECT", "FINISH"]
+    get = plan.machine.get_children()["STEP_2_GET_OBJECT"]
+    assert list(get.get_children()) == ["CHECK_PRECONDITIONS", "ASK_FOR", "GO_TO", "ATTEND", "FIND_OBJECT",
+                                        "MOVE_ARM", "GRASP", "ANNOUNCE_FAILURE", "ANNOUNCE_SKIP"]
+
+
+def test_named_receiver_is_approached(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(DELIVERY)
+    find = plan.machine.get_children()["STEP_3_FIND_PERSON_IN_ROOM"]
+    assert "GO_TO_PERSON" in find.get_children()
+    alone = compiler.compile(tasks(("find_person_in_room", ["anna", "kitchen"])))
+    assert "GO_TO_PERSON" not in alone.machine.get_children()["STEP_1_FIND_PERSON_IN_ROOM"].get_children()
+
+
+def test_get_object_of_a_person_is_find_and_follow(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(tasks(("update_object_location", ["man", "kitchen"]), ("get_object", ["man", "bathroom"])))
+    get = plan.machine.get_children()["STEP_2_GET_OBJECT"]
+    assert "FIND_AND_FOLLOW" in get.get_children()
+    inner = get.get_children()["FIND_AND_FOLLOW"]
+    assert list(inner.get_children()) == ["FIND_PERSON", "FOLLOW_PERSON"]
+    first = plan.machine.get_children()["STEP_1_UPDATE_OBJECT_LOCATION"]
+    assert "UPDATE_BELIEF" not in first.get_children()
+
+
+def test_every_appendix_d_command_compiles(compiler: PlanCompiler) -> None:
+    from pathlib import Path
+    data = yaml.safe_load((Path(__file__).parent.parent / "interpretation" / "commands_appendix_d.yaml")
+                          .read_text())
+    for command in data["commands"]:
+        plan = compiler.compile(TaskList.from_compact(command["expected"]))
+        assert len(plan.labels) == len(command["expected"])
+        assert plan.explanation.endswith(".")
+
+
+def test_unknown_action_type_is_a_compile_error(compiler: PlanCompiler) -> None:
+    with pytest.raises(CompileError, match="fly"):
+        compiler.compile(tasks(("fly", ["kitchen"])))
+    with pytest.raises(CompileError):
+        compiler.compile(TaskList())
+
+
+def test_explanation_in_plain_sentences(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(DELIVERY)
+    assert plan.explanation.startswith("First I will go to the kitchen table, then ")
+    assert "look for the coke there" in plan.explanation
+    assert plan.explanation.endswith("look for Anna in the kitchen, then go to Anna, and finally hand it to Anna.")
+    assert "where the coke is" not in plan.explanation
+
+
+def test_ask_for_is_only_explained_when_the_place_is_unknown(compiler: PlanCompiler) -> None:
+    world = compiler.ctx.world
+    world.not_found_at("soup", world.location_of("soup") or "kitchen", 1.0)
+    plan = compiler.compile(tasks(("get_object", ["soup"])))
+    assert "ask you where the soup is" in plan.explanation
+
+
+def test_rendering_text_and_dot(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(DELIVERY)
+    text = plan.to_text()
+    assert "STEP_2_GET_OBJECT" in text and "FIND_OBJECT" in text
+    assert plan.to_dot().lstrip().startswith("digraph")
+
+
+def test_decomposition_covers_the_interpreters_action_types() -> None:
+    from pathlib import Path
+    doc = (Path(__file__).parents[2] / "interpretation" / "ACTION_TYPES.md").read_text()
+    named = {line.split("`")[1] for line in doc.splitlines() if line.startswith("| `")}
+    assert named <= set(Decomposition.load().action_types)
+
+
+def test_behaviours_from_params() -> None:
+    off = Behaviours.from_params({"recovery": False})
+    assert off.budget == 1 and not off.ask_for and not off.go_on
+    some = Behaviours.from_params({"recovery": False, "attempts": 3, "retries": True})
+    assert some.budget == 3
+    assert task_label(DELIVERY[1]) == "STEP_2_GET_OBJECT"
