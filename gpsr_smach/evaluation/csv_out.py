@@ -13,7 +13,8 @@ from .thesis import SKILL_ROWS, ThesisRow
 COMMAND_COLUMNS = (
     "index", "recovery", "worker", "text", "outcome", "reason", "message", "n_tasks",
     "tasks", "task_outcomes", "n_attempts", "n_failed_attempts", "attempts",
-    "wall_s", "sim_s", "stage_wall_s", "staging_problem", "tasks_json", "outcomes_json",
+    "wall_s", "sim_s", "stage_wall_s", "staging_problem", "as_truth",
+    "tasks_json", "truth_tasks_json", "outcomes_json",
 )
 
 
@@ -43,7 +44,9 @@ def command_row(rec: CommandRecord) -> dict[str, object]:
         "sim_s": f"{rec.sim_s:.3f}",
         "stage_wall_s": f"{rec.stage_wall_s:.3f}",
         "staging_problem": rec.staging_problem,
+        "as_truth": {None: "", True: "yes", False: "no"}[rec.interpreted_as_truth],
         "tasks_json": json.dumps(rec.tasks),
+        "truth_tasks_json": json.dumps(rec.truth_tasks),
         "outcomes_json": json.dumps(rec.summary.get("outcomes", [])),
     }
 

@@ -89,8 +89,10 @@ class FakeRunner:
         outcome = "succeeded" if all(o["outcome"] == "succeeded" for o in outcomes) else "failed"
         summary = {"text": job.text, "tasks": job.tasks, "outcomes": outcomes,
                    "outcome": outcome, "attempts": attempts}
-        return record_from_summary(job.index, self.recovery, summary,
-                                   wall_s=0.001, sim_s=10.0 * len(attempts), worker=self.worker)
+        record = record_from_summary(job.index, self.recovery, summary,
+                                     wall_s=0.001, sim_s=10.0 * len(attempts), worker=self.worker)
+        record.truth_tasks = job.tasks
+        return record
 
     def close(self) -> None:
         """Nothing to stop."""

@@ -84,6 +84,8 @@ class RunMetrics:
     commands_without_attempts: int = 0
     #: Commands whose world could not be staged in full (the simulator's or our reason).
     staging_problems: int = 0
+    #: Commands whose interpreted task list equals the generator's ground truth, of those known.
+    interpreted_as_truth: Tally = field(default_factory=Tally)
     wall_s: float = 0.0
     sim_s: float = 0.0
 
@@ -116,6 +118,7 @@ class RunMetrics:
             "attempt_failure_reasons": dict(self.attempt_failure_reasons.most_common()),
             "commands_without_attempts": self.commands_without_attempts,
             "staging_problems": self.staging_problems,
+            "interpreted_as_truth": self.interpreted_as_truth.to_dict(),
             "wall_s": self.wall_s,
             "sim_s": self.sim_s,
         }
@@ -138,6 +141,8 @@ def aggregate(records: list[CommandRecord], recovery: bool) -> RunMetrics:
             tally.add(task.outcome == "succeeded")
             if task.outcome != "succeeded":
                 m.task_failure_reasons[f"{task.action_type}: {task.reason or task.outcome.upper()}"] += 1
+        if rec.interpreted_as_truth is not None:
+            m.interpreted_as_truth.add(rec.interpreted_as_truth)
         if rec.staging_problem:
             m.staging_problems += 1
         if not rec.has_attempts:

@@ -87,11 +87,24 @@ class CommandRecord:
     worker: int = 0
     #: What the simulator could not stage for this command ("" when all of it was staged).
     staging_problem: str = ""
+    #: The generator's ground-truth task list (empty when unknown).
+    truth_tasks: list[dict[str, Any]] = field(default_factory=list)
     summary: dict[str, Any] = field(default_factory=dict)
 
     @property
     def succeeded(self) -> bool:
         return self.outcome == "succeeded"
+
+    @property
+    def interpreted_as_truth(self) -> bool | None:
+        """Whether the executor's task list is the ground truth's (None when either is unknown)."""
+        if not self.truth_tasks or self.outcome == "failed" and not self.tasks:
+            return None
+        return _task_keys(self.tasks) == _task_keys(self.truth_tasks)
+
+
+def _task_keys(tasks: list[dict[str, Any]]) -> list[tuple[str, tuple[str, ...]]]:
+    return [(str(t.get("action_type")), tuple(map(str, t.get("params", [])))) for t in tasks]
 
 
 def first_failure_reason(outcomes: list[TaskResult]) -> str:
@@ -138,12 +151,13 @@ def record_from_summary(index: int, recovery: bool, summary: dict[str, Any], *,
 def broken_record(index: int, recovery: bool, text: str, tasks: list[dict[str, Any]],
                   reason: str, message: str, *, wall_s: float = 0.0, worker: int = 0
                   ) -> CommandRecord:
-    """A record of a command the harness could not run to its end (node died, cap hit)."""
-    summary = {"text": text, "tasks": tasks, "outcomes": [], "outcome": "failed",
+    """A record of a command the harness could not run to its end (node died, cap hit);
+    ``tasks`` are the ground truth's (what the executor made of the text is unknown)."""
+    summary = {"text": text, "tasks": [], "outcomes": [], "outcome": "failed",
                "reason": reason, "message": message}
     return CommandRecord(index=index, recovery=recovery, text=text, outcome="failed",
-                         reason=reason, message=message, tasks=list(tasks), wall_s=wall_s,
-                         worker=worker, summary=summary)
+                         reason=reason, message=message, tasks=[], truth_tasks=list(tasks),
+                         wall_s=wall_s, worker=worker, summary=summary)
 
 
 def parse_summary_json(text: str) -> dict[str, Any] | None:

@@ -80,6 +80,12 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
     if cfg.runner == "fake":
         lines += ["**These figures come from the fake runner: drawn outcomes, not the robot.**", ""]
     lines += ["## Commands and tasks", ""] + command_table(result)
+    for r in runs:
+        it = r.interpreted_as_truth
+        if it.total:
+            lines += [f"Interpretation (recovery {'on' if r.recovery else 'off'}): {it.success} of "
+                      f"{it.total} task lists equal the generator's ground truth "
+                      f"({_pct(it.rate)}).", ""]
     lines += ["## Skill attempts (table 5-14's layout: successes / failures)", ""]
     lines += skill_table(runs, thesis)
     lines += ["The thesis counted 100 attempts per skill; we count every attempt the executor "

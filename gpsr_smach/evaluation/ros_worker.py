@@ -224,9 +224,11 @@ class RosWorker:
         sim_end = self._sim_time()
         sim_s = (sim_end - sim_start) if sim_start is not None and sim_end is not None else 0.0
         summary = parse_summary_json(result.summary_json) or _summary_from_result(job, result)
+        summary.setdefault("text", job.text)
         record = record_from_summary(job.index, self.recovery, summary, wall_s=wall, sim_s=sim_s,
                                      stage_wall_s=stage_wall, worker=self.index)
         record.staging_problem = staging_problem
+        record.truth_tasks = job.tasks
         return record
 
     def _stage_world(self, job: CommandJob) -> tuple[Wait, str]:
@@ -304,7 +306,12 @@ class RosWorkerFactory:
                            arena=self.arena,
                            stop_event=stop, log_dir=self.config.out / "logs")
         try:
-            worker.start()
+            try:
+                worker.start()
+            except RuntimeError:
+                if stop.is_set():
+                    raise
+                worker.restart()  # one more try: a slow first start is not a broken node
         except BaseException:
             worker.close()
             raise

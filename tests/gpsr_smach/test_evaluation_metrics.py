@@ -108,3 +108,18 @@ def test_thesis_table_is_table_5_14():
     assert list(table) == list(SKILL_ROWS)
     assert (table["grasp_object"].sim_success, table["grasp_object"].real_failure) == (88, 63)
     assert all(r.sim_success + r.sim_failure == 100 for r in table.values())
+
+
+def test_interpretation_against_ground_truth():
+    truth = [{"plan": "user_speech", "action_type": "go_to_location", "params": ["kitchen"], "step": 1}]
+    same = record_from_summary(0, True, {"tasks": truth, "outcome": "succeeded", "outcomes": []})
+    same.truth_tasks = truth
+    other = record_from_summary(1, True, {"tasks": [{**truth[0], "params": ["bar"]}],
+                                          "outcome": "failed", "outcomes": []})
+    other.truth_tasks = truth
+    nu = record_from_summary(2, True, {"tasks": [], "outcome": "not_understood", "outcomes": []})
+    nu.truth_tasks = truth
+    broken = broken_record(3, True, "t", truth, "INTERNAL", "died")
+    assert [r.interpreted_as_truth for r in (same, other, nu, broken)] == [True, False, False, None]
+    m = aggregate([same, other, nu, broken], recovery=True)
+    assert (m.interpreted_as_truth.success, m.interpreted_as_truth.total) == (1, 3)
