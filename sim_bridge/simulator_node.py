@@ -29,8 +29,8 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
-from gpsr_interfaces.msg import EntityState, RobotPose
-from gpsr_interfaces.srv import GetGroundTruth, Stage
+from gpsr_interfaces.msg import EntityState, RobotPose  # type: ignore[attr-defined]
+from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
 from sim_bridge.faults import FaultError
 from sim_bridge.operator import Utterance
 from sim_bridge.perception import Frame

@@ -10,6 +10,7 @@ another waits briefly, then gets reason BUSY.
 
 from __future__ import annotations
 
+import importlib
 import threading
 import time
 from typing import Any
@@ -18,11 +19,11 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.node import Node
 
-from gpsr_interfaces import action as act
-from gpsr_interfaces.msg import Detection
+from gpsr_interfaces.msg import Detection  # type: ignore[attr-defined]
 from sim_bridge.simulation import Simulation, SkillContext, SkillResult
 from sim_bridge.skills import SKILLS
 
+act: Any = importlib.import_module("gpsr_interfaces.action")  # generated: attributes mypy cannot see
 ACTION_TYPES: dict[str, Any] = {
     "navigate": act.Navigate, "look": act.Look, "find_objects": act.FindObjects, "find_people": act.FindPeople,
     "attend": act.Attend, "move_arm": act.MoveArm, "grasp": act.Grasp, "release": act.Release,

@@ -27,8 +27,12 @@ class SimulatorProcess:
     """The `simulator` node in a child process."""
 
     def __init__(self, args: list[str]):
+        self.args = args
+        self.start()
+
+    def start(self) -> None:
         env = dict(os.environ)
-        self.proc = subprocess.Popen([sys.executable, "-m", "sim_bridge.simulator_node", "--ros-args", *args],
+        self.proc = subprocess.Popen([sys.executable, "-m", "sim_bridge.simulator_node", "--ros-args", *self.args],
                                      env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
     def stop(self, bound: float = 10.0) -> int:
