@@ -176,7 +176,7 @@ def _person_arg(env: BuildEnv, word: str | None) -> Callable[[], str]:
         if is_arena_person(env.arena, word):
             return canon(env.arena, word)
         person = env.plan.person
-        return person if is_arena_person(env.arena, person) else ""
+        return str(person) if person and is_arena_person(env.arena, person) else ""
     return who
 
 

@@ -1,0 +1,115 @@
+"""A test-side ROS client of the executor and simulator nodes: run a command (with feedback
+and cancel), read the simulation truth, stage the world. Every wait is bounded."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import rclpy
+from rclpy.action import ActionClient
+from rclpy.executors import MultiThreadedExecutor
+from std_msgs.msg import String
+
+from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
+from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
+from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
+
+
+@dataclass
+class CommandRun:
+    """What one command goal gave: accepted?, the summary, feedback paths, speech heard."""
+
+    accepted: bool
+    summary: dict[str, Any] = field(default_factory=dict)
+    status: int = 0
+    feedback: list[str] = field(default_factory=list)
+    result: Any = None
+
+
+class ExecutorClient:
+    """One rclpy context with clients of /gpsr/execute_command and the simulator's services."""
+
+    def __init__(self, name: str = "scenario_client") -> None:
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.action = ActionClient(self.node, ExecuteCommand, "/gpsr/execute_command")
+        self.truth = self.node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
+        self.stage_srv = self.node.create_client(Stage, "/gpsr/sim/stage")
+        self.robot_speech: list[str] = []
+        self.statuses: list[Any] = []
+        self.node.create_subscription(String, "/gpsr/speech/robot", self._on_speech, 50)
+        self.node.create_subscription(ExecutorStatus, "/gpsr/executor/status",
+                                      lambda m: self.statuses.append(m), 50)
+        self.executor = MultiThreadedExecutor(num_threads=4, context=self.context)
+        self.executor.add_node(self.node)
+        self._spinner = threading.Thread(target=self.executor.spin, daemon=True)
+        self._spinner.start()
+
+    def _on_speech(self, msg: Any) -> None:
+        try:
+            self.robot_speech.append(str(json.loads(msg.data).get("text", "")))
+        except (ValueError, AttributeError):
+            self.robot_speech.append(str(msg.data))
+
+    def wait_ready(self, timeout: float = 30.0) -> bool:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.action.server_is_ready() and self.truth.service_is_ready() and self.stage_srv.service_is_ready():
+                return True
+            time.sleep(0.1)
+        return False
+
+    def _wait(self, future: Any, timeout: float) -> Any:
+        event = threading.Event()
+        future.add_done_callback(lambda _f: event.set())
+        if not event.wait(timeout):
+            raise TimeoutError(f"no answer within {timeout} s")
+        return future.result()
+
+    def send(self, text: str, timeout: float = 10.0,
+             on_feedback: Callable[[str], None] | None = None) -> tuple[Any, CommandRun]:
+        run = CommandRun(False)
+
+        def fb(msg: Any) -> None:
+            run.feedback.append(msg.feedback.active_path)
+            if on_feedback is not None:
+                on_feedback(msg.feedback.active_path)
+        handle = self._wait(self.action.send_goal_async(ExecuteCommand.Goal(text=text), feedback_callback=fb),
+                            timeout)
+        run.accepted = bool(handle.accepted)
+        return handle, run
+
+    def result(self, handle: Any, run: CommandRun, timeout: float = 600.0) -> CommandRun:
+        response = self._wait(handle.get_result_async(), timeout)
+        run.status = response.status
+        run.result = response.result
+        run.summary = json.loads(response.result.summary_json) if response.result.summary_json else {}
+        return run
+
+    def execute(self, text: str, timeout: float = 600.0) -> CommandRun:
+        handle, run = self.send(text)
+        if not run.accepted:
+            return run
+        return self.result(handle, run, timeout)
+
+    def ground_truth(self, timeout: float = 10.0) -> Any:
+        return self._wait(self.truth.call_async(GetGroundTruth.Request()), timeout)
+
+    def stage(self, timeout: float = 30.0, **fields: Any) -> Any:
+        req = Stage.Request()
+        for k, v in fields.items():
+            setattr(req, k, v)
+        return self._wait(self.stage_srv.call_async(req), timeout)
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=2.0)
+        self.action.destroy()
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+        self._spinner.join(timeout=2.0)
