@@ -44,6 +44,7 @@ from world_model.geometry import Point
 
 #: Robot radius the planner keeps from obstacles (the arena's robot radius).
 PLAN_MARGIN = 0.03
+COLLISION_SLACK = 0.07
 SPEECH_WORDS_PER_SECOND = 2.5
 LISTEN_MEMORY = 3.0  # sim seconds: what was said this long before listen starts is still heard
 WALK_SPEED = 0.6
@@ -167,7 +168,8 @@ class Simulation:
             return False
         here = self.robot.base_pose()
         c_new = grid.clearance(point)
-        if c_new >= BASE_RADIUS:
+        # the grid's distances are good to about a cell: count contact only clearly inside
+        if c_new >= BASE_RADIUS - COLLISION_SLACK:
             return False
         return c_new < grid.clearance((here[0], here[1])) - 1e-6
 
