@@ -116,7 +116,9 @@ class RosWorker:
         while True:
             ready = (self._stage.service_is_ready() and self._truth.service_is_ready()
                      and self._action.server_is_ready())
-            if ready:
+            # a node killed hard stays in the graph for a while: only an answer proves the
+            # new simulator is serving
+            if ready and self._sim_time(timeout_s=2.0) is not None:
                 return
             dead = [n.name for n in self._nodes if not n.alive]
             if dead:
@@ -176,9 +178,9 @@ class RosWorker:
             self._executor.spin_once(timeout_sec=0.05)
         return Wait.DONE
 
-    def _sim_time(self) -> float | None:
+    def _sim_time(self, timeout_s: float = SERVICE_TIMEOUT_S) -> float | None:
         future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
-        if self._wait(future, SERVICE_TIMEOUT_S) is not Wait.DONE:
+        if self._wait(future, timeout_s) is not Wait.DONE:
             return None
         return float(future.result().sim_time)
 
