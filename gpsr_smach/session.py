@@ -272,7 +272,8 @@ class Understand(_DialogueState):
             d.say(f"{reason} Please repeat the command.")
             return "repeat"
         d.pending = result
-        d.emit("plan", result.paraphrase, tasks=result.tasks.to_list(), sexpr=result.tasks.to_sexpr(),
+        d.emit("plan", result.text, paraphrase=result.paraphrase, tasks=result.tasks.to_list(),
+               sexpr=result.tasks.to_sexpr(),
                template=result.template, score=result.score, low_confidence=result.low_confidence)
         if d.config.confirm or result.low_confidence:
             return "command"

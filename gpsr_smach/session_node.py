@@ -91,7 +91,7 @@ def main(args: list[str] | None = None) -> int:
 
     rclpy.init(args=args)
     node = rclpy.create_node("gpsr_session", parameter_overrides=[Parameter("use_sim_time", value=True)])
-    params = {"arena": "leipzig_2016", "confirm": True, "wait_for_door": False, "waiting_pose": True,
+    params: dict[str, Any] = {"arena": "leipzig_2016", "confirm": True, "wait_for_door": False, "waiting_pose": True,
               "max_silences": 3, "listen_timeout": 20.0, "command_timeout": 600.0, "summary": ""}
     for name, default in params.items():
         params[name] = node.declare_parameter(name, default).value
