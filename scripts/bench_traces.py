@@ -16,7 +16,10 @@ off), ``overhead_percent_min`` (fastest vs fastest), ``caller_cpu_overhead_perce
 (CPU time of the running thread, which is what tracing adds to the executor's
 own thread; rerun encodes and writes on threads of its own),
 ``process_cpu_overhead_percent`` (CPU time of the whole process, rerun's threads
-included: the least noisy figure on a busy machine), ``wall_off_s``, ``wall_on_s``, ``events``, ``trace_bytes``,
+included), ``tracing_cost_s`` / ``direct_overhead_percent`` (the same run
+without the stand-in work, traced minus untraced, median of 10: what tracing
+itself costs, free of the workload's noise, as a share of the untraced run),
+``wall_off_s``, ``wall_on_s``, ``events``, ``trace_bytes``,
 ``us_per_event`` (extra wall time per recorded event), ``workload``.
 """
 
@@ -37,7 +40,6 @@ from gpsr_smach.tracing import NullRecorder, TraceConfig, TraceRecorder  # noqa:
 from gpsr_smach.tracing.reader import read_trace  # noqa: E402
 from gpsr_smach.tracing.synthetic import TICK, calibrate_work, run_synthetic  # noqa: E402
 from world_model.arena import load_arena  # noqa: E402
-
 
 Timing = tuple[float, float, float]  # wall s, CPU s of the calling thread, CPU s of the process
 
@@ -90,6 +92,9 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 on.append(_timed_on(units, arena, path))
                 off.append(_timed_off(units, arena))
+        # The tracing work alone: the same run without the stand-in work, many times.
+        bare_on = statistics.median(_timed_on(0, arena, path)[0] for _ in range(10))
+        bare_off = statistics.median(_timed_off(0, arena)[0] for _ in range(10))
         trace = read_trace(path)
         size = os.path.getsize(path)
     wall_off = statistics.median(t[0] for t in off)
@@ -106,6 +111,8 @@ def main(argv: list[str] | None = None) -> int:
         "overhead_percent_min": _percent(min(t[0] for t in on), min(t[0] for t in off)),
         "caller_cpu_overhead_percent": _percent(cpu_on, cpu_off),
         "process_cpu_overhead_percent": _percent(proc_on, proc_off),
+        "tracing_cost_s": round(bare_on - bare_off, 4),
+        "direct_overhead_percent": round(100.0 * (bare_on - bare_off) / wall_off, 2),
         "wall_off_s": round(wall_off, 4),
         "wall_on_s": round(wall_on, 4),
         "events": events,
@@ -126,6 +133,9 @@ def main(argv: list[str] | None = None) -> int:
           "(CPU time of the executing thread only: less noisy)")
     print(f"  process CPU        {figures['process_cpu_overhead_percent']:8.2f} %   "
           "(all threads, rerun's writer included)")
+    print(f"  tracing alone      {figures['tracing_cost_s']:8.3f} s = "
+          f"{figures['direct_overhead_percent']:.2f} % of the untraced run "
+          "(the run without stand-in work, traced minus untraced)")
     print(f"  events recorded    {events:8d}   ({figures['us_per_event']} us extra per event)")
     print(f"  trace file         {size / 1024:8.1f} KiB")
     return 0
