@@ -113,6 +113,7 @@ class Simulation:
         self.now = 0.0
         self.epoch = 0.0
         self.belief_offset = (0.0, 0.0)
+        self.belief_frozen: Point | None = None
         self.drift_active = False
         self.known_obstacles: set[str] = set()
         self.scripts_raw: dict[str, Any] = {}
@@ -320,8 +321,18 @@ class Simulation:
 
     # ------------------------------------------------------------------ belief
     def believed_pose(self) -> Pose2D:
+        """Where localisation believes the robot is: the truth, shifted under an offset drift,
+        or stuck at one spot under a "believes it is still in that room" drift."""
         x, y, yaw = self.robot.base_pose()
+        if self.belief_frozen is not None:
+            return Pose2D(self.belief_frozen[0], self.belief_frozen[1], yaw)
         return Pose2D(x + self.belief_offset[0], y + self.belief_offset[1], yaw)
+
+    def belief_error(self) -> Point:
+        """Believed minus true position now."""
+        b = self.believed_pose()
+        x, y, _ = self.robot.base_pose()
+        return (b.x - x, b.y - y)
 
     def room_at(self, point: Point) -> str:
         return self.arena.room_at(point) or ""
@@ -336,8 +347,7 @@ class Simulation:
         if drift.offset is not None:
             self.belief_offset = drift.offset
         elif drift.believes_room in self.arena.rooms:
-            sp = self.arena.rooms[drift.believes_room].stand_pose
-            self.belief_offset = (sp.x - x, sp.y - y)
+            self.belief_frozen = self.arena.rooms[drift.believes_room].stand_pose.point
         self.drift_active = True
 
     # ------------------------------------------------------------------ places
@@ -487,6 +497,7 @@ class Simulation:
             self.robot.set_joint(HEAD_PAN, 0.0)
             self.robot.set_joint(HEAD_TILT, 0.0)
             self.belief_offset = (0.0, 0.0)
+            self.belief_frozen = None
             self.drift_active = False
             self.known_obstacles.clear()
             self.walkers.clear()
@@ -588,6 +599,7 @@ class Simulation:
             self.scene.clear_obstacles()
             self.known_obstacles.clear()
             self.belief_offset = (0.0, 0.0)
+            self.belief_frozen = None
             self.drift_active = False
             for st in self.scene.people.values():
                 st.present_from = None if st.spec.arrives_at is None else self.epoch + st.spec.arrives_at
@@ -625,6 +637,8 @@ class Simulation:
                 else:
                     self.robot.set_base_pose(pose.x, pose.y, pose.yaw)
                     self.belief_offset = (0.0, 0.0)
+                    self.belief_frozen = None
+                    self.drift_active = False
             self._settle()
         return problems
 

@@ -29,6 +29,8 @@ DEFAULT_TIMEOUT = 120.0
 ATTEND_GAP = 0.12
 ATTEND_RANGE = 1.6
 NEAR_PERSON = 2.5
+#: How far from an occupied goal the planner looks for free space to stop at.
+GOAL_SEARCH = 1.0
 
 
 def _reason_of(status: str) -> tuple[str, str]:
@@ -67,7 +69,7 @@ def drive_to(sim: Sim, ctx: SkillContext, goal: Point, final_yaw: float | None, 
             prefix, start = [free], free
         target = goal
         if not grid.is_free(goal, r):
-            free = grid.nearest_free(goal, r, max(1.0, tolerance))
+            free = grid.nearest_free(goal, r, max(GOAL_SEARCH, tolerance))
             if free is None:
                 return Drive("unreachable", 0.0, goal, "the goal is not free space")
             target = free
@@ -82,7 +84,7 @@ def drive_to(sim: Sim, ctx: SkillContext, goal: Point, final_yaw: float | None, 
             rng = sim.faults.rng("navigation")
             waypoints = _cut_path([belief.point] + waypoints, rng.uniform(0.3, 0.7))
             final_yaw = None
-        ox, oy = sim.belief_offset
+        ox, oy = sim.belief_error()
         truth = [(x - ox, y - oy) for x, y in waypoints]
         motion = BaseMotion(waypoints=truth, final_yaw=final_yaw, reverse_ok=True)
 
@@ -143,6 +145,9 @@ def navigate(sim: Sim, ctx: SkillContext, place: str = "", x: float = 0.0, y: fl
     if drive.status == "done":
         b = sim.believed_pose()
         short = math.dist(b.point, goal)
+        if short > tolerance + GOAL_SEARCH:
+            return _nav_result(sim, SkillResult.fail("UNREACHABLE", f"ended {short:.1f} m from {where}"),
+                               drive.travelled)
         msg = f"arrived at {where}" if short <= tolerance + 0.05 else \
             f"stopped {short:.1f} m from {where}: the goal itself is not free"
         return _nav_result(sim, SkillResult.ok(msg), drive.travelled)

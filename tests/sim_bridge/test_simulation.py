@@ -152,10 +152,12 @@ def test_drift_to_the_wrong_room(arena):
     sim = scenario_sim(arena, "sim_lost_in_living_room")
     try:
         r = run(sim, "navigate", place="living_table")
-        truth_room = sim.room_at(sim.robot.base_pose()[:2])
         assert sim.drift_active
-        assert sim.room_at(sim.believed_pose().point) == "corridor" or r.data["room"] == "corridor" \
-            or truth_room != r.data["room"]
+        assert sim.room_at(sim.robot.base_pose()[:2]) == "living_room"
+        assert r.data["room"] == "corridor" and not r.success
+        # planning from the wrong belief, the next drive does not get where it should
+        r = run(sim, "navigate", place="kitchen")
+        assert not r.success or sim.room_at(sim.robot.base_pose()[:2]) != "kitchen"
     finally:
         sim.close()
 
