@@ -77,11 +77,14 @@ class CommandSummary:
     message: str = ""
     explanation: str = ""
     wall_seconds: float = 0.0
+    #: Every skill attempt, in order: ``{"step", "skill", "success", "reason"}`` (release adds
+    #: ``"mode"``: "place" or "handover"); the evaluation counts table 5-14 from it.
+    attempts: list[dict[str, Any]] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
-        """``{"text", "tasks", "outcomes", "outcome"}`` (and ``message``)."""
+        """``{"text", "tasks", "outcomes", "outcome"}`` (and ``message``, ``attempts``)."""
         return {"text": self.text, "tasks": self.tasks, "outcomes": self.outcomes,
-                "outcome": self.outcome, "message": self.message}
+                "outcome": self.outcome, "message": self.message, "attempts": list(self.attempts)}
 
 
 class Executor:
@@ -104,6 +107,8 @@ class Executor:
         self._active: dict[str, str] = {}
         self.active_path = ""
         self.text = ""
+        self._attempts: list[dict[str, Any]] = []
+        self._release_modes: dict[str, str] = {}
         ctx.observers.append(self._on_skill)
         self._unsubscribe = self.world.subscribe(self._on_belief)
 
@@ -191,6 +196,7 @@ class Executor:
     def _execute(self, text: str, tasks: list[Any], on_feedback: FeedbackCallback | None,
                  started: float) -> CommandSummary:
         task_dicts = [_task_dict(t) for t in tasks]
+        self._attempts = []
         try:
             plan = self.compile(tasks)
         except CompileError as exc:
@@ -243,7 +249,8 @@ class Executor:
             command_outcome = FAILED
         done = sum(1 for o in outcomes if o["outcome"] == TASK_SUCCEEDED)
         message = message or f"{done} of {len(outcomes)} tasks succeeded" + (", cancelled" if cancelled else "")
-        summary = CommandSummary(text, task_dicts, outcomes, command_outcome, message, plan.explanation)
+        summary = CommandSummary(text, task_dicts, outcomes, command_outcome, message, plan.explanation,
+                                 attempts=list(self._attempts))
         return self._finish(summary, started)
 
     def _time_out(self) -> None:
@@ -301,7 +308,21 @@ class Executor:
         return path
 
     def _on_skill(self, event: SkillEvent) -> None:
+        self._record_attempt(event)
         self._emit("skill", event.kind, {"skill": event.skill, "label": event.label, **dict(event.data)}, event)
+
+    def _record_attempt(self, event: SkillEvent) -> None:
+        """One entry of the summary's ``attempts`` per skill result (one result per attempt)."""
+        if event.kind == "goal" and event.skill == "release":
+            goal = dict(event.data).get("goal") or {}
+            self._release_modes[event.label] = "handover" if goal.get("person") else "place"
+        elif event.kind == "result":
+            data = dict(event.data)
+            entry = {"step": _step_of(self.active_path, self._plan)[0], "skill": event.skill,
+                     "success": data.get("outcome") == "succeeded", "reason": data.get("reason", "")}
+            if event.skill == "release":
+                entry["mode"] = self._release_modes.get(event.label, "")
+            self._attempts.append(entry)
 
     def _on_belief(self, event: BeliefEvent) -> None:
         if self.observers:
