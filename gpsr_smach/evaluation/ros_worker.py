@@ -44,6 +44,9 @@ from gpsr_interfaces.srv import GetGroundTruth, Stage  # noqa: E402
 SERVICE_TIMEOUT_S = 15.0
 ACCEPT_TIMEOUT_S = 10.0
 CANCEL_TIMEOUT_S = 5.0
+#: Wall seconds after staging before the command goes out, so the executor's pose belief
+#: (from /gpsr/robot/pose, published every 50 ms) is the staged pose.
+POSE_SETTLE_S = 0.12
 
 
 class Wait(enum.Enum):
@@ -178,6 +181,11 @@ class RosWorker:
             self._executor.spin_once(timeout_sec=0.05)
         return Wait.DONE
 
+    def _pause(self, seconds: float) -> None:
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            self._executor.spin_once(timeout_sec=max(0.0, deadline - time.monotonic()))
+
     def _sim_time(self, timeout_s: float = SERVICE_TIMEOUT_S) -> float | None:
         future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
         if self._wait(future, timeout_s) is not Wait.DONE:
@@ -249,11 +257,13 @@ class RosWorker:
     def _call_stage(self, staged: StagingRequest) -> tuple[Wait, str]:
         future = self._stage.call_async(Stage.Request(
             reset=staged.reset, clear_faults=True, objects=list(staged.objects),
-            people=list(staged.people)))
+            people=list(staged.people), robot_place=staged.robot_place))
         how = self._wait(future, SERVICE_TIMEOUT_S)
         if how is not Wait.DONE:
             return how, ""
         result = future.result()
+        # let the executor hear the staged robot pose (/gpsr/robot/pose, every 50 ms)
+        self._pause(POSE_SETTLE_S)
         return how, ("" if result.success else str(result.message))
 
     def _broken(self, job: CommandJob, reason: str, message: str, wall: float) -> CommandRecord:

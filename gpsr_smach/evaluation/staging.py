@@ -26,6 +26,7 @@ from .jobs import CommandJob
 #: The generator's placeholders for people it does not name.
 UNNAMED_PERSON = "man"
 CALLING_PERSON = "man_call"
+ROBOT_PLACE = "waiting_pose"
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,9 @@ class StagingRequest:
     reset: bool
     objects: tuple[str, ...]
     people: tuple[str, ...]
+    #: Where the robot takes the command: the arena's "robot waiting pose", where the operator
+    #: stands (the reset start is outside the closed entrance door).
+    robot_place: str = ROBOT_PLACE
     #: What could not be staged before asking the simulator (e.g. an object "in" a room
     #: without any placement).
     problems: tuple[str, ...] = ()
