@@ -30,7 +30,7 @@ class EvaluationConfig:
     workers: int = 2
     out: Path = Path("evaluation-results")
     #: Wall-clock cap of one command (staging excluded), seconds.
-    command_timeout_s: float = 90.0
+    command_timeout_s: float = 30.0
     #: Wall-clock cap for a worker's nodes to come up, seconds.
     startup_timeout_s: float = 60.0
     domains: tuple[int, int] = DEFAULT_DOMAINS
@@ -121,9 +121,10 @@ def build_parser() -> argparse.ArgumentParser:
                              "executor (default 2)")
     parser.add_argument("--out", type=Path, default=Path("evaluation-results"), metavar="DIR",
                         help="output folder (default evaluation-results)")
-    parser.add_argument("--timeout", type=_positive_float, default=90.0, metavar="S",
+    parser.add_argument("--timeout", type=_positive_float, default=30.0, metavar="S",
                         dest="command_timeout_s",
-                        help="wall-clock cap of one command in seconds (default 90)")
+                        help="wall-clock cap of one command in seconds (default 30; commands "
+                             "take about 1 s, the slowest about 4 s)")
     parser.add_argument("--attempts", type=_positive_int, default=4, metavar="N",
                         help="the executor's attempts budget per skill call (default 4)")
     parser.add_argument("--domains", type=parse_domains, default=None, metavar="LO-HI",

@@ -80,7 +80,7 @@ class RunMetrics:
     task_failure_reasons: Counter[str] = field(default_factory=Counter)
     #: Why skill attempts failed, by table row: "row: REASON".
     attempt_failure_reasons: Counter[str] = field(default_factory=Counter)
-    #: Commands whose summary carried no attempts list.
+    #: Commands whose executor summary carried no attempts list (harness failures not counted).
     commands_without_attempts: int = 0
     #: Commands whose world could not be staged in full (the simulator's or our reason).
     staging_problems: int = 0
@@ -145,7 +145,7 @@ def aggregate(records: list[CommandRecord], recovery: bool) -> RunMetrics:
             m.interpreted_as_truth.add(rec.interpreted_as_truth)
         if rec.staging_problem:
             m.staging_problems += 1
-        if not rec.has_attempts:
+        if rec.from_executor and not rec.has_attempts:
             m.commands_without_attempts += 1
         for attempt in rec.attempts:
             m.all_skills.setdefault(attempt.skill, Tally()).add(attempt.success)

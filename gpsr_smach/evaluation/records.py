@@ -81,6 +81,8 @@ class CommandRecord:
     attempts: list[Attempt] = field(default_factory=list)
     #: Whether the summary carried an ``attempts`` list (False: skill figures are unknown).
     has_attempts: bool = False
+    #: Whether the executor returned a summary (False: the harness recorded why it did not).
+    from_executor: bool = True
     wall_s: float = 0.0
     sim_s: float = 0.0
     stage_wall_s: float = 0.0
@@ -157,6 +159,7 @@ def broken_record(index: int, recovery: bool, text: str, tasks: list[dict[str, A
                "reason": reason, "message": message}
     return CommandRecord(index=index, recovery=recovery, text=text, outcome="failed",
                          reason=reason, message=message, tasks=[], truth_tasks=list(tasks),
+                         from_executor=False,
                          wall_s=wall_s, worker=worker, summary=summary)
 
 

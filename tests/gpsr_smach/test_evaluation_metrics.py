@@ -88,7 +88,7 @@ def test_broken_and_not_understood_records():
     m = aggregate([broken, nu, no_attempts], recovery=False)
     assert m.command_outcomes == {"failed": 1, "not_understood": 1, "succeeded": 1}
     assert m.command_failure_reasons == {"INTERNAL": 1, "NOT_UNDERSTOOD": 1}
-    assert m.commands_without_attempts == 3
+    assert m.commands_without_attempts == 2   # the broken one has no executor summary
     assert all(t.total == 0 for t in m.skills.values())
     assert m.to_dict()["recovery"] == "off"
 
