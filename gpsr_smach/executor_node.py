@@ -15,8 +15,8 @@ Parameters: ``arena`` (a shipped arena name or a file), ``profile`` (logged only
 ``skip_navigation``, ``ask_for``, ``viewpoints``, ``retries``, ``announce_failures``,
 ``go_on``, ``preconditions``, ``attempts``), the bounds (``skill_timeout`` sim seconds,
 ``wall_timeout`` wall seconds (0: the same number), ``long_skill_timeout``, ``server_wait``,
-``command_timeout``), ``introspection`` (bool) and ``session`` (bool: run the dialogue loop
-of `gpsr_smach.session_node` instead of waiting for goals, when that module offers it).
+``command_timeout``), ``introspection`` (bool) and ``object_priors`` (bool: false starts
+without believing the arena's object placements).
 """
 
 from __future__ import annotations
@@ -29,6 +29,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 import rclpy
@@ -45,6 +46,7 @@ from gpsr_smach.executor import CommandSummary, Executor
 from gpsr_smach.ros_types import ExecuteCommand, ExecutorStatus, RobotPose, TaskMsg, TaskOutcomeMsg
 from states.skill_context import SkillConfig, SkillContext
 from world_model.arena import Pose2D, load_arena
+from world_model.beliefs import OBJECT, PRIOR, STATUS_UNKNOWN, Item
 from world_model.world import WorldModel, WorldModelError
 
 log = logging.getLogger(__name__)
@@ -59,7 +61,7 @@ PARAMETERS: dict[str, Any] = {
     "recovery": True, "skip_navigation": True, "ask_for": True, "viewpoints": True, "retries": True,
     "announce_failures": True, "go_on": True, "preconditions": True, "attempts": 4,
     "skill_timeout": 120.0, "wall_timeout": 0.0, "long_skill_timeout": 300.0, "server_wait": 10.0,
-    "command_timeout": 1800.0, "introspection": True, "session": False,
+    "command_timeout": 1800.0, "introspection": True, "object_priors": True,
 }
 BEHAVIOUR_NAMES = ("skip_navigation", "ask_for", "viewpoints", "retries", "announce_failures", "go_on",
                    "preconditions", "attempts")
@@ -77,6 +79,8 @@ class ExecutorNode(Node):
         arena = load_arena(str(p["arena"]))
         self.arena = arena
         self.world = WorldModel(arena)
+        if not p["object_priors"]:
+            forget_object_priors(self.world)
         behaviour_params = {"recovery": bool(p["recovery"])}
         overridden = {n for n in BEHAVIOUR_NAMES if n in overrides or self._set_on_command_line(n)}
         behaviour_params.update({n: p[n] for n in overridden})
@@ -229,6 +233,12 @@ class ExecutorNode(Node):
             return None
 
     def _on_event(self, event: Any) -> None:
+        if event.kind == "skill" and event.name == "result":
+            d = event.data
+            self.get_logger().info(f"{d.get('label')} ({d.get('skill')}) attempt {d.get('attempt')}: "
+                                   f"{d.get('outcome')} {d.get('reason')} {d.get('message')}")
+        elif event.kind == "skill" and event.name == "speech":
+            self.get_logger().info(f"{event.data.get('speaker')} said: {event.data.get('text')}")
         rec = self._recorder
         if rec is None:
             return
@@ -268,6 +278,16 @@ class ExecutorNode(Node):
         self.core.close()
         self._server.destroy()
         self.ctx.destroy()
+
+
+def forget_object_priors(world: WorldModel) -> None:
+    """Start without the arena's object placements: the robot knows no object's place until
+    it sees it or is told (parameter ``object_priors:=false``)."""
+    snap = world.snapshot()
+    items = {name: (Item(OBJECT, name, STATUS_UNKNOWN, item.attributes, provenance=item.provenance)
+                    if item.type == OBJECT and item.provenance.source == PRIOR else item)
+             for name, item in snap.items.items()}
+    world.restore(replace(snap, items=items))
 
 
 def summary_to_result(summary: CommandSummary) -> Any:

@@ -21,7 +21,6 @@ from states.skill_context import SkillContext
 from world_model.arena import Arena, Pose2D
 
 LATERAL_STEP = 0.4     # metres sideways, for objects
-PERSON_STEP = 0.8      # metres sideways, for people
 HEAD_TURN = 0.35       # radians
 
 
@@ -43,9 +42,10 @@ class ObjectSearch:
         return None
 
 
-def placements_to_search(arena: Arena, zone: str | None, obj: str | None) -> list[str]:
+def placements_to_search(arena: Arena, zone: str | None, obj: str | None, hint: str | None = None) -> list[str]:
     """The placements where an object believed at ``zone`` may be: the zone itself when it
-    is a placement; a room's placements, its category's usual place first."""
+    is a placement; a room's placements, the ``hint`` (where the robot believed it before)
+    first, then its category's usual place."""
     if not zone:
         return []
     if zone in arena.locations:
@@ -55,9 +55,10 @@ def placements_to_search(arena: Arena, zone: str | None, obj: str | None) -> lis
     here = [name for name, loc in arena.locations.items() if loc.room == zone and loc.is_placement]
     spec = arena.objects.get(obj or "")
     usual = arena.categories[spec.category].default_location if spec and spec.category in arena.categories else None
-    if usual in here:
-        here.remove(usual)
-        here.insert(0, usual)
+    for first in (usual, hint):
+        if first in here:
+            here.remove(first)
+            here.insert(0, first)
     return here or [zone]
 
 
@@ -111,7 +112,11 @@ class ObjectViewpoints:
 
 
 class PersonViewpoints:
-    """Retry hook of a people search: turn around, step sideways one way, then the other."""
+    """Retry hook of a people search: turn the head to one side, to the other (one look scans
+    three head pans around where the head points), then walk further into the room and look
+    ahead again; then the same from there."""
+
+    HEAD_SIDES = (1.6, -1.6)
 
     def __init__(self, ctx: SkillContext, use_viewpoints: bool) -> None:
         self.ctx, self.use_viewpoints = ctx, use_viewpoints
@@ -122,16 +127,19 @@ class PersonViewpoints:
         owner = self.owner
         if owner is None or not self.use_viewpoints:
             return True
-        pose = self.ctx.world.robot.pose
-        if pose is None:
-            return True
         change = self._changes % 3
         self._changes += 1
-        if change == 0:
-            target = Pose2D(pose.x, pose.y, pose.yaw + math.pi)
-        elif change == 1:
-            target = _offset(pose, PERSON_STEP)
-        else:
-            target = _offset(pose, -2 * PERSON_STEP)
-        owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
+        if change < 2:
+            owner.run_helper(LookState(self.ctx, pan=self.HEAD_SIDES[change], tilt=0.15, label="TURN_HEAD"))
+            return True
+        world = self.ctx.world
+        pose, room = world.robot.pose, world.robot.room
+        arena = world.arena
+        if pose is not None and room in arena.rooms:
+            outline = arena.rooms[room].outline
+            cx = sum(p[0] for p in outline) / len(outline)
+            cy = sum(p[1] for p in outline) / len(outline)
+            target = Pose2D((pose.x + cx) / 2, (pose.y + cy) / 2, math.atan2(cy - pose.y, cx - pose.x))
+            owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
+        owner.run_helper(LookState(self.ctx, pan=0.0, tilt=0.15, label="TURN_HEAD"))
         return True

@@ -162,7 +162,9 @@ def build_go_to(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
             if item is not None and item.status == STATUS_HELD:
                 raise GoalUnavailable("INVALID_GOAL", f"I already hold the {env.arena.display(obj)}")
             raise GoalUnavailable("NOT_FOUND", f"I do not know where the {env.arena.display(obj)} is")
-        candidates = placements_to_search(env.arena, zone, obj)
+        item = world.item(obj)
+        hint = item.last_known.zone if item is not None and item.last_known is not None else None
+        candidates = placements_to_search(env.arena, zone, obj, hint)
         if search.candidates != candidates:
             search.candidates, search.index = candidates, 0
         return NavTarget(place=search.current or zone)
@@ -229,7 +231,10 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
     hook = ObjectViewpoints(env.ctx, search, env.behaviours.viewpoints,
                             attend=lambda place: AttendState(env.ctx, place, label="ATTEND"))
-    state = FindObjectsState(env.ctx, names=[obj], location=location, attempts=max(env.budget, 1),
+    def attempts() -> int:  # a room search visits every placement of the room, then the viewpoints
+        return env.budget + max(0, len(search.candidates) - 1)
+
+    state = FindObjectsState(env.ctx, names=[obj], location=location, attempts=attempts,
                              retry_hook=hook, on_record=env.run.note, label=label)
     hook.owner = state
     return state
@@ -286,7 +291,8 @@ def build_drop(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     """find-object-man: find the person (anyone, a named one, or the one calling) in the room
-    the robot is in, then follow them (to the place, if given)."""
+    the robot is in, approach them (following starts close), then follow them (to the place,
+    if given)."""
     who, to = sub.arg(0), sub.arg(1)
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
     find = _find_person(env, who, None, "FIND_PERSON")
@@ -295,8 +301,11 @@ def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.Stat
         room = env.arena.room_of(room) or ""
     follow = FollowPersonState(env.ctx, person=lambda: env.plan.person or "", until_room=room, attempts=1,
                                on_record=env.run.note, label="FOLLOW_PERSON")
+    approach = build_go_to_person(env, Subtask("go_to_person", (who,)), "GO_TO_PERSON")
     with sm:
-        smach.StateMachine.add("FIND_PERSON", find, transitions=finish_transitions(find, "FOLLOW_PERSON", "failed"))
+        smach.StateMachine.add("FIND_PERSON", find, transitions=finish_transitions(find, "GO_TO_PERSON", "failed"))
+        smach.StateMachine.add("GO_TO_PERSON", approach,
+                               transitions=finish_transitions(approach, "FOLLOW_PERSON", "failed"))
         smach.StateMachine.add("FOLLOW_PERSON", follow, transitions=finish_transitions(follow, "succeeded", "failed"))
     return sm
 

@@ -88,11 +88,11 @@ class ActionState(smach.State):
     """One skill call as a SMACH leaf: see the module docstring.
 
     ``goal`` is a goal message, a callable returning one, or None to use `make_goal`.
-    ``attempts`` is the budget (1 = no retry). ``limits`` overrides the context's bounds.
+    ``attempts`` is the budget (1 = no retry; a callable is asked when the state runs). ``limits`` overrides the context's bounds.
     """
 
     def __init__(self, ctx: SkillContext, skill: str, goal: Any = None, *, label: str = "",
-                 attempts: int = 1, limits: SkillLimits | None = None,
+                 attempts: int | Callable[[], int] = 1, limits: SkillLimits | None = None,
                  retry_hook: RetryHook | None = None, on_record: RecordCallback | None = None,
                  input_keys: tuple[str, ...] = (), output_keys: tuple[str, ...] = ()) -> None:
         smach.State.__init__(self, outcomes=list(OUTCOMES), input_keys=list(input_keys),
@@ -101,7 +101,7 @@ class ActionState(smach.State):
         self.skill = skill
         self.action = ctx.action_type(skill)
         self.label = label or skill.upper()
-        self.attempts = max(1, int(attempts))
+        self.attempts = attempts
         self.limits = limits or ctx.config.limits_for(skill)
         self.retry_hook = retry_hook
         self.on_record = on_record
@@ -121,6 +121,11 @@ class ActionState(smach.State):
 
     def skip(self) -> str | None:
         """Return a message to succeed without calling the skill (e.g. already there), or None."""
+        return None
+
+    def check_result(self, result: Any) -> tuple[str, str] | None:
+        """A skill that succeeded may still not have done what this state needs (a person seen,
+        but not in the room searched): return (reason, message) to count it as aborted."""
         return None
 
     def on_success(self, result: Any) -> None:
@@ -164,7 +169,8 @@ class ActionState(smach.State):
             if message is not None:
                 record.outcome, record.reason, record.message, record.skipped = SUCCEEDED, "OK", message, True
                 return SUCCEEDED
-            for attempt in range(1, self.attempts + 1):
+            budget = max(1, int(resolve(self.attempts)))
+            for attempt in range(1, budget + 1):
                 if attempt > 1:
                     if not self.should_retry(record):
                         break
@@ -250,6 +256,10 @@ class ActionState(smach.State):
         if status == GoalStatus.STATUS_SUCCEEDED and success:
             record.outcome = SUCCEEDED
             record.reason = record.reason or "OK"
+            rejected = self.check_result(result)
+            if rejected is not None:
+                record.outcome = ABORTED
+                record.reason, record.message = rejected
         elif status == GoalStatus.STATUS_CANCELED:
             record.outcome = CANCELLED
             record.reason = record.reason or "CANCELLED"

@@ -28,14 +28,27 @@ class FindPeopleState(ActionState):
         self.on_found = on_found
         self.found: str | None = None
         self._count = 0
+        self._room = ""
 
     def make_goal(self) -> Any:
-        return FindPeople.Goal(name=str(resolve(self.name) or ""), gesture=self.gesture,
-                               room=str(resolve(self.room) or ""))
+        self._room = str(resolve(self.room) or "")
+        return FindPeople.Goal(name=str(resolve(self.name) or ""), gesture=self.gesture, room=self._room)
+
+    def _wanted(self, det: Any) -> bool:
+        wanted = str(resolve(self.name) or "")
+        return (not wanted or det.name == wanted) and \
+            (not self.gesture or det.gesture.replace(" ", "_") == self.gesture.replace(" ", "_")) and \
+            (not self._room or not det.room or det.room == self._room)
+
+    def check_result(self, result: Any) -> tuple[str, str] | None:
+        people = [d for d in getattr(result, "detections", []) or [] if not d.kind or d.kind == "person"]
+        if any(self._wanted(d) for d in people):
+            return None
+        where = f" in the {self._room.replace('_', ' ')}" if self._room else ""
+        return "NOT_FOUND", f"I see nobody I am looking for{where}"
 
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()
-        wanted = str(resolve(self.name) or "")
         self.found = None
         for det in getattr(result, "detections", []) or []:
             if det.kind and det.kind != "person":
@@ -55,10 +68,7 @@ class FindPeopleState(ActionState):
                                   attributes=attributes)
             except WorldModelError:
                 continue
-            if self.found is None and (not wanted or who == wanted) and \
-                    (not self.gesture or det.gesture == self.gesture):
+            if self.found is None and self._wanted(det):
                 self.found = who
-        if self.found is None and result.detections:
-            self.found = result.detections[0].name or "person_1"
         if self.found is not None and self.on_found is not None:
             self.on_found(self.found)

@@ -76,7 +76,7 @@ def test_get_object_of_a_person_is_find_and_follow(compiler: PlanCompiler) -> No
     get = plan.machine.get_children()["STEP_2_GET_OBJECT"]
     assert "FIND_AND_FOLLOW" in get.get_children()
     inner = get.get_children()["FIND_AND_FOLLOW"]
-    assert list(inner.get_children()) == ["FIND_PERSON", "FOLLOW_PERSON"]
+    assert list(inner.get_children()) == ["FIND_PERSON", "GO_TO_PERSON", "FOLLOW_PERSON"]
     first = plan.machine.get_children()["STEP_1_UPDATE_OBJECT_LOCATION"]
     assert "UPDATE_BELIEF" not in first.get_children()
 

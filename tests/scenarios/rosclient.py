@@ -57,8 +57,11 @@ class ExecutorClient:
         except (ValueError, AttributeError):
             self.robot_speech.append(str(msg.data))
 
-    def wait_ready(self, timeout: float = 30.0) -> bool:
+    def wait_ready(self, timeout: float = 30.0, new_goal_server: bool = False) -> bool:
         deadline = time.monotonic() + timeout
+        if new_goal_server:  # the old executor's server may still be in the graph for a moment
+            while self.action.server_is_ready() and time.monotonic() < deadline:
+                time.sleep(0.05)
         while time.monotonic() < deadline:
             if self.action.server_is_ready() and self.truth.service_is_ready() and self.stage_srv.service_is_ready():
                 return True

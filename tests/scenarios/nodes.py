@@ -1,0 +1,79 @@
+"""Start the simulator and executor nodes as child processes for scenario tests, with the
+test session's ROS domain, discovery on loopback, and SIGINT-then-SIGKILL on the way out."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def ros_env() -> dict[str, str]:
+    env = dict(os.environ)
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env.setdefault("ROS_DOMAIN_ID", str(70 + os.getpid() % 10))
+    env.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
+    env["PYTHONUNBUFFERED"] = "1"
+    return env
+
+
+def _args(params: dict[str, Any]) -> list[str]:
+    out = ["--ros-args"]
+    for k, v in params.items():
+        value = str(v).lower() if isinstance(v, bool) else str(v)
+        out += ["-p", f"{k}:={value}"]
+    return out
+
+
+
+class Node:
+    """One child process, its output in a temporary file (read by `output`)."""
+
+    def __init__(self, module: str, params: dict[str, Any]) -> None:
+        self.log = tempfile.NamedTemporaryFile("w+", prefix=module.split(".")[-1] + "_", suffix=".log",
+                                               delete=False)
+        self.proc = subprocess.Popen([sys.executable, "-m", module, *_args(params)], cwd=ROOT, env=ros_env(),
+                                     stdout=self.log, stderr=subprocess.STDOUT, text=True)
+
+    def output(self) -> str:
+        return Path(self.log.name).read_text(errors="replace")
+
+    def alive(self) -> bool:
+        return self.proc.poll() is None
+
+    def stop(self, timeout: float = 10.0) -> int | None:
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                self.proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=5.0)
+        return self.proc.returncode
+
+    def kill(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait(timeout=5.0)
+
+
+@contextmanager
+def running(*nodes: tuple[str, dict[str, Any]]) -> Iterator[list[Node]]:
+    started: list[Node] = []
+    try:
+        for module, params in nodes:
+            started.append(Node(module, params))
+        yield started
+    finally:
+        for node in reversed(started):
+            node.stop()
+        subprocess.run([str(ROOT / ".venv" / "bin" / "fastdds"), "shm", "clean"], capture_output=True,
+                       timeout=20, check=False)

@@ -1,0 +1,135 @@
+"""Scenario tests: each YAML file here with a ``commands:`` section (the command half,
+gpsr_smach/SCENARIO_COMMANDS.md) runs through ROS against a simulator node and an executor
+node started as child processes; every command's per-task outcomes and the final ground
+truth are checked."""
+
+from __future__ import annotations
+
+import time
+import warnings
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+pytest.importorskip("rclpy")
+pytest.importorskip("pybullet")
+
+from .nodes import Node, running  # noqa: E402
+from .rosclient import ExecutorClient  # noqa: E402
+
+HERE = Path(__file__).parent
+SCENARIOS = sorted(p for p in HERE.glob("*.yaml") if "commands" in (yaml.safe_load(p.read_text()) or {}))
+
+pytestmark = pytest.mark.timeout(1200)
+
+
+def stage_request(stage: dict[str, Any]) -> dict[str, Any]:
+    """The /gpsr/sim/stage fields of a command's ``stage:``."""
+    req: dict[str, Any] = {"reset": bool(stage.get("reset", True)), "clear_faults": bool(stage.get("clear_faults",
+                                                                                                  True))}
+    req["objects"] = [f"{k}={v}" for k, v in (stage.get("objects") or {}).items()]
+    req["people"] = [f"{k}={v}" for k, v in (stage.get("people") or {}).items()]
+    if stage.get("faults"):
+        req["faults_yaml"] = yaml.safe_dump(stage["faults"])
+    if stage.get("scripts"):
+        req["scripts_yaml"] = yaml.safe_dump(stage["scripts"])
+    robot = stage.get("robot")
+    if robot is not None:
+        req["robot_place"] = ",".join(str(v) for v in robot) if isinstance(robot, list) else str(robot)
+    return req
+
+
+def check_truth(truth: Any, expected: dict[str, dict[str, Any]]) -> list[str]:
+    entities = {e.name: e for e in truth.entities}
+    problems = []
+    for name, fields in expected.items():
+        if name == "robot_holding":
+            if truth.robot_holding != (fields or ""):
+                problems.append(f"robot holds {truth.robot_holding!r}, expected {fields!r}")
+            continue
+        entity = entities.get(name)
+        if entity is None:
+            problems.append(f"no entity {name} in the truth")
+            continue
+        for field, want in fields.items():
+            got = getattr(entity, field)
+            if got != want:
+                problems.append(f"{name}.{field} is {got!r}, expected {want!r}")
+    return problems
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_scenario(path: Path) -> None:
+    scenario = yaml.safe_load(path.read_text())
+    if scenario.get("known_issue"):
+        pytest.xfail(str(scenario["known_issue"]))
+    sim_params = {"scenario": str(path), "use_sim_time": False}
+    exe_params = {"use_sim_time": True, "arena": scenario.get("arena", "leipzig_2016"),
+                  **(scenario.get("executor") or {})}
+    with running(("sim_bridge.simulator_node", sim_params), ("gpsr_smach.executor_node", exe_params)) as nodes:
+        client = ExecutorClient()
+        try:
+            assert client.wait_ready(60.0), "nodes not ready:\n" + "\n".join(n.output()[-2000:] for n in nodes)
+            failures: list[str] = []
+            logs: list[str] = []
+            for i, command in enumerate(scenario["commands"], 1):
+                if command.get("stage") is not None:
+                    reply = client.stage(**stage_request(command["stage"]))
+                    if not reply.success:
+                        failures.append(f"command {i}: staging failed: {reply.message}")
+                        continue
+                    if i > 1 and not command.get("keep_beliefs", False):
+                        # a staged world is a new world: the robot starts with fresh beliefs
+                        logs.append(nodes[1].output())
+                        nodes[1].stop()
+                        nodes[1] = Node("gpsr_smach.executor_node", exe_params)
+                        assert client.wait_ready(60.0, new_goal_server=True), nodes[1].output()[-3000:]
+                problems = run_command(client, i, command)
+                if command.get("known_issue"):
+                    for problem in problems:
+                        warnings.warn(f"known issue ({command['known_issue']}): {problem}", stacklevel=1)
+                else:
+                    failures += problems
+            logs.append(nodes[1].output())
+            assert not failures, "\n".join(failures) + "\n--- executor log ---\n" + "".join(logs)[-8000:]
+        finally:
+            client.close()
+
+
+def run_command(client: ExecutorClient, i: int, command: dict[str, Any]) -> list[str]:
+    text = command["text"]
+    where = f"command {i} '{text}'"
+    said_before = len(client.robot_speech)
+    cancel_at = command.get("cancel_at")
+    handle, run = client.send(text)
+    if not run.accepted:
+        return [f"{where}: goal rejected"]
+    if cancel_at:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and not any(p.startswith(cancel_at) for p in run.feedback):
+            time.sleep(0.02)
+        handle.cancel_goal_async()
+    client.result(handle, run, timeout=float(command.get("timeout", 600)))
+    expect = command.get("expect") or {}
+    problems = []
+    summary = run.summary
+    if "outcome" in expect and summary.get("outcome") != expect["outcome"]:
+        problems.append(f"{where}: outcome {summary.get('outcome')!r}, expected {expect['outcome']!r}")
+    if "tasks" in expect:
+        got = [o["outcome"] for o in summary.get("outcomes", [])]
+        if got != list(expect["tasks"]):
+            problems.append(f"{where}: task outcomes {got}, expected {expect['tasks']} ({summary.get('outcomes')})")
+    if "reasons" in expect:
+        got = [o["reason"] for o in summary.get("outcomes", [])]
+        for n, (g, w) in enumerate(zip(got, expect["reasons"], strict=False)):
+            if w is not None and g != w:
+                problems.append(f"{where}: task {n + 1} reason {g!r}, expected {w!r}")
+    if "truth" in expect:
+        problems += [f"{where}: {p}" for p in check_truth(client.ground_truth(), expect["truth"])]
+    said = " | ".join(client.robot_speech[said_before:]).lower()
+    for phrase in expect.get("robot_says", []):
+        if phrase.lower() not in said:
+            problems.append(f"{where}: the robot never said {phrase!r} (said: {said!r})")
+    return problems
