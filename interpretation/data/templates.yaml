@@ -128,6 +128,7 @@ templates:
     description: say something or answer a question (to the person found, or the operator)
     params:
       - {slot: Action_talk, syntax: vrb, verbs: [speak, answer]}
+      - {slot: Listener, syntax: pron, words: [her, him, them, me], optional: true}
       - {slot: Info, syntax: noun, types: [information, question], says: thing to say,
          missing: what to say}
     conceptual_dependency:
@@ -172,6 +173,50 @@ templates:
     conceptual_dependency:
       - [find_person_in_room, [-Person-, -Place-]]
       - [handover_object, [-Object-]]
+
+  - name: bring_me_object_from
+    description: fetch a named object from a placement and bring it to the operator ("bring me the soup from the desk")
+    params:
+      - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
+      - {slot: Me, syntax: pron, words: [me]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to bring}
+      - {slot: From, syntax: prep, words: [from, on, in, at, off], optional: true}
+      - {slot: Source, syntax: noun, types: [placement, room, beacon], context: place,
+         says: placement, missing: where to take it from}
+    conceptual_dependency:
+      - [update_object_location, [-Object-, -Source-]]
+      - [get_object, [-Object-, -Source-]]
+      - [save_position, [current_loc]]
+      - [deliver_in_position, [-Object-, current_loc]]
+    provides: {object: -Object-}
+
+  - name: bring_me_object
+    description: fetch a named object whose place was not said (the robot asks) and bring it to the operator
+    params:
+      - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
+      - {slot: Me, syntax: pron, words: [me]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to bring}
+    conceptual_dependency:
+      - [get_object, [-Object-]]
+      - [save_position, [current_loc]]
+      - [deliver_in_position, [-Object-, current_loc]]
+    provides: {object: -Object-}
+
+  - name: bring_object_to_person
+    description: fetch a named object (from a placement, if said) and hand it to a person in a room or at a beacon
+    params:
+      - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
+      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to bring}
+      - {slot: To, syntax: prep, words: [to], optional: true}
+      - {slot: Person, syntax: noun, types: [person], says: person, missing: to whom}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to find -Person-}
+    conceptual_dependency:
+      - [get_object, [-Object-]]
+      - [find_person_in_room, [-Person-, -Place-]]
+      - [handover_object, [-Object-]]
+    provides: {object: -Object-}
 
   - name: deliver_to_placement
     description: put the object taken before on a placement

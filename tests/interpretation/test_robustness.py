@@ -35,6 +35,25 @@ def test_variations_of_one_command(interpreter: Interpreter, text: str) -> None:
     assert result.tasks.compact() == COKE_TO_ANNA
 
 
+@pytest.mark.parametrize(("text", "expected"), [
+    ("bring me the soup", [["get_object", ["soup"]], ["save_position", ["current_loc"]],
+                           ["deliver_in_position", ["soup", "current_loc"]]]),
+    ("give me the coke from the kitchen table",
+     [["update_object_location", ["coke", "kitchen_table"]], ["get_object", ["coke", "kitchen_table"]],
+      ["save_position", ["current_loc"]], ["deliver_in_position", ["coke", "current_loc"]]]),
+    ("bring the coke to anna in the kitchen",
+     [["get_object", ["coke"]], ["find_person_in_room", ["anna", "kitchen"]],
+      ["handover_object", ["coke"]]]),
+    ("go to the bedroom, find emma, and tell her your name",
+     [["find_person_in_room", ["emma", "bedroom"]], ["wait_for_user_instruction", ["your_name"]]]),
+])
+def test_everyday_phrasings_outside_the_grammars(interpreter: Interpreter, text: str,
+                                                 expected: list[list[object]]) -> None:
+    result = interpreter.interpret(text)
+    assert result.ok, getattr(result, "reason", "")
+    assert result.tasks.compact() == expected
+
+
 def test_implicit_place_from_context(interpreter: Interpreter) -> None:
     result = interpreter.interpret("take the coke from the desk, go to the bar, and hand it to emma")
     assert result.ok
