@@ -3,19 +3,22 @@ machine, with the Open Challenge's questions, plan explanation and belief checks
 
     WAIT_FOR_DOOR -> GO_TO_WAITING_POSE -> ANNOUNCE -> LISTEN -> UNDERSTAND
       UNDERSTAND: a question    -> ANSWER -> ANNOUNCE
-                  a belief check -> CHECK_BELIEF -> ANNOUNCE
+                  a belief check -> CHECK_BELIEF -> RETURN -> ANNOUNCE
                   "that is all" -> FINISH
                   a command      -> CONFIRM (or EXECUTE when confirmation is off)
                   not understood -> ask to repeat -> LISTEN   (3 attempts, then ANNOUNCE)
-      CONFIRM: "robot yes" -> EXECUTE -> REPORT -> ANNOUNCE
+      CONFIRM: "robot yes" -> EXECUTE -> RETURN -> REPORT -> ANNOUNCE
                "robot no"  -> ask for the command again -> LISTEN
                "explain the plan" -> say the plan -> CONFIRM
 
 The machine talks to the robot through `SessionRobot` (say, listen, door, waiting pose, go and
 look) and runs commands through `CommandRunner` (compile and execute a task list, giving the
 command summary), so the same machine runs on ROS skills in the executor node and on fakes in
-tests. Every loop is bounded: the session ends after `max_silences` silent listens in a row,
-after "that is all", or after `max_turns` listens in all.
+tests. After a command or a belief check the robot drives back to the waiting pose (RETURN),
+where the operator is, so "bring it to me" means the operator and the next command is heard
+there. Every loop is bounded: the session ends after `max_silences` silent listens in a row,
+after "that is all", after `max_turns` listens in all, or when `Session.stop` is called (node
+shutdown: the turn in progress ends and nothing more is said).
 """
 
 from __future__ import annotations
@@ -87,6 +90,7 @@ class SessionConfig:
 
     wait_for_door: bool = False
     go_to_waiting_pose: bool = True
+    return_to_operator: bool = True  # back to the waiting pose after each command and check
     confirm: bool = True            # False: batch runs execute without asking (low confidence still asks)
     attempts: int = 3               # tries to understand one command (gpsr_2016_rules)
     max_silences: int = 3           # silent listens in a row that end the session
@@ -141,6 +145,7 @@ class _Dialogue:
         self.request: Request | None = None
         self.pending: InterpretationResult | None = None
         self.last_summary: dict[str, Any] | None = None
+        self.stopped = False
 
     def emit(self, kind: str, text: str = "", **data: Any) -> None:
         event = SessionEvent(kind, self._now(), text, dict(data))
@@ -158,15 +163,29 @@ class _Dialogue:
             return 0.0
 
     def say(self, text: str) -> None:
+        if self.stopped:
+            return
         self.emit("say", text)
         self.robot.say(text)
 
+    def end(self, why: str) -> None:
+        """Record why the session ends (the first reason wins)."""
+        if not self.report.ended_by:
+            self.report.ended_by = why
+
     def listen(self, expected: Sequence[str] = ()) -> Heard | None:
-        """One bounded listen; None when the session's turn budget is spent."""
+        """One bounded listen; None when the session's turn budget is spent or it was stopped."""
+        if self.stopped:
+            self.end("stopped")
+            return None
         if self.turns >= self.config.max_turns:
+            self.end("max_turns")
             return None
         self.turns += 1
         heard = self.robot.listen(self.config.listen_timeout, expected)
+        if self.stopped:
+            self.end("stopped")
+            return None
         if heard.ok and heard.text.strip():
             self.silences = 0
             self.emit("heard", heard.text, speaker=heard.speaker)
@@ -195,13 +214,17 @@ class WaitForDoor(_DialogueState):
 
 
 class GoToWaitingPose(_DialogueState):
-    """Drive to the arena's waiting pose, where the operator gives commands."""
+    """Drive to the arena's waiting pose, where the operator gives commands (at the start when
+    `go_to_waiting_pose`, after each command or check when `returning` and `return_to_operator`)."""
 
-    def __init__(self, d: _Dialogue) -> None:
+    def __init__(self, d: _Dialogue, returning: bool = False) -> None:
         super().__init__(d, ["arrived"])
+        self.returning = returning
 
     def execute(self, ud: Any) -> str:
-        if self.d.config.go_to_waiting_pose and not self.d.robot.go_to_waiting_pose():
+        config = self.d.config
+        wanted = config.return_to_operator if self.returning else config.go_to_waiting_pose
+        if wanted and not self.d.stopped and not self.d.robot.go_to_waiting_pose():
             self.d.say("I could not reach the waiting position; I will wait for commands here.")
         return "arrived"
 
@@ -228,7 +251,6 @@ class Listen(_DialogueState):
     def execute(self, ud: Any) -> str:
         heard = self.d.listen()
         if heard is None:
-            self.d.report.ended_by = "max_turns"
             return "end"
         if not heard.ok or not heard.text.strip():
             if self.d.silences >= self.d.config.max_silences:
@@ -294,7 +316,6 @@ class Confirm(_DialogueState):
         while True:
             heard = d.listen(CONFIRM_HINTS)
             if heard is None:
-                d.report.ended_by = "max_turns"
                 return "end"
             reply = d.requests.interpret(heard.text) if heard.ok else None
             if isinstance(reply, Request) and reply.kind == "confirm":
@@ -387,6 +408,8 @@ class CheckBelief(_DialogueState):
         check = open_challenge.plan_check(d.world, d.request)
         d.say(f"{check.believed} Let me go and check.")
         sightings = d.robot.look_for(check)
+        if d.stopped:
+            return "checked"
         if sightings is None:
             sentence = "I could not get there to check."
             confirmed = None
@@ -466,10 +489,13 @@ class Session:
             smach.StateMachine.add("CONFIRM", Confirm(d),
                                    transitions={"yes": "EXECUTE", "no": "LISTEN", "dropped": "ANNOUNCE",
                                                 "end": "FINISH"})
-            smach.StateMachine.add("EXECUTE", Execute(d), transitions={"done": "REPORT"})
+            smach.StateMachine.add("EXECUTE", Execute(d), transitions={"done": "RETURN"})
+            smach.StateMachine.add("RETURN", GoToWaitingPose(d, returning=True), transitions={"arrived": "REPORT"})
             smach.StateMachine.add("REPORT", Report(d), transitions={"reported": "ANNOUNCE"})
             smach.StateMachine.add("ANSWER", AnswerQuestion(d), transitions={"answered": "ANNOUNCE"})
-            smach.StateMachine.add("CHECK_BELIEF", CheckBelief(d), transitions={"checked": "ANNOUNCE"})
+            smach.StateMachine.add("CHECK_BELIEF", CheckBelief(d), transitions={"checked": "RETURN_AFTER_CHECK"})
+            smach.StateMachine.add("RETURN_AFTER_CHECK", GoToWaitingPose(d, returning=True),
+                                   transitions={"arrived": "ANNOUNCE"})
             smach.StateMachine.add("FINISH", Finish(d), transitions={"finished": "finished"})
         return sm
 
@@ -477,9 +503,17 @@ class Session:
     def report(self) -> SessionReport:
         return self.dialogue.report
 
+    def stop(self) -> None:
+        """End the session from any thread: the turn in progress ends, nothing more is said."""
+        self.dialogue.stopped = True
+        stop = getattr(self.dialogue.robot, "stop", None)
+        if stop is not None:
+            stop()
+
     def run(self) -> SessionReport:
         """Run the session to its end (bounded by `SessionConfig`) and return the report."""
         started = time.monotonic()
         self.machine.execute()
+        self.dialogue.end("finished")
         self.dialogue.emit("finished", self.report.ended_by, wall_seconds=round(time.monotonic() - started, 3))
         return self.report
