@@ -20,6 +20,7 @@ from rclpy.action import ActionClient
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.node import Node
 
+from states.action_client import GoalSafeActionClient
 from states.errors import UnknownSkillError
 from states.interfaces import (
     Attend,
@@ -158,7 +159,7 @@ class SkillContext:
             action = self._skills.get(skill)
             if action is None:
                 raise UnknownSkillError(f"the robot has no skill called '{skill}'")
-            made = ActionClient(self.node, action, skill_server_name(skill, self.namespace),
+            made = GoalSafeActionClient(self.node, action, skill_server_name(skill, self.namespace),
                                 callback_group=self._group)
             self._clients[skill] = made
             return made

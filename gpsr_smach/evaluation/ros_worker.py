@@ -33,12 +33,12 @@ from .staging import StagingRequest, crowding_objects, staging_for
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
 import rclpy  # noqa: E402
-from rclpy.action import ActionClient  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.task import Future  # noqa: E402
 
 from gpsr_interfaces.action import ExecuteCommand  # noqa: E402
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # noqa: E402
+from states.action_client import GoalSafeActionClient  # noqa: E402
 
 #: Wall-clock caps of the small calls, seconds.
 SERVICE_TIMEOUT_S = 15.0
@@ -140,7 +140,7 @@ class RosWorker:
         self._node = rclpy.create_node(f"gpsr_evaluation_{self.index}", context=self._context)
         self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self._node)
-        self._action = ActionClient(self._node, ExecuteCommand, "/gpsr/execute_command")
+        self._action = GoalSafeActionClient(self._node, ExecuteCommand, "/gpsr/execute_command")
         self._stage = self._node.create_client(Stage, "/gpsr/sim/stage")
         self._truth = self._node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
 
