@@ -36,6 +36,7 @@ TOLD = "told"          # the operator (or another person) said so
 ACTED = "acted"        # the robot's own action (took, placed, handed over)
 LOST = "lost"          # a person being followed or tracked was lost
 RESTORED = "restored"  # read back from a journal
+FORGOTTEN = "forgotten"  # dropped on purpose: back to the arena's priors
 
 # Possession.kind values.
 HELD_BY_ROBOT = "robot"

@@ -24,6 +24,7 @@ from dataclasses import dataclass, replace
 from world_model.arena import Arena, Pose2D
 from world_model.beliefs import (
     ACTED,
+    FORGOTTEN,
     HELD_BY_PERSON,
     HELD_BY_ROBOT,
     LOCATION,
@@ -90,6 +91,7 @@ class WorldModel:
         self._items: dict[str, Item] = {}
         self._robot = RobotState(pose=arena.robot_start, room=arena.room_at(arena.robot_start.point))
         self._last_perception: Perception | None = None
+        self._people_priors = people_priors
         self._load_priors(people_priors)
 
     # ------------------------------------------------------------------ priors
@@ -513,6 +515,28 @@ class WorldModel:
                 p = item.pose
                 return Pose2D(p.x + 0.8 * math.cos(p.yaw), p.y + 0.8 * math.sin(p.yaw), p.yaw + math.pi)
             return None
+
+    # ------------------------------------------------------------------ forgetting
+
+    def forget(self, time: float | None = None) -> None:
+        """Drop everything learnt and go back to the arena's priors.
+
+        For when the world was changed behind the robot's back on purpose (a
+        test or an evaluation stages a new scene): beliefs from the last
+        command would be wrong. The robot keeps its pose (localisation goes
+        on) but holds nothing and remembers no command position. Every item
+        that changes emits a "forgotten" event.
+        """
+        with self._lock:
+            self._advance(time)
+            fresh = WorldModel(self.arena, self._people_priors)
+            for name in sorted(set(self._items) | set(fresh._items)):
+                item = fresh._items.get(name)
+                if item is not None:
+                    self._set(FORGOTTEN, item, time)
+            self._set_robot(FORGOTTEN, RobotState(pose=self._robot.pose, room=self._robot.room,
+                                                  time=self._robot.time), time)
+            self._last_perception = None
 
     # ------------------------------------------------------------------ snapshot / restore
 

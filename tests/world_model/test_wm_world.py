@@ -126,6 +126,26 @@ def test_taken_placed_handed(world: WorldModel, events):
     assert kinds.count("taken") == 2 and "placed" in kinds and "handed" in kinds and "robot_holding" in kinds
 
 
+def test_forget_goes_back_to_the_priors_but_keeps_the_pose(world: WorldModel, leipzig: Arena, events):
+    prior = WorldModel(leipzig).snapshot()
+    pose = Pose2D(4.4, 6.55, -1.57)
+    world.set_robot_pose(pose, 1.0)
+    world.remember_command_position(1.5)
+    world.taken("coke", 2.0)
+    world.person_seen("anna", Pose2D(5.1, 4.95), 3.0)
+    events.clear()
+    world.forget(4.0)
+    assert world.robot.holding == () and world.robot.command_pose is None
+    assert world.robot.pose == pose
+    assert world.item("coke") == prior.items["coke"] and world.item("anna") == prior.items["anna"]
+    assert world.last_perception is None
+    assert {e.kind for e in events} == {"forgotten"}
+    assert {e.item for e in events} == {"coke", "anna", "robot"}
+    events.clear()
+    world.forget(5.0)
+    assert events == []  # nothing left to forget
+
+
 def test_handed_to_operator(world: WorldModel):
     world.taken("soup", 1.0)
     assert world.handed_to("soup", "operator", 2.0).possession.holder == "operator"
