@@ -49,7 +49,8 @@ NOT_UNDERSTOOD = "not_understood"
 @dataclass(frozen=True)
 class ExecutorEvent:
     """One thing the executor did; ``data`` is plain JSON-ready, ``source`` the original
-    event object (a smach TransitionEvent, a SkillEvent, a BeliefEvent) when there is one."""
+    event object (a smach TransitionEvent, a SkillEvent, a BeliefEvent, the interpreter's
+    result for ``command``/``interpreted``) when there is one."""
 
     kind: str
     name: str
@@ -149,9 +150,10 @@ class Executor:
             if not getattr(result, "ok", False):
                 reason = str(getattr(result, "reason", "I did not understand the command"))
                 summary = CommandSummary(text, outcome=NOT_UNDERSTOOD, message=reason)
-                self._emit("command", "interpreted", {"text": text, "ok": False, "reason": reason})
+                self._emit("command", "interpreted", {"text": text, "ok": False, "reason": reason}, result)
                 return self._finish(summary, started)
-            self._emit("command", "interpreted", {"text": text, "ok": True, "tasks": result.tasks.to_list()})
+            self._emit("command", "interpreted", {"text": text, "ok": True, "tasks": result.tasks.to_list()},
+                       result)
             return self._execute(text, list(result.tasks), on_feedback, started)
         finally:
             self._release()
