@@ -18,7 +18,8 @@ from states.action_state import ActionRecord, ActionState
 from states.look import LookState
 from states.navigate import NavigateState, NavTarget
 from states.skill_context import SkillContext
-from world_model.arena import Arena, Pose2D
+from world_model import geometry
+from world_model.arena import Arena, Location, Pose2D
 
 LATERAL_STEP = 0.4     # metres sideways, for objects
 HEAD_TURN = 0.35       # radians
@@ -67,9 +68,50 @@ def _offset(pose: Pose2D, sideways: float) -> Pose2D:
     return Pose2D(pose.x + sideways * math.cos(side), pose.y + sideways * math.sin(side), pose.yaw)
 
 
+def is_free_spot(arena: Arena, point: tuple[float, float], room: str | None = None,
+                 clearance: float | None = None) -> bool:
+    """Whether the map says the robot can stand at ``point``: inside a room (``room`` when
+    given) away from its walls, and away from every piece of furniture."""
+    clear = arena.robot_radius + 0.05 if clearance is None else clearance
+    rooms = [arena.rooms[room]] if room in arena.rooms else list(arena.rooms.values())
+    if not any(r.contains(point) and geometry.distance_to_outline(r.outline, point) >= clear for r in rooms):
+        return False
+    return all(geometry.distance_to_polygon(loc.footprint, point) >= clear for loc in arena.locations.values())
+
+
+def lateral_steps(arena: Arena, loc: Location, step: float = LATERAL_STEP) -> list[Pose2D]:
+    """The stand pose of ``loc`` moved sideways by ``step``, to the free side(s) first."""
+    stand = loc.stand_pose
+    both = [_offset(stand, step), _offset(stand, -step)]
+    return sorted(both, key=lambda p: not is_free_spot(arena, p.point, loc.room))
+
+
+def other_sides(arena: Arena, loc: Location) -> list[Pose2D]:
+    """Free poses around the furniture facing its centre, as far from its edge as the stand
+    pose is: the opposite side first, then its ends, then the corners. Empty when the map
+    leaves no room around it."""
+    stand = loc.stand_pose
+    cx, cy = loc.center
+    standoff = max(0.3, geometry.distance_to_polygon(loc.footprint, stand.point))
+    hw, hd = loc.size[0] / 2, loc.size[1] / 2
+    towards_stand = math.atan2(stand.y - cy, stand.x - cx)
+    out = []
+    for turn in (math.pi, math.pi / 2, -math.pi / 2, 3 * math.pi / 4, -3 * math.pi / 4, math.pi / 4, -math.pi / 4):
+        a = towards_stand + turn
+        local = a - loc.yaw  # the ray in the furniture's own frame
+        c, s = abs(math.cos(local)), abs(math.sin(local))
+        edge = min(hw / c if c > 1e-9 else math.inf, hd / s if s > 1e-9 else math.inf)
+        r = edge + standoff
+        point = (cx + r * math.cos(a), cy + r * math.sin(a))
+        if is_free_spot(arena, point, loc.room):
+            out.append(Pose2D(point[0], point[1], math.atan2(cy - point[1], cx - point[0])))
+    return out
+
+
 class ObjectViewpoints:
     """Retry hook of an object search: next placement of the room first, then head turn,
-    lateral step, the other side of the furniture, the other lateral step."""
+    lateral step (to the side the map leaves free), another side of the furniture (a free one
+    from the map, facing it), the other lateral step."""
 
     def __init__(self, ctx: SkillContext, search: ObjectSearch, use_viewpoints: bool,
                  attend: Callable[[str], ActionState] | None = None) -> None:
@@ -99,14 +141,14 @@ class ObjectViewpoints:
             owner.run_helper(LookState(self.ctx, pan=HEAD_TURN if self._changes % 2 else -HEAD_TURN,
                                        tilt=0.5, label="TURN_HEAD"))
             return True
-        stand = loc.stand_pose
+        steps = lateral_steps(arena, loc)
         if change == 1:
-            target = _offset(stand, LATERAL_STEP)
+            target = steps[0]
         elif change == 2:
-            cx, cy = loc.center
-            target = Pose2D(2 * cx - stand.x, 2 * cy - stand.y, stand.yaw + math.pi)
+            sides = other_sides(arena, loc)
+            target = sides[0] if sides else steps[1]
         else:
-            target = _offset(stand, -LATERAL_STEP)
+            target = steps[1]
         owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
         return True
 

@@ -76,6 +76,10 @@ class Faults:
     object_absent: set[str] = field(default_factory=set)
     object_hidden: set[str] = field(default_factory=set)
     person_absent_until: dict[str, float] = field(default_factory=dict)
+    #: person -> how many looks (find_people calls made in their room) find them absent; after
+    #: the last of those they walk in (from `person_enters_from`, or their room's nearest door)
+    person_absent_looks: dict[str, int] = field(default_factory=dict)
+    person_enters_from: dict[str, str] = field(default_factory=dict)
     path_blocked: list[Blockage] = field(default_factory=list)
     grasp_slips: list[Slip] = field(default_factory=list)
     drift: Drift | None = None
@@ -109,6 +113,8 @@ class Faults:
         self.object_absent.clear()
         self.object_hidden.clear()
         self.person_absent_until.clear()
+        self.person_absent_looks.clear()
+        self.person_enters_from.clear()
         self.path_blocked.clear()
         self.grasp_slips.clear()
         self.drift = None
@@ -140,7 +146,21 @@ class Faults:
         self.object_absent.update(_names(section.get("object_absent", []), "object_absent"))
         self.object_hidden.update(_names(section.get("object_hidden", []), "object_hidden"))
         for name, t in _mapping(section.get("person_absent_until", {}), "person_absent_until").items():
-            self.person_absent_until[str(name)] = _float(t, f"person_absent_until.{name}")
+            key = f"person_absent_until.{name}"
+            if isinstance(t, dict):  # {looks: N[, enters_from: door]}: absent for the first N looks
+                extra = set(t) - {"looks", "enters_from"}
+                if extra or "looks" not in t:
+                    raise FaultError(f"faults.{key}: expected sim seconds or {{looks: N, enters_from: door}}")
+                looks = t["looks"]
+                if isinstance(looks, bool) or not isinstance(looks, int) or looks < 0:
+                    raise FaultError(f"faults.{key}.looks: expected a whole number >= 0, got {looks!r}")
+                self.person_absent_until.pop(str(name), None)
+                self.person_absent_looks[str(name)] = looks
+                if t.get("enters_from"):
+                    self.person_enters_from[str(name)] = str(t["enters_from"])
+                continue
+            self.person_absent_looks.pop(str(name), None)
+            self.person_absent_until[str(name)] = _float(t, key)
         for i, entry in enumerate(_list(section.get("path_blocked", []), "path_blocked")):
             if isinstance(entry, str):
                 self.path_blocked.append(Blockage(at=entry))

@@ -161,9 +161,12 @@ def check_names(scenario: Scenario, arena: Arena) -> None:
         for obj in [f[key]] if isinstance(f.get(key), str) else f.get(key) or []:
             if obj not in arena.objects:
                 problems.append(f"faults.{key}: unknown object {obj!r}")
-    for person in f.get("person_absent_until") or {}:
+    for person, when in (f.get("person_absent_until") or {}).items():
         if person not in arena.people:
             problems.append(f"faults.person_absent_until: unknown person {person!r}")
+        door = when.get("enters_from") if isinstance(when, dict) else None
+        if door and door not in arena.doors:
+            problems.append(f"faults.person_absent_until.{person}.enters_from: unknown door {door!r}")
     if problems:
         raise ScenarioError(f"{scenario.source}: " + "; ".join(problems))
 

@@ -39,7 +39,7 @@ from sim_bridge.robot import (
 )
 from sim_bridge.scenario import Staging, parse_scripts
 from sim_bridge.scene import PERSON_RADIUS, Scene
-from world_model.arena import Arena, Pose2D
+from world_model.arena import Arena, Door, Pose2D
 from world_model.geometry import Point
 
 #: Robot radius the planner keeps from obstacles (the arena's robot radius).
@@ -48,6 +48,11 @@ COLLISION_SLACK = 0.07
 SPEECH_WORDS_PER_SECOND = 2.5
 LISTEN_MEMORY = 3.0  # sim seconds: what was said this long before listen starts is still heard
 WALK_SPEED = 0.6
+#: The box of an `object_hidden` fault: its gap in front of the object's surface, its
+#: thickness and its margin on each side of the object's silhouette (metres).
+OCCLUDER_GAP = 0.1
+OCCLUDER_THICKNESS = 0.03
+OCCLUDER_MARGIN = 0.012
 
 
 @dataclass
@@ -88,6 +93,7 @@ class Walker:
     keep: float = 1.0
     trail: list[Point] = field(default_factory=list)
     done: bool = False
+    final_yaw: float | None = None  # turn to this on arrival
 
 
 class Simulation:
@@ -121,6 +127,8 @@ class Simulation:
         self.speech: list[Utterance] = []
         self.pending_speech: list[tuple[float, str, str]] = []
         self.walkers: dict[str, Walker] = {}
+        #: person -> looks left before they walk in (the person_absent_until {looks: N} fault)
+        self.looks_left: dict[str, int] = {}
         self.held_since = 0.0
         self.on_speech: list[Callable[[Utterance], None]] = []
         self.on_frame: list[Callable[[perception.Frame], None]] = []
@@ -455,6 +463,8 @@ class Simulation:
                 if math.hypot(rx - x, ry - y) <= w.keep:
                     continue
             if not w.waypoints:
+                if not w.done and w.final_yaw is not None:
+                    self.scene.pose_person(name, Pose2D(x, y, w.final_yaw))
                 w.done = True
                 continue
             tx, ty = w.waypoints[0]
@@ -469,17 +479,70 @@ class Simulation:
             if not w.trail or math.hypot(w.trail[-1][0] - nx, w.trail[-1][1] - ny) >= 0.1:
                 w.trail.append((nx, ny))
 
-    def person_path(self, person: str, goal: Point) -> list[Point] | None:
-        """A walkable path for a person from where they stand to goal."""
+    def person_path(self, person: str, goal: Point, margin: float = 0.05) -> list[Point] | None:
+        """A walkable path for a person from where they stand to goal (keeping `margin` metres
+        beyond their body from walls and furniture)."""
         st = self.scene.people[person]
         obs = self.scene.door_obstacles(self.now) + self.scene.floor_obstacles()
         grid = self.static_grid.with_obstacles(obs)
-        start = grid.nearest_free(st.pose.point, PERSON_RADIUS + 0.05, 1.0)
-        end = grid.nearest_free(goal, PERSON_RADIUS + 0.05, 1.0)
+        radius = PERSON_RADIUS + margin
+        start = grid.nearest_free(st.pose.point, radius, 1.0)
+        end = grid.nearest_free(goal, radius, 1.0)
         if start is None or end is None:
             return None
-        path = grid.astar(start, end, PERSON_RADIUS + 0.05)
+        path = grid.astar(start, end, radius)
         return None if path is None else path[1:]
+
+    def note_look(self) -> None:
+        """A find_people call ended: it counts as a look for every person of the
+        person_absent_until {looks: N} fault whose room the robot is in; after their last
+        absent look, the person walks in."""
+        with self.lock:
+            room = self.room_at(self.robot.base_pose()[:2])
+            for person, n in list(self.looks_left.items()):
+                st = self.scene.people[person]
+                if not room or self.room_at(st.pose.point) != room:
+                    continue
+                if n <= 1:
+                    del self.looks_left[person]
+                    self.walk_in(person)
+                else:
+                    self.looks_left[person] = n - 1
+
+    def walk_in(self, person: str) -> None:
+        """The person appears just inside a door of the room of their spot (the fault's
+        `enters_from`, else the door nearest the spot) and walks to the spot; without a door or
+        a path they appear at the spot."""
+        st = self.scene.people[person]
+        spot = st.pose
+        room = self.room_at(spot.point)
+        door_name = self.faults.person_enters_from.get(person)
+        doors = [d for d in self.arena.doors.values() if room in d.rooms]
+        if door_name in self.arena.doors:
+            doors = [self.arena.doors[door_name]]
+        doors.sort(key=lambda d: math.dist(d.center, spot.point))
+        st.present_from = None
+        start = self._inside_door(doors[0], room) if doors and room else None
+        path = None
+        if start is not None:
+            self.scene.pose_person(person, Pose2D(start[0], start[1], math.atan2(spot.y - start[1],
+                                                                                  spot.x - start[0])))
+            # people squeeze through narrower gaps than the robot plans for
+            path = self.person_path(person, spot.point) or self.person_path(person, spot.point, margin=0.0)
+        if path:
+            self.walkers[person] = Walker(person, waypoints=list(path), final_yaw=spot.yaw)
+        else:
+            self.scene.pose_person(person, spot)
+        self.scene.update_people(self.now)
+
+    def _inside_door(self, door: Door, room: str) -> Point | None:
+        """A point half a metre into `room` from the middle of `door`."""
+        cx, cy = door.center
+        for dx, dy in ((0.5, 0.0), (-0.5, 0.0), (0.0, 0.5), (0.0, -0.5)):
+            p = (cx + dx, cy + dy)
+            if self.room_at(p) == room:
+                return p
+        return None
 
     # ------------------------------------------------------------------ staging
     def reset(self) -> None:
@@ -561,6 +624,12 @@ class Simulation:
         for person, t in f.person_absent_until.items():
             if person in self.scene.people:
                 self.scene.people[person].present_from = self.now + t
+        self.looks_left.clear()
+        for person, n in f.person_absent_looks.items():
+            if person in self.scene.people and n > 0:
+                self.looks_left[person] = n
+                self.walkers.pop(person, None)
+                self.scene.people[person].present_from = math.inf
         for i, block in enumerate(f.path_blocked):
             center: Point = (block.x, block.y)
             if block.at:
@@ -577,7 +646,9 @@ class Simulation:
         self.scene.update_doors(self.now)
 
     def _hide(self, obj: str) -> None:
-        """Put a box between an object and its placement's stand pose: seen only from elsewhere."""
+        """Put a narrow box right in front of an object, on the line of sight from its
+        placement's stand pose: from the stand pose the object is hidden, from a step aside
+        (about 0.4 m, the executor's lateral move) or another side of the furniture it shows."""
         loc_name = self.scene.location_of(obj)
         if loc_name is None:
             return
@@ -585,13 +656,19 @@ class Simulation:
         (ox, oy, _), _ = self.scene.object_pose(obj)
         sp = loc.stand_pose
         d = math.hypot(sp.x - ox, sp.y - oy)
+        if d < 1e-6:
+            return
         ux, uy = (sp.x - ox) / d, (sp.y - oy) / d
         spec = self.scene.object_specs[obj]
-        width = max(spec.size[:2]) + 0.12
+        radius = max(spec.size[:2]) / 2
+        # just wide enough to cover the object's silhouette from the stand pose (the shadow a
+        # box at gap g casts grows by d / (d - g)), plus a margin for where the robot stops
+        width = 2 * radius * d / (d - OCCLUDER_GAP) + 2 * OCCLUDER_MARGIN
         height = spec.size[2] + 0.25
-        cx, cy = ox + ux * 0.12, oy + uy * 0.12
-        self.scene.add_occluder(f"occluder_{obj}", (cx, cy, loc.height + height / 2), (0.04, width, height),
-                                math.atan2(uy, ux))
+        gap = radius + OCCLUDER_GAP
+        cx, cy = ox + ux * gap, oy + uy * gap
+        self.scene.add_occluder(f"occluder_{obj}", (cx, cy, loc.height + height / 2),
+                                (OCCLUDER_THICKNESS, width, height), math.atan2(uy, ux))
 
     def clear_faults(self) -> None:
         with self.lock:
@@ -601,6 +678,7 @@ class Simulation:
             self.belief_offset = (0.0, 0.0)
             self.belief_frozen = None
             self.drift_active = False
+            self.looks_left.clear()
             for st in self.scene.people.values():
                 st.present_from = None if st.spec.arrives_at is None else self.epoch + st.spec.arrives_at
             for name, door in self.scene.doors.items():

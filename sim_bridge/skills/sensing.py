@@ -103,13 +103,26 @@ def find_objects(sim: Sim, ctx: SkillContext, names: list[str] | None = None, ca
 
 def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", room: str = "",
                 timeout: float = 0.0) -> SkillResult:
-    """Render up to three head pans and report the people seen; names only where faces show."""
+    """Render up to three head pans and report the people seen; names only where faces show.
+    Each call is one look of the person_absent_until {looks: N} fault."""
+    try:
+        return _find_people(sim, ctx, name, gesture, room)
+    finally:
+        sim.note_look()
+
+
+def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str) -> SkillResult:
     who = ""
     if name:
         who = sim.arena.resolve(name) or ("operator" if name == "operator" else "")
         if not who or (who not in sim.scene.people):
             return SkillResult.fail("NOT_FOUND", f"I do not know a person called {name!r}", detections=[])
     want_gesture = gesture.replace("_", " ").strip().lower()
+    # the room searched: people seen through a door in another room are reported, but they are
+    # not who the search is for (and do not end the scan)
+    in_room = sim.arena.resolve(room) if room else ""
+    if in_room and in_room not in sim.arena.rooms:
+        in_room = ""
     with sim.lock:
         unrecognised = sim.faults.attempt_fails("face_recognition")
         base_pan = sim.robot.joint(HEAD_PAN)
@@ -117,7 +130,8 @@ def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", 
     frames = 0
 
     def matches(d: dict[str, Any]) -> bool:
-        return (not who or d["name"] == who) and (not want_gesture or d["gesture"] == want_gesture)
+        return ((not who or d["name"] == who) and (not want_gesture or d["gesture"] == want_gesture)
+                and (not in_room or d["room"] == in_room))
 
     for offset in PEOPLE_SCAN:
         status = _point_head(sim, ctx, base_pan + offset, 0.15)
@@ -150,4 +164,6 @@ def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", 
     what = sim.arena.display(who) if who else "anybody"
     if want_gesture:
         what += f" {want_gesture}"
+    if in_room:
+        what += f" in the {sim.arena.display(in_room)}"
     return SkillResult.fail("NOT_FOUND", f"I do not see {what}", detections=ordered)

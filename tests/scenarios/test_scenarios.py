@@ -60,6 +60,23 @@ def check_truth(truth: Any, expected: dict[str, dict[str, Any]]) -> list[str]:
     return problems
 
 
+def check_attempts(attempts: list[dict[str, Any]], expected: Any) -> list[str]:
+    """``{skill: [reason, ...]}``: the reasons of that skill's attempts, in order; or a list of
+    ``"skill reason"`` strings that must appear as consecutive attempts of the summary."""
+    seen = [f"{a.get('skill')} {a.get('reason')}" for a in attempts]
+    if isinstance(expected, dict):
+        problems = []
+        for skill, reasons in expected.items():
+            got = [a.get("reason") for a in attempts if a.get("skill") == skill]
+            if got != list(reasons):
+                problems.append(f"{skill} attempts {got}, expected {list(reasons)} (all: {seen})")
+        return problems
+    want = [str(w) for w in expected]
+    if any(seen[i:i + len(want)] == want for i in range(len(seen) - len(want) + 1)):
+        return []
+    return [f"attempts {seen} do not contain {want} in a row"]
+
+
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
 def test_scenario(path: Path) -> None:
     scenario = yaml.safe_load(path.read_text())
@@ -126,6 +143,8 @@ def run_command(client: ExecutorClient, i: int, command: dict[str, Any]) -> list
         for n, (g, w) in enumerate(zip(got, expect["reasons"], strict=False)):
             if w is not None and g != w:
                 problems.append(f"{where}: task {n + 1} reason {g!r}, expected {w!r}")
+    if "attempts" in expect:
+        problems += [f"{where}: {p}" for p in check_attempts(summary.get("attempts", []), expect["attempts"])]
     if "truth" in expect:
         problems += [f"{where}: {p}" for p in check_truth(client.ground_truth(), expect["truth"])]
     said = " | ".join(client.robot_speech[said_before:]).lower()
