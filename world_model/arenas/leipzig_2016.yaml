@@ -81,6 +81,8 @@ locations:
   # office
   desk:         {room: office, center: [1.2, 0.4], size: [1.4, 0.7], height: 0.75, stand_pose: [1.2, 1.3, -1.5708], placement: true, beacon: true, category: snacks}
   drawer:       {room: office, center: [0.3, 2.2], size: [0.5, 0.5], height: 0.6, stand_pose: [1.0, 2.2, 3.1416], placement: true}
+  # bathroom (the thesis's commands look for objects there)
+  bathroom shelf: {room: bathroom, center: [5.0, 0.3], size: [0.6, 0.35], height: 0.9, stand_pose: [5.0, 1.0, -1.5708], placement: true}
   # bedroom
   bed:          {room: bedroom, center: [8.95, 1.1], size: [2.0, 1.6], height: 0.5, stand_pose: [7.3, 1.1, 0.0], beacon: true, manipulable: false}
   bedside:      {room: bedroom, center: [9.6, 2.35], size: [0.6, 0.45], height: 0.55, stand_pose: [8.75, 2.35, 0.0], placement: true, category: candies}
@@ -147,7 +149,7 @@ people:
   alfred:    {gender: male, room: office, pose: [3.0, 0.8, 3.1416]}
   emma:      {gender: female, room: bedroom, pose: [6.0, 0.6, 0.0]}
   noah:      {gender: male, room: living_room, pose: [6.0, 5.0, 0.0], gesture: waving}
-  james:     {gender: male, room: bathroom, pose: [4.5, 0.6, 1.5708]}
+  james:     {gender: male, room: bathroom, pose: [4.0, 0.6, 1.5708]}
   william:   {gender: male, room: living_room, pose: [9.5, 5.1, 3.1416], arrives_at: 90.0,
               route: [[9.5, 5.1], [9.5, 6.1], [9.0, 5.1]]}
   taylor:    {gender: female, room: office, pose: [3.0, 2.0, 3.1416], gesture: waving, present: false}
