@@ -11,12 +11,28 @@ topics of each running plan under ``/gpsr``, keeps the robot's believed pose fro
 cancelled first, its goals too, within bounds).
 
 Parameters: ``arena`` (a shipped arena name or a file), ``profile`` (logged only),
-``trace`` (a .rrd path, "" for none), ``seed`` (logged), the behaviours (``recovery``,
+``trace`` (a .rrd path; "" for ``traces/<date-time>.rrd``; ``off``/``false`` for none),
+``trace_enabled`` (bool, default true), ``trace_viewer`` (a rerun viewer to stream to as well,
+e.g. ``rerun+http://127.0.0.1:9876/proxy``), ``events_log`` (a file for the executor's own
+events as JSON lines, for tests), ``seed`` (logged), the behaviours (``recovery``,
 ``skip_navigation``, ``ask_for``, ``viewpoints``, ``retries``, ``announce_failures``,
 ``go_on``, ``preconditions``, ``attempts``), the bounds (``skill_timeout`` sim seconds,
 ``wall_timeout`` wall seconds (0: the same number), ``long_skill_timeout``, ``server_wait``,
 ``command_timeout``), ``introspection`` (bool) and ``object_priors`` (bool: false starts
 without believing the arena's object placements).
+
+Session mode (``mode:=session``; default ``command``): the node itself runs the spoken dialogue
+loop (`gpsr_smach.session_ros.SessionMode`) in a thread, on this node's own `Executor`;
+``/gpsr/execute_command`` stays available and rejects goals while a spoken command runs, and the
+session waits (``session_busy_wait`` wall s) while a goal runs. Session events go to
+``/gpsr/executor/session`` as JSON. Its parameters: ``confirm`` (bool; false for batch runs),
+``wait_for_door``, ``waiting_pose`` (drive there first), ``return_to_operator``,
+``max_silences``, ``max_turns``, ``listen_timeout`` (sim s), ``session_start_wait`` (wall s
+for the skill servers and the first /clock), ``session_summary`` (a JSON file for the demo
+summary) and ``exit_after_session`` (bool: the node shuts down when the session ends).
+
+Step mode: ``/gpsr/executor/step`` (StepControl: pause | step | run | status) gates every
+state of each plan (`gpsr_smach.step_service`); ``step_mode:=true`` starts paused.
 """
 
 from __future__ import annotations
@@ -33,6 +49,7 @@ from dataclasses import replace
 from typing import Any
 
 import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
@@ -57,12 +74,19 @@ POSE_TOPIC = "/gpsr/robot/pose"
 SHUTDOWN_WAIT = 8.0   # wall seconds a running command gets to stop on shutdown
 
 PARAMETERS: dict[str, Any] = {
-    "arena": "leipzig_2016", "profile": "ideal", "trace": "", "seed": 0,
+    "arena": "leipzig_2016", "profile": "ideal", "trace": "", "trace_enabled": True, "trace_viewer": "",
+    "events_log": "", "seed": 0,
     "recovery": True, "skip_navigation": True, "ask_for": True, "viewpoints": True, "retries": True,
     "announce_failures": True, "go_on": True, "preconditions": True, "attempts": 4,
     "skill_timeout": 120.0, "wall_timeout": 0.0, "long_skill_timeout": 300.0, "server_wait": 10.0,
     "command_timeout": 1800.0, "introspection": True, "object_priors": True,
+    # session mode and step mode
+    "mode": "command", "confirm": True, "wait_for_door": False, "waiting_pose": True,
+    "return_to_operator": True, "max_silences": 3, "max_turns": 60, "listen_timeout": 20.0,
+    "session_start_wait": 60.0, "session_busy_wait": 120.0, "session_summary": "",
+    "exit_after_session": False, "step_mode": False,
 }
+MODES = ("command", "session")
 BEHAVIOUR_NAMES = ("skip_navigation", "ask_for", "viewpoints", "retries", "announce_failures", "go_on",
                    "preconditions", "attempts")
 
@@ -73,7 +97,9 @@ class ExecutorNode(Node):
     def __init__(self, **overrides: Any) -> None:
         super().__init__("gpsr_executor", automatically_declare_parameters_from_overrides=False)
         for name, default in PARAMETERS.items():
-            self.declare_parameter(name, overrides.get(name, default))
+            # `trace` takes a path or a switch (trace:=off / trace:=false arrive as booleans)
+            descriptor = ParameterDescriptor(dynamic_typing=name == "trace")
+            self.declare_parameter(name, overrides.get(name, default), descriptor)
         p = {name: self.get_parameter(name).value for name in PARAMETERS}
         self.params = p
         arena = load_arena(str(p["arena"]))
@@ -95,15 +121,24 @@ class ExecutorNode(Node):
         self.core.observers.append(self._on_event)
         self.core.plan_hooks.append(self._introspect)
         self._group = ReentrantCallbackGroup()
+        if str(p["mode"]) not in MODES:
+            raise ValueError(f"unknown mode '{p['mode']}' (use {' or '.join(MODES)})")
+        from gpsr_smach.step_service import StepService
+        self.step = StepService(self, self.core, paused=bool(p["step_mode"]), callback_group=self._group)
+        self.session_ended = threading.Event()
+        self.session = self._make_session() if p["mode"] == "session" else None
         self._status_pub = self.create_publisher(ExecutorStatus, STATUS_TOPIC, 10)
         self.create_subscription(RobotPose, POSE_TOPIC, self._on_pose, 10, callback_group=self._group)
         self._reserve = threading.Lock()
         self._reserved = False
+        self._reserved_by = ""
         self._state = "idle"
         self._server = ActionServer(self, ExecuteCommand, COMMAND_ACTION, execute_callback=self._execute,
                                     goal_callback=self._on_goal, cancel_callback=self._on_cancel,
                                     callback_group=self._group)
-        self._recorder = self._open_trace(str(p["trace"]))
+        from gpsr_smach.tracing.executor_bridge import EventLog, open_bridge
+        self._events_log = EventLog(self.core, str(p["events_log"])) if p["events_log"] else None
+        self._tracing = open_bridge(self.core, self, arena, p["trace"], p["trace_enabled"], p["trace_viewer"])
         self.get_logger().info(
             f"executor ready: arena {arena.name}, profile {p['profile']}, seed {p['seed']}, "
             f"behaviours {self.behaviours}, skill timeout {p['skill_timeout']} s")
@@ -114,14 +149,29 @@ class ExecutorNode(Node):
 
     # ------------------------------------------------------------------ action
 
+    def try_reserve(self, owner: str) -> bool:
+        """Claim the node's one command (the session's runner; goals claim it in `_on_goal`)."""
+        with self._reserve:
+            if self._reserved or self.core.busy:
+                return False
+            self._reserved = True
+            self._reserved_by = owner
+            return True
+
+    def unreserve(self) -> None:
+        with self._reserve:
+            self._reserved = False
+
     def _on_goal(self, goal: Any) -> GoalResponse:
         with self._reserve:
             if self._reserved or self.core.busy:
-                reason = f"rejected '{goal.text}': busy with '{self.core.text}'"
+                busy = self.core.text or self._reserved_by or "another command"
+                reason = f"rejected '{goal.text}': busy with '{busy}'"
                 self.get_logger().warning(reason)
                 self._publish_status(note=reason)
                 return GoalResponse.REJECT
             self._reserved = True
+            self._reserved_by = str(goal.text)
         return GoalResponse.ACCEPT
 
     def _on_cancel(self, _handle: Any) -> CancelResponse:
@@ -174,7 +224,7 @@ class ExecutorNode(Node):
     def _publish_status(self, note: str = "") -> None:
         msg = ExecutorStatus()
         msg.stamp = self.get_clock().now().to_msg()
-        msg.mode = "command"
+        msg.mode = str(self.params["mode"])
         msg.state = self._state
         msg.text = self.core.text if not note else note
         msg.active_path = self.core.active_path
@@ -203,11 +253,6 @@ class ExecutorNode(Node):
             pass
 
     def _introspect(self, plan: CompiledPlan) -> Callable[[], None] | None:
-        if self._recorder is not None:
-            try:
-                self._recorder.record_machine(plan.machine, PLAN_LABEL)
-            except Exception:
-                pass
         if not self.params["introspection"]:
             return None
         try:
@@ -218,19 +263,7 @@ class ExecutorNode(Node):
         server.start()
         return server.stop
 
-    # ------------------------------------------------------------------ tracing
-
-    def _open_trace(self, path: str) -> Any:
-        if not path:
-            return None
-        try:
-            from gpsr_smach.tracing import TraceConfig, open_recorder
-            recorder = open_recorder(TraceConfig(path=path))
-            recorder.record_arena(self.arena)
-            return recorder
-        except Exception as exc:
-            self.get_logger().warning(f"no trace: {exc}")
-            return None
+    # ------------------------------------------------------------------ log
 
     def _on_event(self, event: Any) -> None:
         if event.kind == "skill" and event.name == "result":
@@ -239,42 +272,64 @@ class ExecutorNode(Node):
                                    f"{d.get('outcome')} {d.get('reason')} {d.get('message')}")
         elif event.kind == "skill" and event.name == "speech":
             self.get_logger().info(f"{event.data.get('speaker')} said: {event.data.get('text')}")
-        rec = self._recorder
-        if rec is None:
-            return
-        try:
-            rec.set_sim_time(event.sim_time)
-            if event.kind == "machine" and event.source is not None:
-                rec.record_machine_event(event.source)
-            elif event.kind == "skill":
-                d = event.data
-                if event.name == "goal":
-                    rec.record_action_goal(d["skill"], d.get("goal", {}))
-                elif event.name == "feedback":
-                    rec.record_action_feedback(d["skill"], d.get("feedback", {}))
-                elif event.name == "result":
-                    rec.record_action_result(d["skill"], d.get("outcome") == "succeeded", d.get("reason", ""),
-                                             d.get("message", ""))
-                elif event.name == "speech":
-                    rec.record_speech(d.get("speaker", "robot"), d.get("text", ""))
-            elif event.kind == "belief" and event.source is not None:
-                rec.record_belief_event(event.source)
-            elif event.kind == "command" and event.name == "started":
-                rec.record_command(event.data.get("text", ""))
-            elif event.kind == "command" and event.name == "finished":
-                rec.record_command_result(event.data)
-        except Exception:
-            pass
+
+    # ------------------------------------------------------------------ session mode
+
+    def _make_session(self) -> Any:
+        from std_msgs.msg import String
+
+        from gpsr_smach.session import SessionConfig
+        from gpsr_smach.session_ros import (
+            SESSION_TOPIC,
+            SessionMode,
+            SessionModeConfig,
+            session_qos,
+        )
+        from gpsr_smach.session_ros import ExecutorCommandRunner as Runner
+        p = self.params
+        pub = self.create_publisher(String, SESSION_TOPIC, session_qos())
+
+        def publish(text: str) -> None:
+            try:
+                pub.publish(String(data=text))
+            except Exception:  # the node may be shutting down
+                pass
+
+        def state(name: str) -> None:
+            self._state = name
+            self._publish_status()
+
+        def feedback(_path: str, _step: int, _action_type: str) -> None:
+            self._publish_status()
+
+        config = SessionConfig(confirm=bool(p["confirm"]), wait_for_door=bool(p["wait_for_door"]),
+                               go_to_waiting_pose=bool(p["waiting_pose"]),
+                               return_to_operator=bool(p["return_to_operator"]),
+                               max_silences=int(p["max_silences"]), max_turns=int(p["max_turns"]),
+                               listen_timeout=float(p["listen_timeout"]))
+        runner = Runner(self.core, self, float(p["session_busy_wait"]), feedback, state)
+        mode_config = SessionModeConfig(config, float(p["session_start_wait"]), float(p["session_busy_wait"]),
+                                        str(p["session_summary"]), SHUTDOWN_WAIT)
+        return SessionMode(self.ctx, runner, self.arena, mode_config, publish, self.core.interpreter,
+                           on_end=lambda _report: self.session_ended.set())
+
+    def start_session(self) -> None:
+        """Start the session main loop (session mode; call once the node spins)."""
+        if self.session is not None:
+            self._state = "session"
+            self.get_logger().info("session mode: starting the dialogue")
+            self.session.start()
+
+    def stop_session(self) -> None:
+        if self.session is not None and self.session.running:
+            if not self.session.stop():
+                self.get_logger().warning("the session did not stop in time")
 
     def close(self) -> None:
-        if self._recorder is not None:
-            try:
-                self._recorder.flush()
-                close = getattr(self._recorder, "close", None)
-                if close is not None:
-                    close()
-            except Exception:
-                pass
+        self.step.close()
+        self._tracing.close()  # the bridge traces (gpsr_smach/tracing/executor_bridge.py)
+        if self._events_log is not None:
+            self._events_log.close()
         self.core.close()
         self._server.destroy()
         self.ctx.destroy()
@@ -326,16 +381,23 @@ def main(args: list[str] | None = None) -> int:
     executor.add_node(node)
     spinner = threading.Thread(target=_spin, args=(executor,), daemon=True)
     spinner.start()
+    node.start_session()
+    exit_after = bool(node.params["exit_after_session"]) and node.session is not None
     try:
         while not stop.wait(0.2):
-            if not rclpy.ok():
+            if not rclpy.ok() or (exit_after and node.session_ended.is_set()):
                 break
     finally:
         node.get_logger().info("shutting down")
+        node.step.controller.release()  # a plan paused in step mode must be able to stop
+        if node.session is not None:
+            node.session.runner.stopped.set()
+            node.session.session.stop()
         if node.core.cancel():  # stop the running command (and its goals) first
             deadline = time.monotonic() + SHUTDOWN_WAIT
             while node.core.busy and time.monotonic() < deadline:
                 time.sleep(0.05)
+        node.stop_session()
         executor.shutdown(timeout_sec=2.0)
         spinner.join(timeout=3.0)
         node.close()

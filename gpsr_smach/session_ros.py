@@ -40,6 +40,19 @@ log = logging.getLogger(__name__)
 
 #: Where the executor publishes session events (std_msgs/String, one JSON object each).
 SESSION_TOPIC = "/gpsr/executor/session"
+#: Session events kept for late subscribers (the topic is latched: transient local, reliable).
+SESSION_HISTORY = 500
+
+
+def session_qos() -> Any:
+    """The QoS of `SESSION_TOPIC`, for publisher and subscribers: a subscriber that joins late
+    (the demo, a test) still gets the session's first events."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+    return QoSProfile(depth=SESSION_HISTORY, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                      reliability=ReliabilityPolicy.RELIABLE)
+
+
 #: The skills the dialogue cannot do without.
 SESSION_SKILLS = ("say", "listen", "navigate")
 
@@ -103,7 +116,8 @@ class RosSessionRobot:
             return None
         seen: list[Sighting] = []
         if check.person:
-            people = FindPeopleState(self.ctx, name=check.person, room=check.room or "", label="CHECK_FIND_PEOPLE")
+            people = FindPeopleState(self.ctx, name=check.person, room=check.room or "", attempts=4,
+                                     label="CHECK_FIND_PEOPLE")
             self._run(people)
             seen += _sightings(people.record.result)
         objects = FindObjectsState(self.ctx, names=[], location=check.place or "", attempts=1,
