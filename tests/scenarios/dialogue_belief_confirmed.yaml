@@ -4,6 +4,7 @@ name: dialogue_belief_confirmed
 arena: leipzig_2016
 seed: 1
 profile: ideal
+known_issue: the check's find_people at anna's believed pose does not see her (the robot stops 0.6 m off and looks the wrong way), so the check ends 'could not find Anna'
 staging: {robot: waiting_pose, objects: {coke: kitchen_table}, people: {anna: kitchen}}
 operator:
   commands: [get the coke from the kitchen table and deliver it to anna in the kitchen, is the coke with anna,

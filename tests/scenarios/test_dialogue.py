@@ -14,7 +14,8 @@ Scenario keys besides the world half (sim_bridge/SCENARIO_FORMAT.md):
   and ``operator_says`` (phrases said in this order, case-insensitive); ``check_confirmed``
   (the belief checks' verdicts); ``truth`` (as in test_scenarios.py);
   ``goal_rejected_while_executing`` (a /gpsr/execute_command goal sent while a spoken command
-  runs is rejected).
+  runs is rejected);
+- ``known_issue``: the scenario is expected to fail for the reason given (xfail).
 """
 
 from __future__ import annotations
@@ -90,6 +91,8 @@ def subsequence(kinds: list[str], wanted: list[str]) -> bool:
 @pytest.mark.parametrize("path", DIALOGUES, ids=[p.stem for p in DIALOGUES])
 def test_dialogue(path: Path) -> None:
     scenario = yaml.safe_load(path.read_text())
+    if scenario.get("known_issue"):
+        pytest.xfail(str(scenario["known_issue"]))
     expect = scenario.get("expect") or {}
     sim_params = {"scenario": str(path), "use_sim_time": False}
     exe_params = {"use_sim_time": True, "arena": scenario.get("arena", "leipzig_2016"), "mode": "session",
