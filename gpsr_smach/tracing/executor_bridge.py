@@ -17,9 +17,12 @@ given a ROS node, to the simulator's (or robot's) topics, and records all of it:
   second, and only when it moved or a second passed) and camera frames
   (``/gpsr/camera/image``, at most one per `camera_interval` sim seconds).
 
-Never stops or slows the executor: every call into the recorder is guarded, a failure is
-reported once per kind through the node's logger (or this module's), and the topics are
-served by a callback group of their own with best-effort, shallow queues.
+Never stops or slows the executor: the executor's threads and the topic callbacks only put
+the event on a queue (and the topics are thinned there, on a callback group of their own with
+best-effort, shallow queues); a worker thread of the bridge makes every call into the
+recorder, guarded, a failure reported once per kind through the node's logger (or this
+module's). If the worker falls `max_queue` events behind, new ones are dropped (said once).
+`close()` lets the worker finish the queue (bounded) and closes the file.
 
 `trace_config_from_params` maps the executor node's parameters (``trace``,
 ``trace_enabled``, ``trace_viewer``) to a `TraceConfig`. `EventLog` writes the executor's
@@ -33,6 +36,7 @@ import json
 import logging
 import math
 import threading
+from collections import deque
 from collections.abc import Callable
 from typing import Any
 
@@ -81,7 +85,8 @@ class ExecutorTraceBridge:
 
     def __init__(self, executor: Any, recorder: Any, node: Any = None, arena: Any = None, *,
                  logger: Any = None, root: str | None = None, pose_rate: float = 10.0,
-                 camera_interval: float = 0.25, speech_window: float = 30.0) -> None:
+                 camera_interval: float = 0.25, speech_window: float = 30.0, threaded: bool = True,
+                 max_queue: int = 100_000, drain_interval: float = 0.05) -> None:
         self.executor = executor
         self.recorder = recorder
         self.node = node
@@ -99,11 +104,19 @@ class ExecutorTraceBridge:
         self._operator_said: list[tuple[float, str]] = []  # (sim time, text) from the topic
         self._subscriptions: list[Any] = []
         self._closed = False
+        self._queue: deque[tuple[str, Callable[..., Any], tuple[Any, ...]]] = deque()
+        self._max_queue = max_queue
+        self._drain_interval = drain_interval
+        self._wake = threading.Event()
+        self._worker: threading.Thread | None = None
         self.enabled = bool(getattr(recorder, "enabled", True))
         if not self.enabled:
             return
+        if threaded:
+            self._worker = threading.Thread(target=self._drain_loop, name="trace-bridge", daemon=True)
+            self._worker.start()
         if arena is not None:
-            self._guard("arena", recorder.record_arena, arena)
+            self._put("arena", recorder.record_arena, arena)
         executor.observers.append(self.on_event)
         executor.plan_hooks.append(self.on_plan)
         if node is not None:
@@ -130,21 +143,44 @@ class ExecutorTraceBridge:
             self._report(key, exc)
             return None
 
+    # ------------------------------------------------------------------ the queue
+
+    def _put(self, key: str, call: Callable[..., Any], *args: Any) -> None:
+        """Queue one recorder call (made at once when the bridge has no worker)."""
+        if self._worker is None:
+            self._guard(key, call, *args)
+            return
+        if len(self._queue) >= self._max_queue:
+            self._report("events", RuntimeError(f"the trace worker is {self._max_queue} events behind; "
+                                                "events are dropped"))
+            return
+        self._queue.append((key, call, args))
+
+    def _drain_loop(self) -> None:
+        while True:
+            self._wake.wait(self._drain_interval)
+            self._drain()
+            if self._closed and not self._queue:
+                return
+
+    def _drain(self) -> None:
+        queue = self._queue
+        while queue:
+            key, call, args = queue.popleft()
+            self._guard(key, call, *args)
+
     # ------------------------------------------------------------------ executor side
 
     def on_plan(self, plan: Any) -> None:
         """Plan hook: the compiled machine as a graph, before it runs."""
-        self._guard("machine", self.recorder.record_machine, plan.machine, self.root)
+        if not self._closed:
+            self._put("machine", self.recorder.record_machine, plan.machine, self.root)
         return None
 
     def on_event(self, event: Any) -> None:
         """Executor observer: one `ExecutorEvent` into the recorder."""
-        if self._closed:
-            return
-        try:
-            self._record_event(event)
-        except Exception as exc:
-            self._report(f"{event.kind} events", exc)
+        if not self._closed:
+            self._put(f"{event.kind} events", self._record_event, event)
 
     def _record_event(self, event: Any) -> None:
         rec, t, d = self.recorder, event.sim_time, event.data
@@ -170,7 +206,7 @@ class ExecutorTraceBridge:
                                               sim_time=t)
             elif name == "finished":
                 rec.record_command_result(d, sim_time=t)
-                rec.flush()
+                rec.flush()  # a command's end is in the file (and the viewer) at once
 
     def _record_skill(self, name: str, d: dict[str, Any], t: float) -> None:
         rec = self.recorder
@@ -254,7 +290,7 @@ class ExecutorTraceBridge:
                 if still and 0.0 <= dt < 1.0:
                     return
             self._last_pose = (x, y, yaw, t)
-            self.recorder.record_pose(x, y, yaw, sim_time=t)
+            self._put("poses", self.recorder.record_pose, x, y, yaw, t)
         except Exception as exc:
             self._report("poses", exc)
 
@@ -267,37 +303,39 @@ class ExecutorTraceBridge:
             if 0.0 <= t - self._last_frame < self.camera_interval:
                 return
             self._last_frame = t
-            from gpsr_smach.tracing.ros_adapter import image_from_msg
-
-            image, encoding = image_from_msg(msg)
-            self.recorder.record_camera_frame(image, sim_time=t, encoding=encoding)
+            self._put("camera frames", self._record_frame, msg, t)
         except Exception as exc:
             self._report("camera frames", exc)
 
+    def _record_frame(self, msg: Any, sim_time: float) -> None:
+        from gpsr_smach.tracing.ros_adapter import image_from_msg
+
+        image, encoding = image_from_msg(msg)
+        self.recorder.record_camera_frame(image, sim_time=sim_time, encoding=encoding)
+
     def on_operator_speech(self, msg: Any) -> None:
         """``/gpsr/speech/operator``: JSON ``{"stamp", "speaker", "text"}``."""
-        if self._closed:
-            return
-        try:
-            data = json.loads(msg.data)
-            text = str(data.get("text", ""))
-            t = float(data["stamp"]) if data.get("stamp") is not None else None
-            speaker = str(data.get("speaker") or "operator")
-            if speaker == "robot":
-                speaker = "operator"
-            with self._lock:
-                now = t if t is not None else 0.0
-                self._operator_said = [(s, x) for s, x in self._operator_said
-                                       if now - s <= self.speech_window]
-                self._operator_said.append((now, text.strip().lower()))
-            self.recorder.record_speech(speaker, text, sim_time=t)
-        except Exception as exc:
-            self._report("operator speech", exc)
+        if not self._closed:
+            self._put("operator speech", self._record_operator_speech, str(msg.data))
+
+    def _record_operator_speech(self, raw: str) -> None:
+        data = json.loads(raw)
+        text = str(data.get("text", ""))
+        t = float(data["stamp"]) if data.get("stamp") is not None else None
+        speaker = str(data.get("speaker") or "operator")
+        if speaker == "robot":
+            speaker = "operator"
+        with self._lock:
+            now = t if t is not None else 0.0
+            self._operator_said = [(s, x) for s, x in self._operator_said if now - s <= self.speech_window]
+            self._operator_said.append((now, text.strip().lower()))
+        self.recorder.record_speech(speaker, text, sim_time=t)
 
     # ------------------------------------------------------------------ end
 
-    def close(self) -> None:
-        """Stop listening and close the recorder (bounded; never raises)."""
+    def close(self, timeout: float = 10.0) -> None:
+        """Stop listening, let the worker record what is queued (up to `timeout` wall seconds)
+        and close the recorder (bounded; never raises)."""
         if self._closed:
             return
         self._closed = True
@@ -311,6 +349,15 @@ class ExecutorTraceBridge:
             except Exception:
                 pass
         self._subscriptions.clear()
+        if self._worker is not None:
+            self._wake.set()
+            self._worker.join(timeout)
+            if self._worker.is_alive():
+                self._report("the end of the trace", TimeoutError(
+                    f"{len(self._queue)} events still queued after {timeout:.0f} s; closing without them"))
+                self._queue.clear()
+        else:
+            self._drain()
         self._guard("the end of the trace", self.recorder.close)
 
     @property

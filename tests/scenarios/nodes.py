@@ -40,6 +40,10 @@ class Node:
     def __init__(self, module: str, params: dict[str, Any]) -> None:
         self.log = tempfile.NamedTemporaryFile("w+", prefix=module.split(".")[-1] + "_", suffix=".log",
                                                delete=False)
+        if module == "gpsr_smach.executor_node" and not {"trace", "trace_enabled"} & set(params):
+            # tracing is on by default: the trace goes beside the log, not into the checkout
+            params = {**params, "trace": str(Path(self.log.name).with_suffix(".rrd"))}
+        self.trace = params.get("trace")
         self.proc = subprocess.Popen([sys.executable, "-m", module, *_args(params)], cwd=ROOT, env=ros_env(),
                                      stdout=self.log, stderr=subprocess.STDOUT, text=True)
 
