@@ -319,11 +319,6 @@ class Demo:
         elif kind == "not_understood":
             self.printer.add(Text(f"           not understood (attempt {data.get('attempt')}): "
                                       f"{data.get('reason')}", style="red"))
-        elif kind == "check":
-            confirmed = data.get("confirmed")
-            verdict = {True: ("belief confirmed", "green"), False: ("belief contradicted, updated", "yellow"),
-                       None: ("belief not checked", "red")}.get(confirmed, ("?", ""))
-            self.printer.add(Padding(Text(verdict[0], style=verdict[1]), (0, 0, 0, 11)))
         self.events.put(event)
 
     def stage(self, step: Step) -> bool:
