@@ -20,7 +20,11 @@ from sim_bridge.scene import Scene
 
 WIDTH, HEIGHT = 160, 120
 FOV_DEG = 45.0  # vertical; about 58 degrees horizontal at 4:3
-NEAR, FAR = 0.05, 15.0
+#: The near clipping plane lies beyond the robot's own head: the eye sits on the tilt joint,
+#: 6 cm above the pan cylinder, whose rim (about 6 cm away) otherwise shows as a dark band
+#: across the lower part of the view when the head tilts down to a table, hiding what lies
+#: behind it (an object on the table seen or not by a pixel or two).
+NEAR, FAR = 0.12, 15.0
 MIN_PIXELS = 6
 #: Share of its unoccluded projected area an object must show to be recognised.
 VISIBLE_SHARE = 0.3

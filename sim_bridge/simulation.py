@@ -479,19 +479,22 @@ class Simulation:
             if not w.trail or math.hypot(w.trail[-1][0] - nx, w.trail[-1][1] - ny) >= 0.1:
                 w.trail.append((nx, ny))
 
-    def person_path(self, person: str, goal: Point, margin: float = 0.05) -> list[Point] | None:
-        """A walkable path for a person from where they stand to goal (keeping `margin` metres
-        beyond their body from walls and furniture)."""
+    def person_path(self, person: str, goal: Point) -> list[Point] | None:
+        """A walkable path for a person from where they stand to goal: with a margin from walls
+        and furniture where there is room for it, else squeezing through (a person fits gaps
+        the robot does not, such as between a table and the wall)."""
         st = self.scene.people[person]
         obs = self.scene.door_obstacles(self.now) + self.scene.floor_obstacles()
         grid = self.static_grid.with_obstacles(obs)
-        radius = PERSON_RADIUS + margin
-        start = grid.nearest_free(st.pose.point, radius, 1.0)
-        end = grid.nearest_free(goal, radius, 1.0)
-        if start is None or end is None:
-            return None
-        path = grid.astar(start, end, radius)
-        return None if path is None else path[1:]
+        for radius in (PERSON_RADIUS + 0.05, PERSON_RADIUS):
+            start = grid.nearest_free(st.pose.point, radius, 1.0)
+            end = grid.nearest_free(goal, radius, 1.0)
+            if start is None or end is None:
+                continue
+            path = grid.astar(start, end, radius)
+            if path is not None:
+                return path[1:]
+        return None
 
     def note_look(self) -> None:
         """A find_people call ended: it counts as a look for every person of the
@@ -527,8 +530,7 @@ class Simulation:
         if start is not None:
             self.scene.pose_person(person, Pose2D(start[0], start[1], math.atan2(spot.y - start[1],
                                                                                   spot.x - start[0])))
-            # people squeeze through narrower gaps than the robot plans for
-            path = self.person_path(person, spot.point) or self.person_path(person, spot.point, margin=0.0)
+            path = self.person_path(person, spot.point)
         if path:
             self.walkers[person] = Walker(person, waypoints=list(path), final_yaw=spot.yaw)
         else:

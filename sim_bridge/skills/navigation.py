@@ -351,6 +351,11 @@ def follow_person(sim: Sim, ctx: SkillContext, person: str = "", until_room: str
         sim.robot.motion = None
         sim.walkers.pop(name, None)
         final = sim.room_at(sim.scene.people[name].pose.point)
+    if status == "ok" and motion.status == "done" and room and final != room:
+        # the person stopped (no way for them to walk there) before the room asked for
+        return _follow_result(sim, SkillResult.fail(
+            "UNREACHABLE", f"{sim.arena.display(name)} stopped in the {sim.arena.display(final) or 'outside'}, "
+            f"not in the {sim.arena.display(room)}", final_room=final), name)
     if status == "ok" and motion.status == "done":
         return _follow_result(sim, SkillResult.ok(f"followed {sim.arena.display(name)} to the "
                                                   f"{sim.arena.display(final) or 'outside'}", final_room=final), name)

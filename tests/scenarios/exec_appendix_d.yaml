@@ -38,7 +38,6 @@ commands:
     stage: {robot: waiting_pose, objects: {pringles: bedside}}
     expect: {outcome: succeeded, tasks: [succeeded, succeeded], truth: {robot_holding: pringles}}
   - text: go to the kitchen and look for the coke
-    known_issue: fails in the full sequence (passes alone); not yet understood
     stage: {robot: waiting_pose, objects: {coke: kitchen_table}}
     expect: {outcome: succeeded, tasks: [succeeded, succeeded], truth: {robot_holding: coke}}
   - text: reach the bedroom and look for sponge
@@ -68,7 +67,6 @@ commands:
     expect: {outcome: succeeded, tasks: [succeeded, succeeded, succeeded, succeeded],
              truth: {coke: {held_by: operator}}}
   - text: find a person in the kitchen and follow her to the bathroom
-    known_issue: follow succeeds but anna's truth room stays kitchen; not yet understood
     stage: {robot: waiting_pose, people: {anna: kitchen}}
     expect: {outcome: succeeded, tasks: [succeeded, succeeded], truth: {anna: {room: bathroom}}}
   - text: get into the kitchen, look for a person and answer a question
