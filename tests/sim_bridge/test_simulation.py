@@ -208,3 +208,80 @@ def test_every_scenario_loads(arena):
     assert len(files) >= 8
     for f in files:
         load_scenario(f, arena)
+
+
+def test_hidden_object_shows_after_a_lateral_step_not_a_small_one(arena):
+    """The occluder and the executor's lateral step (0.4 m) agree: a small shift does not
+    reveal the object, the lateral step does, either way."""
+    sim = scenario_sim(arena, "sim_hidden_coke")
+    try:
+        stand = arena.locations["kitchen_table"].stand_pose
+        side = stand.yaw + math.pi / 2
+        for step, seen in ((0.0, False), (0.15, False), (-0.15, False), (0.4, True), (-0.4, True)):
+            x, y = stand.x + step * math.cos(side), stand.y + step * math.sin(side)
+            assert run(sim, "navigate", x=x, y=y, yaw=stand.yaw, use_yaw=True).success
+            r = run(sim, "find_objects", names=["coke"], location="kitchen_table")
+            assert r.success is seen, (step, r.message)
+    finally:
+        sim.close()
+
+
+def test_robot_does_not_see_its_own_head(sim):
+    """Tilted down at a table, the camera's view is not cut by the robot's own head."""
+    sim.stage(Staging(robot="kitchen_table", objects={"coke": "kitchen_table"}))
+    assert run(sim, "attend", location="kitchen_table").success
+    assert run(sim, "find_objects", names=["coke"], location="kitchen_table").success
+    from sim_bridge import perception
+    counts = perception.pixel_counts(sim.render().mask)
+    assert not [k for k in counts if k[0] == sim.robot.body]
+
+
+def test_person_walks_in_after_the_looks(arena):
+    sim = Simulation(arena, profile="ideal", seed=5)
+    try:
+        sim.stage(Staging(robot="kitchen", people={"anna": "kitchen"}),
+                  faults={"person_absent_until": {"anna": {"looks": 2, "enters_from": "dining_arch"}}})
+        spot = sim.scene.people["anna"].pose
+        # a look from another room does not count
+        sim.stage(Staging(reset=False, robot="corridor"))
+        run(sim, "find_people", room="corridor")
+        assert sim.looks_left == {"anna": 2}
+        sim.stage(Staging(reset=False, robot="kitchen"))
+        assert run(sim, "find_people", name="anna").reason == "NOT_FOUND"
+        assert not sim.scene.people["anna"].present(sim.now)
+        sim.step(30.0)  # time alone does not bring her
+        assert not sim.scene.people["anna"].present(sim.now)
+        assert run(sim, "find_people", name="anna").reason == "NOT_FOUND"
+        anna = sim.scene.people["anna"]
+        assert anna.present(sim.now)
+        assert sim.room_at(anna.pose.point) == "kitchen"
+        assert math.dist(anna.pose.point, arena.doors["dining_arch"].center) < 0.8  # just inside the arch
+        sim.step(15.0)
+        assert math.dist(anna.pose.point, spot.point) < 0.15 and anna.pose.yaw == pytest.approx(spot.yaw)
+    finally:
+        sim.close()
+
+
+def test_person_looks_fault_is_checked():
+    from sim_bridge.faults import FaultError, Faults
+    f = Faults()
+    f.apply({"person_absent_until": {"anna": {"looks": 3}, "noah": 4.0}})
+    assert f.person_absent_looks == {"anna": 3} and f.person_absent_until == {"noah": 4.0}
+    for bad in ({"anna": {"looks": -1}}, {"anna": {"looks": "x"}}, {"anna": {"time": 3}}, {"anna": {}}):
+        with pytest.raises(FaultError, match="person_absent_until.anna"):
+            Faults().apply({"person_absent_until": bad})
+
+
+def test_follow_out_of_a_tight_spot_reaches_the_room(arena):
+    """Anna's spot in the kitchen lies between the kitchen table and the wall: she still walks
+    out of it when followed, and a follow ends where she really went."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="kitchen", people={"anna": "kitchen"}))
+        anna = sim.scene.people["anna"]
+        assert run(sim, "navigate", x=anna.pose.x - 1.0, y=anna.pose.y + 0.3, tolerance=0.6).success
+        r = run(sim, "follow_person", person="anna", until_room="bathroom", timeout=120.0)
+        assert r.success, r.message
+        assert r.data["final_room"] == "bathroom" == sim.room_at(anna.pose.point)
+    finally:
+        sim.close()
