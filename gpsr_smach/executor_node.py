@@ -31,6 +31,10 @@ session waits (``session_busy_wait`` wall s) while a goal runs. Session events g
 for the skill servers and the first /clock), ``session_summary`` (a JSON file for the demo
 summary) and ``exit_after_session`` (bool: the node shuts down when the session ends).
 
+Forgetting: ``/gpsr/executor/forget`` (std_srvs/Trigger) drops what the robot learnt and goes
+back to the arena's priors, for tools that stage a new world between commands (refused while a
+command runs).
+
 Step mode: ``/gpsr/executor/step`` (StepControl: pause | step | run | status) gates every
 state of each plan (`gpsr_smach.step_service`); ``step_mode:=true`` starts paused.
 """
@@ -55,6 +59,7 @@ from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
+from std_srvs.srv import Trigger
 
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.compiler import PLAN_LABEL, CompiledPlan
@@ -71,6 +76,7 @@ log = logging.getLogger(__name__)
 COMMAND_ACTION = "/gpsr/execute_command"
 STATUS_TOPIC = "/gpsr/executor/status"
 POSE_TOPIC = "/gpsr/robot/pose"
+FORGET_SERVICE = "/gpsr/executor/forget"
 SHUTDOWN_WAIT = 8.0   # wall seconds a running command gets to stop on shutdown
 
 PARAMETERS: dict[str, Any] = {
@@ -125,6 +131,7 @@ class ExecutorNode(Node):
             raise ValueError(f"unknown mode '{p['mode']}' (use {' or '.join(MODES)})")
         from gpsr_smach.step_service import StepService
         self.step = StepService(self, self.core, paused=bool(p["step_mode"]), callback_group=self._group)
+        self.create_service(Trigger, FORGET_SERVICE, self._on_forget, callback_group=self._group)
         self.session_ended = threading.Event()
         self.session = self._make_session() if p["mode"] == "session" else None
         self._status_pub = self.create_publisher(ExecutorStatus, STATUS_TOPIC, 10)
@@ -173,6 +180,18 @@ class ExecutorNode(Node):
             self._reserved = True
             self._reserved_by = str(goal.text)
         return GoalResponse.ACCEPT
+
+    def _on_forget(self, _request: Any, response: Any) -> Any:
+        """Forget what was learnt (back to the arena's priors): for a world staged anew."""
+        with self._reserve:
+            if self._reserved or self.core.busy:
+                response.success, response.message = False, "busy with a command: beliefs kept"
+                return response
+            self.world.forget(max(self.ctx.sim_now(), self.world.now))
+            if not self.params["object_priors"]:
+                forget_object_priors(self.world)
+        response.success, response.message = True, "beliefs back to the arena's priors"
+        return response
 
     def _on_cancel(self, _handle: Any) -> CancelResponse:
         self.core.cancel()

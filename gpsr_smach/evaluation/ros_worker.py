@@ -35,6 +35,7 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.task import Future  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
 
 from gpsr_interfaces.action import ExecuteCommand  # noqa: E402
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # noqa: E402
@@ -143,6 +144,7 @@ class RosWorker:
         self._action = GoalSafeActionClient(self._node, ExecuteCommand, "/gpsr/execute_command")
         self._stage = self._node.create_client(Stage, "/gpsr/sim/stage")
         self._truth = self._node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
+        self._forget = self._node.create_client(Trigger, "/gpsr/executor/forget")
 
     def _stop_nodes(self) -> None:
         for node in reversed(self._nodes):
@@ -262,6 +264,11 @@ class RosWorker:
         if how is not Wait.DONE:
             return how, ""
         result = future.result()
+        # the world was changed behind the robot's back: it forgets the last command's beliefs
+        forgot = self._forget.call_async(Trigger.Request())
+        how = self._wait(forgot, SERVICE_TIMEOUT_S)
+        if how is not Wait.DONE:
+            return how, ""
         # let the executor hear the staged robot pose (/gpsr/robot/pose, every 50 ms)
         self._pause(POSE_SETTLE_S)
         return how, ("" if result.success else str(result.message))
