@@ -16,21 +16,31 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
 
-from gpsr_smach.open_challenge import BeliefCheck, Sighting
+from gpsr_smach.behaviours import Behaviours
+from gpsr_smach.decomposition import Subtask
+from gpsr_smach.open_challenge import WITH_PERSON_RADIUS, BeliefCheck, Sighting
+from gpsr_smach.plan_context import PlanContext, TaskRun
 from gpsr_smach.session import Heard, Session, SessionConfig, SessionEvent, SessionReport
+from gpsr_smach.subtasks import BuildEnv, build
 from interpretation.interpreter import Interpreter
 from interpretation.requests import RequestInterpreter
 from interpretation.results import InterpretationResult
+from interpretation.tasks import Task
+from states.action_state import ActionRecord
+from states.attend import AttendState
 from states.find_objects import FindObjectsState
 from states.find_people import FindPeopleState
 from states.listen import ListenState
+from states.look import LookState
 from states.navigate import NavigateState, NavTarget
 from states.say import SayState
 from states.skill_context import SkillContext
@@ -53,6 +63,25 @@ def session_qos() -> Any:
                       reliability=ReliabilityPolicy.RELIABLE)
 
 
+#: Where a person holds what they were given (metres above the floor): the check looks there.
+HAND_HEIGHT = 0.9
+#: Placements farther than this (metres) from the robot are not looked at from where it stands.
+LOOK_RANGE = 3.5
+MAX_PLACEMENT_LOOKS = 4
+
+
+class _LookOnlyFindObjects(FindObjectsState):
+    """find_objects for a belief check: the check itself (`open_challenge.conclude_check`)
+    turns what was seen into beliefs, so an object in a person's hand is not mistaken for one
+    lying in the room."""
+
+    def on_success(self, result: Any) -> None:
+        pass
+
+    def on_failure(self, record: ActionRecord) -> None:
+        pass
+
+
 #: The skills the dialogue cannot do without.
 SESSION_SKILLS = ("say", "listen", "navigate")
 
@@ -60,8 +89,9 @@ SESSION_SKILLS = ("say", "listen", "navigate")
 class RosSessionRobot:
     """`SessionRobot` over the skill action servers; `stop` preempts the skill in progress."""
 
-    def __init__(self, ctx: SkillContext) -> None:
+    def __init__(self, ctx: SkillContext, plans: Any = None) -> None:
         self.ctx = ctx
+        self.plans = plans  # runs a belief check's small plans on the executor core (`run_plan`)
         self._lock = threading.Lock()
         self._current: Any = None
         self._stopped = False
@@ -110,20 +140,111 @@ class RosSessionRobot:
         return ok
 
     def look_for(self, check: BeliefCheck) -> list[Sighting] | None:
-        target = NavTarget(place=check.place or "", pose=check.pose,
-                           description=check.person or check.place or check.obj)
-        if self._run(NavigateState(self.ctx, target, label="CHECK_NAVIGATE")) != "succeeded":
+        """Go and look, through the machinery commands use: the "go and look for the person"
+        part is a compiled plan run on the executor core (``find_person_in_room [person,
+        room]``: the room, the person search with its viewpoints and attempts); then the
+        robot approaches the person found (the compiler's ``go_to_person`` builder), looks at
+        their hands and, when the object is not there, at the room's placements. For an
+        object believed on a placement: go there (``go_to_location``), align with it and look.
+        Returns every detection perception reported (None when the robot could not get there)."""
+        if check.person:
+            return self._look_for_person(check)
+        return self._look_at_place(check)
+
+    def _run_plan(self, check: BeliefCheck, tasks: list[Task]) -> tuple[bool, Any]:
+        """Run a small plan on the executor core (or, without one, drive straight to the
+        check's place); (whether it succeeded, the compiled plan or None)."""
+        run_plan = getattr(self.plans, "run_plan", None)
+        if run_plan is None:
+            target = NavTarget(place=check.place or check.room or "", pose=check.pose, use_yaw=True,
+                               description=check.person or check.place or check.obj)
+            return self._run(NavigateState(self.ctx, target, label="CHECK_NAVIGATE")) == "succeeded", None
+        summary, plan = run_plan(f"check: {check.believed}", tasks)
+        return summary.get("outcome") == "succeeded", plan
+
+    def _behaviours(self) -> Behaviours:
+        return getattr(self.plans, "behaviours", None) or Behaviours()
+
+    def _look_for_person(self, check: BeliefCheck) -> list[Sighting] | None:
+        assert check.person is not None
+        world, arena = self.ctx.world, self.ctx.world.arena
+        person = check.person
+        room = check.room if check.room in arena.rooms else ""
+        seen: list[Sighting] = []
+        if room:
+            found, plan = self._run_plan(check, [Task("find_person_in_room", (person, room), 1)])
+            if self._stopped:
+                return seen
+            if plan is not None:
+                for run in plan.context.runs.values():
+                    for record in run.records:
+                        if record.skill == "find_people":
+                            seen += _sightings(record.result)
+                found = plan.context.person_found and plan.context.person == person
+        else:  # nowhere to go: look for the person from here
+            people = FindPeopleState(self.ctx, name=person, attempts=self._behaviours().budget,
+                                     label="CHECK_FIND_PERSON")
+            found = self._run(people) == "succeeded"
+            seen += _sightings(people.record.result)
+        if not found:
+            return seen
+        # approach the person (the compiler's builder, as before a handover) and look at their hands
+        context = PlanContext([])
+        context.found_person(person)
+        env = BuildEnv(self.ctx, self._behaviours(), context, TaskRun(Task("verify_holder"), "CHECK"))
+        _label, approach = build(env, Subtask("go_to_person", (person,)))
+        self._run(approach)
+        pose = world.pose_of(person)
+        if pose is not None:
+            self._run(LookState(self.ctx, target=(pose.x, pose.y, HAND_HEIGHT), label="CHECK_LOOK_AT_HANDS"))
+        hands = _LookOnlyFindObjects(self.ctx, names=[], location="", attempts=1, label="CHECK_FIND_OBJECTS")
+        self._run(hands)
+        seen += _sightings(hands.record.result)
+        who = next((s for s in seen if s.kind == "person" and s.name == person), None)
+        if who is not None and any(s.kind == "object" and s.name == check.obj
+                                   and math.hypot(s.x - who.x, s.y - who.y) <= WITH_PERSON_RADIUS for s in seen):
+            return seen
+        # not with them: look at the placements around, where it was taken from first
+        for place in self._placements_to_look_at(check.obj, room or str(world.robot.room or "")):
+            if self._stopped:
+                break
+            look = _LookOnlyFindObjects(self.ctx, names=[check.obj], location=place, attempts=1,
+                                        label="CHECK_FIND_OBJECTS")
+            outcome = self._run(look)
+            seen += _sightings(look.record.result)
+            if outcome == "succeeded":
+                break
+        return seen
+
+    def _placements_to_look_at(self, obj: str, room: str) -> list[str]:
+        """The placements of ``room`` within sight (nearest first), the object's last known one first."""
+        world, arena = self.ctx.world, self.ctx.world.arena
+        robot = world.robot.pose
+        item = world.item(obj)
+        last = item.last_known.zone if item is not None and item.last_known is not None else None
+        near = [loc for loc in arena.locations.values() if loc.is_placement and loc.room == room and
+                (robot is None or math.hypot(loc.center[0] - robot.x, loc.center[1] - robot.y) <= LOOK_RANGE)]
+        if robot is not None:
+            near.sort(key=lambda loc: math.hypot(loc.center[0] - robot.x, loc.center[1] - robot.y))
+        names = [loc.name for loc in near]
+        if last in names:
+            names.remove(last)
+            names.insert(0, last)
+        return names[:MAX_PLACEMENT_LOOKS]
+
+    def _look_at_place(self, check: BeliefCheck) -> list[Sighting] | None:
+        place = check.place or ""
+        arena = self.ctx.world.arena
+        ok, _plan = self._run_plan(check, [Task("go_to_location", (place,), 1)])
+        if not ok or self._stopped:
             return None
         seen: list[Sighting] = []
-        if check.person:
-            people = FindPeopleState(self.ctx, name=check.person, room=check.room or "", attempts=4,
-                                     label="CHECK_FIND_PEOPLE")
-            self._run(people)
-            seen += _sightings(people.record.result)
-        objects = FindObjectsState(self.ctx, names=[], location=check.place or "", attempts=1,
-                                   label="CHECK_FIND_OBJECTS")
-        self._run(objects)
-        seen += _sightings(objects.record.result)
+        if place in arena.locations:
+            self._run(AttendState(self.ctx, place, attempts=self._behaviours().budget, label="CHECK_ATTEND"))
+        look = _LookOnlyFindObjects(self.ctx, names=[], location=place if place in arena.locations else "",
+                                    attempts=2, label="CHECK_FIND_OBJECTS")
+        self._run(look)
+        seen += _sightings(look.record.result)
         return seen
 
     def sim_time(self) -> float:
@@ -162,25 +283,58 @@ class ExecutorCommandRunner:
         self.on_feedback, self.on_state = on_feedback, on_state
         self.stopped = threading.Event()
 
-    def run(self, text: str, result: InterpretationResult) -> dict[str, Any]:
-        tasks = result.tasks.to_list()
+    @property
+    def behaviours(self) -> Behaviours | None:
+        return getattr(self.core, "behaviours", None)
+
+    @contextmanager
+    def _reserved(self, text: str) -> Iterator[bool]:
         deadline = time.monotonic() + self.busy_wait
         while not self.slot.try_reserve(text):
             if self.stopped.is_set() or time.monotonic() >= deadline:
-                busy = getattr(self.core, "text", "") or "another command"
-                return {"text": text, "tasks": tasks, "outcomes": [], "outcome": "failed",
-                        "message": f"I was busy with '{busy}'"}
+                yield False
+                return
             time.sleep(0.1)
         try:
             if self.on_state is not None:
                 self.on_state("executing")
-            summary = self.core.execute_tasks(list(result.tasks), text, on_feedback=self.on_feedback)
-            out: dict[str, Any] = summary.to_dict()
-            return out
+            yield True
         finally:
             self.slot.unreserve()
             if self.on_state is not None:
                 self.on_state("session")
+
+    def run(self, text: str, result: InterpretationResult) -> dict[str, Any]:
+        tasks = result.tasks.to_list()
+        with self._reserved(text) as reserved:
+            if not reserved:
+                return self._busy(text, tasks)
+            summary = self.core.execute_tasks(list(result.tasks), text, on_feedback=self.on_feedback)
+            out: dict[str, Any] = summary.to_dict()
+            return out
+
+    def run_plan(self, text: str, tasks: Sequence[Task]) -> tuple[dict[str, Any], Any]:
+        """Compile and run a small plan of the robot's own (a belief check's "go and look") on
+        the core, like a command; (its command summary, the compiled plan with its records)."""
+        plans: list[Any] = []
+
+        def keep(plan: Any) -> None:
+            plans.append(plan)
+
+        with self._reserved(text) as reserved:
+            if not reserved:
+                return self._busy(text, [t.to_dict() for t in tasks]), None
+            self.core.plan_hooks.append(keep)
+            try:
+                summary = self.core.execute_tasks(list(tasks), text, on_feedback=self.on_feedback)
+            finally:
+                self.core.plan_hooks.remove(keep)
+            return summary.to_dict(), (plans[0] if plans else None)
+
+    def _busy(self, text: str, tasks: list[dict[str, Any]]) -> dict[str, Any]:
+        busy = getattr(self.core, "text", "") or "another command"
+        return {"text": text, "tasks": tasks, "outcomes": [], "outcome": "failed",
+                "message": f"I was busy with '{busy}'"}
 
 
 def run_session(ctx: SkillContext, runner: Any, arena: Any, config: SessionConfig,
@@ -198,7 +352,7 @@ def make_session(ctx: SkillContext, runner: Any, arena: Any, config: SessionConf
         def observe(event: SessionEvent) -> None:
             publish(event_json(event))
         observers.append(observe)
-    return Session(RosSessionRobot(ctx), runner, interpreter or Interpreter(arena),
+    return Session(RosSessionRobot(ctx, runner), runner, interpreter or Interpreter(arena),
                    RequestInterpreter(arena), ctx.world, config, observers=observers)
 
 

@@ -4,7 +4,6 @@ name: dialogue_belief_confirmed
 arena: leipzig_2016
 seed: 1
 profile: ideal
-known_issue: the check's find_people at anna's believed pose does not see her (the robot stops 0.6 m off and looks the wrong way), so the check ends 'could not find Anna'
 staging: {robot: waiting_pose, objects: {coke: kitchen_table}, people: {anna: kitchen}}
 operator:
   commands: [get the coke from the kitchen table and deliver it to anna in the kitchen, is the coke with anna,
@@ -14,5 +13,5 @@ expect:
   commands: [{outcome: succeeded}]
   events: [summary, check]
   check_confirmed: [true]
-  robot_says: [I gave it to her, Let me go and check, "Yes, Anna has the coke"]
+  robot_says: [I gave it to her, Let me go and check, "Yes, Anna has the coke; I just saw it with her"]
   truth: {coke: {held_by: anna}}

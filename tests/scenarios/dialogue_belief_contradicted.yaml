@@ -6,7 +6,6 @@ name: dialogue_belief_contradicted
 arena: leipzig_2016
 seed: 1
 profile: ideal
-known_issue: the check's find_people at anna's believed pose does not see her (the robot stops 0.6 m off and looks the wrong way), so the check ends 'could not find Anna'
 staging: {robot: waiting_pose, objects: {coke: kitchen_table}, people: {anna: kitchen}}
 operator:
   commands: [get the coke from the kitchen table and deliver it to anna in the kitchen, is the coke with anna,
@@ -19,5 +18,5 @@ expect:
   commands: [{outcome: succeeded}]
   events: [summary, check, answer]
   check_confirmed: [false]
-  robot_says: [I gave it to her, "but she does not have it now", kitchen table]
+  robot_says: [I gave it to her, "but she does not have it now. I see it on the kitchen table"]
   truth: {coke: {held_by: "", location: kitchen_table}}
