@@ -48,6 +48,10 @@ POSE_TOPIC = "/gpsr/robot/pose"
 CAMERA_TOPIC = "/gpsr/camera/image"
 OPERATOR_SPEECH_TOPIC = "/gpsr/speech/operator"
 
+#: How often (wall s) the node's recorder sends its buffered events to rerun: less often than the
+#: recorder's default, since each send costs the same whatever it carries (a viewer lags by this).
+NODE_FLUSH_INTERVAL = 1.0
+
 #: Values of the ``trace`` parameter that switch tracing off.
 OFF_WORDS = frozenset({"off", "false", "no", "none", "0", "disabled"})
 #: Values of the ``trace`` parameter that mean "on, at the default path".
@@ -72,7 +76,7 @@ def trace_config_from_params(trace: Any = "", enabled: Any = True, viewer: Any =
         elif text and text.lower() not in ON_WORDS:
             path = text
     url = str(viewer or "").strip() or None
-    return TraceConfig(enabled=on, path=path, viewer_url=url)
+    return TraceConfig(enabled=on, path=path, viewer_url=url, flush_interval=NODE_FLUSH_INTERVAL)
 
 
 class ExecutorTraceBridge:
@@ -86,7 +90,7 @@ class ExecutorTraceBridge:
     def __init__(self, executor: Any, recorder: Any, node: Any = None, arena: Any = None, *,
                  logger: Any = None, root: str | None = None, pose_rate: float = 10.0,
                  camera_interval: float = 0.25, speech_window: float = 30.0, threaded: bool = True,
-                 max_queue: int = 100_000, drain_interval: float = 0.05) -> None:
+                 max_queue: int = 100_000, drain_interval: float = 0.1) -> None:
         self.executor = executor
         self.recorder = recorder
         self.node = node
