@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
+import heapq
 import json
 import os
 import queue
@@ -47,6 +48,8 @@ START_WAIT = 60.0        # wall seconds for the simulator to come up
 END_WAIT = 60.0          # wall seconds for the executor to end the session and write its trace
 #: Session events after which the operator's sentence has been dealt with.
 STEP_DONE_EVENTS = ("summary", "answer", "check", "finished")
+#: The executor's service that drops what the robot learnt (gpsr_smach.executor_node).
+FORGET_SERVICE = "/gpsr/executor/forget"
 
 
 @dataclass
@@ -58,6 +61,13 @@ class Step:
     objects: dict[str, str] = field(default_factory=dict)
     people: dict[str, str] = field(default_factory=dict)
     rules: list[dict[str, Any]] = field(default_factory=list)
+    #: After staging, the robot forgets what it learnt (the world was staged anew); False when
+    #: the staging is the world changing behind its back for it to find out (a belief check).
+    forget: bool = True
+
+    @property
+    def stages(self) -> bool:
+        return bool(self.objects or self.people)
 
 
 def load_steps(path: Path = DEMO_SESSION) -> list[Step]:
@@ -68,7 +78,8 @@ def load_steps(path: Path = DEMO_SESSION) -> list[Step]:
     for s in raw["steps"]:
         staging = s.get("staging") or {}
         steps.append(Step(str(s["say"]), str(s.get("title", "")), dict(staging.get("objects") or {}),
-                          dict(staging.get("people") or {}), list(s.get("rules") or [])))
+                          dict(staging.get("people") or {}), list(s.get("rules") or []),
+                          bool(s.get("forget", True))))
     return steps
 
 
@@ -105,7 +116,7 @@ def session_for_arena(arena: Any) -> list[Step]:
             Step(f"where is the {_words(obj.name)}", "a question about the world"),
             Step(f"is the {_words(obj.name)} with {_words(person.name)}",
                  f"a belief check (the {_words(obj.name)} was taken from {_words(person.name)} "
-                 "behind the robot's back)", objects={obj.name: place}),
+                 "behind the robot's back)", objects={obj.name: place}, forget=False),
         ]
     others = [o for o in placed[1:] if o.start != placed[0].start] or placed[1:]
     if others:
@@ -242,27 +253,68 @@ def _bin(name: str) -> str:
 
 
 class Printer:
-    """Prints as things arrive (one spinning thread, so in order: each sentence, event and
-    reply is caused by the one before), putting each step's title before the robot's
-    "I am ready" that asks for it."""
+    """Prints the dialogue in sim-time order. Speech (two topics) and session events (a third)
+    arrive in no fixed order between topics, so each line waits `HOLD` wall seconds in a buffer
+    and lines leave it by sim time stamp (ties: a step's title first, then arrival order) from
+    one printing thread. Each step's title goes just before the robot's "I am ready" that asks
+    for it."""
+
+    HOLD = 0.5  # wall seconds a line waits for earlier ones from another topic
 
     def __init__(self, console: Console) -> None:
         self.console = console
         self.titles: queue.Queue[str] = queue.Queue()
-        self._lock = threading.Lock()
+        self._lock = threading.Condition()
+        self._heap: list[tuple[float, int, int, float, Any]] = []
+        self._seq = 0
+        self._last = 0.0
+        self._closed = False
+        self._thread = threading.Thread(target=self._print_loop, name="demo_printer", daemon=True)
+        self._thread.start()
 
-    def add(self, renderable: Any) -> None:
+    def add(self, renderable: Any, stamp: float | None = None, first: bool = False) -> None:
+        """Queue a line at sim time ``stamp`` (None: the latest stamp seen, i.e. now)."""
         with self._lock:
-            self.console.print(renderable)
+            if stamp is None or stamp <= 0.0:
+                stamp = self._last
+            self._last = max(self._last, stamp)
+            self._seq += 1
+            heapq.heappush(self._heap, (stamp, 0 if first else 1, self._seq, time.monotonic(), renderable))
+            self._lock.notify()
 
-    def ready(self) -> None:
+    def ready(self, stamp: float) -> None:
         """The robot says it is ready: the next step's title goes first."""
         try:
             title = self.titles.get_nowait()
         except queue.Empty:
             return
         if title:
-            self.add(Rule(Text(title, style="bold"), align="left"))
+            self.add(Rule(Text(title, style="bold"), align="left"), stamp, first=True)
+
+    def _print_loop(self) -> None:
+        with self._lock:
+            while True:
+                if not self._heap:
+                    if self._closed:
+                        return
+                    self._lock.wait(0.5)
+                    continue
+                due = self._heap[0][3] + self.HOLD - time.monotonic()
+                if due > 0 and not self._closed:
+                    self._lock.wait(due)
+                    continue
+                item = heapq.heappop(self._heap)
+                try:
+                    self.console.print(item[4])
+                except Exception:  # noqa: BLE001 - printing must never stop the demo
+                    pass
+
+    def close(self) -> None:
+        """Print what is left (in order) and stop the printing thread."""
+        with self._lock:
+            self._closed = True
+            self._lock.notify()
+        self._thread.join(5.0)
 
 
 class Demo:
@@ -272,6 +324,7 @@ class Demo:
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
         from std_msgs.msg import String
+        from std_srvs.srv import Trigger
 
         from gpsr_interfaces.srv import Stage
         from gpsr_smach.session_ros import SESSION_TOPIC, session_qos
@@ -283,6 +336,8 @@ class Demo:
         self.node = rclpy.create_node("gpsr_demo")
         self.stage_client = self.node.create_client(Stage, "/gpsr/sim/stage")
         self.Stage = Stage
+        self.forget_client = self.node.create_client(Trigger, FORGET_SERVICE)
+        self.Trigger = Trigger
         self.events: queue.Queue[dict[str, Any]] = queue.Queue()
         self.summaries: list[dict[str, Any]] = []
         self.node.create_subscription(String, "/gpsr/speech/robot", self._speech, 50)
@@ -297,9 +352,10 @@ class Demo:
         try:
             d = json.loads(msg.data)
             speaker, text = str(d.get("speaker", "?")), str(d.get("text", ""))
+            stamp = float(d.get("stamp", 0.0))
             if speaker == "robot" and text == READY:
-                self.printer.ready()
-            self.printer.add(speech_line(float(d.get("stamp", 0.0)), speaker, text))
+                self.printer.ready(stamp)
+            self.printer.add(speech_line(stamp, speaker, text), stamp)
         except (ValueError, TypeError):
             self.printer.add(Text(str(msg.data)))
 
@@ -311,14 +367,15 @@ class Demo:
 
     def _show_event(self, event: dict[str, Any]) -> None:
         kind, data = event.get("kind"), event.get("data") or {}
+        stamp = float(event.get("sim_time") or 0.0)
         if kind == "plan":
-            self.printer.add(plan_table(event.get("text", ""), data.get("tasks", [])))
+            self.printer.add(plan_table(event.get("text", ""), data.get("tasks", [])), stamp)
         elif kind == "summary":
             self.summaries.append(data.get("summary", {}))
-            self.printer.add(outcome_table(data.get("summary", {})))
+            self.printer.add(outcome_table(data.get("summary", {})), stamp)
         elif kind == "not_understood":
             self.printer.add(Text(f"           not understood (attempt {data.get('attempt')}): "
-                                      f"{data.get('reason')}", style="red"))
+                                  f"{data.get('reason')}", style="red"), stamp)
         self.events.put(event)
 
     def stage(self, step: Step) -> bool:
@@ -339,6 +396,19 @@ class Demo:
         if not res.success:
             self.printer.add(Text(f"  staging failed: {res.message}", style="red"))
         return bool(res.success)
+
+    def forget(self) -> bool:
+        """The world was staged anew: the robot drops what it learnt (``/gpsr/executor/forget``)."""
+        if not self.forget_client.wait_for_service(timeout_sec=START_WAIT):
+            self.printer.add(Text("  the executor offers no forget service", style="red"))
+            return False
+        done = threading.Event()
+        future = self.forget_client.call_async(self.Trigger.Request())
+        future.add_done_callback(lambda _f: done.set())
+        if not done.wait(30.0) or future.result() is None or not future.result().success:
+            self.printer.add(Text("  the robot could not forget what it learnt", style="red"))
+            return False
+        return True
 
     def wait_step_done(self, step: Step, executor: subprocess.Popen[bytes]) -> str:
         """Until the robot has dealt with the sentence ("done"), the session ended ("ended"), the
@@ -436,6 +506,8 @@ def main(argv: list[str] | None = None) -> int:
         for i, step in enumerate(steps):
             if i > 0 and not demo.stage(step):
                 break
+            if i > 0 and step.stages and step.forget and not demo.forget():
+                break
             ended = demo.wait_step_done(step, executor)
             if ended != "done":
                 break
@@ -446,6 +518,7 @@ def main(argv: list[str] | None = None) -> int:
         except subprocess.TimeoutExpired:
             pass
         time.sleep(0.3)  # the last sentences
+        demo.printer.close()
         summary = {"commands": demo.summaries}
         if summary_file.exists():
             summary = json.loads(summary_file.read_text())
@@ -467,6 +540,7 @@ def main(argv: list[str] | None = None) -> int:
         code = 130
     finally:
         if demo is not None:
+            demo.printer.close()
             demo.close()
         children.stop()
         subprocess.run([_bin("fastdds"), "shm", "clean"], stdout=subprocess.DEVNULL,

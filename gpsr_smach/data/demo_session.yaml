@@ -1,24 +1,53 @@
 # The demo session of leipzig_2016 (scripts/demo): what the scripted operator
 # says, one step at a time, and how the world is staged before each step so
-# that it makes sense. The commands are the thesis's (its Appendix D, as in
-# data/seed/commands_appendix_d.yaml; those that end with the robot holding
-# something are left out, since the session goes on with an empty gripper);
-# between them the operator asks questions, asks for the plan before
-# confirming, and asks the robot to check a belief after the object was moved
-# behind its back.
+# that it makes sense. The commands are all of the thesis's Appendix D
+# (data/seed/commands_appendix_d.yaml, in its order but for the fetch and
+# delivery, which comes before the belief check), staged as the evaluation
+# stages them (tests/scenarios/exec_appendix_d.yaml); between them the operator
+# asks questions, asks for the plan once before confirming, and asks the robot
+# to check a belief after the object was moved behind its back.
 #
 # step keys: say (the operator's sentence), staging (objects: {object:
 # placement|robot|person}, people: {name: place|absent}), rules (extra
-# operator rules, as in a scenario file's operator section), title.
+# operator rules, as in a scenario file's operator section), title, forget.
+#
+# After a step's staging the demo calls /gpsr/executor/forget (the world was
+# staged anew, so what the robot learnt before no longer holds) unless the
+# step says `forget: false`: the belief check's staging is the world changing
+# behind the robot's back, which the robot is to find out by looking. A step
+# that ends with the robot holding something is followed by one that stages
+# that object again (staging takes it out of the gripper).
 steps:
-  - title: a question to a person
+  - title: find a person and answer a question (the thesis's chapter 3)
+    say: find a person in the kitchen and answer a question
+    staging: {people: {anna: kitchen}}
+  - title: find a person and say something
     say: find a person in the kitchen and say your name
     staging: {people: {anna: kitchen}}
-  - title: a person's question
-    say: find a person in the bathroom and answer a question
+  - say: find a person in the bathroom and answer a question
+    staging: {people: {james: bathroom}}
+  - say: find a person in the kitchen and say the date
+    staging: {people: {anna: kitchen}}
+  - say: find a person in the bedroom and say what day is tomorrow
+    staging: {people: {emma: bedroom}}
+  - say: find a person in the office and tell what time is it
+    staging: {people: {alfred: office}}
+  - title: a question about what the robot saw
+    say: how many people do you see
+  - title: go to a room and find an object there
+    say: get into the office and look for the soup
+    staging: {objects: {soup: desk}}
+  - say: get into the bedroom and find pringles
+    staging: {objects: {soup: desk, pringles: bedside}}
+  - say: go to the kitchen and look for the coke
+    staging: {objects: {pringles: bedside, coke: kitchen_table}}
+  - say: reach the bedroom and look for sponge
+    staging: {objects: {coke: kitchen_table, sponge: bedside}}
+  - say: navigate to the office and find the soup
+    staging: {objects: {sponge: bedside, soup: desk}}
   - title: fetch and deliver, with the plan explained first
     say: get the coke from the kitchen table and deliver it to anna in the kitchen
-    staging: {objects: {coke: kitchen_table}, people: {anna: kitchen}}
+    staging: {objects: {soup: desk, coke: kitchen_table}, people: {anna: kitchen}}
     rules:
       - {when_robot_says: "you want me to", reply: explain the plan, times: 1}
   - title: a question about the world
@@ -26,20 +55,32 @@ steps:
   - title: a belief check (the coke was taken from anna behind the robot's back)
     say: is the coke with anna
     staging: {objects: {coke: kitchen_table}}
-  - title: bring it to me
-    say: grasp the coke from the desk and take it to me
-    staging: {objects: {coke: desk}}
-  - title: fetch and put back
+    forget: false
+  - title: fetch and put down
     say: take the soup form the desk and bring it to the desk
-    staging: {objects: {soup: desk}}
+    staging: {objects: {coke: kitchen_table, soup: desk}}
+  - say: grasp the coke from the desk and take it to the desk
+    staging: {objects: {coke: desk}}
   - title: deliver to a person in another room
     say: grasp the soup from the desk and deliver it to alfred at the office
     staging: {objects: {soup: desk}, people: {alfred: office}}
-  - title: questions about the robot and what it saw
+  - title: bring it to me
+    say: grasp the coke from the desk and take it to me
+    staging: {objects: {soup: desk, coke: desk}}
+  - title: a question about the robot
     say: what time is it
-  - say: how many people do you see
+  - title: find a person and follow them
+    say: find a person in the kitchen and follow her to the bathroom
+    staging: {objects: {coke: kitchen_table}, people: {anna: kitchen}}
   - title: a person and a question in one sentence
     say: get into the kitchen, look for a person and answer a question
     staging: {people: {anna: kitchen}}
+  - title: find a person and follow them
+    say: navigate to the bedroom, find a person and follow her to the kitchen
+    staging: {people: {emma: bedroom}}
+  - say: find a person in the kitchen and follow her
+    staging: {people: {anna: kitchen, emma: bedroom}}
+  - say: find the calling person in the office and follow her to the kitchen
+    staging: {people: {noah: office, anna: kitchen}}
   - title: the end
     say: that is all
