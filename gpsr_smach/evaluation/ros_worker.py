@@ -72,7 +72,9 @@ def executor_argv(config: EvaluationConfig, recovery: bool, seed: int) -> list[s
             "-p", f"arena:={config.arena}", "-p", f"profile:={config.profile}",
             "-p", f"seed:={seed}", "-p", f"recovery:={flag}",
             "-p", f"attempts:={config.attempts if recovery else 1}",
-            "-p", "confirm:=false"]
+            "-p", "confirm:=false",
+            # a hundred commands' recordings are not what an evaluation is for
+            "-p", "trace:=off"]
 
 
 @dataclass
