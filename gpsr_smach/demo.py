@@ -340,6 +340,7 @@ class Demo:
         self.Trigger = Trigger
         self.events: queue.Queue[dict[str, Any]] = queue.Queue()
         self.summaries: list[dict[str, Any]] = []
+        self.last_speech = 0.0  # the latest sim time stamp of a sentence heard on the speech topics
         self.node.create_subscription(String, "/gpsr/speech/robot", self._speech, 50)
         self.node.create_subscription(String, "/gpsr/speech/operator", self._speech, 50)
         self.node.create_subscription(String, SESSION_TOPIC, self._session, session_qos())
@@ -353,6 +354,7 @@ class Demo:
             d = json.loads(msg.data)
             speaker, text = str(d.get("speaker", "?")), str(d.get("text", ""))
             stamp = float(d.get("stamp", 0.0))
+            self.last_speech = max(self.last_speech, stamp)
             if speaker == "robot" and text == READY:
                 self.printer.ready(stamp)
             self.printer.add(speech_line(stamp, speaker, text), stamp)
@@ -367,7 +369,9 @@ class Demo:
 
     def _show_event(self, event: dict[str, Any]) -> None:
         kind, data = event.get("kind"), event.get("data") or {}
-        stamp = float(event.get("sim_time") or 0.0)
+        # the executor's sim clock (its /clock) lags the simulator's speech stamps a little; a
+        # session event answers what was said before it, so it goes after the speech heard so far
+        stamp = max(float(event.get("sim_time") or 0.0), self.last_speech)
         if kind == "plan":
             self.printer.add(plan_table(event.get("text", ""), data.get("tasks", [])), stamp)
         elif kind == "summary":

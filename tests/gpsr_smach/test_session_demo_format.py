@@ -37,3 +37,37 @@ def test_every_demo_sentence_is_understood():
     for step in load_steps():
         request = requests.interpret(step.say)
         assert (request is not None and request.ok) or commands.interpret(step.say).ok, step.say
+
+
+def test_demo_session_gives_every_appendix_d_command():
+    from pathlib import Path
+
+    import yaml
+
+    seed = Path(__file__).parents[1] / "interpretation" / "commands_appendix_d.yaml"
+    wanted = [c["text"] for c in yaml.safe_load(seed.read_text())["commands"]]
+    said = [s.say for s in load_steps()]
+    assert [w for w in wanted if w not in said] == []
+
+
+def test_demo_forgets_after_staging_but_not_before_the_belief_check():
+    steps = load_steps()
+    checks = [s for s in steps if s.say.startswith("is the")]
+    assert len(checks) == 1 and checks[0].stages and not checks[0].forget
+    assert all(s.forget for s in steps if s.stages and s not in checks)
+
+
+def test_printer_orders_lines_by_sim_time_across_topics():
+    from gpsr_smach.demo import Printer
+
+    console = Console(width=100, record=True, color_system=None)
+    printer = Printer(console)
+    printer.titles.put("a title")
+    printer.add("second", 2.0)
+    printer.add("first", 1.0)           # arrived late from another topic
+    printer.ready(3.0)
+    printer.add("ready", 3.0)
+    printer.add("no stamp")             # takes the latest stamp: after "ready"
+    printer.close()
+    lines = [line.strip() for line in console.export_text().splitlines() if line.strip()]
+    assert lines[:2] == ["first", "second"] and "a title" in lines[2] and lines[3:] == ["ready", "no stamp"]
