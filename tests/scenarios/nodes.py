@@ -43,12 +43,25 @@ class Node:
         if module == "gpsr_smach.executor_node" and not {"trace", "trace_enabled"} & set(params):
             # tracing is on by default: the trace goes beside the log, not into the checkout
             params = {**params, "trace": str(Path(self.log.name).with_suffix(".rrd"))}
+        if module == "gpsr_smach.executor_node" and not params.get("events_log"):
+            # the executor's events (JSON lines) beside the log: the runner reads its pose beliefs
+            params = {**params, "events_log": str(Path(self.log.name).with_suffix(".events.jsonl"))}
         self.trace = params.get("trace")
+        self.events = str(params.get("events_log") or "")
         self.proc = subprocess.Popen([sys.executable, "-m", module, *_args(params)], cwd=ROOT, env=ros_env(),
                                      stdout=self.log, stderr=subprocess.STDOUT, text=True)
 
     def output(self) -> str:
         return Path(self.log.name).read_text(errors="replace")
+
+    def pose_beliefs(self) -> int:
+        """How many times the executor's belief of the robot's pose changed (0 for other nodes,
+        or before its events log exists)."""
+        try:
+            text = Path(self.events).read_text(errors="replace") if self.events else ""
+        except OSError:
+            return 0
+        return text.count('"name": "robot_pose"')
 
     def alive(self) -> bool:
         return self.proc.poll() is None

@@ -19,10 +19,6 @@ from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
 from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
 
-POSE_TOPIC = "/gpsr/robot/pose"
-#: Wall seconds the executor is given to hear the staged robot pose once it subscribes.
-POSE_SETTLE_S = 0.3
-
 
 @dataclass
 class CommandRun:
@@ -67,20 +63,10 @@ class ExecutorClient:
             while self.action.server_is_ready() and time.monotonic() < deadline:
                 time.sleep(0.05)
         while time.monotonic() < deadline:
-            if self.action.server_is_ready() and self.truth.service_is_ready() and self.stage_srv.service_is_ready() \
-                    and self._executor_hears_pose():
-                # the executor starts out believing the arena's start pose (outside the entrance):
-                # give it a few /gpsr/robot/pose messages (every 50 ms) of the staged pose, or
-                # the command position ("bring it to me") is remembered from that prior
-                time.sleep(POSE_SETTLE_S)
+            if self.action.server_is_ready() and self.truth.service_is_ready() and self.stage_srv.service_is_ready():
                 return True
             time.sleep(0.1)
         return False
-
-    def _executor_hears_pose(self) -> bool:
-        subs = self.node.get_subscriptions_info_by_topic(POSE_TOPIC)
-        pubs = self.node.get_publishers_info_by_topic(POSE_TOPIC)
-        return bool(pubs) and any(s.node_name == "gpsr_executor" for s in subs)
 
     def _wait(self, future: Any, timeout: float) -> Any:
         event = threading.Event()

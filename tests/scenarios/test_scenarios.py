@@ -60,6 +60,17 @@ def check_truth(truth: Any, expected: dict[str, dict[str, Any]]) -> list[str]:
     return problems
 
 
+def wait_pose_belief(executor: Node, before: int, timeout: float = 10.0) -> None:
+    """Wait (bounded) until the executor's belief of the robot pose changed since ``before``
+    changes: a new executor starts out believing the arena's start (outside the entrance) until
+    it hears /gpsr/robot/pose, and a command started before then would remember that as the
+    command position. (A staging that leaves the robot where it was changes nothing: the
+    wait just ends at its bound.)"""
+    deadline = time.monotonic() + timeout
+    while executor.pose_beliefs() <= before and time.monotonic() < deadline:
+        time.sleep(0.02)
+
+
 def check_attempts(attempts: list[dict[str, Any]], expected: Any) -> list[str]:
     """``{skill: [reason, ...]}``: the reasons of that skill's attempts, in order; or a list of
     ``"skill reason"`` strings that must appear as consecutive attempts of the summary."""
@@ -92,6 +103,7 @@ def test_scenario(path: Path) -> None:
             failures: list[str] = []
             logs: list[str] = []
             for i, command in enumerate(scenario["commands"], 1):
+                beliefs = nodes[1].pose_beliefs() if i > 1 else 0
                 if command.get("stage") is not None:
                     reply = client.stage(**stage_request(command["stage"]))
                     if not reply.success:
@@ -103,6 +115,9 @@ def test_scenario(path: Path) -> None:
                         nodes[1].stop()
                         nodes[1] = Node("gpsr_smach.executor_node", exe_params)
                         assert client.wait_ready(60.0, new_goal_server=True), nodes[1].output()[-3000:]
+                        beliefs = 0
+                if i == 1 or command.get("stage") is not None:
+                    wait_pose_belief(nodes[1], beliefs)
                 problems = run_command(client, i, command)
                 if command.get("known_issue"):
                     for problem in problems:
