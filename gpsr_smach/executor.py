@@ -37,6 +37,9 @@ from states.skill_context import SkillContext, SkillEvent
 from world_model.beliefs import BeliefEvent
 from world_model.world import WorldModelError
 
+#: How long a command waits for the first pose from localisation (wall seconds).
+POSE_BELIEF_WAIT_S = 3.0
+
 log = logging.getLogger(__name__)
 
 # Command outcomes (the command summary's words).
@@ -206,6 +209,7 @@ class Executor:
             return self._finish(summary, started)
         self._emit("command", "compiled", {"text": text, "explanation": plan.explanation,
                                            "labels": plan.labels})
+        self._await_pose_belief()
         try:
             self.world.remember_command_position(self.ctx.belief_time())
         except WorldModelError:
@@ -254,6 +258,20 @@ class Executor:
         summary = CommandSummary(text, task_dicts, outcomes, command_outcome, message, plan.explanation,
                                  attempts=list(self._attempts))
         return self._finish(summary, started)
+
+    def _await_pose_belief(self) -> None:
+        """Wait (bounded) until localisation has said where the robot is.
+
+        A fresh executor believes the arena's start pose (outside the entrance)
+        until the first pose message; the command position ("bring it to me")
+        must not be remembered from that guess.
+        """
+        deadline = time.monotonic() + POSE_BELIEF_WAIT_S
+        while self.world.robot.time is None and time.monotonic() < deadline:
+            time.sleep(0.02)
+        if self.world.robot.time is None:
+            log.warning("no robot pose heard within %.0f s: the command position is a guess",
+                        POSE_BELIEF_WAIT_S)
 
     def _time_out(self) -> None:
         log.warning("the command took longer than %.0f s: cancelling it", self.command_timeout)
