@@ -121,7 +121,7 @@ class Faults:
         self.door_opens_at.clear()
 
     def apply(self, section: dict[str, Any]) -> None:
-        """Add the faults of a scenario's `faults:` section (see SCENARIO_FORMAT.md)."""
+        """Add the faults of a scenario's `faults:` section (see "Scenario files" in the README)."""
         if not isinstance(section, dict):
             raise FaultError("faults must be a mapping")
         unknown = set(section) - set(FAULT_KEYS)

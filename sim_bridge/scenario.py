@@ -1,6 +1,6 @@
 """Scenario files, world half: arena, staging, faults, the operator's and people's scripts.
 
-See `SCENARIO_FORMAT.md`. Unknown top-level keys (the executor's `commands:` and `expect:`)
+See "Scenario files" in the README. Unknown top-level keys (the executor's `commands:` and `expect:`)
 are kept in `Scenario.extra` untouched. Every problem raises `ScenarioError` naming the file
 and the entry; names are checked against the arena when one is given.
 """

@@ -177,8 +177,11 @@ def test_a_display_opens_the_viewer(known_trace: Path, monkeypatch: pytest.Monke
     assert opened == [str(known_trace)]
 
 
-def test_entity_paths_doc_lists_exactly_the_recorders_paths() -> None:
-    doc = (ROOT / "gpsr_smach" / "tracing" / "ENTITY_PATHS.md").read_text()
+@pytest.mark.parametrize("doc_path", ["gpsr_smach/tracing/ENTITY_PATHS.md", "README.md"])
+def test_entity_paths_doc_lists_exactly_the_recorders_paths(doc_path: str) -> None:
+    text = (ROOT / doc_path).read_text()
+    start = text.index("| Entity path |")
+    doc = text[start:text.find("\n\n", start)]
     rows = re.findall(r"^\| `([^`]+)` \| ([^|]+) \| ([^|]+) \|", doc, flags=re.M)
     assert [r[0] for r in rows] == [p.pattern for p in ep.ENTITY_PATHS]
     for (_, archetypes, kinds), entry in zip(rows, ep.ENTITY_PATHS, strict=True):

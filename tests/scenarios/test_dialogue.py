@@ -4,7 +4,7 @@ node in session mode (``mode:=session``) as child processes — and checks what 
 operator said (``/gpsr/speech/robot``, ``/gpsr/speech/operator``), the session events
 (``/gpsr/executor/session``), the session's command summaries and the final ground truth.
 
-Scenario keys besides the world half (sim_bridge/SCENARIO_FORMAT.md):
+Scenario keys besides the world half (README, "Scenario files"):
 
 - ``session``: executor parameters for the session (``listen_timeout``, ``confirm``, ...);
 - ``between``: ``[{after: {kind: KIND, n: N}, stage: {objects: ..., people: ...}}]`` — stage the

@@ -1,5 +1,5 @@
 """Scenario tests: each YAML file here with a ``commands:`` section (the command half,
-gpsr_smach/SCENARIO_COMMANDS.md) runs through ROS against a simulator node and an executor
+the README, "Scenario files") runs through ROS against a simulator node and an executor
 node started as child processes; every command's per-task outcomes and the final ground
 truth are checked."""
 
