@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from gpsr_smach.introspection.tree import child_path, walk
+from gpsr_smach.introspection.wrapping import Execute, ExecuteWrappers
 
 COMMANDS = ("pause", "step", "run", "status")
 
@@ -110,19 +111,8 @@ class StepController:
                 pass
 
 
-@dataclass
-class Stepping:
+class Stepping(ExecuteWrappers):
     """The wrappers `enable_stepping` installed; `remove` restores every state's own execute."""
-
-    _wrapped: list[tuple[Any, Any]] = field(default_factory=list)
-
-    def remove(self) -> None:
-        for state, previous in reversed(self._wrapped):
-            if previous is None:
-                state.__dict__.pop("execute", None)
-            else:
-                state.execute = previous
-        self._wrapped.clear()
 
 
 def enable_stepping(machine: Any, controller: StepController, root_path: str = "SM_ROOT") -> Stepping:
@@ -135,12 +125,10 @@ def enable_stepping(machine: Any, controller: StepController, root_path: str = "
 
 
 def _wrap(stepping: Stepping, controller: StepController, path: str, state: Any) -> None:
-    original = state.execute
-    previous = state.__dict__.get("execute")
+    def make(original: Execute) -> Execute:
+        def execute(ud: Any, *args: Any, **kwargs: Any) -> Any:
+            controller.gate(path, getattr(state, "preempt_requested", lambda: False))
+            return original(ud, *args, **kwargs)
+        return execute
 
-    def execute(ud: Any, *args: Any, **kwargs: Any) -> Any:
-        controller.gate(path, getattr(state, "preempt_requested", lambda: False))
-        return original(ud, *args, **kwargs)
-
-    state.execute = execute
-    stepping._wrapped.append((state, previous))
+    stepping.wrap(state, make)

@@ -28,6 +28,7 @@ from typing import Any
 import smach_compat as smach
 
 from .tree import walk
+from .wrapping import Execute, ExecuteWrappers
 
 __all__ = [
     "TransitionEvent",
@@ -152,7 +153,7 @@ class Instrumentation:
     sink: EventSink
     clock: Callable[[], float]
     active: bool = True
-    _wrapped: list[tuple[Any, Any]] = field(default_factory=list)  # (state, previous attr)
+    wrappers: ExecuteWrappers = field(default_factory=ExecuteWrappers)
     # Per sequential container (StateMachine, Iterator): the outcome returned
     # by its last child, waiting to learn which state runs next.
     _pending: dict[str, tuple[str, str, float]] = field(default_factory=dict)
@@ -161,12 +162,7 @@ class Instrumentation:
     def remove(self) -> None:
         """Stop emitting and restore every wrapped state's own ``execute``."""
         self.active = False
-        for state, previous in reversed(self._wrapped):
-            if previous is None:
-                state.__dict__.pop("execute", None)
-            else:
-                state.execute = previous
-        self._wrapped.clear()
+        self.wrappers.remove()
         for observer in self._observers:
             observer.inst = None
         self._observers.clear()
@@ -189,23 +185,21 @@ def _is_concurrent(container: Any) -> bool:
 
 def _wrap_child(inst: Instrumentation, path: str, label: str, state: Any,
                 concurrent: bool) -> None:
-    original = state.execute
-    previous = state.__dict__.get("execute")
+    def make(original: Execute) -> Execute:
+        def execute(ud: Any, *args: Any, **kwargs: Any) -> Any:
+            if not concurrent:
+                inst._flush(path, label)  # the previous child's transition led here
+            outcome = original(ud, *args, **kwargs)
+            if inst.active:
+                when = inst.clock()
+                if concurrent:
+                    inst._emit(TransitionEvent(path, label, str(outcome), None, when))
+                else:
+                    inst._pending[path] = (label, str(outcome), when)
+            return outcome
+        return execute
 
-    def execute(ud: Any, *args: Any, **kwargs: Any) -> Any:
-        if not concurrent:
-            inst._flush(path, label)  # the previous child's transition led here
-        outcome = original(ud, *args, **kwargs)
-        if inst.active:
-            when = inst.clock()
-            if concurrent:
-                inst._emit(TransitionEvent(path, label, str(outcome), None, when))
-            else:
-                inst._pending[path] = (label, str(outcome), when)
-        return outcome
-
-    state.execute = execute
-    inst._wrapped.append((state, previous))
+    inst.wrappers.wrap(state, make)
 
 
 @dataclass
