@@ -20,7 +20,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sim_rosclient import SimClient, SimulatorProcess  # noqa: E402
 
 
-@pytest.fixture(scope="session")
+# Module scope, not session: a simulator left running serves /gpsr/skills/* in this ROS
+# domain and answers the goals of later test packages' fake servers too.
+@pytest.fixture(scope="module")
 def simulator() -> Iterator[SimulatorProcess]:
     proc = SimulatorProcess(["-p", "seed:=3"])
     try:
@@ -29,7 +31,7 @@ def simulator() -> Iterator[SimulatorProcess]:
         proc.stop()
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def client(simulator: SimulatorProcess) -> Iterator[SimClient]:
     c = SimClient()
     try:
