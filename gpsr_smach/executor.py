@@ -136,9 +136,18 @@ class Executor:
     # ------------------------------------------------------------------ steps
 
     def interpret(self, text: str) -> Any:
+        """Interpret a command; observers get an ``interpreted`` event either way, so a
+        dialogue that interprets through the core is traced like a command goal."""
         if self.interpreter is None:
             raise CompileError("this executor has no interpreter")
-        return self.interpreter.interpret(text)
+        result = self.interpreter.interpret(text)
+        if getattr(result, "ok", False):
+            self._emit("command", "interpreted", {"text": text, "ok": True, "tasks": result.tasks.to_list()},
+                       result)
+        else:
+            reason = str(getattr(result, "reason", "I did not understand the command"))
+            self._emit("command", "interpreted", {"text": text, "ok": False, "reason": reason}, result)
+        return result
 
     def compile(self, tasks: Iterable[Any]) -> CompiledPlan:
         return self.compiler.compile(tasks)
@@ -153,10 +162,7 @@ class Executor:
             if not getattr(result, "ok", False):
                 reason = str(getattr(result, "reason", "I did not understand the command"))
                 summary = CommandSummary(text, outcome=NOT_UNDERSTOOD, message=reason)
-                self._emit("command", "interpreted", {"text": text, "ok": False, "reason": reason}, result)
                 return self._finish(summary, started)
-            self._emit("command", "interpreted", {"text": text, "ok": True, "tasks": result.tasks.to_list()},
-                       result)
             return self._execute(text, list(result.tasks), on_feedback, started)
         finally:
             self._release()

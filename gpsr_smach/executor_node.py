@@ -329,7 +329,7 @@ class ExecutorNode(Node):
         runner = Runner(self.core, self, float(p["session_busy_wait"]), feedback, state)
         mode_config = SessionModeConfig(config, float(p["session_start_wait"]), float(p["session_busy_wait"]),
                                         str(p["session_summary"]), SHUTDOWN_WAIT)
-        return SessionMode(self.ctx, runner, self.arena, mode_config, publish, self.core.interpreter,
+        return SessionMode(self.ctx, runner, self.arena, mode_config, publish, self.core,
                            on_end=lambda _report: self.session_ended.set())
 
     def start_session(self) -> None:

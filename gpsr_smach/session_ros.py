@@ -29,7 +29,14 @@ from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import Subtask
 from gpsr_smach.open_challenge import WITH_PERSON_RADIUS, BeliefCheck, Sighting
 from gpsr_smach.plan_context import PlanContext, TaskRun
-from gpsr_smach.session import Heard, Session, SessionConfig, SessionEvent, SessionReport
+from gpsr_smach.session import (
+    CommandInterpreter,
+    Heard,
+    Session,
+    SessionConfig,
+    SessionEvent,
+    SessionReport,
+)
 from gpsr_smach.subtasks import BuildEnv, build
 from interpretation.interpreter import Interpreter
 from interpretation.requests import RequestInterpreter
@@ -339,14 +346,14 @@ class ExecutorCommandRunner:
 
 def run_session(ctx: SkillContext, runner: Any, arena: Any, config: SessionConfig,
                 publish: Callable[[str], None] | None = None,
-                interpreter: Interpreter | None = None) -> SessionReport:
+                interpreter: CommandInterpreter | None = None) -> SessionReport:
     """Run one dialogue session on the robot's skills until the operator is done."""
     return make_session(ctx, runner, arena, config, publish, interpreter).run()
 
 
 def make_session(ctx: SkillContext, runner: Any, arena: Any, config: SessionConfig,
                  publish: Callable[[str], None] | None = None,
-                 interpreter: Interpreter | None = None) -> Session:
+                 interpreter: CommandInterpreter | None = None) -> Session:
     observers = []
     if publish is not None:
         def observe(event: SessionEvent) -> None:
@@ -371,7 +378,7 @@ class SessionMode:
     """The session main loop in a thread of the executor node."""
 
     def __init__(self, ctx: SkillContext, runner: ExecutorCommandRunner, arena: Any, config: SessionModeConfig,
-                 publish: Callable[[str], None], interpreter: Interpreter | None = None,
+                 publish: Callable[[str], None], interpreter: CommandInterpreter | None = None,
                  on_end: Callable[[SessionReport | None], None] | None = None) -> None:
         self.ctx, self.runner, self.arena, self.config = ctx, runner, arena, config
         self.publish, self.on_end = publish, on_end

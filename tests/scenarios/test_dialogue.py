@@ -96,7 +96,9 @@ def test_dialogue(path: Path) -> None:
     expect = scenario.get("expect") or {}
     sim_params = {"scenario": str(path), "use_sim_time": False}
     exe_params = {"use_sim_time": True, "arena": scenario.get("arena", "leipzig_2016"), "mode": "session",
-                  "exit_after_session": True, "listen_timeout": 8.0, "max_silences": 2,
+                  # the node stays up after the session, so its latched session events still
+                  # reach this client when discovery is slower than a short session
+                  "exit_after_session": False, "listen_timeout": 8.0, "max_silences": 2,
                   "introspection": False, **(scenario.get("session") or {})}
     with running(("sim_bridge.simulator_node", sim_params)) as sims:
         client = DialogueClient()  # listening before the session starts
