@@ -4,6 +4,7 @@ command's beliefs. Without it the robot still believes it holds the coke it took
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import pytest
@@ -17,6 +18,7 @@ from .rosclient import ExecutorClient  # noqa: E402
 HERE = Path(__file__).parent
 pytestmark = pytest.mark.timeout(300)
 TAKE = "take the coke from the kitchen table"
+POSE_SETTLE_S = 0.5
 
 
 def test_forget_after_staging() -> None:
@@ -40,6 +42,9 @@ def test_forget_after_staging() -> None:
             assert stale.summary["outcome"] == "failed", stale.summary  # believes it holds the coke
 
             assert client.stage(**restage).success
+            # the staging moved the robot: let the executor hear a few poses (20 Hz), or
+            # "already there" skips the drive from a pose it no longer has
+            time.sleep(POSE_SETTLE_S)
             reply = client._wait(forget.call_async(Trigger.Request()), 10.0)
             assert reply.success, reply.message
             again = client.execute(TAKE, timeout=120.0)
