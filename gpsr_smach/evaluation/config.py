@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import argparse
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 GRAMMARS = ("thesis", "2016-cat1")
 PROFILES = ("ideal", "thesis_sim", "thesis_real")
@@ -56,34 +58,26 @@ class EvaluationConfig:
         return " ".join(parts)
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
+def _bounded(kind: Callable[[str], float], low: float, strict: bool, what: str,
+             bound: str = "") -> Callable[[str], Any]:
+    """An argparse type: a number of `kind` at least (or, if `strict`, more than) `low`;
+    `bound` words the limit in the error ("must <bound>")."""
+    bound = bound or (f"be more than {low:g}" if strict else f"be at least {low:g}")
+
+    def parse(text: str) -> Any:
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not {what}: {text!r}") from None
+        if value < low or (strict and value == low):
+            raise argparse.ArgumentTypeError(f"must {bound}, got {value}")
+        return value
+    return parse
 
 
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must not be negative, got {value}")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"must be more than 0, got {value}")
-    return value
+_positive_int = _bounded(int, 1, False, "a whole number")
+_seed = _bounded(int, 0, False, "a whole number", bound="not be negative")
+_positive_float = _bounded(float, 0, True, "a number")
 
 
 def parse_domains(text: str) -> tuple[int, int]:
