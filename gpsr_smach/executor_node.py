@@ -41,6 +41,7 @@ state of each plan (`gpsr_smach.step_service`); ``step_mode:=true`` starts pause
 
 from __future__ import annotations
 
+import faulthandler
 import json
 import logging
 import math
@@ -65,6 +66,7 @@ from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.compiler import PLAN_LABEL, CompiledPlan
 from gpsr_smach.errors import BusyError
 from gpsr_smach.executor import CommandSummary, Executor
+from gpsr_smach.introspection.server import IntrospectionServer
 from gpsr_smach.ros_types import ExecuteCommand, ExecutorStatus, RobotPose, TaskMsg, TaskOutcomeMsg
 from states.skill_context import SkillConfig, SkillContext
 from world_model.arena import Pose2D, load_arena
@@ -125,6 +127,11 @@ class ExecutorNode(Node):
         self.core = Executor(self.ctx, Interpreter(arena), self.behaviours,
                                  command_timeout=float(p["command_timeout"]))
         self.core.observers.append(self._on_event)
+        # One server for the node's life, each plan attached to it in turn (see its docstring).
+        self._introspection = IntrospectionServer(self, root_path=PLAN_LABEL, prefix="/gpsr") \
+            if p["introspection"] else None
+        if self._introspection is not None:
+            self._introspection.start()
         self.core.plan_hooks.append(self._introspect)
         self._group = ReentrantCallbackGroup()
         if str(p["mode"]) not in MODES:
@@ -272,15 +279,11 @@ class ExecutorNode(Node):
             pass
 
     def _introspect(self, plan: CompiledPlan) -> Callable[[], None] | None:
-        if not self.params["introspection"]:
+        """Plan hook: serve the plan's containers while it runs."""
+        if self._introspection is None:
             return None
-        try:
-            from gpsr_smach.introspection.server import IntrospectionServer
-        except ImportError:
-            return None
-        server = IntrospectionServer(self, plan.machine, root_path=PLAN_LABEL, prefix="/gpsr")
-        server.start()
-        return server.stop
+        self._introspection.attach(plan.machine)
+        return self._introspection.detach
 
     # ------------------------------------------------------------------ log
 
@@ -345,6 +348,8 @@ class ExecutorNode(Node):
                 self.get_logger().warning("the session did not stop in time")
 
     def close(self) -> None:
+        if self._introspection is not None:
+            self._introspection.stop()
         self.step.close()
         self._tracing.close()  # the bridge traces (gpsr_smach/tracing/executor_bridge.py)
         if self._events_log is not None:
@@ -383,6 +388,8 @@ def summary_to_result(summary: CommandSummary) -> Any:
 def main(args: list[str] | None = None) -> int:
     """Console script ``executor``: run the node until SIGINT/SIGTERM."""
     logging.basicConfig(level=logging.INFO, format="[%(levelname)s] [%(name)s] %(message)s")
+    # `kill -USR1 <pid>` prints every thread's stack: how to see where a stuck node waits.
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop = threading.Event()
 
@@ -426,12 +433,18 @@ def main(args: list[str] | None = None) -> int:
 
 
 def _spin(executor: MultiThreadedExecutor) -> None:
-    try:
-        executor.spin()
-    except (ExternalShutdownException, KeyboardInterrupt):
-        pass
-    except Exception:
-        log.exception("executor spin failed")
+    """Spin until shutdown. rclpy's spin ends with the first exception a callback raises, or
+    an InvalidHandle when an entity is destroyed while the wait set is built; a node whose
+    spin thread ended hears nothing more and answers nothing, so spin on after logging it."""
+    while True:
+        try:
+            executor.spin()
+            return  # shut down
+        except (ExternalShutdownException, KeyboardInterrupt):
+            return
+        except Exception:
+            log.exception("a callback failed; the node spins on")
+            time.sleep(0.05)
 
 
 if __name__ == "__main__":

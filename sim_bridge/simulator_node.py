@@ -12,11 +12,14 @@ Offers the skill actions `/gpsr/skills/<skill>`, publishes `/clock`, `/gpsr/robo
 
 from __future__ import annotations
 
+import faulthandler
 import json
 import math
+import signal
 import sys
 import threading
 import time
+import traceback
 from typing import Any
 
 import rclpy
@@ -174,7 +177,23 @@ def _pairs(items: Any) -> dict[str, str]:
     return out
 
 
+def spin(executor: MultiThreadedExecutor, node: Node) -> None:
+    """Spin until shutdown or Ctrl-C. rclpy's spin ends with the first exception a callback
+    raises; the simulator logs it and spins on rather than stop answering every skill."""
+    while True:
+        try:
+            executor.spin()
+            return  # shut down
+        except (KeyboardInterrupt, ExternalShutdownException):
+            return
+        except Exception:
+            node.get_logger().error(f"a callback failed; the simulator spins on:\n{traceback.format_exc()}")
+            time.sleep(0.05)
+
+
 def main(args: list[str] | None = None) -> int:
+    # `kill -USR1 <pid>` prints every thread's stack: how to see where a stuck node waits.
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     rclpy.init(args=args)
     try:
         node = SimulatorNode()
@@ -185,9 +204,7 @@ def main(args: list[str] | None = None) -> int:
     executor = MultiThreadedExecutor(num_threads=8)
     executor.add_node(node)
     try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        spin(executor, node)
     finally:
         node.shutdown()
         executor.shutdown(timeout_sec=2.0)

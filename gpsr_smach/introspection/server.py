@@ -105,27 +105,33 @@ class IntrospectionServer:
 
     ``root_path`` names the root container in paths (``SM_ROOT/TASK/...``);
     ``prefix`` goes in front of the topic and service names (``/gpsr`` gives
-    ``/gpsr/smach/container_status``). Construct it once the tree is built,
-    call :meth:`start`, and :meth:`stop` before destroying the node.
+    ``/gpsr/smach/container_status``). Construct it with a machine, call
+    :meth:`start`, and :meth:`stop` before destroying the node. A node that runs
+    one machine after another (the executor) starts one server with no machine and
+    :meth:`attach` es each plan: its ROS entities are created once, because
+    destroying entities while another thread spins the node is not safe in rclpy.
     """
 
     def __init__(
         self,
         node: rclpy.node.Node,
-        machine: Any,
+        machine: Any = None,
         root_path: str = "SM_ROOT",
         prefix: str = "",
         period_s: float = 2.0,
+        depth: int = 100,
     ) -> None:
         self._node = node
+        self._root_path = root_path
         self._machine = machine
-        self._containers: dict[str, Any] = {n.path: n.container for n in walk(machine, root_path)}
+        self._containers: dict[str, Any] = (
+            {n.path: n.container for n in walk(machine, root_path)} if machine is not None else {})
         self._prefix = prefix
         self._period_s = period_s
         self._reporters: list[_ContainerReporter] = []
         self._lock = threading.Lock()
         self._started = False
-        depth = max(10, 2 * len(self._containers))
+        depth = max(depth, 2 * len(self._containers))
         # Structure is latched, as smach_ros's viewers expect to get it on joining.
         self._structure_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
                                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -145,7 +151,7 @@ class IntrospectionServer:
         return _join(self._prefix, STRUCTURE_TOPIC), _join(self._prefix, STATUS_TOPIC)
 
     def start(self) -> None:
-        """Create publishers, timer and service; hook every container's callbacks."""
+        """Create publishers, timer and service; serve the machine given at construction."""
         with self._lock:
             if self._started:
                 return
@@ -158,15 +164,37 @@ class IntrospectionServer:
         self._service = self._node.create_service(
             SetInitialState, _join(self._prefix, SET_INITIAL_STATE_SERVICE),
             self._set_initial_state)
-        for path, container in self._containers.items():
+        self._timer = self._node.create_timer(self._period_s, self.publish_all)
+        if self._machine is not None:
+            self.attach(self._machine)
+        self.publish_all()
+
+    def attach(self, machine: Any) -> None:
+        """Serve ``machine`` (instead of the one served so far): hook every container's callbacks."""
+        self.detach()
+        containers = {n.path: n.container for n in walk(machine, self._root_path)}
+        reporters = []
+        for path, container in containers.items():
             reporter = _ContainerReporter(path, self)
-            # smach cannot unregister callbacks: stop() detaches the reporters.
+            # smach cannot unregister callbacks: detach() makes the reporters inert.
             container.register_start_cb(reporter.on_start)
             container.register_transition_cb(reporter.on_transition)
             container.register_termination_cb(reporter.on_termination)
-            self._reporters.append(reporter)
-        self._timer = self._node.create_timer(self._period_s, self.publish_all)
+            reporters.append(reporter)
+        with self._lock:
+            self._machine = machine
+            self._containers = containers
+            self._reporters = reporters
         self.publish_all()
+
+    def detach(self) -> None:
+        """Stop serving the machine attached (the ROS entities stay)."""
+        with self._lock:
+            reporters, self._reporters = self._reporters, []
+            self._containers = {}
+            self._machine = None
+        for reporter in reporters:
+            reporter.server = None
 
     def stop(self) -> None:
         """Stop publishing and destroy what :meth:`start` created."""
@@ -174,9 +202,7 @@ class IntrospectionServer:
             if not self._started:
                 return
             self._started = False
-        for reporter in self._reporters:
-            reporter.server = None
-        self._reporters.clear()
+        self.detach()
         for entity, destroy in ((self._timer, self._node.destroy_timer),
                                 (self._service, self._node.destroy_service),
                                 (self._structure_pub, self._node.destroy_publisher),
@@ -186,8 +212,14 @@ class IntrospectionServer:
         self._timer = self._service = self._structure_pub = self._status_pub = None
 
     # -- messages -------------------------------------------------------------------
+    def _container(self, path: str) -> Any:
+        container = self._containers.get(path)
+        if container is None:
+            raise KeyError(f"no container '{path}' is served")
+        return container
+
     def structure_message(self, path: str) -> SmachContainerStructure:
-        container = self._containers[path]
+        container = self._container(path)
         msg = SmachContainerStructure()
         msg.header.stamp = self._node.get_clock().now().to_msg()
         msg.path = path
@@ -200,7 +232,7 @@ class IntrospectionServer:
         return msg
 
     def status_message(self, path: str, info: str = "") -> SmachContainerStatus:
-        container = self._containers[path]
+        container = self._container(path)
         msg = SmachContainerStatus()
         msg.header.stamp = self._node.get_clock().now().to_msg()
         msg.path = path
@@ -212,12 +244,12 @@ class IntrospectionServer:
 
     def publish_structure(self, path: str) -> None:
         pub = self._structure_pub
-        if pub is not None:
+        if pub is not None and path in self._containers:
             pub.publish(self.structure_message(path))
 
     def publish_status(self, path: str, info: str = "") -> None:
         pub = self._status_pub
-        if pub is not None:
+        if pub is not None and path in self._containers:
             pub.publish(self.status_message(path, info))
 
     def publish_all(self) -> None:
@@ -226,6 +258,8 @@ class IntrospectionServer:
             try:
                 self.publish_structure(path)
                 self.publish_status(path, "periodic")
+            except KeyError:  # the plan was detached meanwhile
+                return
             except Exception as ex:  # noqa: BLE001 - a publish during shutdown must not kill the timer
                 smach.logwarn(f"Introspection publish for '{path}' failed: {ex!r}")
 
@@ -240,7 +274,8 @@ class IntrospectionServer:
         """Apply a set-initial-state request; (success, message) for the caller."""
         container = self._containers.get(path)
         if container is None:
-            return False, f"no container '{path}' (known: {', '.join(self._containers)})"
+            known = ", ".join(self._containers) or "none: no plan is running"
+            return False, f"no container '{path}' (known: {known})"
         if container.is_running():
             return False, f"container '{path}' is running; set its initial state before it starts"
         ud = smach.UserData()

@@ -183,3 +183,40 @@ def test_server_publishes_structure_and_status_and_sets_initial_state(ros: Any) 
         assert json.loads(final[-1].local_data) == {"count": 11, "opaque": "<Opaque thing>"}
     finally:
         server.stop()
+
+
+def test_one_server_serves_plan_after_plan_and_keeps_its_entities(ros: Any) -> None:
+    """The executor's way: one server for the node's life, each plan attached in turn; the
+    publishers stay (destroying entities while the node spins is what rclpy cannot take)."""
+    server_node, client_node, _ = ros
+    server = IntrospectionServer(server_node, root_path="PLAN", prefix=PREFIX, period_s=0.1)
+    heard = Listener()
+
+    def keep(msg: Any) -> None:
+        with heard.lock:
+            heard.structures.append(msg)
+    client_node.create_subscription(SmachContainerStructure, f"{PREFIX}/smach/container_structure", keep,
+                                    QoSProfile(depth=50, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    server.start()
+    try:
+        assert server.paths == []
+        publishers = list(server_node.publishers)
+        for _ in range(2):
+            root, gate = machine()
+            server.attach(root)
+            assert server.paths == ["PLAN", "PLAN/TASK"]
+            gate.release.set()
+            assert root.execute() == "done"
+            server.detach()
+            assert server.paths == []
+        assert list(server_node.publishers) == publishers  # nothing created or destroyed per plan
+        assert heard.wait_for(lambda: sum(m.path == "PLAN" for m in heard.structures) >= 2)
+        # once detached, the old plan's callbacks are inert and nothing more is published
+        root.execute()
+        with heard.lock:
+            count = len(heard.structures)
+        time.sleep(0.5)
+        with heard.lock:
+            assert len(heard.structures) == count
+    finally:
+        server.stop()

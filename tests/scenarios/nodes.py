@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -38,6 +39,7 @@ class Node:
     """One child process, its output in a temporary file (read by `output`)."""
 
     def __init__(self, module: str, params: dict[str, Any]) -> None:
+        self.module = module
         self.log = tempfile.NamedTemporaryFile("w+", prefix=module.split(".")[-1] + "_", suffix=".log",
                                                delete=False)
         if module == "gpsr_smach.executor_node" and not {"trace", "trace_enabled"} & set(params):
@@ -66,6 +68,15 @@ class Node:
     def alive(self) -> bool:
         return self.proc.poll() is None
 
+    def dump_stacks(self) -> None:
+        """Ask the node to print every thread's stack into its log (it registers SIGUSR1)."""
+        if self.alive():
+            self.proc.send_signal(signal.SIGUSR1)
+
+    @property
+    def name(self) -> str:
+        return self.module.split(".")[-1]
+
     def stop(self, timeout: float = 10.0) -> int | None:
         if self.proc.poll() is None:
             self.proc.send_signal(signal.SIGINT)
@@ -80,6 +91,20 @@ class Node:
         if self.proc.poll() is None:
             self.proc.kill()
             self.proc.wait(timeout=5.0)
+
+
+def report(nodes: list[Node], stacks: bool = False, tail: int = 6000) -> str:
+    """Why a run went wrong, for an assertion message: each node's state and the end of its
+    log, after a dump of its threads' stacks when ``stacks`` (a node that stopped answering)."""
+    if stacks:
+        for node in nodes:
+            node.dump_stacks()
+        time.sleep(1.0)  # let the dumps reach the logs
+    parts = []
+    for node in nodes:
+        state = "running" if node.alive() else f"exited with code {node.proc.returncode}"
+        parts.append(f"--- {node.name} ({state}), end of {node.log.name} ---\n{node.output()[-tail:]}")
+    return "\n".join(parts)
 
 
 @contextmanager

@@ -11,13 +11,13 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import rclpy
-from rclpy.action import ActionClient
 from rclpy.executors import MultiThreadedExecutor
 from std_msgs.msg import String
 
 from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
 from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
+from states.action_client import GoalSafeActionClient
 
 
 @dataclass
@@ -38,7 +38,7 @@ class ExecutorClient:
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node(name, context=self.context)
-        self.action = ActionClient(self.node, ExecuteCommand, "/gpsr/execute_command")
+        self.action = GoalSafeActionClient(self.node, ExecuteCommand, "/gpsr/execute_command")
         self.truth = self.node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
         self.stage_srv = self.node.create_client(Stage, "/gpsr/sim/stage")
         self.robot_speech: list[str] = []
@@ -68,11 +68,17 @@ class ExecutorClient:
             time.sleep(0.1)
         return False
 
-    def _wait(self, future: Any, timeout: float) -> Any:
+    def _wait(self, future: Any, timeout: float, alive: Callable[[], bool] | None = None) -> Any:
+        """The future's result within ``timeout`` wall seconds; gives up early (RuntimeError)
+        when ``alive`` says a node the answer depends on has exited."""
         event = threading.Event()
         future.add_done_callback(lambda _f: event.set())
-        if not event.wait(timeout):
-            raise TimeoutError(f"no answer within {timeout} s")
+        deadline = time.monotonic() + timeout
+        while not event.wait(min(1.0, max(0.0, deadline - time.monotonic()))):
+            if alive is not None and not alive():
+                raise RuntimeError("a node exited before it answered")
+            if time.monotonic() >= deadline:
+                raise TimeoutError(f"no answer within {timeout} s")
         return future.result()
 
     def send(self, text: str, timeout: float = 10.0,
@@ -88,8 +94,9 @@ class ExecutorClient:
         run.accepted = bool(handle.accepted)
         return handle, run
 
-    def result(self, handle: Any, run: CommandRun, timeout: float = 600.0) -> CommandRun:
-        response = self._wait(handle.get_result_async(), timeout)
+    def result(self, handle: Any, run: CommandRun, timeout: float = 600.0,
+               alive: Callable[[], bool] | None = None) -> CommandRun:
+        response = self._wait(handle.get_result_async(), timeout, alive)
         run.status = response.status
         run.result = response.result
         run.summary = json.loads(response.result.summary_json) if response.result.summary_json else {}

@@ -16,13 +16,16 @@ import yaml
 pytest.importorskip("rclpy")
 pytest.importorskip("pybullet")
 
-from .nodes import Node, running  # noqa: E402
+from .nodes import Node, report, running  # noqa: E402
 from .rosclient import ExecutorClient  # noqa: E402
 
 HERE = Path(__file__).parent
 SCENARIOS = sorted(p for p in HERE.glob("*.yaml") if "commands" in (yaml.safe_load(p.read_text()) or {}))
 
 pytestmark = pytest.mark.timeout(1200)
+
+#: Wall seconds a command may take unless its scenario says otherwise (they take seconds).
+COMMAND_TIMEOUT_S = 300.0
 
 
 def stage_request(stage: dict[str, Any]) -> dict[str, Any]:
@@ -99,38 +102,45 @@ def test_scenario(path: Path) -> None:
     with running(("sim_bridge.simulator_node", sim_params), ("gpsr_smach.executor_node", exe_params)) as nodes:
         client = ExecutorClient()
         try:
-            assert client.wait_ready(60.0), "nodes not ready:\n" + "\n".join(n.output()[-2000:] for n in nodes)
-            failures: list[str] = []
-            logs: list[str] = []
-            for i, command in enumerate(scenario["commands"], 1):
-                beliefs = nodes[1].pose_beliefs() if i > 1 else 0
-                if command.get("stage") is not None:
-                    reply = client.stage(**stage_request(command["stage"]))
-                    if not reply.success:
-                        failures.append(f"command {i}: staging failed: {reply.message}")
-                        continue
-                    if i > 1 and not command.get("keep_beliefs", False):
-                        # a staged world is a new world: the robot starts with fresh beliefs
-                        logs.append(nodes[1].output())
-                        nodes[1].stop()
-                        nodes[1] = Node("gpsr_smach.executor_node", exe_params)
-                        assert client.wait_ready(60.0, new_goal_server=True), nodes[1].output()[-3000:]
-                        beliefs = 0
-                if i == 1 or command.get("stage") is not None:
-                    wait_pose_belief(nodes[1], beliefs)
-                problems = run_command(client, i, command)
-                if command.get("known_issue"):
-                    for problem in problems:
-                        warnings.warn(f"known issue ({command['known_issue']}): {problem}", stacklevel=1)
-                else:
-                    failures += problems
-            logs.append(nodes[1].output())
-            assert not failures, "\n".join(failures) + "\n--- executor log ---\n" + "".join(logs)[-8000:]
+            failures = run_scenario(client, nodes, scenario, exe_params)
+        except (AssertionError, TimeoutError, RuntimeError) as exc:
+            pytest.fail(f"{exc}\n{report(nodes, stacks=True)}")
         finally:
             client.close()
+        assert not failures, "\n".join(failures) + "\n" + report(nodes)
 
 
-def run_command(client: ExecutorClient, i: int, command: dict[str, Any]) -> list[str]:
+def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, Any],
+                 exe_params: dict[str, Any]) -> list[str]:
+    """Every command of a scenario in turn; the problems found (an exception when the nodes
+    stop answering)."""
+    assert client.wait_ready(60.0), "nodes not ready"
+    failures: list[str] = []
+    for i, command in enumerate(scenario["commands"], 1):
+        beliefs = nodes[1].pose_beliefs() if i > 1 else 0
+        if command.get("stage") is not None:
+            reply = client.stage(**stage_request(command["stage"]))
+            if not reply.success:
+                failures.append(f"command {i}: staging failed: {reply.message}")
+                continue
+            if i > 1 and not command.get("keep_beliefs", False):
+                # a staged world is a new world: the robot starts with fresh beliefs
+                nodes[1].stop()
+                nodes[1] = Node("gpsr_smach.executor_node", exe_params)
+                assert client.wait_ready(60.0, new_goal_server=True), "the new executor is not ready"
+                beliefs = 0
+        if i == 1 or command.get("stage") is not None:
+            wait_pose_belief(nodes[1], beliefs)
+        problems = run_command(client, i, command, nodes)
+        if command.get("known_issue"):
+            for problem in problems:
+                warnings.warn(f"known issue ({command['known_issue']}): {problem}", stacklevel=1)
+        else:
+            failures += problems
+    return failures
+
+
+def run_command(client: ExecutorClient, i: int, command: dict[str, Any], nodes: list[Node]) -> list[str]:
     text = command["text"]
     where = f"command {i} '{text}'"
     said_before = len(client.robot_speech)
@@ -143,7 +153,8 @@ def run_command(client: ExecutorClient, i: int, command: dict[str, Any]) -> list
         while time.monotonic() < deadline and not any(p.startswith(cancel_at) for p in run.feedback):
             time.sleep(0.02)
         handle.cancel_goal_async()
-    client.result(handle, run, timeout=float(command.get("timeout", 600)))
+    client.result(handle, run, timeout=float(command.get("timeout", COMMAND_TIMEOUT_S)),
+                  alive=lambda: all(n.alive() for n in nodes))
     expect = command.get("expect") or {}
     problems = []
     summary = run.summary

@@ -13,7 +13,6 @@ import time
 from typing import Any
 
 import rclpy
-from rclpy.action import ActionClient
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from sensor_msgs.msg import Image
@@ -21,6 +20,7 @@ from std_msgs.msg import String
 
 from gpsr_interfaces.srv import GetGroundTruth, Stage
 from sim_bridge.skills.servers import ACTION_TYPES, fill
+from states.action_client import GoalSafeActionClient
 
 
 class SimulatorProcess:
@@ -53,7 +53,7 @@ class SimClient:
         if not rclpy.ok():
             rclpy.init()
         self.node = Node(f"sim_test_client_{os.getpid()}")
-        self.actions = {name: ActionClient(self.node, t, f"/gpsr/skills/{name}") for name, t in ACTION_TYPES.items()}
+        self.actions = {name: GoalSafeActionClient(self.node, t, f"/gpsr/skills/{name}") for name, t in ACTION_TYPES.items()}
         self.truth_cli = self.node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
         self.stage_cli = self.node.create_client(Stage, "/gpsr/sim/stage")
         self.speech: list[dict[str, Any]] = []
