@@ -405,7 +405,7 @@ def main(args: list[str] | None = None) -> int:
         return 1
     executor = MultiThreadedExecutor(num_threads=8)
     executor.add_node(node)
-    spinner = threading.Thread(target=_spin, args=(executor,), daemon=True)
+    spinner = threading.Thread(target=_spin, args=(executor, stop), daemon=True)
     spinner.start()
     node.start_session()
     exit_after = bool(node.params["exit_after_session"]) and node.session is not None
@@ -414,6 +414,7 @@ def main(args: list[str] | None = None) -> int:
             if not rclpy.ok() or (exit_after and node.session_ended.is_set()):
                 break
     finally:
+        stop.set()  # from here on the spin thread's errors are the shutdown's
         node.get_logger().info("shutting down")
         node.step.controller.release()  # a plan paused in step mode must be able to stop
         if node.session is not None:
@@ -432,10 +433,11 @@ def main(args: list[str] | None = None) -> int:
     return 0
 
 
-def _spin(executor: MultiThreadedExecutor) -> None:
+def _spin(executor: MultiThreadedExecutor, stopping: threading.Event | None = None) -> None:
     """Spin until shutdown. rclpy's spin ends with the first exception a callback raises, or
     an InvalidHandle when an entity is destroyed while the wait set is built; a node whose
-    spin thread ended hears nothing more and answers nothing, so spin on after logging it."""
+    spin thread ended hears nothing more and answers nothing, so spin on after logging it.
+    Once ``stopping`` is set such errors are the shutdown's own and end the spinning quietly."""
     while True:
         try:
             executor.spin()
@@ -443,6 +445,8 @@ def _spin(executor: MultiThreadedExecutor) -> None:
         except (ExternalShutdownException, KeyboardInterrupt):
             return
         except Exception:
+            if stopping is not None and stopping.is_set():
+                return
             log.exception("a callback failed; the node spins on")
             time.sleep(0.05)
 

@@ -42,12 +42,18 @@ class Node:
         self.module = module
         self.log = tempfile.NamedTemporaryFile("w+", prefix=module.split(".")[-1] + "_", suffix=".log",
                                                delete=False)
+        # the files this harness chose, removed by `remove_files` (a test that names its own
+        # trace or events file keeps it)
+        self._made = [self.log.name]
+        base = Path(self.log.name)
         if module == "gpsr_smach.executor_node" and not {"trace", "trace_enabled"} & set(params):
             # tracing is on by default: the trace goes beside the log, not into the checkout
-            params = {**params, "trace": str(Path(self.log.name).with_suffix(".rrd"))}
+            params = {**params, "trace": str(base.with_suffix(".rrd"))}
+            self._made.append(params["trace"])
         if module == "gpsr_smach.executor_node" and not params.get("events_log"):
             # the executor's events (JSON lines) beside the log: the runner reads its pose beliefs
-            params = {**params, "events_log": str(Path(self.log.name).with_suffix(".events.jsonl"))}
+            params = {**params, "events_log": str(base.with_suffix(".events.jsonl"))}
+            self._made.append(params["events_log"])
         self.trace = params.get("trace")
         self.events = str(params.get("events_log") or "")
         self.proc = subprocess.Popen([sys.executable, "-m", module, *_args(params)], cwd=ROOT, env=ros_env(),
@@ -87,6 +93,12 @@ class Node:
                 self.proc.wait(timeout=5.0)
         return self.proc.returncode
 
+    def remove_files(self) -> None:
+        """Delete the log (and trace, events) this harness made for the node."""
+        self.log.close()
+        for name in self._made:
+            Path(name).unlink(missing_ok=True)
+
     def kill(self) -> None:
         if self.proc.poll() is None:
             self.proc.kill()
@@ -109,13 +121,20 @@ def report(nodes: list[Node], stacks: bool = False, tail: int = 6000) -> str:
 
 @contextmanager
 def running(*nodes: tuple[str, dict[str, Any]]) -> Iterator[list[Node]]:
+    """The nodes, started in order and stopped in reverse; their files are removed when the
+    body ends without an error (a failing test's logs stay for a look)."""
     started: list[Node] = []
+    passed = False
     try:
         for module, params in nodes:
             started.append(Node(module, params))
         yield started
+        passed = True
     finally:
         for node in reversed(started):
             node.stop()
+        if passed:
+            for node in started:
+                node.remove_files()
         subprocess.run([str(ROOT / ".venv" / "bin" / "fastdds"), "shm", "clean"], capture_output=True,
                        timeout=20, check=False)

@@ -126,6 +126,7 @@ def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, 
             if i > 1 and not command.get("keep_beliefs", False):
                 # a staged world is a new world: the robot starts with fresh beliefs
                 nodes[1].stop()
+                nodes[1].remove_files()
                 nodes[1] = Node("gpsr_smach.executor_node", exe_params)
                 assert client.wait_ready(60.0, new_goal_server=True), "the new executor is not ready"
                 beliefs = 0
