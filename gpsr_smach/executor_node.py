@@ -128,7 +128,7 @@ class ExecutorNode(Node):
                                  command_timeout=float(p["command_timeout"]))
         self.core.observers.append(self._on_event)
         # One server for the node's life, each plan attached to it in turn (see its docstring).
-        self._introspection = IntrospectionServer(self, root_path=PLAN_LABEL, prefix="/gpsr") \
+        self._introspection = IntrospectionServer(self, root_path=PLAN_LABEL, prefix="/gpsr/executor") \
             if p["introspection"] else None
         if self._introspection is not None:
             self._introspection.start()

@@ -104,12 +104,13 @@ class IntrospectionServer:
     """Publish a machine tree's structure and status over ROS 2.
 
     ``root_path`` names the root container in paths (``SM_ROOT/TASK/...``);
-    ``prefix`` goes in front of the topic and service names (``/gpsr`` gives
-    ``/gpsr/smach/container_status``). Construct it with a machine, call
-    :meth:`start`, and :meth:`stop` before destroying the node. A node that runs
-    one machine after another (the executor) starts one server with no machine and
-    :meth:`attach` es each plan: its ROS entities are created once, because
-    destroying entities while another thread spins the node is not safe in rclpy.
+    ``prefix`` goes in front of the topic and service names (the executor node's
+    ``/gpsr/executor`` gives ``/gpsr/executor/smach/container_status``). Construct it
+    with a machine, call :meth:`start`, and :meth:`stop` before destroying the node.
+    A node that runs one machine after another (the executor) starts one server with
+    no machine and attaches each plan in turn (:meth:`attach`): its ROS entities are
+    created once, because destroying entities while another thread spins the node
+    is not safe in rclpy.
     """
 
     def __init__(
