@@ -133,14 +133,31 @@ def session_for_arena(arena: Any) -> list[Step]:
     return kept + [Step("that is all", "the end")]
 
 
-def steps_for(arena: Any, session: str | None = None, command: str | None = None) -> list[Step]:
-    """The demo's steps: one command, a session file, the arena's own file, or made from the arena."""
+def steps_for(arena: Any, session: str | None = None, command: str | None = None,
+              shipped: bool = True) -> list[Step]:
+    """The demo's steps: one command, a session file, the session of a shipped arena, or one
+    made from the arena (any other arena file, even one that keeps a shipped arena's name)."""
     if command:
-        return [Step(command, "your command"), Step("that is all")]
+        return [command_step(arena, command), Step("that is all")]
     if session:
         return load_steps(Path(session))
-    path = DEMO_SESSIONS.get(arena.name)
+    path = DEMO_SESSIONS.get(arena.name) if shipped else None
     return load_steps(path) if path is not None else session_for_arena(arena)
+
+
+def command_step(arena: Any, command: str) -> Step:
+    """One command, with the world staged as it presumes (the object on the placement it
+    names, the person in the room it names); unstaged when it is not understood."""
+    from interpretation.generate.truth import staging_of
+    from interpretation.interpreter import Interpreter
+    from interpretation.results import InterpretationResult
+
+    result = Interpreter(arena).interpret(command)
+    if not isinstance(result, InterpretationResult):
+        return Step(command, "your command")
+    staging = staging_of(result.tasks, arena)
+    people = {k: v for k, v in staging.people.items() if k in arena.people}
+    return Step(command, "your command", dict(staging.objects), people)
 
 
 # --------------------------------------------------------------------------- printing
@@ -473,12 +490,13 @@ def main(argv: list[str] | None = None) -> int:
     if "ROS_DOMAIN_ID" not in os.environ:
         console.print("demo: set ROS_DOMAIN_ID (scripts/demo claims one)", style="red")
         return 2
-    from world_model.arena import load_arena
+    from world_model.arena import ARENAS_DIR, load_arena
 
     arena_arg = str(Path(args.arena).resolve()) if Path(args.arena).exists() else args.arena
+    shipped = not Path(arena_arg).is_absolute() or Path(arena_arg).parent == ARENAS_DIR
     try:
         arena = load_arena(arena_arg)
-        steps = steps_for(arena, args.session, args.command)
+        steps = steps_for(arena, args.session, args.command, shipped)
     except (OSError, ValueError) as exc:
         console.print(f"demo: {exc}", style="red")
         return 2
@@ -509,14 +527,20 @@ def main(argv: list[str] | None = None) -> int:
         ended = "done"
         for i, step in enumerate(steps):
             if i > 0 and not demo.stage(step):
+                ended = f"staging step {i + 1} failed"
                 break
             if i > 0 and step.stages and step.forget and not demo.forget():
+                ended = f"the executor did not forget before step {i + 1}"
                 break
             ended = demo.wait_step_done(step, executor)
+            if ended == "ended" and i == len(steps) - 1:  # "that is all" ended it, as it should
+                ended = "finished"
+                break
             if ended != "done":
+                ended = f"step {i + 1} ({step.title or step.say}): {ended}"
                 break
         if ended == "done":
-            ended = "done" if demo.wait_finished(executor, END_WAIT) else "timeout"
+            ended = "finished" if demo.wait_finished(executor, END_WAIT) else "the session did not end"
         try:
             executor.wait(END_WAIT)  # it writes the summary and closes the trace on the way out
         except subprocess.TimeoutExpired:
@@ -536,10 +560,12 @@ def main(argv: list[str] | None = None) -> int:
         console.print(f"{len(summary['commands'])} command(s): "
                       + (", ".join(f"{n} {k}" for k, n in sorted(counts.items())) or "none")
                       + (f"; trace {trace}" if trace.exists() else "; no trace") + f"; logs in {logs}")
-        if ended in ("done", "ended"):
-            code = 0
+        if ended != "finished":
+            console.print(f"the session did not finish: {ended}; see {logs / 'executor.log'}", style="red")
+        elif not trace.exists():
+            console.print(f"the executor wrote no trace; see {logs / 'executor.log'}", style="red")
         else:
-            console.print(f"the session did not finish ({ended}); see {logs / 'executor.log'}", style="red")
+            code = 0
     except KeyboardInterrupt:
         code = 130
     finally:
