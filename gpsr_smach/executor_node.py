@@ -105,9 +105,12 @@ class ExecutorNode(Node):
     def __init__(self, **overrides: Any) -> None:
         super().__init__("gpsr_executor", automatically_declare_parameters_from_overrides=False)
         for name, default in PARAMETERS.items():
-            # `trace` takes a path or a switch (trace:=off / trace:=false arrive as booleans)
-            descriptor = ParameterDescriptor(dynamic_typing=name == "trace")
-            self.declare_parameter(name, overrides.get(name, default), descriptor)
+            # `trace` takes a path or a switch (trace:=off / trace:=false arrive as booleans);
+            # a behaviour left unset (no value) follows `recovery`, however the others are given
+            # (command line, parameter file, launch file)
+            unset = name in BEHAVIOUR_NAMES and name not in overrides
+            descriptor = ParameterDescriptor(dynamic_typing=name == "trace" or unset)
+            self.declare_parameter(name, None if unset else overrides.get(name, default), descriptor)
         p = {name: self.get_parameter(name).value for name in PARAMETERS}
         self.params = p
         arena = load_arena(str(p["arena"]))
@@ -116,8 +119,7 @@ class ExecutorNode(Node):
         if not p["object_priors"]:
             forget_object_priors(self.world)
         behaviour_params = {"recovery": bool(p["recovery"])}
-        overridden = {n for n in BEHAVIOUR_NAMES if n in overrides or self._set_on_command_line(n)}
-        behaviour_params.update({n: p[n] for n in overridden})
+        behaviour_params.update({n: p[n] for n in BEHAVIOUR_NAMES if p[n] is not None})
         self.behaviours = Behaviours.from_params(behaviour_params)
         wall = float(p["wall_timeout"]) or None
         config = SkillConfig.with_timeouts(self.behaviours.budget, float(p["skill_timeout"]), wall,
@@ -157,9 +159,6 @@ class ExecutorNode(Node):
             f"executor ready: arena {arena.name}, profile {p['profile']}, seed {p['seed']}, "
             f"behaviours {self.behaviours}, skill timeout {p['skill_timeout']} s")
         self._publish_status()
-
-    def _set_on_command_line(self, name: str) -> bool:
-        return any(f"{name}:=" in arg for arg in sys.argv)
 
     # ------------------------------------------------------------------ action
 

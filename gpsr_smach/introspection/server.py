@@ -74,6 +74,15 @@ def userdata_to_json(userdata: Any) -> str:
     return json.dumps(data, sort_keys=True)
 
 
+def _running(container: Any) -> bool:
+    """Whether a container runs now. Upstream smach has ``is_running`` on state machines
+    only; for its other containers, active states tell."""
+    is_running = getattr(container, "is_running", None)
+    if callable(is_running):
+        return bool(is_running())
+    return any(str(s) != "None" for s in container.get_active_states())
+
+
 def _join(prefix: str, name: str) -> str:
     prefix = prefix.rstrip("/")
     return f"{prefix}/{name}" if prefix else name
@@ -277,7 +286,7 @@ class IntrospectionServer:
         if container is None:
             known = ", ".join(self._containers) or "none: no plan is running"
             return False, f"no container '{path}' (known: {known})"
-        if container.is_running():
+        if _running(container):
             return False, f"container '{path}' is running; set its initial state before it starts"
         ud = smach.UserData()
         if local_data.strip():

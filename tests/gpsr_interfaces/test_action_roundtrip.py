@@ -1,5 +1,6 @@
 """A gpsr_interfaces action across two processes: goal, feedback, result and cancel."""
 
+import select
 import subprocess
 import sys
 import textwrap
@@ -61,6 +62,8 @@ def server() -> Iterator[subprocess.Popen[str]]:
     proc = subprocess.Popen([sys.executable, "-c", SERVER], stdout=subprocess.PIPE, text=True)
     try:
         assert proc.stdout is not None
+        ready, _, _ = select.select([proc.stdout], [], [], 60.0)  # bounded: a server that never starts
+        assert ready, "the navigate server did not start within 60 s"
         assert proc.stdout.readline().strip() == "ready"
         yield proc
     finally:

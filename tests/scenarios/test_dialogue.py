@@ -80,6 +80,7 @@ def in_order(said: list[str], phrases: list[str]) -> str | None:
             i += 1
         if i == len(said):
             return phrase
+        i += 1  # the next phrase is looked for in a later sentence
     return None
 
 

@@ -50,8 +50,9 @@ FAKE_SERVERS = textwrap.dedent("""
 def test_server_killed_mid_goal() -> None:
     fake = subprocess.Popen([sys.executable, "-c", FAKE_SERVERS], cwd=ROOT, env=ros_env(),
                             stdout=subprocess.PIPE, text=True)
-    params = {"skill_timeout": 4.0, "wall_timeout": 4.0, "server_wait": 2.0, "attempts": 2,
-              "long_skill_timeout": 4.0}
+    # the time caps are far off: only noticing that the server left the graph ends the wait
+    params = {"skill_timeout": 60.0, "wall_timeout": 60.0, "server_wait": 2.0, "attempts": 2,
+              "long_skill_timeout": 60.0}
     try:
         assert fake.stdout is not None and fake.stdout.readline().strip() == "ready"
         with running(("gpsr_smach.executor_node", params)) as nodes:
@@ -69,7 +70,10 @@ def test_server_killed_mid_goal() -> None:
                 outcomes = run.summary["outcomes"]
                 assert run.summary["outcome"] == "failed"
                 assert outcomes[0]["outcome"] == "failed"
-                assert outcomes[0]["reason"] in ("TIMEOUT", "INTERNAL")
+                assert outcomes[0]["reason"] == "INTERNAL", outcomes
+                assert "stopped answering" in outcomes[0]["message"], outcomes
+                # the plan went on: the second task ran (and failed, its servers being gone)
+                assert outcomes[1]["outcome"] == "failed" and outcomes[1]["reason"] != "PLAN_STOPPED", outcomes
                 assert len(outcomes) == 2   # the plan went on to the second task
                 # not stuck: the next command is taken and ends (the servers are gone)
                 second = client.execute("go to the kitchen", timeout=60)

@@ -51,7 +51,7 @@ def test_rejected_does_not_hang(rig: Rig) -> None:
     assert run(state) == A.REJECTED
 
 
-def test_cancelled_by_the_server(rig: Rig) -> None:
+def test_an_abort_that_says_cancelled_is_aborted(rig: Rig) -> None:
     def cancel(handle, action):  # type: ignore[no-untyped-def]
         handle.abort()  # a server cannot cancel unasked; use canceled() after a request only
         return action.Result(success=False, reason="CANCELLED", message="")
@@ -76,13 +76,14 @@ def test_unavailable_when_no_server(rig: Rig) -> None:
     ctx.destroy()
 
 
-def test_server_dying_mid_goal_times_out(rig: Rig) -> None:
+def test_server_destroyed_mid_goal_does_not_hang(rig: Rig) -> None:
+    # In-process, the destroyed server stays in the graph while its callback runs, so the wall
+    # cap ends the wait; a server whose process dies is noticed (tests/scenarios/test_killed_server.py).
     rig.fake.script["navigate"] = [slow(30.0)]
     limits = SkillLimits(sim_timeout=100.0, wall_timeout=3.0, server_wait=1.0)
     state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=limits)
     threading.Timer(0.4, rig.fake.kill, ("navigate",)).start()
-    outcome = run(state)
-    assert outcome in (A.TIMEOUT, A.UNAVAILABLE)
+    assert run(state) in (A.TIMEOUT, A.UNAVAILABLE)
 
 
 def test_preempt_cancels_the_goal(rig: Rig) -> None:
