@@ -28,6 +28,7 @@ BECAUSE = {
     "OUT_OF_REACH": "because it was out of my reach",
     "SLIPPED": "because it slipped out of my gripper",
     "NO_SPEECH": "because I heard nothing",
+    "NOT_UNDERSTOOD": "because I did not understand the answer",
     "TIMEOUT": "because it took too long",
     "NOT_HOLDING": "because I am not holding it",
     "INTERNAL": "because one of my skills is not working",

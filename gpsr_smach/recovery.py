@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from states.action_state import ActionRecord, ActionState
 from states.look import LookState
 from states.navigate import NavigateState, NavTarget
+from states.say import SayState
 from states.skill_context import SkillContext
 from world_model import geometry
 from world_model.arena import Arena, Location, Pose2D
@@ -185,3 +186,20 @@ class PersonViewpoints:
             owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
         owner.run_helper(LookState(self.ctx, pan=0.0, tilt=0.15, label="TURN_HEAD"))
         return True
+
+
+class AskAgain:
+    """Retry hook of a listen whose answer was not heard or not understood: say so and ask
+    again, so that the person answers anew (listening again in silence would hear nothing)."""
+
+    def __init__(self, ctx: SkillContext, question: str) -> None:
+        self.ctx, self.question = ctx, question
+        self.owner: ActionState | None = None
+
+    def __call__(self, attempt: int, record: ActionRecord) -> bool:
+        owner = self.owner
+        if owner is None:
+            return True
+        sorry = "Sorry, I did not understand." if record.reason == "NOT_UNDERSTOOD" else "Sorry, I did not hear you."
+        said = owner.run_helper(SayState(self.ctx, f"{sorry} {self.question}", label="ASK_AGAIN"))
+        return said == "succeeded"

@@ -20,6 +20,7 @@ from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from gpsr_smach.errors import CompileError
 from gpsr_smach.plan_context import PlanContext, TaskRun
 from gpsr_smach.recovery import (
+    AskAgain,
     ObjectSearch,
     ObjectViewpoints,
     PersonViewpoints,
@@ -359,8 +360,12 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         return "succeeded"
 
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    ask = SayState(env.ctx, f"Where is the {name}?", on_record=run.note, label="ASK")
-    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN")
+    question = f"Where is the {name}?"
+    ask = SayState(env.ctx, question, on_record=run.note, label="ASK")
+    again = AskAgain(env.ctx, question)
+    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN",
+                         understood=lambda text: _heard_place(env.arena, text) is not None, retry_hook=again)
+    again.owner = listen
     with sm:
         smach.StateMachine.add("CHECK_KNOWN", smach.CBState(check),
                                transitions={"known": "succeeded", "unknown": "ASK", "failed": "failed"})

@@ -15,15 +15,25 @@ class ListenState(ActionState):
     phrases as hints; the text heard is `heard` and goes to ``on_heard``."""
 
     def __init__(self, ctx: SkillContext, timeout: float = 0.0, expected: tuple[str, ...] = (),
-                 on_heard: Callable[[str, str], None] | None = None, **kwargs: Any) -> None:
+                 on_heard: Callable[[str, str], None] | None = None,
+                 understood: Callable[[str], bool] | None = None, **kwargs: Any) -> None:
         super().__init__(ctx, "listen", **kwargs)
         self.timeout, self.expected = timeout, expected
         self.on_heard = on_heard
+        self.understood = understood
         self.heard = ""
 
     def make_goal(self) -> Any:
         self.heard = ""
         return Listen.Goal(timeout=float(self.timeout), expected=list(self.expected))
+
+    def check_result(self, result: Any) -> tuple[str, str] | None:
+        """Words that make no sense as the answer awaited (``understood`` says no) count as a
+        failed hearing: the attempt is a speech-recognition failure and may be retried."""
+        text = str(getattr(result, "text", "") or "")
+        if self.understood is not None and not self.understood(text):
+            return "NOT_UNDERSTOOD", f"I did not understand '{text}'"
+        return None
 
     def on_success(self, result: Any) -> None:
         self.heard = str(getattr(result, "text", "") or "")

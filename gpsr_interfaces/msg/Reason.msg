@@ -9,6 +9,7 @@ string NOT_HOLDING=NOT_HOLDING  # release or handover asked while the gripper ho
 string OUT_OF_REACH=OUT_OF_REACH  # the arm cannot reach the target from where the base stands
 string SLIPPED=SLIPPED          # the object was grasped but fell out of the gripper
 string NO_SPEECH=NO_SPEECH      # listen heard nothing before its timeout
+string NOT_UNDERSTOOD=NOT_UNDERSTOOD  # listen heard words that made no sense where an answer was expected
 string CANCELLED=CANCELLED      # the goal was cancelled by the client
 string TIMEOUT=TIMEOUT          # the skill ran out of its time budget (sim time)
 string INVALID_GOAL=INVALID_GOAL  # the goal is malformed or names something of the wrong kind

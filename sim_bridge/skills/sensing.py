@@ -130,6 +130,10 @@ def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str
     frames = 0
 
     def matches(d: dict[str, Any]) -> bool:
+        # a face-recognition fault misses every face this look: nobody is recognised, and a
+        # search for "a person" finds none; a gesture shows without a face
+        if unrecognised and not want_gesture:
+            return False
         return ((not who or d["name"] == who) and (not want_gesture or d["gesture"] == want_gesture)
                 and (not in_room or d["room"] == in_room))
 

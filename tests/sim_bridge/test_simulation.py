@@ -285,3 +285,19 @@ def test_follow_out_of_a_tight_spot_reaches_the_room(arena):
         assert r.data["final_room"] == "bathroom" == sim.room_at(anna.pose.point)
     finally:
         sim.close()
+
+
+def test_face_recognition_fault_misses_an_unnamed_person_too(arena):
+    """A face-recognition failure is a look in which no face is recognised: neither "anna"
+    nor "a person" is found; the next attempt sees her again."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="kitchen"), faults={"fail_attempts": {"face_recognition": [1, 2]}})
+        spot = dict(use_target=True, target_x=5.1, target_y=4.95, target_z=1.5)  # where anna stands
+        run(sim, "look", **spot)
+        assert run(sim, "find_people", room="kitchen").reason == "NOT_FOUND"
+        assert run(sim, "find_people", name="anna").reason == "NOT_FOUND"
+        found = run(sim, "find_people", room="kitchen")
+        assert found.success, found.message
+    finally:
+        sim.close()
