@@ -16,7 +16,7 @@ from __future__ import annotations
 import dataclasses
 from typing import TYPE_CHECKING, Any
 
-import yaml
+from world_model import yamlfile
 
 from .results import InterpretationResult
 from .tokens import Token
@@ -45,7 +45,7 @@ class DependencyFallback:
             raise FallbackUnavailable(f"the spaCy pipeline {model!r} is not installed: {exc}") from None
         self.model = model
         with open(LEXICON_PATH, encoding="utf-8") as fh:
-            data = yaml.safe_load(fh)
+            data = yamlfile.safe_load(fh)
         self.verbs: dict[str, frozenset[str]] = {
             str(k).lower(): frozenset(v) for k, v in (data.get("verbs") or {}).items()
         }

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
+from world_model import yamlfile
 
 REQUESTS_PATH = Path(__file__).with_name("data") / "requests.yaml"
 
@@ -168,7 +168,7 @@ def _translate(text: str) -> str:
 
 def load_request_templates(path: Path | str = REQUESTS_PATH) -> list[RequestTemplate]:
     """Read the request templates; a malformed entry raises `RequestTemplateError` naming it."""
-    raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    raw = yamlfile.safe_load(Path(path).read_text(encoding="utf-8"))
     if not isinstance(raw, dict) or not isinstance(raw.get("templates"), list):
         raise RequestTemplateError(f"{path}: expected a mapping with a 'templates' list")
     out: list[RequestTemplate] = []

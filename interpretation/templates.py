@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
+from world_model import yamlfile
 
 from .tokens import Token
 from .vocabulary import DATA_DIR
@@ -142,7 +142,7 @@ class TemplateSet:
     def load(cls, path: Path | str = TEMPLATES_PATH) -> TemplateSet:
         """Read a templates file (the package's by default)."""
         with open(path, encoding="utf-8") as fh:
-            data = yaml.safe_load(fh)
+            data = yamlfile.safe_load(fh)
         if not isinstance(data, dict) or not isinstance(data.get("templates"), list):
             raise TemplateError(f"{path}: needs a 'templates' list")
         templates = tuple(_template(t, path) for t in data["templates"])

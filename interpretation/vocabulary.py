@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
+from world_model import yamlfile
 
 DATA_DIR = Path(__file__).parent / "data"
 LEXICON_PATH = DATA_DIR / "lexicon.yaml"
@@ -76,7 +76,7 @@ class Lexicon:
     def load(cls, path: Path | str = LEXICON_PATH) -> Lexicon:
         """Read a lexicon file (the package's by default)."""
         with open(path, encoding="utf-8") as fh:
-            data = yaml.safe_load(fh)
+            data = yamlfile.safe_load(fh)
         pronouns: dict[str, str] = {}
         for word, phrases in data.get("pronouns", {}).items():
             for p in phrases:

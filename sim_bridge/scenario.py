@@ -15,6 +15,7 @@ import yaml
 
 from sim_bridge.faults import FaultError, Faults
 from sim_bridge.operator import OPERATOR, Script, ScriptError
+from world_model import yamlfile
 from world_model.arena import Arena
 
 WORLD_KEYS = ("name", "description", "arena", "seed", "profile", "staging", "faults", "operator", "people")
@@ -91,7 +92,7 @@ def parse_scripts(raw: Any, where: str = "scripts") -> dict[str, Script]:
 
 def parse_scenario(text: str, source: str = "<scenario>", arena: Arena | None = None) -> Scenario:
     try:
-        data = yaml.safe_load(text)
+        data = yamlfile.safe_load(text)
     except yaml.YAMLError as exc:
         raise ScenarioError(f"{source}: malformed YAML ({str(exc).splitlines()[0]})") from None
     if not isinstance(data, dict):

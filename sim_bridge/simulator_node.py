@@ -40,6 +40,7 @@ from sim_bridge.perception import Frame
 from sim_bridge.scenario import Scenario, ScenarioError, Staging, load_scenario, resolve_arena_path
 from sim_bridge.simulation import Simulation
 from sim_bridge.skills.servers import make_servers
+from world_model import yamlfile
 from world_model.arena import DEFAULT_ARENA, ArenaError, load_arena
 
 CLOCK_PERIOD = 0.005  # wall seconds between /clock messages
@@ -145,8 +146,8 @@ class SimulatorNode(Node):
             staging = Staging(reset=request.reset,
                               objects=_pairs(request.objects), people=_pairs(request.people),
                               robot=request.robot_place)
-            faults = yaml.safe_load(request.faults_yaml) if request.faults_yaml.strip() else None
-            scripts = yaml.safe_load(request.scripts_yaml) if request.scripts_yaml.strip() else None
+            faults = yamlfile.safe_load(request.faults_yaml) if request.faults_yaml.strip() else None
+            scripts = yamlfile.safe_load(request.scripts_yaml) if request.scripts_yaml.strip() else None
             if scripts is not None:
                 from sim_bridge.scenario import parse_scripts
                 parse_scripts(scripts, "scripts_yaml")  # validate before changing anything

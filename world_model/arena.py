@@ -23,7 +23,7 @@ from typing import Any, TypeVar
 
 import yaml
 
-from world_model import geometry
+from world_model import geometry, yamlfile
 from world_model.geometry import Point
 
 ARENAS_DIR = Path(__file__).resolve().parent / "arenas"
@@ -315,7 +315,7 @@ def load_arena(name_or_path: str | Path = DEFAULT_ARENA) -> Arena:
 def parse_arena(text: str, source: str = "<arena>") -> Arena:
     """Parse and validate arena YAML text; `source` names it in error messages."""
     try:
-        data = yaml.safe_load(text)
+        data = yamlfile.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
+from world_model import yamlfile
 
 from ..tasks import TaskList
 from ..vocabulary import DATA_DIR, canonical
@@ -44,7 +44,7 @@ class TruthTable:
     @classmethod
     def load(cls, path: Path | str = TRUTH_PATH) -> TruthTable:
         with open(path, encoding="utf-8") as fh:
-            data = yaml.safe_load(fh)
+            data = yamlfile.safe_load(fh)
         rules: dict[str, list[_Case]] = {}
         for name, cases in data["task_rules"].items():
             rules[str(name)] = [
