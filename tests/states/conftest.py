@@ -128,8 +128,8 @@ def rig() -> Iterator[Rig]:
         yield Rig(ctx, fake, world)
     finally:
         executor.shutdown(timeout_sec=2.0)
+        spinner.join(timeout=5.0)  # nothing is destroyed while it still spins
         ctx.destroy()
         client_node.destroy_node()
         server_node.destroy_node()
         rclpy.try_shutdown(context=context)
-        spinner.join(timeout=2.0)
