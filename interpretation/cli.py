@@ -83,7 +83,12 @@ def main(argv: list[str] | None = None) -> int:
             return 2
     interpreter = Interpreter(arena, fallback=fallback)
     if args.batch is not None:
-        stream = sys.stdin if args.batch == "-" else open(args.batch, encoding="utf-8")
+        try:
+            # undecodable bytes become U+FFFD: such a line is reported as not understood
+            stream = sys.stdin if args.batch == "-" else open(args.batch, encoding="utf-8", errors="replace")
+        except OSError as exc:
+            print(f"interpretation: cannot read the batch file: {exc}", file=sys.stderr)
+            return 2
         try:
             for text in _batch_texts(stream):
                 sys.stdout.write(json.dumps(interpreter.interpret(text).to_dict()) + "\n")

@@ -43,7 +43,7 @@ VERIFY_KINDS = frozenset({"verify_holder", "verify_location"})
 #: How close a sentence must be to one of the arena's questions to count as it (0..1).
 ARENA_QUESTION_SIMILARITY = 0.85
 
-_LEADING = ("hey robot", "robot", "justina", "please", "can you tell me", "could you tell me",
+_LEADING = ("hey robot", "robot", "please", "can you tell me", "could you tell me",
             "can you please tell me", "would you tell me", "i want to know", "i would like to know",
             "do you know", "tell me please")
 _TRAILING = ("please", "robot", "now")
@@ -109,15 +109,18 @@ class RequestTemplate:
     slots: dict[str, SlotSpec]
 
 
-def normalize_sentence(text: str) -> str:
-    """Lower case, no punctuation but apostrophes, single spaces, fillers at the ends dropped."""
+def normalize_sentence(text: str, robot_name: str = "") -> str:
+    """Lower case, no punctuation but apostrophes, single spaces, fillers at the ends dropped
+    (the robot's name, when given, is one: "justina, where is the coke")."""
     s = text.lower().replace("’", "'")
     s = re.sub(r"[^a-z0-9' ]+", " ", s)
     s = " ".join(s.split())
+    name = " ".join(re.sub(r"[^a-z0-9' ]+", " ", robot_name.lower()).split())
+    leading = (name, f"hey {name}", *_LEADING) if name else _LEADING
     changed = True
     while changed and s:
         changed = False
-        for lead in _LEADING:
+        for lead in leading:
             if s == lead:
                 break
             if s.startswith(lead + " "):
@@ -207,6 +210,7 @@ class RequestInterpreter:
             self.templates = templates
         else:
             self.templates = load_request_templates(templates or REQUESTS_PATH)
+        self._robot_name = str((getattr(arena, "robot_facts", None) or {}).get("name", ""))
         self._questions = [normalize_sentence(q.text) for q in getattr(arena, "questions", ())]
 
     def interpret(self, text: Any) -> Request | RequestError | None:
@@ -219,7 +223,7 @@ class RequestInterpreter:
     def _interpret(self, text: Any) -> Request | RequestError | None:
         if not isinstance(text, str):
             return None
-        sentence = normalize_sentence(text)
+        sentence = normalize_sentence(text, self._robot_name)
         if not sentence:
             return None
         asked = self._arena_question(sentence)

@@ -90,3 +90,14 @@ def test_requests_use_the_arenas_names():
 def test_every_template_loads_and_declares_its_slots():
     templates = load_request_templates()
     assert len({t.name for t in templates}) == len(templates)
+
+
+def test_the_robot_is_called_by_its_arenas_name() -> None:
+    from interpretation.requests import RequestInterpreter
+    from world_model.arena import load_arena
+
+    harbour = RequestInterpreter(load_arena("harbour_flat"))
+    asked = harbour.interpret("Skipper, where is the cider?")
+    assert asked is not None and getattr(asked, "kind", "") == "where_is"
+    # another arena's robot name is no filler here
+    assert harbour.interpret("justina, where is the cider?") is None

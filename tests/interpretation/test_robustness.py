@@ -139,3 +139,15 @@ def test_cli_json_and_batch(tmp_path) -> None:  # type: ignore[no-untyped-def]
                          capture_output=True, text=True, check=True)
     lines = [json.loads(line) for line in out.stdout.splitlines()]
     assert [r["ok"] for r in lines] == [True, False, False]
+
+
+def test_cli_batch_file_missing_or_undecodable(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    from interpretation.cli import main
+
+    assert main(["--batch", str(tmp_path / "missing.txt")]) == 2
+    assert "cannot read the batch file" in capsys.readouterr().err
+    batch = tmp_path / "batch.txt"
+    batch.write_bytes(b"go to the kitchen\n\xff\xfe bad bytes\n")
+    assert main(["--batch", str(batch)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 2 and '"ok": true' in lines[0] and '"ok": false' in lines[1]
