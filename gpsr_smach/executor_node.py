@@ -18,8 +18,9 @@ events as JSON lines, for tests), ``seed`` (logged), the behaviours (``recovery`
 ``skip_navigation``, ``ask_for``, ``viewpoints``, ``retries``, ``announce_failures``,
 ``go_on``, ``preconditions``, ``attempts``), the bounds (``skill_timeout`` sim seconds,
 ``wall_timeout`` wall seconds (0: the same number), ``long_skill_timeout``, ``server_wait``,
-``command_timeout``), ``introspection`` (bool) and ``object_priors`` (bool: false starts
-without believing the arena's object placements).
+``command_timeout``), ``introspection`` (bool), ``object_priors`` (bool: false starts
+without believing the arena's object placements) and ``journal`` (a SQLite file: the beliefs
+it holds are resumed at start and every change is written to it; "" for none).
 
 Session mode (``mode:=session``; default ``command``): the node itself runs the spoken dialogue
 loop (`gpsr_smach.session_ros.SessionMode`) in a thread, on this node's own `Executor`;
@@ -71,6 +72,7 @@ from gpsr_smach.ros_types import ExecuteCommand, ExecutorStatus, RobotPose, Task
 from states.skill_context import SkillConfig, SkillContext
 from world_model.arena import Pose2D, load_arena
 from world_model.beliefs import OBJECT, PRIOR, STATUS_UNKNOWN, Item
+from world_model.journal import Journal
 from world_model.world import WorldModel, WorldModelError
 
 log = logging.getLogger(__name__)
@@ -87,7 +89,7 @@ PARAMETERS: dict[str, Any] = {
     "recovery": True, "skip_navigation": True, "ask_for": True, "viewpoints": True, "retries": True,
     "announce_failures": True, "go_on": True, "preconditions": True, "attempts": 4,
     "skill_timeout": 120.0, "wall_timeout": 0.0, "long_skill_timeout": 300.0, "server_wait": 10.0,
-    "command_timeout": 1800.0, "introspection": True, "object_priors": True,
+    "command_timeout": 1800.0, "introspection": True, "object_priors": True, "journal": "",
     # session mode and step mode
     "mode": "command", "confirm": True, "wait_for_door": False, "waiting_pose": True,
     "return_to_operator": True, "max_silences": 3, "max_turns": 60, "listen_timeout": 20.0,
@@ -118,6 +120,7 @@ class ExecutorNode(Node):
         self.world = WorldModel(arena)
         if not p["object_priors"]:
             forget_object_priors(self.world)
+        self._journal = self._open_journal(str(p["journal"]))
         behaviour_params = {"recovery": bool(p["recovery"])}
         behaviour_params.update({n: p[n] for n in BEHAVIOUR_NAMES if p[n] is not None})
         self.behaviours = Behaviours.from_params(behaviour_params)
@@ -346,7 +349,20 @@ class ExecutorNode(Node):
             if not self.session.stop():
                 self.get_logger().warning("the session did not stop in time")
 
+    def _open_journal(self, path: str) -> Journal | None:
+        """Resume the beliefs a journal holds (a restarted executor goes on with what it knew)
+        and journal every later change; raises JournalError for a file it cannot use."""
+        if not path:
+            return None
+        journal = Journal(path, self.arena.name, log_robot_pose=False)  # localisation gives the pose
+        resumed = journal.state() is not None
+        journal.resume(self.world)
+        self.get_logger().info(f"journal {path}: " + ("beliefs resumed" if resumed else "a new journal"))
+        return journal
+
     def close(self) -> None:
+        if self._journal is not None:
+            self._journal.close()
         if self._introspection is not None:
             self._introspection.stop()
         self.step.close()
