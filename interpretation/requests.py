@@ -278,6 +278,14 @@ class RequestInterpreter:
             params.append(value)
         return Request(text, template.kind, tuple(params), template.name)
 
+    def _named_by_last_word(self, word: str, kinds: Any) -> list[str]:
+        """The arena's names of the given kinds whose last word is ``word`` ("table")."""
+        if " " in word or not word:
+            return []
+        names = [*self.arena.rooms, *self.arena.locations, *self.arena.objects, *self.arena.people]
+        return sorted({n for n in names if self.arena.display(n).split()[-1:] == [word]
+                       and (not kinds or self.arena.kind_of(n) in kinds)})
+
     def _resolve(self, said: str, spec: SlotSpec) -> str | RequestError:
         words = said.split()
         while len(words) > 1 and words[0] in _ARTICLES:
@@ -285,6 +293,14 @@ class RequestInterpreter:
         phrase = " ".join(words)
         canon = self.arena.resolve(phrase)
         if canon is None:
+            # "the table": the one table of its kind, or ask which of several is meant
+            named = self._named_by_last_word(phrase, spec.kinds)
+            if len(named) == 1:
+                return named[0]
+            if named:
+                shown = [f"the {self.arena.display(n)}" for n in named]
+                listed = ", ".join(shown[:-1]) + " or " + shown[-1]
+                return RequestError(said, f"Which {phrase} do you mean: {listed}?", "")
             return RequestError(said, f"I know no {spec.says} called '{phrase}'.", "")
         kind = self.arena.kind_of(canon)
         if spec.kinds and kind not in spec.kinds:

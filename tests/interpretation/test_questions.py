@@ -101,3 +101,21 @@ def test_the_robot_is_called_by_its_arenas_name() -> None:
     assert asked is not None and getattr(asked, "kind", "") == "where_is"
     # another arena's robot name is no filler here
     assert harbour.interpret("justina, where is the cider?") is None
+
+
+def test_the_table_asks_which_and_a_single_one_is_taken() -> None:
+    from interpretation.requests import RequestError, RequestInterpreter
+    from world_model.arena import load_arena
+
+    leipzig = RequestInterpreter(load_arena("leipzig_2016"))
+    which = leipzig.interpret("what is on the table")
+    assert isinstance(which, RequestError)
+    assert which.reason == "Which table do you mean: the dining table, the kitchen table or the living table?"
+    # one placement of its kind: that one is meant
+    names = load_arena("leipzig_2016").locations
+    ends = {}
+    for n in names:
+        ends.setdefault(n.split("_")[-1], []).append(n)
+    single = next(w for w, ns in sorted(ends.items()) if len(ns) == 1 and "_" in ns[0])
+    asked = leipzig.interpret(f"what is on the {single}")
+    assert asked is not None and getattr(asked, "params", ()) == (ends[single][0],)
