@@ -141,10 +141,10 @@ def test_targeted_faults_over_ros(sim):
     assert sim.call("navigate", x=5.4, y=6.35, yaw=-2.4, use_yaw=True).success
     assert sim.call("find_objects", names=["coke"], location="kitchen_table").success
     ok, msg = sim.stage(reset=True, clear_faults=True, robot_place="corridor",
-                        faults_yaml="{path_blocked: [{at: living_door, size: [1.0, 0.6, 0.8]}]}")
+                        faults_yaml="{path_blocked: [{at: kitchen_door, size: [0.8, 0.5, 0.8]}]}")
     assert ok, msg
-    r = sim.call("navigate", place="living_table")
-    assert r.reason in ("BLOCKED", "OK")
+    assert sim.call("navigate", place="kitchen").reason == "BLOCKED"
+    assert sim.call("navigate", place="kitchen").success  # around the box it now knows
     ok, msg = sim.stage(reset=True, clear_faults=True, faults_yaml="{fail_attempts: {navigation: [1]}}",
                         robot_place="corridor")
     assert ok, msg

@@ -96,13 +96,12 @@ def test_hidden_object_found_only_after_moving(arena):
 def test_blocked_path(arena):
     sim = scenario_sim(arena, "sim_blocked_kitchen_door")
     try:
-        r = run(sim, "navigate", place="kitchen_table")
-        assert r.reason in ("BLOCKED", "OK")  # the planner may route through the dining arch
-        first = r.reason
-        r2 = run(sim, "navigate", place="dining_table")
+        # the way into the kitchen from the corridor is through the blocked door
+        r = run(sim, "navigate", place="kitchen")
+        assert r.reason == "BLOCKED", r.message
+        assert sim.known_obstacles  # the robot's map now has the box
+        r2 = run(sim, "navigate", place="kitchen")  # re-planned around it, through the dining arch
         assert r2.success, r2.message
-        if first == "BLOCKED":
-            assert sim.known_obstacles
     finally:
         sim.close()
 
