@@ -74,6 +74,24 @@ def wait_pose_belief(executor: Node, before: int, timeout: float = 10.0) -> None
         time.sleep(0.02)
 
 
+def check_stopped(client: ExecutorClient, sim_seconds: float = 2.0) -> list[str]:
+    """The robot does not move any more once the command ended (its goals were cancelled)."""
+    def robot() -> tuple[float, float, float]:
+        truth = client.ground_truth()
+        body = next(e for e in truth.entities if e.name == "robot")
+        return float(body.x), float(body.y), float(truth.sim_time)
+    x0, y0, t0 = robot()
+    deadline = time.monotonic() + 30.0
+    x1, y1, t1 = x0, y0, t0
+    while t1 - t0 < sim_seconds and time.monotonic() < deadline:
+        time.sleep(0.2)
+        x1, y1, t1 = robot()
+    moved = ((x1 - x0) ** 2 + (y1 - y0) ** 2) ** 0.5
+    if t1 - t0 < sim_seconds:
+        return [f"sim time did not advance {sim_seconds} s to watch the robot"]
+    return [f"the robot moved {moved:.2f} m in {t1 - t0:.1f} sim s after the command ended"] if moved > 0.02 else []
+
+
 def check_attempts(attempts: list[dict[str, Any]], expected: Any) -> list[str]:
     """``{skill: [reason, ...]}``: the reasons of that skill's attempts, in order; or a list of
     ``"skill reason"`` strings that must appear as consecutive attempts of the summary."""
@@ -174,6 +192,8 @@ def run_command(client: ExecutorClient, i: int, command: dict[str, Any], nodes: 
         problems += [f"{where}: {p}" for p in check_attempts(summary.get("attempts", []), expect["attempts"])]
     if "truth" in expect:
         problems += [f"{where}: {p}" for p in check_truth(client.ground_truth(), expect["truth"])]
+    if expect.get("robot_stopped"):
+        problems += [f"{where}: {p}" for p in check_stopped(client)]
     said = " | ".join(client.robot_speech[said_before:]).lower()
     for phrase in expect.get("robot_says", []):
         if phrase.lower() not in said:
