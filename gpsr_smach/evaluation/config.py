@@ -40,6 +40,9 @@ class EvaluationConfig:
     progress: bool = True
     #: The attempts budget passed to the executor (DESIGN.md: 4 by default).
     attempts: int = 4
+    #: Record each executor's run to ``out/traces/`` (rerun .rrd) — off: 100 commands' traces
+    #: are not what an evaluation is for, but a check of the counts against them is.
+    traces: bool = False
 
     @property
     def recovery_modes(self) -> tuple[bool, ...]:
@@ -128,6 +131,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="ros: the real nodes; fake: a ROS-free stand-in (pipeline checks)")
     parser.add_argument("--no-progress", dest="progress", action="store_false",
                         help="no progress bar")
+    parser.add_argument("--traces", action="store_true",
+                        help="record every executor's run as a rerun trace in DIR/traces/")
     return parser
 
 
@@ -149,5 +154,5 @@ def parse_config(argv: list[str] | None = None) -> EvaluationConfig:
         commands=args.commands, grammar=args.grammar, arena=args.arena, profile=args.profile,
         recovery=args.recovery, seed=args.seed, workers=args.workers, out=args.out,
         command_timeout_s=args.command_timeout_s, domains=domains, runner=args.runner,
-        progress=args.progress, attempts=args.attempts,
+        progress=args.progress, attempts=args.attempts, traces=args.traces,
     )

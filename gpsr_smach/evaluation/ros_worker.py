@@ -65,7 +65,8 @@ def simulator_argv(config: EvaluationConfig, seed: int) -> list[str]:
             "-p", f"seed:={seed}"]
 
 
-def executor_argv(config: EvaluationConfig, recovery: bool, seed: int) -> list[str]:
+def executor_argv(config: EvaluationConfig, recovery: bool, seed: int, trace: Path | None = None) -> list[str]:
+    """The executor's command line; ``trace`` names its recording (None: tracing off)."""
     flag = "true" if recovery else "false"
     return [console_script("executor"), "--ros-args",
             "-p", "use_sim_time:=true",
@@ -73,8 +74,7 @@ def executor_argv(config: EvaluationConfig, recovery: bool, seed: int) -> list[s
             "-p", f"seed:={seed}", "-p", f"recovery:={flag}",
             "-p", f"attempts:={config.attempts if recovery else 1}",
             "-p", "confirm:=false",
-            # a hundred commands' recordings are not what an evaluation is for
-            "-p", "trace:=off"]
+            "-p", f"trace:={trace}" if trace is not None else "trace:=off"]
 
 
 @dataclass
@@ -108,10 +108,14 @@ class RosWorker:
         tag = f"worker{self.index}_recovery_{'on' if self.recovery else 'off'}"
         # every worker's simulator gets its own fault seed, fixed by the run's seed
         seed = self.config.seed * 100 + self.index
+        trace = None
+        if self.config.traces:  # one file per start: a restarted executor writes a new one
+            trace = (self.config.out / "traces" / f"{tag}_start{self.restarts}.rrd").resolve()
+            trace.parent.mkdir(parents=True, exist_ok=True)
         self._nodes = [
             NodeProcess("simulator", simulator_argv(self.config, seed), self.domain_id,
                         self.log_dir / f"{tag}_simulator.log"),
-            NodeProcess("executor", executor_argv(self.config, self.recovery, seed),
+            NodeProcess("executor", executor_argv(self.config, self.recovery, seed, trace),
                         self.domain_id, self.log_dir / f"{tag}_executor.log"),
         ]
         for node in self._nodes:
