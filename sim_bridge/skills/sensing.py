@@ -44,10 +44,18 @@ def look(sim: Sim, ctx: SkillContext, pan: float = 0.0, tilt: float = 0.0, use_t
     return SkillResult.ok("head at the limit of its range" if clipped else "looking", pan=now_pan, tilt=now_tilt)
 
 
+def _in_belief_frame(sim: Sim, x: float, y: float) -> tuple[float, float]:
+    """A point seen from the robot, where the robot's map puts it: seen relative to the robot,
+    so shifted by localisation's error (goals sent back are read in that frame too)."""
+    ox, oy = sim.belief_error()
+    return x + ox, y + oy
+
+
 def _object_detection(sim: Sim, seen: perception.Seen) -> dict[str, Any]:
     spec = sim.arena.objects[seen.name]
     x, y, z = seen.position
-    return dict(name=seen.name, kind="object", category=spec.category, x=x, y=y, z=z,
+    bx, by = _in_belief_frame(sim, x, y)
+    return dict(name=seen.name, kind="object", category=spec.category, x=bx, y=by, z=z,
                 location=sim.scene.location_of(seen.name) or "", room=sim.room_at((x, y)), gesture="",
                 face_visible=False, pixel_count=seen.pixels,
                 confidence=round(seen.share * (0.9 if spec.kind == "known" else 0.7), 3))
@@ -151,7 +159,8 @@ def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str
                     continue
                 st = sim.scene.people[s.name]
                 face = s.face_visible and not unrecognised
-                d = dict(name=s.name if face else "", kind="person", category="", x=st.pose.x, y=st.pose.y,
+                bx, by = _in_belief_frame(sim, st.pose.x, st.pose.y)
+                d = dict(name=s.name if face else "", kind="person", category="", x=bx, y=by,
                          z=s.position[2], location="", room=sim.room_at(st.pose.point),
                          gesture=(st.gesture or "").replace("_", " "), face_visible=face, pixel_count=s.pixels,
                          confidence=round(0.5 + 0.5 * s.share, 3) if face else 0.5)

@@ -300,3 +300,22 @@ def test_face_recognition_fault_misses_an_unnamed_person_too(arena):
         assert found.success, found.message
     finally:
         sim.close()
+
+
+def test_detections_are_where_the_robots_map_puts_them(arena):
+    """Lost in the living room (it believes it is in the corridor), the robot sees a person
+    where its own, wrong, pose puts them: shifted by localisation's error."""
+    sim = scenario_sim(arena, "sim_lost_in_living_room")
+    try:
+        run(sim, "navigate", place="living_table")
+        assert sim.drift_active
+        ox, oy = sim.belief_error()
+        assert math.hypot(ox, oy) > 1.0
+        seen = run(sim, "find_people", room="living_room")
+        assert seen.data["detections"], seen.message
+        truths = [(p.pose.x, p.pose.y) for p in sim.scene.people.values()]
+        for d in seen.data["detections"]:  # each one is a person's true spot, shifted
+            assert any(math.isclose(d["x"] - ox, x, abs_tol=1e-6) and math.isclose(d["y"] - oy, y, abs_tol=1e-6)
+                       for x, y in truths), (d, ox, oy)
+    finally:
+        sim.close()
