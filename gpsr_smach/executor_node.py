@@ -28,7 +28,8 @@ loop (`gpsr_smach.session_ros.SessionMode`) in a thread, on this node's own `Exe
 session waits (``session_busy_wait`` wall s) while a goal runs. Session events go to
 ``/gpsr/executor/session`` as JSON. Its parameters: ``confirm`` (bool; false for batch runs),
 ``wait_for_door``, ``waiting_pose`` (drive there first), ``return_to_operator``,
-``max_silences``, ``max_turns``, ``listen_timeout`` (sim s), ``session_start_wait`` (wall s
+``max_silences``, ``max_turns`` (0, the default: the session never ends on silence or turns),
+``listen_timeout`` (sim s), ``session_start_wait`` (wall s
 for the skill servers and the first /clock), ``session_summary`` (a JSON file for the demo
 summary) and ``exit_after_session`` (bool: the node shuts down when the session ends).
 
@@ -92,7 +93,7 @@ PARAMETERS: dict[str, Any] = {
     "command_timeout": 1800.0, "introspection": True, "object_priors": True, "journal": "",
     # session mode and step mode
     "mode": "command", "confirm": True, "wait_for_door": False, "waiting_pose": True,
-    "return_to_operator": True, "max_silences": 3, "max_turns": 60, "listen_timeout": 20.0,
+    "return_to_operator": True, "max_silences": 0, "max_turns": 0, "listen_timeout": 20.0,
     "session_start_wait": 60.0, "session_busy_wait": 120.0, "session_summary": "",
     "exit_after_session": False, "step_mode": False,
 }

@@ -16,9 +16,10 @@ look) and runs commands through `CommandRunner` (compile and execute a task list
 command summary), so the same machine runs on ROS skills in the executor node and on fakes in
 tests. After a command or a belief check the robot drives back to the waiting pose (RETURN),
 where the operator is, so "bring it to me" means the operator and the next command is heard
-there. Every loop is bounded: the session ends after `max_silences` silent listens in a row,
-after "that is all", after `max_turns` listens in all, or when `Session.stop` is called (node
-shutdown: the turn in progress ends and nothing more is said).
+there. Every wait is bounded (each listen by its timeout); the session ends after "that is
+all", after `max_silences` silent listens in a row or `max_turns` listens in all (when set;
+the node leaves both unset, so a robot on duty keeps waiting for the next command), or when
+`Session.stop` is called (node shutdown: the turn in progress ends and nothing more is said).
 """
 
 from __future__ import annotations
@@ -93,8 +94,8 @@ class SessionConfig:
     return_to_operator: bool = True  # back to the waiting pose after each command and check
     confirm: bool = True            # False: batch runs execute without asking (low confidence still asks)
     attempts: int = 3               # tries to understand one command (gpsr_2016_rules)
-    max_silences: int = 3           # silent listens in a row that end the session
-    max_turns: int = 60             # listens in all, a hard bound on the session
+    max_silences: int = 3           # silent listens in a row that end the session (0: never)
+    max_turns: int = 60             # listens in all, a hard bound on the session (0: none)
     confirm_tries: int = 3          # unclear answers to "is that right?" before dropping the command
     listen_timeout: float = 20.0    # sim seconds per listen
 
@@ -178,7 +179,7 @@ class _Dialogue:
         if self.stopped:
             self.end("stopped")
             return None
-        if self.turns >= self.config.max_turns:
+        if self.config.max_turns and self.turns >= self.config.max_turns:
             self.end("max_turns")
             return None
         self.turns += 1
@@ -253,7 +254,7 @@ class Listen(_DialogueState):
         if heard is None:
             return "end"
         if not heard.ok or not heard.text.strip():
-            if self.d.silences >= self.d.config.max_silences:
+            if self.d.config.max_silences and self.d.silences >= self.d.config.max_silences:
                 self.d.report.ended_by = "silence"
                 return "end"
             return "silence"
@@ -336,7 +337,7 @@ class Confirm(_DialogueState):
                       + d.pending.paraphrase[1:])
                 continue
             unclear += 1
-            if not heard.ok and d.silences >= d.config.max_silences:
+            if not heard.ok and d.config.max_silences and d.silences >= d.config.max_silences:
                 d.report.ended_by = "silence"
                 return "end"
             if unclear >= d.config.confirm_tries:

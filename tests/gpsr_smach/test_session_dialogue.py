@@ -146,6 +146,21 @@ operator:
     assert robot.said.count(READY) == 2
 
 
+def test_unset_bounds_keep_the_robot_waiting_for_a_command(leipzig, interpreter, requests):
+    script = """
+operator:
+  rules:
+    - {when_robot_says: "ready", silent: true, times: 4}
+  commands: [that is all]
+"""
+    _robot, _runner, report = run(leipzig, interpreter, requests, script,
+                                  config=SessionConfig(max_silences=0, max_turns=0, listen_timeout=1.0))
+    assert report.ended_by == "operator"  # four silences did not end it
+    _robot, _runner, report = run(leipzig, interpreter, requests, script,
+                                  config=SessionConfig(max_silences=3, listen_timeout=1.0))
+    assert report.ended_by == "silence"
+
+
 def test_max_turns_bounds_a_chatty_operator(leipzig, interpreter, requests):
     robot, runner, report = run(leipzig, interpreter, requests, """
 operator:
