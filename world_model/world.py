@@ -15,11 +15,13 @@ be quick and must not wait for other threads that use the model.
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import threading
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, replace
+from typing import Any, TypeVar, cast
 
 from world_model.arena import Arena, Pose2D
 from world_model.beliefs import (
@@ -63,6 +65,24 @@ ROBOT_ITEM = "robot"
 
 Subscriber = Callable[[BeliefEvent], None]
 
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def _keeps_clock_on_error(method: F) -> F:
+    """An update that is refused (it raises) leaves the model's clock where it was: a bad
+    time stamp or name must not age every belief."""
+    @functools.wraps(method)
+    def wrapper(self: WorldModel, *args: Any, **kwargs: Any) -> Any:
+        with self._lock:
+            before = self._now
+            try:
+                return method(self, *args, **kwargs)
+            except Exception:
+                self._now = before
+                raise
+    return cast(F, wrapper)
 
 class WorldModelError(ValueError):
     """An update or lookup named nothing the model knows, or made no sense; nothing changed."""
@@ -243,6 +263,7 @@ class WorldModel:
 
     # ------------------------------------------------------------------ updates: objects
 
+    @_keeps_clock_on_error
     def seen_at(self, obj: str, location: str, time: float, pose: Pose2D | None = None,
                 by_skill: str = "find_objects", robot_pose: Pose2D | None = None) -> Item:
         """Perception saw `obj` at `location` (a placement or a room), optionally at `pose`."""
@@ -259,6 +280,7 @@ class WorldModel:
             self._record_perception(time, by_skill, rpose, place, obj=item.name)
             return self._set("seen", after, time)
 
+    @_keeps_clock_on_error
     def perceived(self, place: str, time: float, objects: Iterable[str] = (), people: Iterable[str] = (),
                   by_skill: str = "find_objects", robot_pose: Pose2D | None = None) -> Perception:
         """One complete look at `place`: the objects and people it found (possibly none).
@@ -276,6 +298,7 @@ class WorldModel:
             assert self._last_perception is not None
             return self._last_perception
 
+    @_keeps_clock_on_error
     def not_found_at(self, obj: str, location: str, time: float, by_skill: str = "find_objects",
                      robot_pose: Pose2D | None = None) -> Item:
         """Perception looked for `obj` at `location` and did not see it. If the robot believed it
@@ -297,6 +320,7 @@ class WorldModel:
                                 doubt=f"it was not {self._at(place)}, where I believed it was")
             return self._set("not_found", after, time)
 
+    @_keeps_clock_on_error
     def taken(self, obj: str, time: float, by_skill: str = "grasp") -> Item:
         """The robot grasped `obj`: it is now in the robot's gripper."""
         with self._lock:
@@ -312,6 +336,7 @@ class WorldModel:
                                                          time=time), time)
             return self._set("taken", after, time)
 
+    @_keeps_clock_on_error
     def placed_on(self, obj: str, location: str, time: float, by_skill: str = "release") -> Item:
         """The robot put `obj` down on `location`."""
         with self._lock:
@@ -326,6 +351,7 @@ class WorldModel:
             self._release_from_robot(item.name, time)
             return self._set("placed", after, time)
 
+    @_keeps_clock_on_error
     def handed_to(self, obj: str, person: str, time: float, by_skill: str = "release") -> Item:
         """The robot handed `obj` to `person` (a name or a track id, or "operator")."""
         with self._lock:
@@ -342,6 +368,7 @@ class WorldModel:
             self._release_from_robot(item.name, time)
             return self._set("handed", after, time)
 
+    @_keeps_clock_on_error
     def told_by_operator(self, name: str, location: str, time: float, by: str = "operator") -> Item:
         """Someone told the robot where an object or a person is. Recorded as expected (not
         confirmed); if it contradicts what the robot saw, the item carries a doubt."""
@@ -371,6 +398,7 @@ class WorldModel:
 
     # ------------------------------------------------------------------ updates: people
 
+    @_keeps_clock_on_error
     def person_seen(self, name: str, pose: Pose2D | None, time: float, room: str | None = None,
                     by_skill: str = "find_people", robot_pose: Pose2D | None = None,
                     attributes: Mapping[str, str] | None = None) -> Item:
@@ -396,6 +424,7 @@ class WorldModel:
             self._record_perception(time, by_skill, rpose, room, person=who)
             return self._set("person_seen", after, time)
 
+    @_keeps_clock_on_error
     def person_lost(self, name: str, time: float, by_skill: str = "follow") -> Item:
         """The robot lost sight of a person (following, guiding, tracking)."""
         with self._lock:
@@ -411,6 +440,7 @@ class WorldModel:
 
     # ------------------------------------------------------------------ updates: the robot
 
+    @_keeps_clock_on_error
     def set_robot_pose(self, pose: Pose2D, time: float, room: str | None = None) -> RobotState:
         """The robot's localisation reports `pose` (its belief, which may drift)."""
         with self._lock:
@@ -422,6 +452,7 @@ class WorldModel:
                 return self._robot
             return self._set_robot("robot_pose", replace(self._robot, pose=pose, room=room, time=time), time)
 
+    @_keeps_clock_on_error
     def remember_command_position(self, time: float, pose: Pose2D | None = None,
                                   room: str | None = None) -> RobotState:
         """Remember where the current command was given (default: where the robot is now), the

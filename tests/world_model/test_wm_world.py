@@ -195,7 +195,7 @@ def test_lookups(world: WorldModel, leipzig: Arena):
 
 
 @pytest.mark.parametrize("call", [
-    lambda w: w.seen_at("unicorn", "desk", 1.0),
+    lambda w: w.seen_at("unicorn", "desk", 999.0),
     lambda w: w.seen_at("coke", "garage", 1.0),
     lambda w: w.seen_at("anna", "desk", 1.0),
     lambda w: w.taken("kitchen", 1.0),
@@ -210,7 +210,9 @@ def test_bad_input_changes_nothing(world: WorldModel, events, call):
     before = world.snapshot()
     with pytest.raises(WorldModelError):
         call(world)
-    assert world.snapshot().items == before.items and events == []
+    after = world.snapshot()
+    assert after.items == before.items and events == []
+    assert after.time == before.time  # the clock did not move either
 
 
 def test_unsubscribe_and_broken_subscriber(world: WorldModel):
