@@ -239,14 +239,22 @@ class Interpreter:
                 if t.tag == "unk" and t.text.isalpha() else t
                 for t in clause.tokens
             )
-            for template in self._templates_for(clause.verb_classes):
-                m = self.templates.match(template, wild, context)
-                if isinstance(m, Match) and m.score >= self.templates.threshold:
-                    for slot in template.params:
-                        bound = m.bindings.get(slot.name)
-                        for t in unknown:
-                            if bound == t.text.lower() and slot.says:
-                                return f"I don't know the {slot.says} '{t.text[:40]}'."
+            fits = [(m.score, template, m) for template in self._templates_for(clause.verb_classes)
+                    for m in [self.templates.match(template, wild, context)]
+                    if isinstance(m, Match) and m.score >= self.templates.threshold]
+            # the best-fitting templates say what kind of thing it should be; when they differ
+            # (a placement to put it on, a person to hand it to), no kind is named
+            top = max((f[0] for f in fits), default=0.0)
+            words = {t.text.lower() for t in unknown}
+            kinds = {slot.says for score, template, m in fits if score >= top
+                     for slot in template.params if slot.says and m.bindings.get(slot.name) in words}
+            positions = [i for i, t in enumerate(clause.tokens) if t.tag == "unk"]
+            one_run = positions == list(range(positions[0], positions[-1] + 1))
+            if kinds and (one_run or len(unknown) == 1):
+                phrase = " ".join(t.text for t in unknown)[:40]
+                if len(kinds) == 1:
+                    return f"I don't know the {kinds.pop()} '{phrase}'."
+                return f"I don't know who or what '{phrase}' is."
             return self._unknown_words_reason([t.text for t in unknown])
         if misses:
             miss = max(misses, key=lambda x: x.weight)

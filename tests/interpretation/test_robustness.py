@@ -151,3 +151,16 @@ def test_cli_batch_file_missing_or_undecodable(tmp_path, capsys) -> None:  # typ
     assert main(["--batch", str(batch)]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert len(lines) == 2 and '"ok": true' in lines[0] and '"ok": false' in lines[1]
+
+
+@pytest.mark.parametrize("command, reason", [
+    ("find bob in the kitchen", "I don't know who or what 'bob' is."),   # an object? a person?
+    ("look for mary jane", "I don't know who or what 'mary jane' is."),  # the whole name
+    ("bring me the unicorn from the kitchen table", "I don't know the object 'unicorn'."),
+])
+def test_unknown_names_are_reported_whole_and_kinds_only_when_sure(command: str, reason: str) -> None:
+    from interpretation.interpreter import Interpreter
+    from world_model.arena import load_arena
+
+    result = Interpreter(load_arena("leipzig_2016")).interpret(command)
+    assert not result.ok and result.reason == reason
