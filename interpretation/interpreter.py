@@ -231,6 +231,11 @@ class Interpreter:
 
     def _diagnose(self, clause: Clause, context: dict[str, ContextValue],
                   best: Match | None, misses: list[Miss]) -> str:
+        if not any(t.tag == "unk" for t in clause.tokens):
+            # a "slip" corrected to a pronoun ("ham" -> "him") in a clause that does not fit was
+            # more likely a word the robot does not know (slips to "from", "to" rarely mislead)
+            clause = Clause(tuple(Token(t.text, t.text.lower(), "unk") if t.corrected and t.tag == "pron" else t
+                                  for t in clause.tokens))
         unknown = [t for t in clause.tokens if t.tag == "unk"]
         if unknown:
             # Would the clause fit if the unknown word were a noun? Then say what kind.

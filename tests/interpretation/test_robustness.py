@@ -157,6 +157,7 @@ def test_cli_batch_file_missing_or_undecodable(tmp_path, capsys) -> None:  # typ
     ("find bob in the kitchen", "I don't know who or what 'bob' is."),   # an object? a person?
     ("look for mary jane", "I don't know who or what 'mary jane' is."),  # the whole name
     ("bring me the unicorn from the kitchen table", "I don't know the object 'unicorn'."),
+    ("find the ham in the kitchen", "I don't know who or what 'ham' is."),  # not "him" misheard
 ])
 def test_unknown_names_are_reported_whole_and_kinds_only_when_sure(command: str, reason: str) -> None:
     from interpretation.interpreter import Interpreter
