@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .paraphrase import paraphrase
+from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
@@ -210,6 +210,8 @@ class Interpreter:
     def _no_verb_reason(self, clause: Clause) -> str:
         for t in clause.tokens:
             if t.tag == "noun":
+                if t.word in UNNAMED_PEOPLE:  # "a person": no name to quote
+                    return f"I understood '{UNNAMED_PEOPLE[t.word]}' but not what to do with them."
                 kind = next((k for k in NOUN_TYPES if k in t.types), "thing")
                 return (f"I understood the {kind} '{display(t.word)}' but not what to do "
                         "with it.")

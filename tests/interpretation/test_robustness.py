@@ -82,6 +82,7 @@ def test_multi_word_keywords(interpreter: Interpreter) -> None:
     ("go to the garage", "I don't know the place 'garage'"),
     ("find a person in the garage and answer a question", "I don't know the room 'garage'"),
     ("the coke", "I understood the object 'coke' but not what to do with it"),
+    ("a person in the kitchen", "I understood 'a person' but not what to do with them"),
     ("find emma", "not where to look for emma"),
     ("bring it to me", "I don't know what 'it' stands for"),
     ("x" * 10_000, "too long"),
