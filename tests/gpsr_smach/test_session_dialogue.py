@@ -128,6 +128,23 @@ operator:
     assert not any("Is that right?" in s for s in robot.said)
 
 
+def test_low_confidence_is_confirmed_even_in_batch_runs(leipzig, interpreter, requests):
+    """A task list from the trained-parser fallback is marked low_confidence: confirmed always."""
+    import dataclasses
+
+    class Unsure:
+        def interpret(self, text):  # type: ignore[no-untyped-def]
+            result = interpreter.interpret(text)
+            return dataclasses.replace(result, low_confidence=True) if result.ok else result
+
+    robot, runner, report = run(leipzig, Unsure(), requests, """
+operator:
+  commands: [go to the kitchen]
+""", config=SessionConfig(confirm=False, listen_timeout=1.0))
+    assert any("Is that right?" in s for s in robot.said)
+    assert runner.ran == ["go to the kitchen"]
+
+
 def test_that_is_all_ends_the_session(leipzig, interpreter, requests):
     robot, runner, report = run(leipzig, interpreter, requests, """
 operator:
