@@ -213,6 +213,10 @@ class Concurrence(Container):
         return threads
 
     def _run_child(self, label: str, state: State, view: Remapper) -> None:
+        if self._transition_cbs:
+            # as upstream: the transition callbacks run as each child starts and as it ends
+            with self._cond:
+                self.call_transition_cbs()
         try:
             outcome = state.execute(view)
             registered = state.get_registered_outcomes()

@@ -161,7 +161,7 @@ def test_concurrence_structure_queries() -> None:
     assert set(cc.get_children()) == {"A", "B"}
 
 
-def test_transition_cb_fires_per_finished_child_and_termination_once() -> None:
+def test_transition_cb_fires_as_each_child_starts_and_ends_and_termination_once() -> None:
     events: list[Any] = []
     cc = concurrence({"A": Returns(), "B": Returns()})
     cc.register_start_cb(lambda ud, initial: events.append(("start", sorted(initial))))
@@ -169,7 +169,8 @@ def test_transition_cb_fires_per_finished_child_and_termination_once() -> None:
     cc.register_termination_cb(lambda ud, terminal, outcome: events.append(("end", outcome)))
     cc.execute()
     assert events[0] == ("start", ["A", "B"]) and events[-1] == ("end", "aborted")
-    assert sorted(e[1] for e in events[1:-1]) == [0, 1]
+    transitions = [e[1] for e in events[1:-1]]  # active children each time (as upstream SMACH)
+    assert len(transitions) == 4 and transitions[-1] == 0 and max(transitions) <= 2
 
 
 def test_concurrence_deepcopies_and_runs() -> None:

@@ -279,9 +279,11 @@ def check_execution(kind: str, container: Any, ev: list[tuple[Any, ...]], run: R
         ran = sorted(e[1] for e in body if e[0] == "run")
         if ran != sorted(container.get_children()):
             run.violations.append(f"{where}: children ran {ran}")
+        # the transition callbacks run as each child starts and as it ends (as upstream), so
+        # twice per child, the active children never more than all, and none at the last
         remaining = [len(e[1]) for e in body if e[0] == "trans"]
         n = len(container.get_children())
-        if remaining != list(range(n - 1, -1, -1)):
+        if len(remaining) != 2 * n or remaining[-1] != 0 or max(remaining, default=0) > n:
             run.violations.append(f"{where}: active counts at transitions {remaining}")
 
 
