@@ -319,3 +319,37 @@ def test_detections_are_where_the_robots_map_puts_them(arena):
                        for x, y in truths), (d, ox, oy)
     finally:
         sim.close()
+
+
+def test_skill_failure_reasons(arena):
+    """The reason codes of the failures the executor's recovery acts on, one per skill."""
+    sim = Simulation(arena, profile="ideal", seed=3)
+    try:
+        sim.stage(Staging(), faults={"door_opens_at": {"entrance": 100}})
+        door = run(sim, "wait_for_door", timeout=5)
+        assert (door.success, door.reason) == (False, "TIMEOUT"), door.message
+        sim.stage(Staging(robot="waiting_pose"))
+        guide = run(sim, "guide_person", person="anna", place="kitchen")  # anna is not beside the robot
+        assert (guide.success, guide.reason) == (False, "NOT_FOUND"), guide.message
+        far = run(sim, "release", location="kitchen_table")
+        assert (far.success, far.reason) == (False, "NOT_HOLDING"), far.message
+        sim.stage(Staging(robot="waiting_pose", objects={"coke": "kitchen_table"}))
+        reach = run(sim, "grasp", object_name="coke")  # from the waiting pose, metres away
+        assert (reach.success, reach.reason) == (False, "OUT_OF_REACH"), reach.message
+    finally:
+        sim.close()
+
+
+def test_speech_fault_garbles_or_loses_what_is_said(arena):
+    sim = Simulation(arena, profile="ideal", seed=3)
+    try:
+        sim.stage(Staging(robot="waiting_pose"), faults={"rates": {"speech_recognition": 0.0}})
+        reasons = set()
+        for _ in range(4):
+            sim.someone_says("operator", "bring me the coke from the kitchen table")
+            heard = run(sim, "listen", timeout=5)
+            reasons.add(heard.reason)
+            assert heard.reason == "NO_SPEECH" or heard.data["text"] != "bring me the coke from the kitchen table"
+        assert reasons <= {"OK", "NO_SPEECH"} and reasons
+    finally:
+        sim.close()
