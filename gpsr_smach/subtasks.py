@@ -430,7 +430,12 @@ def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.Sta
 
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
     ready = SayState(env.ctx, "I am ready for your question.", on_record=run.note, label="SAY_READY")
-    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN")
+    # like the thesis's grammar-bound recogniser, the robot takes a question it knows: other
+    # words were misheard, and it asks again
+    again = AskAgain(env.ctx, "Please ask your question again.")
+    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN",
+                         understood=lambda text: answer_question(env.arena, text) is not None, retry_hook=again)
+    again.owner = listen
     reply = SayState(env.ctx, lambda: plan.answer, on_record=run.note, label="ANSWER")
     with sm:
         smach.StateMachine.add("SAY_READY", ready, transitions=finish_transitions(ready, "LISTEN", "failed"))
