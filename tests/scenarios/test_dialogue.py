@@ -73,14 +73,16 @@ class DialogueClient(ExecutorClient):
 
 
 def in_order(said: list[str], phrases: list[str]) -> str | None:
-    """The first phrase not found after the previous one (None when all are, in order)."""
-    i = 0
+    """The first phrase not found after the previous one (None when all are, in order); one
+    sentence may hold several phrases, and a phrase said once counts once."""
+    i, at = 0, 0  # sentence, and where in it the next phrase may start
     for phrase in phrases:
-        while i < len(said) and phrase.lower() not in said[i].lower():
-            i += 1
+        want = phrase.lower()
+        while i < len(said) and said[i].lower().find(want, at) < 0:
+            i, at = i + 1, 0
         if i == len(said):
             return phrase
-        i += 1  # the next phrase is looked for in a later sentence
+        at = said[i].lower().find(want, at) + len(want)  # a repeated phrase needs another place
     return None
 
 
