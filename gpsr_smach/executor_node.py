@@ -437,7 +437,7 @@ def main(args: list[str] | None = None) -> int:
         return 1
     executor = MultiThreadedExecutor(num_threads=8)
     executor.add_node(node)
-    spinner = threading.Thread(target=_spin, args=(executor, stop), daemon=True)
+    spinner = threading.Thread(target=spin, args=(executor, stop), daemon=True)
     spinner.start()
     node.start_session()
     exit_after = bool(node.params["exit_after_session"]) and node.session is not None
@@ -465,7 +465,7 @@ def main(args: list[str] | None = None) -> int:
     return 0
 
 
-def _spin(executor: MultiThreadedExecutor, stopping: threading.Event | None = None) -> None:
+def spin(executor: MultiThreadedExecutor, stopping: threading.Event | None = None) -> None:
     """Spin until shutdown. rclpy's spin ends with the first exception a callback raises, or
     an InvalidHandle when an entity is destroyed while the wait set is built; a node whose
     spin thread ended hears nothing more and answers nothing, so spin on after logging it.

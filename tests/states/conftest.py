@@ -19,6 +19,7 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse  # noqa: E40
 from rclpy.callback_groups import ReentrantCallbackGroup  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 
+from gpsr_smach.executor_node import spin  # noqa: E402
 from states.skill_context import SKILLS, SkillConfig, SkillContext, SkillLimits, skill_server_name  # noqa: E402
 from world_model.arena import load_arena  # noqa: E402
 from world_model.world import WorldModel  # noqa: E402
@@ -121,7 +122,8 @@ def rig() -> Iterator[Rig]:
     config = SkillConfig(attempts=4, limits=SkillLimits(sim_timeout=5.0, wall_timeout=5.0,
                                                         server_wait=2.0, cancel_wait=1.0))
     ctx = SkillContext(client_node, world, config)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
+    # the executor node's own loop: a test that destroys a client while it spins must not end it
+    spinner = threading.Thread(target=spin, args=(executor,), daemon=True)
     spinner.start()
     assert not ctx.wait_for_servers(10.0)
     try:
