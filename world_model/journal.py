@@ -135,6 +135,8 @@ class Journal:
                 elif after is not None:
                     self._db.execute("INSERT OR REPLACE INTO items (name, data, event_id) VALUES (?, ?, ?)",
                                      (event.item, after, event_id))
+                elif not robot_only and event.item != ROBOT_ITEM:  # the item was forgotten
+                    self._db.execute("DELETE FROM items WHERE name = ?", (event.item,))
                 self._db.execute("COMMIT")
             except BaseException:
                 self._db.execute("ROLLBACK")
@@ -198,6 +200,10 @@ class Journal:
         snap = self.state() if snapshot_id is None else self.snapshot(snapshot_id)
         if snap is None:
             return False
+        if snapshot_id is None:
+            # the journal holds the items that changed: the others are what the model has now
+            snap = WorldSnapshot({**model.snapshot().items, **snap.items}, snap.robot, snap.time, snap.seq,
+                                 snap.last_perception)
         model.restore(snap)
         return True
 

@@ -197,6 +197,12 @@ class WorldModel:
         self._emit(kind, item.name, before, item, time)
         return item
 
+    def _drop(self, kind: str, name: str, time: float | None) -> None:
+        """Forget an item altogether (one the state gone back to does not have)."""
+        before = self._items.pop(name, None)
+        if before is not None:
+            self._emit(kind, name, before, None, time)
+
     def _set_robot(self, kind: str, state: RobotState, time: float | None) -> RobotState:
         before = self._robot
         if before == state:
@@ -565,6 +571,8 @@ class WorldModel:
                 item = fresh._items.get(name)
                 if item is not None:
                     self._set(FORGOTTEN, item, time)
+                else:  # learnt, not a prior (an unidentified person seen): gone
+                    self._drop(FORGOTTEN, name, time)
             self._set_robot(FORGOTTEN, RobotState(pose=self._robot.pose, room=self._robot.room,
                                                   time=self._robot.time), time)
             self._last_perception = None
@@ -576,9 +584,12 @@ class WorldModel:
             return WorldSnapshot(dict(self._items), self._robot, self._now, self._seq, self._last_perception)
 
     def restore(self, snapshot: WorldSnapshot) -> None:
-        """Replace all beliefs by a snapshot's; emits a "restored" event for each changed item."""
+        """Replace all beliefs by a snapshot's; emits a "restored" event for each changed item
+        (with no ``after`` for an item the snapshot does not have)."""
         with self._lock:
             self._now = max(self._now, snapshot.time)
+            for name in sorted(set(self._items) - set(snapshot.items)):
+                self._drop(RESTORED, name, snapshot.time)
             for item in snapshot.items.values():
                 self._set(RESTORED, item, snapshot.time)
             self._set_robot(RESTORED, snapshot.robot, snapshot.time)

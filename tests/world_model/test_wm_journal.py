@@ -152,3 +152,16 @@ def test_killed_writer_loses_nothing_acknowledged(tmp_path: Path, leipzig: Arena
         if item.provenance.time == i:
             assert item.zone == place
     journal.close()
+
+
+def test_a_forgotten_item_leaves_the_journal(tmp_path: Path, leipzig: Arena):
+    path = tmp_path / "beliefs.db"
+    world = WorldModel(leipzig)
+    with Journal(path, leipzig.name) as journal:
+        journal.attach(world)
+        world.person_seen("person 7", None, 3.0, room="kitchen")
+        world.forget(4.0)
+    resumed = WorldModel(leipzig)
+    with Journal(path, leipzig.name) as journal:
+        journal.resume(resumed)
+    assert resumed.item("person_7") is None

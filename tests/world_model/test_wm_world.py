@@ -272,3 +272,17 @@ def test_item_codec_round_trip(world: WorldModel):
     world.not_found_at("soup", "desk", 2.0)
     item = world.item("soup")
     assert item_from_dict(item_to_dict(item)) == item
+
+
+def test_forget_and_restore_drop_what_the_target_state_lacks(world: WorldModel, events):
+    from world_model.queries import how_many_people
+
+    snap = world.snapshot()
+    world.person_seen("person 7", None, 3.0, room="kitchen")  # an unidentified person, tracked
+    assert how_many_people(world, "kitchen").count == 1
+    world.restore(snap)
+    assert world.item("person_7") is None and how_many_people(world, "kitchen").count == 0
+    assert events[-1].item == "person_7" and events[-1].after is None
+    world.person_seen("person 8", None, 4.0, room="kitchen")
+    world.forget(5.0)
+    assert world.item("person_8") is None and how_many_people(world, "kitchen").count == 0
