@@ -522,7 +522,8 @@ def main(argv: list[str] | None = None) -> int:
         executor = children.start("executor", [
             _bin("executor"), "--ros-args", "-p", f"arena:={arena_arg}", "-p", "use_sim_time:=true",
             "-p", f"profile:={args.profile}", "-p", f"seed:={args.seed}", "-p", f"trace:={trace}",
-            "-p", "mode:=session", "-p", "confirm:=true", "-p", "max_silences:=4", "-p", "listen_timeout:=8.0",
+            "-p", "mode:=session", "-p", "confirm:=true", "-p", "wait_for_door:=true", "-p", "max_silences:=4",
+            "-p", "listen_timeout:=8.0",
             "-p", f"session_summary:={summary_file}", "-p", "exit_after_session:=true"], logs / "executor.log")
         ended = "done"
         for i, step in enumerate(steps):

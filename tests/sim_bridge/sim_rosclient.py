@@ -109,11 +109,25 @@ class SimClient:
         req = Stage.Request()
         for k, v in fields.items():
             setattr(req, k, v)
-        res = self._wait(self.stage_cli.call_async(req), 20.0)
+        res = self._call_again(self.stage_cli, req)
         return res.success, res.message
 
+    def _call_again(self, client: Any, request: Any, tries: int = 3, each: float = 8.0) -> Any:
+        """A service call, sent again when no answer comes: just after discovery, Fast DDS can
+        drop the server's response before it has matched this client's reader. For calls
+        that may be repeated (staging resets the world)."""
+        for attempt in range(1, tries + 1):
+            future = client.call_async(request)
+            try:
+                return self._wait(future, each)
+            except TimeoutError:
+                client.remove_pending_request(future)
+                if attempt == tries:
+                    raise
+        raise AssertionError("unreachable")
+
     def truth(self) -> Any:
-        return self._wait(self.truth_cli.call_async(GetGroundTruth.Request()), 10.0)
+        return self._call_again(self.truth_cli, GetGroundTruth.Request())
 
     def entity(self, name: str) -> Any:
         for e in self.truth().entities:
