@@ -254,12 +254,12 @@ class IntrospectionServer:
 
     def publish_structure(self, path: str) -> None:
         pub = self._structure_pub
-        if pub is not None and path in self._containers:
+        if pub is not None:
             pub.publish(self.structure_message(path))
 
     def publish_status(self, path: str, info: str = "") -> None:
         pub = self._status_pub
-        if pub is not None and path in self._containers:
+        if pub is not None:
             pub.publish(self.status_message(path, info))
 
     def publish_all(self) -> None:

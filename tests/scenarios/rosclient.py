@@ -18,6 +18,7 @@ from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
 from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
 from states.action_client import GoalSafeActionClient
+from tests.ros_calls import call_again
 
 
 @dataclass
@@ -108,28 +109,14 @@ class ExecutorClient:
             return run
         return self.result(handle, run, timeout)
 
-    def _call_again(self, client: Any, request: Any, timeout: float, tries: int = 3) -> Any:
-        """A service call, sent again when no answer comes: just after discovery, Fast DDS can
-        drop the server's response before it has matched this client's reader. For calls
-        that may be repeated (reading the truth; staging resets the world)."""
-        for attempt in range(1, tries + 1):
-            future = client.call_async(request)
-            try:
-                return self._wait(future, timeout / tries)
-            except TimeoutError:
-                client.remove_pending_request(future)
-                if attempt == tries:
-                    raise
-        raise AssertionError("unreachable")
-
     def ground_truth(self, timeout: float = 15.0) -> Any:
-        return self._call_again(self.truth, GetGroundTruth.Request(), timeout)
+        return call_again(self.truth, GetGroundTruth.Request(), self._wait, timeout / 3)
 
     def stage(self, timeout: float = 30.0, **fields: Any) -> Any:
         req = Stage.Request()
         for k, v in fields.items():
             setattr(req, k, v)
-        return self._call_again(self.stage_srv, req, timeout)
+        return call_again(self.stage_srv, req, self._wait, timeout / 3)
 
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=2.0)

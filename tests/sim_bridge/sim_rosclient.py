@@ -21,6 +21,7 @@ from std_msgs.msg import String
 from gpsr_interfaces.srv import GetGroundTruth, Stage
 from sim_bridge.skills.servers import ACTION_TYPES, fill
 from states.action_client import GoalSafeActionClient
+from tests.ros_calls import call_again
 
 
 class SimulatorProcess:
@@ -109,25 +110,11 @@ class SimClient:
         req = Stage.Request()
         for k, v in fields.items():
             setattr(req, k, v)
-        res = self._call_again(self.stage_cli, req)
+        res = call_again(self.stage_cli, req, self._wait, 8.0)
         return res.success, res.message
 
-    def _call_again(self, client: Any, request: Any, tries: int = 3, each: float = 8.0) -> Any:
-        """A service call, sent again when no answer comes: just after discovery, Fast DDS can
-        drop the server's response before it has matched this client's reader. For calls
-        that may be repeated (staging resets the world)."""
-        for attempt in range(1, tries + 1):
-            future = client.call_async(request)
-            try:
-                return self._wait(future, each)
-            except TimeoutError:
-                client.remove_pending_request(future)
-                if attempt == tries:
-                    raise
-        raise AssertionError("unreachable")
-
     def truth(self) -> Any:
-        return self._call_again(self.truth_cli, GetGroundTruth.Request())
+        return call_again(self.truth_cli, GetGroundTruth.Request(), self._wait, 8.0)
 
     def entity(self, name: str) -> Any:
         for e in self.truth().entities:
