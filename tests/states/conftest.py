@@ -50,11 +50,16 @@ def fail_softly(reason: str = "NOT_FOUND") -> Behaviour:
     return run
 
 
+#: Set when a rig is torn down: work still going (a killed server's goal) stops, so its node
+#: can be destroyed at once and is not still serving skills when the next test starts.
+STOP_WORK = threading.Event()
+
+
 def slow(seconds: float, then: Behaviour | None = None) -> Behaviour:
     """Work for `seconds` wall time, honouring cancel."""
     def run(handle: Any, action: Any) -> Any:
         end = time.monotonic() + seconds
-        while time.monotonic() < end:
+        while time.monotonic() < end and not STOP_WORK.is_set():
             if handle.is_cancel_requested:
                 handle.canceled()
                 return action.Result(success=False, reason="CANCELLED", message="cancelled")
@@ -123,12 +128,14 @@ def rig() -> Iterator[Rig]:
                                                         server_wait=2.0, cancel_wait=1.0))
     ctx = SkillContext(client_node, world, config)
     # the executor node's own loop: a test that destroys a client while it spins must not end it
+    STOP_WORK.clear()
     spinner = threading.Thread(target=spin, args=(executor,), daemon=True)
     spinner.start()
-    assert not ctx.wait_for_servers(10.0)
-    try:
+    try:  # a failed wait still tears everything down (a leaked rig would serve the next test)
+        assert not ctx.wait_for_servers(10.0)
         yield Rig(ctx, fake, world)
     finally:
+        STOP_WORK.set()
         executor.shutdown(timeout_sec=2.0)
         spinner.join(timeout=5.0)  # nothing is destroyed while it still spins
         ctx.destroy()
