@@ -37,6 +37,7 @@ from rich.rule import Rule
 from rich.table import Table
 from rich.text import Text
 
+from gpsr_smach.ros_env import use_local_ros_env
 from gpsr_smach.session import READY
 
 DEMO_SESSION = Path(__file__).with_name("data") / "demo_session.yaml"
@@ -486,7 +487,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     console = Console(highlight=False)
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    use_local_ros_env()
     if "ROS_DOMAIN_ID" not in os.environ:
         console.print("demo: set ROS_DOMAIN_ID (scripts/demo claims one)", style="red")
         return 2

@@ -1,8 +1,13 @@
 # Sourced by the project's scripts: a ROS 2 environment that stays on this
-# machine. DDS discovery on loopback only (users on a robot network override
-# ROS_AUTOMATIC_DISCOVERY_RANGE themselves), and a ROS domain of our own so
-# that parallel runs do not see each other.
+# machine (the same defaults as gpsr_smach/ros_env.py). DDS discovery on
+# loopback only, DDS sockets bound to loopback only (the Fast DDS profile
+# gpsr_smach/data/fastdds_loopback.xml), and a ROS domain of our own so that
+# parallel runs do not see each other. A variable set beforehand wins: on a
+# robot network set ROS_AUTOMATIC_DISCOVERY_RANGE and
+# FASTRTPS_DEFAULT_PROFILES_FILE (empty: Fast DDS's defaults) yourself.
+_gpsr_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
+export FASTRTPS_DEFAULT_PROFILES_FILE="${FASTRTPS_DEFAULT_PROFILES_FILE-$_gpsr_root/gpsr_smach/data/fastdds_loopback.xml}"
 export MESA_SHADER_CACHE_DISABLE=true
 
 # Claim a free ROS domain id (10..100) with a lock file held until the script exits.

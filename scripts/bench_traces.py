@@ -36,7 +36,9 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from gpsr_smach.ros_env import use_local_ros_env  # noqa: E402
+
+use_local_ros_env()
 
 COMMAND = "take the coke from the kitchen table and deliver it to anna in the kitchen"
 SCENARIO = ROOT / "tests" / "scenarios" / "exec_cancel.yaml"  # robot at the waiting pose

@@ -6,6 +6,7 @@ test can ever send DDS traffic beyond this machine.
 
 import os
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from gpsr_smach.ros_env import use_local_ros_env
+
+use_local_ros_env()
 os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
-os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")

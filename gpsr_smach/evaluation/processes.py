@@ -15,6 +15,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..ros_env import local_ros_env
+
 
 def console_script(name: str) -> str:
     """The console script next to this Python (the venv's), else on PATH."""
@@ -29,10 +31,7 @@ def console_script(name: str) -> str:
 
 def ros_env(domain_id: int) -> dict[str, str]:
     """The environment of a node in this domain, discovery on this machine only."""
-    env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(domain_id)
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    env.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
+    env = local_ros_env(domain_id=domain_id)
     env.setdefault("PYTHONUNBUFFERED", "1")
     return env
 

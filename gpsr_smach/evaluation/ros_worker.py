@@ -16,13 +16,13 @@ from __future__ import annotations
 
 import enum
 import json
-import os
 import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..ros_env import use_local_ros_env
 from .config import EvaluationConfig
 from .domains import DomainLease, claim_domain, preferred_domain
 from .jobs import CommandJob
@@ -30,7 +30,7 @@ from .processes import NodeProcess, console_script
 from .records import CommandRecord, broken_record, parse_summary_json, record_from_summary
 from .staging import StagingRequest, crowding_objects, staging_for
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+use_local_ros_env()  # before rclpy is imported and initialised
 
 import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402

@@ -90,23 +90,26 @@ def _join(prefix: str, name: str) -> str:
 
 @dataclass
 class _ContainerReporter:
-    """Callbacks registered on one container; inert once ``server`` is None."""
+    """Callbacks registered on one container; inert once ``server`` is None (set under the
+    server's lock by :meth:`IntrospectionServer.detach`, so nothing is published after it)."""
 
     path: str
     server: IntrospectionServer | None
 
     def on_start(self, ud: Any, initial_states: Any, *args: Any) -> None:
-        if self.server is not None:
-            self.server.publish_structure(self.path)
-            self.server.publish_status(self.path, "started")
+        server = self.server
+        if server is not None:
+            server._report(self, "started", structure=True)
 
     def on_transition(self, ud: Any, active_states: Any, *args: Any) -> None:
-        if self.server is not None:
-            self.server.publish_status(self.path, f"transition to {list(active_states)}")
+        server = self.server
+        if server is not None:
+            server._report(self, f"transition to {list(active_states)}")
 
     def on_termination(self, ud: Any, terminal_states: Any, outcome: Any, *args: Any) -> None:
-        if self.server is not None:
-            self.server.publish_status(self.path, f"terminated with '{outcome}'")
+        server = self.server
+        if server is not None:
+            server._report(self, f"terminated with '{outcome}'")
 
 
 class IntrospectionServer:
@@ -139,7 +142,9 @@ class IntrospectionServer:
         self._prefix = prefix
         self._period_s = period_s
         self._reporters: list[_ContainerReporter] = []
-        self._lock = threading.Lock()
+        # Held while publishing and while detaching: once detach() returns, nothing of the
+        # detached plan is published any more (its callbacks may still run in its threads).
+        self._lock = threading.RLock()
         self._started = False
         depth = max(depth, 2 * len(self._containers))
         # Structure is latched, as smach_ros's viewers expect to get it on joining.
@@ -198,13 +203,14 @@ class IntrospectionServer:
         self.publish_all()
 
     def detach(self) -> None:
-        """Stop serving the machine attached (the ROS entities stay)."""
+        """Stop serving the machine attached (the ROS entities stay); when it returns, nothing
+        more of that machine is published."""
         with self._lock:
             reporters, self._reporters = self._reporters, []
             self._containers = {}
             self._machine = None
-        for reporter in reporters:
-            reporter.server = None
+            for reporter in reporters:
+                reporter.server = None
 
     def stop(self) -> None:
         """Stop publishing and destroy what :meth:`start` created."""
@@ -213,13 +219,15 @@ class IntrospectionServer:
                 return
             self._started = False
         self.detach()
-        for entity, destroy in ((self._timer, self._node.destroy_timer),
-                                (self._service, self._node.destroy_service),
-                                (self._structure_pub, self._node.destroy_publisher),
-                                (self._status_pub, self._node.destroy_publisher)):
+        with self._lock:  # no publish is under way once the publishers are taken away
+            entities = ((self._timer, self._node.destroy_timer),
+                        (self._service, self._node.destroy_service),
+                        (self._structure_pub, self._node.destroy_publisher),
+                        (self._status_pub, self._node.destroy_publisher))
+            self._timer = self._service = self._structure_pub = self._status_pub = None
+        for entity, destroy in entities:
             if entity is not None:
                 destroy(entity)
-        self._timer = self._service = self._structure_pub = self._status_pub = None
 
     # -- messages -------------------------------------------------------------------
     def _container(self, path: str) -> Any:
@@ -253,25 +261,39 @@ class IntrospectionServer:
         return msg
 
     def publish_structure(self, path: str) -> None:
-        pub = self._structure_pub
-        if pub is not None:
-            pub.publish(self.structure_message(path))
+        with self._lock:
+            pub = self._structure_pub
+            if pub is not None:
+                pub.publish(self.structure_message(path))
 
     def publish_status(self, path: str, info: str = "") -> None:
-        pub = self._status_pub
-        if pub is not None:
-            pub.publish(self.status_message(path, info))
+        with self._lock:
+            pub = self._status_pub
+            if pub is not None:
+                pub.publish(self.status_message(path, info))
 
     def publish_all(self) -> None:
         """Structure and status of every container (the periodic update)."""
-        for path in list(self._containers):
-            try:
-                self.publish_structure(path)
-                self.publish_status(path, "periodic")
-            except KeyError:  # the plan was detached meanwhile
+        with self._lock:
+            for path in list(self._containers):
+                try:
+                    self.publish_structure(path)
+                    self.publish_status(path, "periodic")
+                except Exception as ex:  # noqa: BLE001 - a publish during shutdown must not kill the timer
+                    smach.logwarn(f"Introspection publish for '{path}' failed: {ex!r}")
+
+    def _report(self, reporter: _ContainerReporter, info: str, structure: bool = False) -> None:
+        """A container callback's message, unless its plan was detached meanwhile. A failed
+        publish is logged: it must not end the plan whose callback it runs in."""
+        with self._lock:
+            if reporter.server is not self:
                 return
-            except Exception as ex:  # noqa: BLE001 - a publish during shutdown must not kill the timer
-                smach.logwarn(f"Introspection publish for '{path}' failed: {ex!r}")
+            try:
+                if structure:
+                    self.publish_structure(reporter.path)
+                self.publish_status(reporter.path, info)
+            except Exception as ex:  # noqa: BLE001
+                smach.logwarn(f"Introspection publish for '{reporter.path}' failed: {ex!r}")
 
     # -- service ------------------------------------------------------------------------
     def _set_initial_state(self, request: Any, response: Any) -> Any:

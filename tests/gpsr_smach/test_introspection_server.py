@@ -185,6 +185,14 @@ def test_server_publishes_structure_and_status_and_sets_initial_state(ros: Any) 
         server.stop()
 
 
+def marker_machine() -> smach.StateMachine:
+    """A plan told apart from :func:`machine` by its one child's name."""
+    root = smach.StateMachine(outcomes=["next"])
+    with root:
+        smach.StateMachine.add("MARKER", Step())
+    return root
+
+
 def test_one_server_serves_plan_after_plan_and_keeps_its_entities(ros: Any) -> None:
     """The executor's way: one server for the node's life, each plan attached in turn; the
     publishers stay (destroying entities while the node spins is what rclpy cannot take)."""
@@ -192,15 +200,22 @@ def test_one_server_serves_plan_after_plan_and_keeps_its_entities(ros: Any) -> N
     server = IntrospectionServer(server_node, root_path="PLAN", prefix=PREFIX, period_s=0.1)
     heard = Listener()
 
-    def keep(msg: Any) -> None:
-        with heard.lock:
-            heard.structures.append(msg)
-    client_node.create_subscription(SmachContainerStructure, f"{PREFIX}/smach/container_structure", keep,
-                                    QoSProfile(depth=50, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    def keep(store: list[Any]) -> Callable[[Any], None]:
+        def cb(msg: Any) -> None:
+            with heard.lock:
+                store.append(msg)
+        return cb
+    client_node.create_subscription(SmachContainerStructure, f"{PREFIX}/smach/container_structure",
+                                    keep(heard.structures),
+                                    QoSProfile(depth=500, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    client_node.create_subscription(SmachContainerStatus, f"{PREFIX}/smach/container_status",
+                                    keep(heard.statuses), QoSProfile(depth=500))
     server.start()
     try:
         assert server.paths == []
         publishers = list(server_node.publishers)
+        # the subscriber hears the server before the plans run (status is not latched)
+        assert heard.wait_for(lambda: server_node.count_subscribers(f"{PREFIX}/smach/container_status") > 0)
         for _ in range(2):
             root, gate = machine()
             server.attach(root)
@@ -210,13 +225,17 @@ def test_one_server_serves_plan_after_plan_and_keeps_its_entities(ros: Any) -> N
             server.detach()
             assert server.paths == []
         assert list(server_node.publishers) == publishers  # nothing created or destroyed per plan
-        assert heard.wait_for(lambda: sum(m.path == "PLAN" for m in heard.structures) >= 2)
-        # once detached, the old plan's callbacks are inert and nothing more is published
-        root.execute()
+        # once detached, the old plan's callbacks are inert: running it again publishes nothing
+        assert root.execute() == "done"
+        # A marker plan, attached last: every message published before it has arrived once its
+        # own has (each topic delivers in order), so the counts below are final.
+        server.attach(marker_machine())
+        assert heard.wait_for(lambda: any(list(m.children) == ["MARKER"] for m in heard.structures))
+        assert heard.wait_for(lambda: any(m.path == "PLAN" and list(m.initial_states) == ["MARKER"]
+                                          for m in heard.statuses))
         with heard.lock:
-            count = len(heard.structures)
-        time.sleep(0.5)
-        with heard.lock:
-            assert len(heard.structures) == count
+            started = [m for m in heard.statuses if m.path == "PLAN" and m.info == "started"]
+            ended = [m for m in heard.statuses if m.path == "PLAN" and m.info.startswith("terminated")]
+        assert len(started) == 2 and len(ended) == 2, [m.info for m in heard.statuses]
     finally:
         server.stop()

@@ -14,14 +14,14 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from gpsr_smach.ros_env import local_ros_env
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def ros_env() -> dict[str, str]:
-    env = dict(os.environ)
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env = local_ros_env()
     env.setdefault("ROS_DOMAIN_ID", str(70 + os.getpid() % 10))
-    env.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
     env["PYTHONUNBUFFERED"] = "1"
     return env
 

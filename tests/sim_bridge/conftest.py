@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import os
 
-os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+from gpsr_smach.ros_env import use_local_ros_env
+
+use_local_ros_env()
 os.environ.setdefault("ROS_DOMAIN_ID", str(60 + os.getpid() % 10))
-os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
 
 import sys  # noqa: E402
 from collections.abc import Iterator  # noqa: E402

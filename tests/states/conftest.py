@@ -132,7 +132,7 @@ def rig() -> Iterator[Rig]:
     spinner = threading.Thread(target=spin, args=(executor,), daemon=True)
     spinner.start()
     try:  # a failed wait still tears everything down (a leaked rig would serve the next test)
-        assert not ctx.wait_for_servers(10.0)
+        assert not ctx.wait_for_servers(60.0)  # a bound: it returns once they are seen
         yield Rig(ctx, fake, world)
     finally:
         STOP_WORK.set()
