@@ -187,6 +187,14 @@ WRITER = textwrap.dedent("""
 """)
 
 
+def _holds_poses(path: Path, count: int) -> bool:
+    """Whether the (growing) file already holds ``count`` poses."""
+    try:
+        return len(read_trace(path).of_kind("pose")) >= count
+    except Exception:  # noqa: BLE001 - a file still being written may not read yet
+        return False
+
+
 def test_file_still_opens_after_the_writer_is_killed(tmp_path: Path) -> None:
     path = tmp_path / "killed.rrd"
     env = dict(os.environ, PYTHONPATH=str(ROOT))
@@ -194,7 +202,11 @@ def test_file_still_opens_after_the_writer_is_killed(tmp_path: Path) -> None:
                             text=True, env=env, cwd=str(tmp_path))
     try:
         assert proc.stdout is not None and proc.stdout.readline().strip() == "ready"
-        time.sleep(1.0)  # rerun's writer thread has written what was flushed
+        # rerun's writer thread writes what was flushed in its own time: kill the writer only
+        # once the file holds it (bounded)
+        deadline = time.monotonic() + 60.0
+        while time.monotonic() < deadline and not _holds_poses(path, 100):
+            time.sleep(0.05)
     finally:
         proc.send_signal(signal.SIGKILL)
         proc.wait(timeout=10)

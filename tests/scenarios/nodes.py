@@ -71,6 +71,16 @@ class Node:
             return 0
         return text.count('"name": "robot_pose"')
 
+    def wait_pose_belief(self, before: int, timeout: float = 60.0) -> bool:
+        """Wait (bounded) until the executor's belief of the robot's pose changed more often
+        than ``before`` times; whether it did."""
+        deadline = time.monotonic() + timeout
+        while self.pose_beliefs() <= before:
+            if time.monotonic() >= deadline or not self.alive():
+                return False
+            time.sleep(0.02)
+        return True
+
     def alive(self) -> bool:
         return self.proc.poll() is None
 

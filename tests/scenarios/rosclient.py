@@ -13,6 +13,7 @@ from typing import Any
 import rclpy
 from rclpy.executors import MultiThreadedExecutor
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
 from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
 from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
@@ -42,6 +43,7 @@ class ExecutorClient:
         self.action = GoalSafeActionClient(self.node, ExecuteCommand, "/gpsr/execute_command")
         self.truth = self.node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
         self.stage_srv = self.node.create_client(Stage, "/gpsr/sim/stage")
+        self.forget_srv = self.node.create_client(Trigger, "/gpsr/executor/forget")
         self.robot_speech: list[str] = []
         self.statuses: list[Any] = []
         self.node.create_subscription(String, "/gpsr/speech/robot", self._on_speech, 50)
@@ -117,6 +119,19 @@ class ExecutorClient:
         for k, v in fields.items():
             setattr(req, k, v)
         return call_again(self.stage_srv, req, self._wait, timeout / 3)
+
+    def forget(self, timeout: float = 30.0) -> Any:
+        """The executor drops what it learnt (back to the arena's priors): a world staged anew
+        is a new world to it, as to an executor just started."""
+        if not self.forget_srv.wait_for_service(timeout_sec=timeout):
+            raise TimeoutError(f"no /gpsr/executor/forget within {timeout} s")
+        return self._wait(self.forget_srv.call_async(Trigger.Request()), timeout)
+
+    def robot_pose(self) -> tuple[float, float, float]:
+        """Where the simulated robot truly is: x, y, yaw."""
+        truth = self.ground_truth()
+        body = next(e for e in truth.entities if e.name == "robot")
+        return float(body.x), float(body.y), float(body.yaw)
 
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=2.0)

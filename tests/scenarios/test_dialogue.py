@@ -39,6 +39,7 @@ HERE = Path(__file__).parent
 DIALOGUES = sorted(HERE.glob("dialogue_*.yaml"))
 SESSION_TOPIC = "/gpsr/executor/session"
 SESSION_WAIT = 300.0  # wall seconds a whole session may take
+SPEECH_WAIT_S = 30.0  # wall seconds the last speech messages may take to arrive (a bound)
 
 pytestmark = pytest.mark.timeout(900)
 
@@ -155,9 +156,24 @@ def run_session(client: DialogueClient, scenario: dict[str, Any], expect: dict[s
     return problems
 
 
+def speech_missing(client: DialogueClient, expect: dict[str, Any]) -> list[str]:
+    """The expected robot and operator phrases not (yet) heard in order."""
+    problems = []
+    for who, robot in (("robot_says", True), ("operator_says", False)):
+        if who in expect:
+            missing = in_order(client.said_by(robot), list(expect[who]))
+            if missing is not None:
+                problems.append(f"{who}: {missing!r} not said (in order {expect[who]})")
+    return problems
+
+
 def check_expectations(client: DialogueClient, expect: dict[str, Any]) -> list[str]:
     problems: list[str] = []
-    time.sleep(0.5)  # the last speech messages
+    # the last speech messages may still be on their way: wait (bounded) until what is
+    # expected was heard, then judge
+    deadline = time.monotonic() + SPEECH_WAIT_S
+    while speech_missing(client, expect) and time.monotonic() < deadline:
+        time.sleep(0.05)
     finished = [e for e in client.events if e.get("kind") == "finished"]
     if "ended_by" in expect and (not finished or finished[0].get("text") != expect["ended_by"]):
         problems.append(f"session ended by {finished[0].get('text') if finished else None!r}, "
@@ -181,11 +197,7 @@ def check_expectations(client: DialogueClient, expect: dict[str, Any]) -> list[s
     for kind, n in (expect.get("event_counts") or {}).items():
         if kinds.count(kind) != n:
             problems.append(f"{kinds.count(kind)} '{kind}' event(s), expected {n}")
-    for who, robot in (("robot_says", True), ("operator_says", False)):
-        if who in expect:
-            missing = in_order(client.said_by(robot), list(expect[who]))
-            if missing is not None:
-                problems.append(f"{who}: {missing!r} not said (in order {expect[who]})")
+    problems += speech_missing(client, expect)
     if "check_confirmed" in expect:
         got = [e["data"].get("confirmed") for e in client.events if e.get("kind") == "check"]
         if got != list(expect["check_confirmed"]):

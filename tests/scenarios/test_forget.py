@@ -4,7 +4,6 @@ command's beliefs. Without it the robot still believes it holds the coke it took
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -18,20 +17,16 @@ from .rosclient import ExecutorClient  # noqa: E402
 HERE = Path(__file__).parent
 pytestmark = pytest.mark.timeout(300)
 TAKE = "take the coke from the kitchen table"
-POSE_SETTLE_S = 0.5
 
 
 def test_forget_after_staging() -> None:
-    from std_srvs.srv import Trigger
-
     sim = {"scenario": str(HERE / "sim_fetch_coke.yaml"), "use_sim_time": False}
     exe = {"use_sim_time": True, "introspection": False}
     with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.executor_node", exe)) as nodes:
         client = ExecutorClient("forget_client")
         try:
-            forget = client.node.create_client(Trigger, "/gpsr/executor/forget")
-            assert client.wait_ready(60.0) and forget.wait_for_service(timeout_sec=30.0), \
-                nodes[1].output()[-3000:]
+            assert client.wait_ready(60.0), nodes[1].output()[-3000:]
+            assert nodes[1].wait_pose_belief(0), "the executor never heard the robot's pose"
             first = client.execute(TAKE, timeout=120.0)
             assert first.summary["outcome"] == "succeeded", first.summary
             assert client.ground_truth().robot_holding == "coke"
@@ -41,11 +36,12 @@ def test_forget_after_staging() -> None:
             stale = client.execute(TAKE, timeout=120.0)
             assert stale.summary["outcome"] == "failed", stale.summary  # believes it holds the coke
 
+            beliefs = nodes[1].pose_beliefs()
             assert client.stage(**restage).success
-            # the staging moved the robot: let the executor hear a few poses (20 Hz), or
-            # "already there" skips the drive from a pose it no longer has
-            time.sleep(POSE_SETTLE_S)
-            reply = client._wait(forget.call_async(Trigger.Request()), 10.0)
+            # the staging moved the robot: the executor must hear it, or "already there"
+            # skips the drive from a pose it no longer has
+            assert nodes[1].wait_pose_belief(beliefs)
+            reply = client.forget()
             assert reply.success, reply.message
             again = client.execute(TAKE, timeout=120.0)
             assert again.summary["outcome"] == "succeeded", again.summary

@@ -4,6 +4,7 @@ The skill servers here are a small fake process of our own (SIGKILLed mid-goal).
 
 from __future__ import annotations
 
+import select
 import subprocess
 import sys
 import textwrap
@@ -28,6 +29,7 @@ FAKE_SERVERS = textwrap.dedent("""
     def make(action, hang):
         def execute(handle):
             if hang:
+                print("goal", flush=True)  # the test kills the process once it reads this
                 while True:           # drives forever: the process is killed meanwhile
                     time.sleep(0.05)
             handle.succeed()
@@ -47,6 +49,13 @@ FAKE_SERVERS = textwrap.dedent("""
 """)
 
 
+def next_line(proc: subprocess.Popen[str], timeout: float) -> str:
+    """The process's next stdout line, waiting at most ``timeout`` wall seconds ("" if none)."""
+    assert proc.stdout is not None
+    ready, _, _ = select.select([proc.stdout], [], [], timeout)
+    return proc.stdout.readline().strip() if ready else ""
+
+
 def test_server_killed_mid_goal() -> None:
     fake = subprocess.Popen([sys.executable, "-c", FAKE_SERVERS], cwd=ROOT, env=ros_env(),
                             stdout=subprocess.PIPE, text=True)
@@ -54,7 +63,7 @@ def test_server_killed_mid_goal() -> None:
     params = {"skill_timeout": 60.0, "wall_timeout": 60.0, "server_wait": 2.0, "attempts": 2,
               "long_skill_timeout": 60.0}
     try:
-        assert fake.stdout is not None and fake.stdout.readline().strip() == "ready"
+        assert next_line(fake, 60.0) == "ready"
         with running(("gpsr_smach.executor_node", params)) as nodes:
             client = ExecutorClient("killed_server_client")
             try:
@@ -63,7 +72,7 @@ def test_server_killed_mid_goal() -> None:
                     time.sleep(0.1)
                 handle, run = client.send("go to the kitchen and look for the coke")
                 assert run.accepted
-                time.sleep(1.0)
+                assert next_line(fake, 60.0) == "goal", "the navigate goal never reached the fake server"
                 fake.kill()               # the navigate goal's result will never come
                 fake.wait(timeout=5)
                 client.result(handle, run, timeout=120)  # the bound: it gives up, it does not hang

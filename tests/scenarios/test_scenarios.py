@@ -5,6 +5,7 @@ truth are checked."""
 
 from __future__ import annotations
 
+import math
 import time
 import warnings
 from pathlib import Path
@@ -63,15 +64,11 @@ def check_truth(truth: Any, expected: dict[str, dict[str, Any]]) -> list[str]:
     return problems
 
 
-def wait_pose_belief(executor: Node, before: int, timeout: float = 10.0) -> None:
-    """Wait (bounded) until the executor's belief of the robot pose changed since ``before``
-    changes: a new executor starts out believing the arena's start (outside the entrance) until
-    it hears /gpsr/robot/pose, and a command started before then would remember that as the
-    command position. (A staging that leaves the robot where it was changes nothing: the
-    wait just ends at its bound.)"""
-    deadline = time.monotonic() + timeout
-    while executor.pose_beliefs() <= before and time.monotonic() < deadline:
-        time.sleep(0.02)
+def moved(before: tuple[float, float, float], after: tuple[float, float, float]) -> bool:
+    """Whether the robot's belief must change: the pose moved by more than the executor's
+    5 cm / 0.05 rad threshold for a new belief."""
+    turn = abs(math.remainder(after[2] - before[2], math.tau))
+    return math.dist(before[:2], after[:2]) >= 0.05 or turn >= 0.05
 
 
 def check_stopped(client: ExecutorClient, sim_seconds: float = 2.0) -> list[str]:
@@ -120,7 +117,7 @@ def test_scenario(path: Path) -> None:
     with running(("sim_bridge.simulator_node", sim_params), ("gpsr_smach.executor_node", exe_params)) as nodes:
         client = ExecutorClient()
         try:
-            failures = run_scenario(client, nodes, scenario, exe_params)
+            failures = run_scenario(client, nodes, scenario)
         except (AssertionError, TimeoutError, RuntimeError) as exc:
             pytest.fail(f"{exc}\n{report(nodes, stacks=True)}")
         finally:
@@ -128,28 +125,30 @@ def test_scenario(path: Path) -> None:
         assert not failures, "\n".join(failures) + "\n" + report(nodes)
 
 
-def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, Any],
-                 exe_params: dict[str, Any]) -> list[str]:
-    """Every command of a scenario in turn; the problems found (an exception when the nodes
-    stop answering)."""
+def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, Any]) -> list[str]:
+    """Every command of a scenario in turn, on the same two nodes; the problems found (an
+    exception when the nodes stop answering)."""
     assert client.wait_ready(60.0), "nodes not ready"
+    # A new executor believes the arena's start (outside the entrance) until it hears
+    # /gpsr/robot/pose; a command started before then would remember that as the command
+    # position. Likewise after a staging that moved the robot.
+    nodes[1].wait_pose_belief(0)
     failures: list[str] = []
     for i, command in enumerate(scenario["commands"], 1):
-        beliefs = nodes[1].pose_beliefs() if i > 1 else 0
         if command.get("stage") is not None:
+            beliefs = nodes[1].pose_beliefs()
+            before = client.robot_pose()
             reply = client.stage(**stage_request(command["stage"]))
             if not reply.success:
                 failures.append(f"command {i}: staging failed: {reply.message}")
                 continue
             if i > 1 and not command.get("keep_beliefs", False):
-                # a staged world is a new world: the robot starts with fresh beliefs
-                nodes[1].stop()
-                nodes[1].remove_files()
-                nodes[1] = Node("gpsr_smach.executor_node", exe_params)
-                assert client.wait_ready(60.0, new_goal_server=True), "the new executor is not ready"
-                beliefs = 0
-        if i == 1 or command.get("stage") is not None:
-            wait_pose_belief(nodes[1], beliefs)
+                # a staged world is a new world: the robot drops what it learnt (the
+                # executor's /gpsr/executor/forget), as a freshly started one knows nothing
+                reply = client.forget()
+                assert reply.success, f"command {i}: forget refused: {reply.message}"
+            if moved(before, client.robot_pose()):
+                nodes[1].wait_pose_belief(beliefs)
         problems = run_command(client, i, command, nodes)
         if command.get("known_issue"):
             for problem in problems:
