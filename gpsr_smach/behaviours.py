@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass, fields, replace
 from typing import Any
 
+from world_model.skills import DEFAULT_ATTEMPTS
+
 
 @dataclass(frozen=True)
 class Behaviours:
@@ -30,7 +32,7 @@ class Behaviours:
     announce_failures: bool = True
     go_on: bool = True
     preconditions: bool = True
-    attempts: int = 4
+    attempts: int = DEFAULT_ATTEMPTS
 
     @property
     def budget(self) -> int:

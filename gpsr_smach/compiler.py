@@ -4,9 +4,13 @@ The plan machine ``PLAN`` has one container per task, labelled by step and actio
 (``STEP_2_GET_OBJECT``), in task order. Each task container holds:
 
 - ``CHECK_PRECONDITIONS``: the variant's preconditions (the robot holds what it is to hand
-  over, a person was found); unmet, the task is skipped after ``ANNOUNCE_SKIP``;
-- the subtask states the task decomposes into (`decomposition.yaml`, the variant chosen by
-  the number and kind of params), chained on ``succeeded``;
+  over, a person was found); unmet, the task is skipped after ``ANNOUNCE_SKIP``. When the
+  variant's goal already holds (``done_if``: the robot holds the object to fetch, is at the
+  place to go to), the task ends ``succeeded`` at once, reason OK, with the record's message
+  ("I already have the coke");
+- the subtask states the task decomposes into (the ``decomposition`` of the action type's
+  record in ``interpretation/actions/``, the variant chosen by the number and kind of
+  params), chained on ``succeeded``;
 - ``ANNOUNCE_FAILURE``: any other outcome of a subtask ends there, the robot says what it
   could not do and why, and the task ends ``failed``; the plan goes on with the next task.
 
@@ -26,6 +30,7 @@ from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import Decomposition, Subtask, Variant
 from gpsr_smach.errors import CompileError
 from gpsr_smach.explain import (
+    arena_words,
     display,
     failure_phrase,
     failure_sentence,
@@ -40,9 +45,12 @@ from gpsr_smach.plan_context import (
     PlanContext,
     TaskRun,
 )
-from gpsr_smach.subtasks import BuildEnv, build, canon, finish_transitions, kind_of
+from gpsr_smach.subtasks import BuildEnv, already_there, build, canon, finish_transitions, kind_of
+from interpretation.actions import Catalogue, Role, default_catalogue, first_phrase
+from states.navigate import NavTarget
 from states.say import SayState
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol as SkillContext  # any skill context compiles
+from world_model.reasons import Reason
 
 TASK_OUTCOMES = ["succeeded", "failed", "skipped", "preempted"]
 PLAN_OUTCOMES = ["succeeded", "failed", "preempted"]
@@ -52,6 +60,13 @@ PLAN_LABEL = "PLAN"
 def task_label(task: Any) -> str:
     """``STEP_<n>_<ACTION_TYPE>``."""
     return f"STEP_{int(task.step)}_{str(task.action_type).upper()}"
+
+
+@dataclass
+class _Done:
+    """Set by CHECK_PRECONDITIONS when the task's goal already held: the message to record."""
+
+    message: str | None = None
 
 
 @dataclass
@@ -86,10 +101,13 @@ class PlanCompiler:
     """Compiles task lists on one skill context (its world model gives the beliefs)."""
 
     def __init__(self, ctx: SkillContext, behaviours: Behaviours | None = None,
-                 decomposition: Decomposition | None = None) -> None:
+                 decomposition: Decomposition | None = None, catalogue: Catalogue | None = None) -> None:
         self.ctx = ctx
         self.behaviours = behaviours or Behaviours()
-        self.decomposition = decomposition or Decomposition.load()
+        if decomposition is None:
+            decomposition = Decomposition.from_catalogue(catalogue)
+        self.decomposition = decomposition
+        self.catalogue = catalogue or decomposition.catalogue
         self._tasks: list[Any] = []
 
     @property
@@ -110,10 +128,14 @@ class PlanCompiler:
 
     def subtasks_of(self, task: Any, tasks: Sequence[Any]) -> tuple[list[Subtask], dict[str, Any]]:
         subtasks, requires = self.variant(task).bind([str(p) for p in task.params])
-        later = [t.action_type for t in tasks if int(t.step) > int(task.step)]
-        receives = "handover_object" in later
+        receives = self._receives_later(task, tasks)
         kept = [s for s in subtasks if s.only_if is None or (s.only_if == "receives" and receives)]
         return kept, requires
+
+    def _receives_later(self, task: Any, tasks: Sequence[Any]) -> bool:
+        """Whether a later task hands something to the person this one finds."""
+        return any(self.catalogue.has_role(t.action_type, Role.HAND_OVER) and int(t.step) > int(task.step)
+                   for t in tasks)
 
     # ------------------------------------------------------------------ compile
 
@@ -156,8 +178,11 @@ class PlanCompiler:
     def _task_machine(self, task: Any, subtasks: list[Subtask], requires: dict[str, Any],
                       plan: PlanContext, run: TaskRun, tasks: Sequence[Any]) -> smach.StateMachine:
         arena, world, behaviours = self.arena, self.ctx.world, self.behaviours
-        receives = any(t.action_type == "handover_object" and int(t.step) > int(task.step) for t in tasks)
-        env = BuildEnv(self.ctx, behaviours, plan, run, receives_later=receives)
+        env = BuildEnv(self.ctx, behaviours, plan, run, receives_later=self._receives_later(task, tasks))
+        params = [str(p) for p in task.params]
+        variant = self.variant(task)
+        done_if, done = variant.bind_done(params), _Done()
+        verb = _task_verb(task, arena, self.catalogue)
         built = [build(env, s) for s in subtasks]
         labels = _unique([label for label, _ in built])
         for (_, state), label, sub in zip(built, labels, subtasks, strict=True):
@@ -171,19 +196,33 @@ class PlanCompiler:
         announce = behaviours.announce_failures
         failed_to = "ANNOUNCE_FAILURE" if announce else "failed"
 
-        @smach.cb_interface(outcomes=["ok", "unmet"])
+        def already_done() -> bool:
+            """Whether the variant's goal holds already (then there is nothing to do)."""
+            held = done_if.get("holding")
+            if held and canon(arena, held) in world.robot.holding:
+                return True
+            place = done_if.get("at")
+            there = already_there(env) if place else None
+            return there is not None and there(NavTarget(place=canon(arena, place)))
+
+        @smach.cb_interface(outcomes=["ok", "unmet", "done"] if done_if else ["ok", "unmet"])
         def check(_ud: Any) -> str:
             run.reset()
+            done.message = None
             if not behaviours.preconditions:
                 return "ok"
+            if done_if and already_done():
+                message = variant.done_message
+                done.message = message.render(params, arena_words(arena)) if message is not None else "done"
+                return "done"
             held = canon(arena, requires.get("holding")) if requires.get("holding") else None
             if held and held not in world.robot.holding:
-                run.fail("CHECK_PRECONDITIONS", "NOT_HOLDING",
-                         f"I cannot {_task_verb(task, arena)} because I do not have the {display(arena, held)}")
+                run.fail("CHECK_PRECONDITIONS", Reason.NOT_HOLDING,
+                         f"I cannot {verb} because I do not have the {display(arena, held)}")
                 return "unmet"
             if requires.get("person_found") and not plan.person_found:
-                run.fail("CHECK_PRECONDITIONS", "NOT_FOUND",
-                         f"I cannot {_task_verb(task, arena)} because I did not find the person")
+                run.fail("CHECK_PRECONDITIONS", Reason.NOT_FOUND,
+                         f"I cannot {verb} because I did not find the person")
                 return "unmet"
             return "ok"
 
@@ -200,8 +239,10 @@ class PlanCompiler:
 
         first = labels[0] if labels else "succeeded"
         with sm:
-            smach.StateMachine.add("CHECK_PRECONDITIONS", smach.CBState(check),
-                                   transitions={"ok": first, "unmet": "ANNOUNCE_SKIP" if announce else "skipped"})
+            checked = {"ok": first, "unmet": "ANNOUNCE_SKIP" if announce else "skipped"}
+            if done_if:
+                checked["done"] = "succeeded"
+            smach.StateMachine.add("CHECK_PRECONDITIONS", smach.CBState(check), transitions=checked)
             for i, (label, (_, state)) in enumerate(zip(labels, built, strict=True)):
                 nxt = labels[i + 1] if i + 1 < len(labels) else "succeeded"
                 smach.StateMachine.add(label, state, transitions=finish_transitions(state, nxt, failed_to))
@@ -212,7 +253,7 @@ class PlanCompiler:
                 skip_say = SayState(self.ctx, skip_text, label="ANNOUNCE_SKIP")
                 smach.StateMachine.add("ANNOUNCE_SKIP", skip_say,
                                        transitions=finish_transitions(skip_say, "skipped", "skipped"))
-        sm.register_termination_cb(_record_outcome, [run])
+        sm.register_termination_cb(_record_outcome, [run, done])
         return sm
 
     def _where(self, task: Any, sub: Subtask) -> str | None:
@@ -247,37 +288,39 @@ class PlanCompiler:
             if int(other.step) >= int(task.step):
                 break
             params = [str(p) for p in other.params]
-            if other.action_type == "find_person_in_room" and len(params) == 2:
+            if self.catalogue.has_role(other.action_type, Role.FIND_PERSON) and len(params) == 2:
                 named = display(self.arena, params[0])
         return named
 
 
-def _record_outcome(_ud: Any, _terminal: Any, outcome: Any, run: TaskRun) -> None:
+def _record_outcome(_ud: Any, _terminal: Any, outcome: Any, run: TaskRun, done: _Done) -> None:
     """Termination callback of a task container: keep its outcome, reason and message."""
     mapping = {"succeeded": TASK_SUCCEEDED, "failed": TASK_FAILED, "skipped": TASK_SKIPPED,
                "preempted": TASK_CANCELLED}
     run.outcome = mapping.get(str(outcome), TASK_FAILED)
     failure = run.failure
-    if run.outcome == TASK_SUCCEEDED:
+    if run.outcome == TASK_SUCCEEDED and done.message is not None:
+        run.reason, run.message = Reason.OK, done.message  # its goal already held
+    elif run.outcome == TASK_SUCCEEDED:
         run.reason, run.message = "", "done"
     elif run.outcome == TASK_CANCELLED:
-        run.reason, run.message = "CANCELLED", "the command was cancelled"
+        run.reason, run.message = Reason.CANCELLED, "the command was cancelled"
     elif failure is not None:
         run.reason = failure.reason
         what = run.phrases.get(failure.label)
         run.message = failure.message if run.outcome == TASK_SKIPPED or not what else \
             f"I could not {what}: {failure.message}" if failure.message else f"I could not {what}"
     else:
-        run.reason, run.message = "INTERNAL", "the task failed"
+        run.reason, run.message = Reason.INTERNAL, "the task failed"
 
 
-def _task_verb(task: Any, arena: Any) -> str:
+def _task_verb(task: Any, arena: Any, catalogue: Catalogue | None = None) -> str:
+    """The task as the robot announces one it cannot do ("I cannot hand over the coke ..."):
+    the record's ``announce`` phrase, else "do this"."""
+    record = (catalogue or default_catalogue()).get(str(task.action_type))
     params = [str(p) for p in task.params]
-    obj = display(arena, params[0]) if params else "it"
-    verbs = {"handover_object": f"hand over the {obj}", "deliver_in_position": f"deliver the {obj}",
-             "put_object_in_location": f"put the {display(arena, params[1]) if len(params) > 1 else 'object'} "
-                                       f"on the {obj}"}
-    return verbs.get(task.action_type, "do this")
+    phrase = first_phrase(record.announce, params) if record is not None else None
+    return phrase.render(params, arena_words(arena)) if phrase is not None else "do this"
 
 
 def _unique(labels: list[str]) -> list[str]:
@@ -288,3 +331,11 @@ def _unique(labels: list[str]) -> list[str]:
         seen[label] = n
         out.append(label if n == 1 else f"{label}_{n}")
     return out
+
+
+if __name__ == "__main__":  # python -m gpsr_smach.compiler "COMMAND": see gpsr_smach.compiler_cli
+    import sys
+
+    from gpsr_smach.compiler_cli import main
+
+    sys.exit(main())

@@ -39,6 +39,7 @@ from rich.text import Text
 
 from gpsr_smach.ros_env import use_local_ros_env
 from gpsr_smach.session import READY
+from world_model.reasons import Reason
 
 DEMO_SESSION = Path(__file__).with_name("data") / "demo_session.yaml"
 #: The session file of each arena that has one; other arenas get `session_for_arena`.
@@ -206,7 +207,7 @@ def outcome_table(summary: dict[str, Any]) -> Group:
     for o in summary.get("outcomes", []):
         oc = str(o.get("outcome"))
         reason, message = str(o.get("reason") or ""), str(o.get("message") or "")
-        why = " — ".join(x for x in (reason if reason != "OK" else "", message if message != "done" else "") if x)
+        why = " — ".join(x for x in (reason if reason != Reason.OK else "", message if message != "done" else "") if x)
         table.add_row(str(o.get("step")), str(o.get("action_type")), Text(oc, OUTCOME_STYLE.get(oc, "")), why)
     return Group(Padding(title, (0, 0, 0, 11)), Padding(table, (0, 0, 0, 11)))
 

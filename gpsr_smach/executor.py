@@ -24,7 +24,7 @@ import threading
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import smach_compat as smach
 from gpsr_smach.behaviours import Behaviours
@@ -32,21 +32,23 @@ from gpsr_smach.compiler import PLAN_LABEL, CompiledPlan, PlanCompiler
 from gpsr_smach.decomposition import Decomposition
 from gpsr_smach.errors import BusyError, CompileError
 from gpsr_smach.introspection import StartEvent, TerminationEvent, TransitionEvent, instrument
-from gpsr_smach.plan_context import TASK_CANCELLED, TASK_SKIPPED, TASK_SUCCEEDED
+from gpsr_smach.outcomes import CommandOutcome, TaskOutcome
+from gpsr_smach.protocols import InterpreterProtocol, TaskProtocol
+from states.outcomes import ActionOutcome
 from states.skill_context import SkillContext, SkillEvent
-from world_model.beliefs import BeliefEvent
+from world_model.beliefs import BeliefEvent, RobotState, pose_to_dict
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 #: How long a command waits for the first pose from localisation (wall seconds).
 POSE_BELIEF_WAIT_S = 3.0
+#: The default bound of one whole command (wall seconds): it is cancelled after that.
+COMMAND_TIMEOUT_S = 1800.0
+
+if TYPE_CHECKING:  # the interpreter's results bring in spaCy: the core does not need it
+    from interpretation.results import InterpretationResult
 
 log = logging.getLogger(__name__)
-
-# Command outcomes (the command summary's words).
-SUCCEEDED = "succeeded"
-FAILED = "failed"
-CANCELLED = "cancelled"
-NOT_UNDERSTOOD = "not_understood"
 
 
 @dataclass(frozen=True)
@@ -77,7 +79,7 @@ class CommandSummary:
     text: str
     tasks: list[dict[str, Any]] = field(default_factory=list)
     outcomes: list[dict[str, Any]] = field(default_factory=list)
-    outcome: str = NOT_UNDERSTOOD
+    outcome: str = CommandOutcome.NOT_UNDERSTOOD
     message: str = ""
     explanation: str = ""
     wall_seconds: float = 0.0
@@ -94,8 +96,8 @@ class CommandSummary:
 class Executor:
     """Runs one command at a time on the robot's skills (see the module docstring)."""
 
-    def __init__(self, ctx: SkillContext, interpreter: Any = None, behaviours: Behaviours | None = None,
-                 decomposition: Decomposition | None = None, command_timeout: float = 1800.0) -> None:
+    def __init__(self, ctx: SkillContext, interpreter: InterpreterProtocol | None = None, behaviours: Behaviours | None = None,
+                 decomposition: Decomposition | None = None, command_timeout: float = COMMAND_TIMEOUT_S) -> None:
         self.ctx = ctx
         self.world = ctx.world
         self.interpreter = interpreter
@@ -142,14 +144,15 @@ class Executor:
             raise CompileError("this executor has no interpreter")
         result = self.interpreter.interpret(text)
         if getattr(result, "ok", False):
-            self._emit("command", "interpreted", {"text": text, "ok": True, "tasks": result.tasks.to_list()},
+            understood = cast("InterpretationResult", result)
+            self._emit("command", "interpreted", {"text": text, "ok": True, "tasks": understood.tasks.to_list()},
                        result)
         else:
             reason = str(getattr(result, "reason", "I did not understand the command"))
             self._emit("command", "interpreted", {"text": text, "ok": False, "reason": reason}, result)
         return result
 
-    def compile(self, tasks: Iterable[Any]) -> CompiledPlan:
+    def compile(self, tasks: Iterable[TaskProtocol]) -> CompiledPlan:
         return self.compiler.compile(tasks)
 
     def execute_command(self, text: str, on_feedback: FeedbackCallback | None = None) -> CommandSummary:
@@ -161,13 +164,13 @@ class Executor:
             result = self.interpret(text)
             if not getattr(result, "ok", False):
                 reason = str(getattr(result, "reason", "I did not understand the command"))
-                summary = CommandSummary(text, outcome=NOT_UNDERSTOOD, message=reason)
+                summary = CommandSummary(text, outcome=CommandOutcome.NOT_UNDERSTOOD, message=reason)
                 return self._finish(summary, started)
             return self._execute(text, list(result.tasks), on_feedback, started)
         finally:
             self._release()
 
-    def execute_tasks(self, tasks: Iterable[Any], text: str = "",
+    def execute_tasks(self, tasks: Iterable[TaskProtocol], text: str = "",
                       on_feedback: FeedbackCallback | None = None) -> CommandSummary:
         """Compile and run a task list (already interpreted and confirmed)."""
         self._claim(text)
@@ -211,7 +214,7 @@ class Executor:
         try:
             plan = self.compile(tasks)
         except CompileError as exc:
-            summary = CommandSummary(text, task_dicts, outcome=FAILED, message=str(exc))
+            summary = CommandSummary(text, task_dicts, outcome=CommandOutcome.FAILED, message=str(exc))
             return self._finish(summary, started)
         self._emit("command", "compiled", {"text": text, "explanation": plan.explanation,
                                            "labels": plan.labels})
@@ -249,17 +252,17 @@ class Executor:
         for run in (plan.context.runs[int(t.step)] for t in tasks):
             row = run.to_dict()
             if not run.outcome:
-                row.update(outcome=TASK_CANCELLED if cancelled else TASK_SKIPPED,
-                           reason="CANCELLED" if cancelled else "PLAN_STOPPED",
+                row.update(outcome=TaskOutcome.CANCELLED if cancelled else TaskOutcome.SKIPPED,
+                           reason=Reason.CANCELLED if cancelled else Reason.PLAN_STOPPED,
                            message="the command was cancelled" if cancelled else "the plan stopped before it")
             outcomes.append(row)
         if cancelled:
-            command_outcome = CANCELLED
-        elif outcome == "succeeded" and all(o["outcome"] == TASK_SUCCEEDED for o in outcomes):
-            command_outcome = SUCCEEDED
+            command_outcome = CommandOutcome.CANCELLED
+        elif outcome == "succeeded" and all(o["outcome"] == TaskOutcome.SUCCEEDED for o in outcomes):
+            command_outcome = CommandOutcome.SUCCEEDED
         else:
-            command_outcome = FAILED
-        done = sum(1 for o in outcomes if o["outcome"] == TASK_SUCCEEDED)
+            command_outcome = CommandOutcome.FAILED
+        done = sum(1 for o in outcomes if o["outcome"] == TaskOutcome.SUCCEEDED)
         message = message or f"{done} of {len(outcomes)} tasks succeeded" + (", cancelled" if cancelled else "")
         summary = CommandSummary(text, task_dicts, outcomes, command_outcome, message, plan.explanation,
                                  attempts=list(self._attempts))
@@ -345,14 +348,18 @@ class Executor:
         elif event.kind == "result":
             data = dict(event.data)
             entry = {"step": _step_of(self.active_path, self._plan)[0], "skill": event.skill,
-                     "success": data.get("outcome") == "succeeded", "reason": data.get("reason", "")}
+                     "success": data.get("outcome") == ActionOutcome.SUCCEEDED, "reason": data.get("reason", "")}
             if event.skill == "release":
                 entry["mode"] = self._release_modes.get(event.label, "")
             self._attempts.append(entry)
 
     def _on_belief(self, event: BeliefEvent) -> None:
         if self.observers:
-            self._emit("belief", event.kind, {"item": event.item, "seq": event.seq, "time": event.time}, event)
+            data: dict[str, Any] = {"item": event.item, "seq": event.seq, "time": event.time}
+            if isinstance(event.after, RobotState) and event.after.pose is not None:
+                # where the robot believes it is: harnesses that stage the world wait on it
+                data["pose"] = pose_to_dict(event.after.pose)
+            self._emit("belief", event.kind, data, event)
 
 
 def _task_dict(task: Any) -> dict[str, Any]:

@@ -69,10 +69,12 @@ from std_srvs.srv import Trigger
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.compiler import PLAN_LABEL, CompiledPlan
 from gpsr_smach.errors import BusyError
-from gpsr_smach.executor import CommandSummary, Executor
+from gpsr_smach.executor import COMMAND_TIMEOUT_S, CommandSummary, Executor
 from gpsr_smach.introspection.server import IntrospectionServer
+from gpsr_smach.outcomes import CommandOutcome
 from gpsr_smach.ros_types import ExecuteCommand, ExecutorStatus, RobotPose, TaskMsg, TaskOutcomeMsg
-from states.skill_context import SkillConfig, SkillContext
+from gpsr_smach.session_config import SessionModeConfig
+from states.skill_context import LONG_SKILL_TIMEOUT, SkillConfig, SkillContext, SkillLimits
 from world_model.arena import Pose2D, load_arena
 from world_model.beliefs import OBJECT, PRIOR, STATUS_UNKNOWN, Item
 from world_model.journal import Journal
@@ -86,23 +88,33 @@ POSE_TOPIC = "/gpsr/robot/pose"
 FORGET_SERVICE = "/gpsr/executor/forget"
 SHUTDOWN_WAIT = 8.0   # wall seconds a running command gets to stop on shutdown
 
-PARAMETERS: dict[str, Any] = {
-    "arena": "leipzig_2016", "profile": "ideal", "trace": "", "trace_enabled": True, "trace_viewer": "",
-    "events_log": "", "seed": 0,
-    "recovery": True, "skip_navigation": True, "ask_for": True, "viewpoints": True, "retries": True,
-    "announce_failures": True, "go_on": True, "preconditions": True, "attempts": 4,
-    "skill_timeout": 120.0, "wall_timeout": 0.0, "long_skill_timeout": 300.0, "server_wait": 10.0,
-    "command_timeout": 1800.0, "introspection": True, "object_priors": True, "journal": "",
-    "fallback": "",
-    # session mode and step mode
-    "mode": "command", "confirm": True, "wait_for_door": False, "waiting_pose": True,
-    "return_to_operator": True, "max_silences": 0, "max_turns": 0, "listen_timeout": 20.0,
-    "session_start_wait": 60.0, "session_busy_wait": 120.0, "session_summary": "",
-    "exit_after_session": False, "step_mode": False,
-}
 MODES = ("command", "session")
 BEHAVIOUR_NAMES = ("skip_navigation", "ask_for", "viewpoints", "retries", "announce_failures", "go_on",
                    "preconditions", "attempts")
+
+# The defaults the parameters share with the plain classes they configure.
+_BEHAVIOURS = Behaviours()
+_LIMITS = SkillLimits()
+_SESSION_MODE = SessionModeConfig()
+_SESSION = _SESSION_MODE.session
+
+PARAMETERS: dict[str, Any] = {
+    "arena": "leipzig_2016", "profile": "ideal", "trace": "", "trace_enabled": True, "trace_viewer": "",
+    "events_log": "", "seed": 0,
+    "recovery": True, **{name: getattr(_BEHAVIOURS, name) for name in BEHAVIOUR_NAMES},
+    "skill_timeout": _LIMITS.sim_timeout, "wall_timeout": 0.0, "long_skill_timeout": LONG_SKILL_TIMEOUT,
+    "server_wait": _LIMITS.server_wait,
+    "command_timeout": COMMAND_TIMEOUT_S, "introspection": True, "object_priors": True, "journal": "",
+    "fallback": "",
+    # session mode and step mode (the node's session runs unbounded unless told: 0 silences and
+    # turns, where the dialogue's own defaults bound them)
+    "mode": "command", "confirm": _SESSION.confirm, "wait_for_door": _SESSION.wait_for_door,
+    "waiting_pose": _SESSION.go_to_waiting_pose, "return_to_operator": _SESSION.return_to_operator,
+    "max_silences": 0, "max_turns": 0, "listen_timeout": _SESSION.listen_timeout,
+    "session_start_wait": _SESSION_MODE.start_wait, "session_busy_wait": _SESSION_MODE.busy_wait,
+    "session_summary": _SESSION_MODE.summary_path,
+    "exit_after_session": False, "step_mode": False,
+}
 
 
 class ExecutorNode(Node):
@@ -225,14 +237,14 @@ class ExecutorNode(Node):
             self._state = "executing"
             self._publish_status()
             if handle.is_cancel_requested:
-                summary = CommandSummary(text, outcome="cancelled", message="cancelled before it started")
+                summary = CommandSummary(text, outcome=CommandOutcome.CANCELLED, message="cancelled before it started")
             else:
                 summary = self.core.execute_command(text, on_feedback=feedback)
         except BusyError as exc:
-            summary = CommandSummary(text, outcome="failed", message=str(exc))
+            summary = CommandSummary(text, outcome=CommandOutcome.FAILED, message=str(exc))
         except Exception as exc:  # never let a command take the node down
             self.get_logger().error(f"command '{text}' failed: {exc!r}")
-            summary = CommandSummary(text, outcome="failed", message=f"internal error: {exc}")
+            summary = CommandSummary(text, outcome=CommandOutcome.FAILED, message=f"internal error: {exc}")
         finally:
             with self._reserve:
                 self._reserved = False
@@ -240,9 +252,9 @@ class ExecutorNode(Node):
             self._publish_status()
         result = summary_to_result(summary)
         try:
-            if summary.outcome == "cancelled" and handle.is_cancel_requested:
+            if summary.outcome == CommandOutcome.CANCELLED and handle.is_cancel_requested:
                 handle.canceled()
-            elif summary.outcome in ("succeeded",):
+            elif summary.outcome == CommandOutcome.SUCCEEDED:
                 handle.succeed()
             else:
                 handle.abort()

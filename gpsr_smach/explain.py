@@ -10,7 +10,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
+from interpretation.actions import WordStyle
 from world_model.arena import Arena
+from world_model.reasons import Reason
 
 INSTRUCTIONS = {
     "a_question": "answer a question", "your_name": "tell my name", "the_name_of_your_team": "tell my team's name",
@@ -22,18 +24,18 @@ INSTRUCTIONS = {
     "a_joke": "tell a joke",
 }
 
-BECAUSE = {
-    "BLOCKED": "because the way is blocked",
-    "UNREACHABLE": "because I found no way there",
-    "OUT_OF_REACH": "because it was out of my reach",
-    "SLIPPED": "because it slipped out of my gripper",
-    "NO_SPEECH": "because I heard nothing",
-    "NOT_UNDERSTOOD": "because I did not understand the answer",
-    "TIMEOUT": "because it took too long",
-    "NOT_HOLDING": "because I am not holding it",
-    "INTERNAL": "because one of my skills is not working",
-    "BUSY": "because one of my skills is busy",
-    "INVALID_GOAL": "because I did not know how",
+BECAUSE: dict[str, str] = {
+    Reason.BLOCKED: "because the way is blocked",
+    Reason.UNREACHABLE: "because I found no way there",
+    Reason.OUT_OF_REACH: "because it was out of my reach",
+    Reason.SLIPPED: "because it slipped out of my gripper",
+    Reason.NO_SPEECH: "because I heard nothing",
+    Reason.NOT_UNDERSTOOD: "because I did not understand the answer",
+    Reason.TIMEOUT: "because it took too long",
+    Reason.NOT_HOLDING: "because I am not holding it",
+    Reason.INTERNAL: "because one of my skills is not working",
+    Reason.BUSY: "because one of my skills is busy",
+    Reason.INVALID_GOAL: "because I did not know how",
 }
 
 
@@ -44,6 +46,25 @@ def display(arena: Arena, word: str | None) -> str:
     if arena.kind_of(canon) == "person":
         return arena.display(canon).title()
     return arena.display(canon)
+
+
+def arena_words(arena: Arena) -> WordStyle:
+    """How the executor words a param in a record's phrases (announcements, "I already ...")."""
+    def word(w: str, style: str) -> str:
+        canon = arena.resolve(w) or w
+        if style == "place":
+            return f"{'in' if canon in arena.rooms else 'at'} the {display(arena, w)}"
+        if style == "from":
+            return f"{'in' if canon in arena.rooms else 'from'} the {display(arena, w)}"
+        if style in ("person", "thing"):
+            return _the(arena, w)
+        if style == "pronoun":
+            spec = arena.people.get(canon)
+            return {"female": "her", "male": "him"}.get(spec.gender if spec is not None else "", "them")
+        if style == "title":
+            return display(arena, w).title()
+        return display(arena, w)
+    return word
 
 
 def _the(arena: Arena, word: str | None) -> str:

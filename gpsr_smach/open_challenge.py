@@ -15,6 +15,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from interpretation.actions import Catalogue, default_catalogue, first_phrase
 from interpretation.requests import Request
 from interpretation.tasks import Task, TaskList
 from world_model import queries
@@ -115,34 +116,26 @@ def answer(model: WorldModel, request: Request, now: dt.datetime | None = None) 
 
 # --------------------------------------------------------------------------- explaining a plan
 
-_PLAN_PHRASES: dict[str, Callable[[Sequence[str]], str]] = {
-    "go_to_location": lambda p: f"go to the {_d(p[0])}",
-    "update_object_location": lambda p: f"go to the {_d(p[1])}, where I expect the {_d(p[0])}"
-    if len(p) > 1 else f"go where I expect the {_d(p[0])}",
-    "get_object": lambda p: (f"find the {_d(p[0])} on the {_d(p[1])}, align with it and grasp it"
-                             if len(p) > 1 else f"ask where the {_d(p[0])} is, then find it and grasp it"),
-    "find_person_in_room": lambda p: (f"look for {_d(p[0]).title()} in the {_d(p[1])} and approach"
-                                      if len(p) > 1 else f"look for a person in the {_d(p[0])} and approach"),
-    "wait_for_user_instruction": lambda p: ("listen to a question and answer it" if p and p[0] == "a_question"
-                                            else f"tell {_d(p[0]) if p else 'what I was asked'}"),
-    "put_object_in_location": lambda p: f"put the {_d(p[1])} on the {_d(p[0])}" if len(p) > 1
-    else f"put it on the {_d(p[0])}",
-    "save_position": lambda p: "come back to where you gave me the command",
-    "deliver_in_position": lambda p: f"hand the {_d(p[0])} to you",
-    "handover_object": lambda p: f"hand the {_d(p[0])} over",
-}
-
-
 def _d(word: str) -> str:
     return word.replace("_", " ")
 
 
-def explain_plan(tasks: TaskList | Sequence[Task]) -> str:
-    """The plan in the robot's words, step by step: what each task will make it do."""
+def _plain(word: str, style: str) -> str:
+    """A param in an explanation: the word as said, "Anna" for a title."""
+    return _d(word).title() if style == "title" else _d(word)
+
+
+def explain_plan(tasks: TaskList | Sequence[Task], catalogue: Catalogue | None = None) -> str:
+    """The plan in the robot's words, step by step: what each task will make it do (its
+    record's ``explain`` phrase; the action type's words for one without)."""
+    records = catalogue or default_catalogue()
     steps = []
     for t in tasks:
-        say = _PLAN_PHRASES.get(t.action_type)
-        phrase = say(t.params) if say is not None else f"{_d(t.action_type)} {' '.join(map(_d, t.params))}"
+        record = records.get(t.action_type)
+        params = list(t.params)
+        say = first_phrase(record.explain, params) if record is not None else None
+        phrase = say.render(params, _plain) if say is not None else \
+            f"{_d(t.action_type)} {' '.join(map(_d, t.params))}"
         steps.append(f"step {t.step}, I will {phrase}")
     if not steps:
         return "I have no plan yet."

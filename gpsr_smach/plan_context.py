@@ -8,16 +8,19 @@ read the failure back, and the executor turns the records into the command summa
 from __future__ import annotations
 
 import threading
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from gpsr_smach.outcomes import TaskOutcome
+from gpsr_smach.protocols import TaskProtocol
 from states.action_state import PREEMPTED, SUCCEEDED, ActionRecord
 
-# Task outcomes (the command summary's words).
-TASK_SUCCEEDED = "succeeded"
-TASK_FAILED = "failed"
-TASK_SKIPPED = "skipped"
-TASK_CANCELLED = "cancelled"
+# Task outcomes (the command summary's words) by their older names.
+TASK_SUCCEEDED = TaskOutcome.SUCCEEDED
+TASK_FAILED = TaskOutcome.FAILED
+TASK_SKIPPED = TaskOutcome.SKIPPED
+TASK_CANCELLED = TaskOutcome.CANCELLED
 
 
 @dataclass
@@ -34,7 +37,7 @@ class Failure:
 class TaskRun:
     """One task's run: its label, the phrase of each subtask state, its failure and outcome."""
 
-    task: Any
+    task: TaskProtocol
     label: str
     phrases: dict[str, str] = field(default_factory=dict)
     aliases: dict[str, str] = field(default_factory=dict)  # inner state label -> subtask label
@@ -74,7 +77,7 @@ class TaskRun:
 class PlanContext:
     """The shared state of one plan run (thread-safe for the few fields that need it)."""
 
-    def __init__(self, tasks: list[Any]) -> None:
+    def __init__(self, tasks: Sequence[TaskProtocol]) -> None:
         self.tasks = list(tasks)
         self.runs: dict[int, TaskRun] = {}
         self._lock = threading.Lock()

@@ -18,9 +18,10 @@ from states.action_state import ActionRecord, ActionState
 from states.look import LookState
 from states.navigate import NavigateState, NavTarget
 from states.say import SayState
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model import geometry
 from world_model.arena import Arena, Location, Pose2D
+from world_model.reasons import Reason
 
 LATERAL_STEP = 0.4     # metres sideways, for objects
 HEAD_TURN = 0.35       # radians
@@ -114,7 +115,7 @@ class ObjectViewpoints:
     lateral step (to the side the map leaves free), another side of the furniture (a free one
     from the map, facing it), the other lateral step."""
 
-    def __init__(self, ctx: SkillContext, search: ObjectSearch, use_viewpoints: bool,
+    def __init__(self, ctx: SkillContextProtocol, search: ObjectSearch, use_viewpoints: bool,
                  attend: Callable[[str], ActionState] | None = None) -> None:
         self.ctx, self.search, self.use_viewpoints = ctx, search, use_viewpoints
         self.owner: ActionState | None = None
@@ -161,7 +162,7 @@ class PersonViewpoints:
 
     HEAD_SIDES = (1.6, -1.6)
 
-    def __init__(self, ctx: SkillContext, use_viewpoints: bool) -> None:
+    def __init__(self, ctx: SkillContextProtocol, use_viewpoints: bool) -> None:
         self.ctx, self.use_viewpoints = ctx, use_viewpoints
         self.owner: ActionState | None = None
         self._changes = 0
@@ -192,7 +193,7 @@ class AskAgain:
     """Retry hook of a listen whose answer was not heard or not understood: say so and ask
     again, so that the person answers anew (listening again in silence would hear nothing)."""
 
-    def __init__(self, ctx: SkillContext, question: str) -> None:
+    def __init__(self, ctx: SkillContextProtocol, question: str) -> None:
         self.ctx, self.question = ctx, question
         self.owner: ActionState | None = None
 
@@ -200,6 +201,6 @@ class AskAgain:
         owner = self.owner
         if owner is None:
             return True
-        sorry = "Sorry, I did not understand." if record.reason == "NOT_UNDERSTOOD" else "Sorry, I did not hear you."
+        sorry = "Sorry, I did not understand." if record.reason == Reason.NOT_UNDERSTOOD else "Sorry, I did not hear you."
         said = owner.run_helper(SayState(self.ctx, f"{sorry} {self.question}", label="ASK_AGAIN"))
         return said == "succeeded"

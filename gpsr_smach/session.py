@@ -32,8 +32,12 @@ from typing import Any, Protocol
 
 import smach_compat as smach
 from gpsr_smach import open_challenge
+from gpsr_smach.outcomes import CommandOutcome, TaskOutcome
+from gpsr_smach.protocols import InterpreterProtocol
+from gpsr_smach.session_config import SessionConfig
 from interpretation.requests import VERIFY_KINDS, Request, RequestError, RequestInterpreter
-from interpretation.results import InterpretationResult
+from interpretation.results import InterpretationError, InterpretationResult
+from world_model.reasons import Reason
 from world_model.world import WorldModel
 
 CONFIRM_HINTS = ("robot yes", "robot no", "explain the plan")
@@ -53,7 +57,7 @@ class Heard:
 
     text: str
     ok: bool
-    reason: str = "OK"
+    reason: str = Reason.OK
     speaker: str = "operator"
 
 
@@ -81,23 +85,8 @@ class CommandRunner(Protocol):
     def run(self, text: str, result: InterpretationResult) -> dict[str, Any]: ...
 
 
-class CommandInterpreter(Protocol):
-    def interpret(self, text: Any) -> Any: ...
-
-
-@dataclass
-class SessionConfig:
-    """Parameters of the dialogue (all bounded)."""
-
-    wait_for_door: bool = False
-    go_to_waiting_pose: bool = True
-    return_to_operator: bool = True  # back to the waiting pose after each command and check
-    confirm: bool = True            # False: batch runs execute without asking (low confidence still asks)
-    attempts: int = 3               # tries to understand one command (gpsr_2016_rules)
-    max_silences: int = 3           # silent listens in a row that end the session (0: never)
-    max_turns: int = 60             # listens in all, a hard bound on the session (0: none)
-    confirm_tries: int = 3          # unclear answers to "is that right?" before dropping the command
-    listen_timeout: float = 20.0    # sim seconds per listen
+#: What the dialogue interprets commands with.
+CommandInterpreter = InterpreterProtocol
 
 
 @dataclass(frozen=True)
@@ -284,7 +273,7 @@ class Understand(_DialogueState):
             d.say("I have no command to confirm or explain right now.")
             return "stray"
         result = d.interpreter.interpret(text)
-        if not result.ok:
+        if isinstance(result, InterpretationError):
             reason = request.reason if isinstance(request, RequestError) else result.reason
             d.attempts += 1
             d.emit("not_understood", text, reason=reason, attempt=d.attempts)
@@ -362,7 +351,7 @@ class Execute(_DialogueState):
             summary = d.runner.run(d.pending.text, d.pending)
         except Exception as exc:  # noqa: BLE001 - a broken plan must not end the session
             summary = {"text": d.pending.text, "tasks": d.pending.tasks.to_list(), "outcomes": [],
-                       "outcome": "failed", "message": f"internal error: {exc}"}
+                       "outcome": CommandOutcome.FAILED, "message": f"internal error: {exc}"}
         d.last_summary = summary
         d.report.commands.append(summary)
         d.emit("summary", d.pending.text, summary=summary)
@@ -437,28 +426,31 @@ def report_sentence(summary: dict[str, Any]) -> str:
     for o in summary.get("outcomes", []):
         what = str(o.get("action_type", "task")).replace("_", " ")
         outcome = o.get("outcome")
-        if outcome == "succeeded":
+        if outcome == TaskOutcome.SUCCEEDED:
             parts.append(f"step {o.get('step')}, {what}, done")
-        elif outcome == "skipped":
+        elif outcome == TaskOutcome.SKIPPED:
             parts.append(f"step {o.get('step')}, {what}, skipped")
         else:
             why = o.get("message") or str(o.get("reason") or "").lower().replace("_", " ")
             parts.append(f"step {o.get('step')}, {what}, {outcome}" + (f": {why}" if why else ""))
-    overall = summary.get("outcome", "failed")
-    head = {"succeeded": "I finished the command.", "failed": "I could not finish the command.",
-            "cancelled": "The command was cancelled."}.get(str(overall), f"The command {overall}.")
+    overall = summary.get("outcome", CommandOutcome.FAILED)
+    heads: dict[str, str] = {CommandOutcome.SUCCEEDED: "I finished the command.",
+                             CommandOutcome.FAILED: "I could not finish the command.",
+                             CommandOutcome.CANCELLED: "The command was cancelled."}
+    head = heads.get(str(overall), f"The command {overall}.")
     return head + (" " + "; ".join(parts) + "." if parts else "")
 
 
 def _not_understood(text: str, reason: str) -> dict[str, Any]:
-    return {"text": text, "tasks": [], "outcomes": [], "outcome": "not_understood", "message": reason}
+    return {"text": text, "tasks": [], "outcomes": [], "outcome": CommandOutcome.NOT_UNDERSTOOD,
+            "message": reason}
 
 
 def _dropped(result: InterpretationResult) -> dict[str, Any]:
     return {"text": result.text, "tasks": result.tasks.to_list(),
-            "outcomes": [{"step": t.step, "action_type": t.action_type, "outcome": "skipped",
+            "outcomes": [{"step": t.step, "action_type": t.action_type, "outcome": TaskOutcome.SKIPPED,
                           "reason": "NOT_CONFIRMED", "message": "not confirmed"} for t in result.tasks],
-            "outcome": "cancelled", "message": "the operator did not confirm the command"}
+            "outcome": CommandOutcome.CANCELLED, "message": "the operator did not confirm the command"}
 
 
 class Session:

@@ -21,13 +21,13 @@ import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
 
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import Subtask
 from gpsr_smach.open_challenge import WITH_PERSON_RADIUS, BeliefCheck, Sighting
+from gpsr_smach.outcomes import CommandOutcome
 from gpsr_smach.plan_context import PlanContext, TaskRun
 from gpsr_smach.session import (
     CommandInterpreter,
@@ -37,7 +37,9 @@ from gpsr_smach.session import (
     SessionEvent,
     SessionReport,
 )
+from gpsr_smach.session_config import SessionModeConfig
 from gpsr_smach.subtasks import BuildEnv, build
+from interpretation.actions import Role, action_for
 from interpretation.interpreter import Interpreter
 from interpretation.requests import RequestInterpreter
 from interpretation.results import InterpretationResult
@@ -49,9 +51,11 @@ from states.find_people import FindPeopleState
 from states.listen import ListenState
 from states.look import LookState
 from states.navigate import NavigateState, NavTarget
+from states.outcomes import ActionOutcome
 from states.say import SayState
 from states.skill_context import SkillContext
 from states.wait_for_door import WaitForDoorState
+from world_model.reasons import Reason
 
 log = logging.getLogger(__name__)
 
@@ -128,17 +132,17 @@ class RosSessionRobot:
                             label="SESSION_LISTEN")
         outcome = self._run(state)
         record = state.record
-        if outcome != "succeeded" or not state.heard.strip():
-            return Heard("", False, getattr(record, "reason", "") or "NO_SPEECH")
+        if outcome != ActionOutcome.SUCCEEDED or not state.heard.strip():
+            return Heard("", False, getattr(record, "reason", "") or Reason.NO_SPEECH)
         speaker = str(getattr(record.result, "speaker", "") or "operator")
-        return Heard(state.heard, True, "OK", speaker)
+        return Heard(state.heard, True, Reason.OK, speaker)
 
     def wait_for_door(self) -> bool:
-        return self._run(WaitForDoorState(self.ctx, label="SESSION_WAIT_FOR_DOOR")) == "succeeded"
+        return self._run(WaitForDoorState(self.ctx, label="SESSION_WAIT_FOR_DOOR")) == ActionOutcome.SUCCEEDED
 
     def go_to_waiting_pose(self) -> bool:
         state = NavigateState(self.ctx, NavTarget(place="waiting_pose"), label="SESSION_GO_TO_WAITING_POSE")
-        ok = self._run(state) == "succeeded"
+        ok = self._run(state) == ActionOutcome.SUCCEEDED
         if ok:
             try:
                 self.ctx.world.remember_command_position(self.ctx.belief_time())
@@ -165,9 +169,9 @@ class RosSessionRobot:
         if run_plan is None:
             target = NavTarget(place=check.place or check.room or "", pose=check.pose, use_yaw=True,
                                description=check.person or check.place or check.obj)
-            return self._run(NavigateState(self.ctx, target, label="CHECK_NAVIGATE")) == "succeeded", None
+            return self._run(NavigateState(self.ctx, target, label="CHECK_NAVIGATE")) == ActionOutcome.SUCCEEDED, None
         summary, plan = run_plan(f"check: {check.believed}", tasks)
-        return summary.get("outcome") == "succeeded", plan
+        return summary.get("outcome") == CommandOutcome.SUCCEEDED, plan
 
     def _behaviours(self) -> Behaviours:
         return getattr(self.plans, "behaviours", None) or Behaviours()
@@ -179,7 +183,7 @@ class RosSessionRobot:
         room = check.room if check.room in arena.rooms else ""
         seen: list[Sighting] = []
         if room:
-            found, plan = self._run_plan(check, [Task("find_person_in_room", (person, room), 1)])
+            found, plan = self._run_plan(check, [Task(action_for(Role.FIND_PERSON), (person, room), 1)])
             if self._stopped:
                 return seen
             if plan is not None:
@@ -191,7 +195,7 @@ class RosSessionRobot:
         else:  # nowhere to go: look for the person from here
             people = FindPeopleState(self.ctx, name=person, attempts=self._behaviours().budget,
                                      label="CHECK_FIND_PERSON")
-            found = self._run(people) == "succeeded"
+            found = self._run(people) == ActionOutcome.SUCCEEDED
             seen += _sightings(people.record.result)
         if not found:
             return seen
@@ -219,7 +223,7 @@ class RosSessionRobot:
                                         label="CHECK_FIND_OBJECTS")
             outcome = self._run(look)
             seen += _sightings(look.record.result)
-            if outcome == "succeeded":
+            if outcome == ActionOutcome.SUCCEEDED:
                 break
         return seen
 
@@ -242,7 +246,7 @@ class RosSessionRobot:
     def _look_at_place(self, check: BeliefCheck) -> list[Sighting] | None:
         place = check.place or ""
         arena = self.ctx.world.arena
-        ok, _plan = self._run_plan(check, [Task("go_to_location", (place,), 1)])
+        ok, _plan = self._run_plan(check, [Task(action_for(Role.GO_TO_PLACE), (place,), 1)])
         if not ok or self._stopped:
             return None
         seen: list[Sighting] = []
@@ -340,7 +344,7 @@ class ExecutorCommandRunner:
 
     def _busy(self, text: str, tasks: list[dict[str, Any]]) -> dict[str, Any]:
         busy = getattr(self.core, "text", "") or "another command"
-        return {"text": text, "tasks": tasks, "outcomes": [], "outcome": "failed",
+        return {"text": text, "tasks": tasks, "outcomes": [], "outcome": CommandOutcome.FAILED,
                 "message": f"I was busy with '{busy}'"}
 
 
@@ -361,17 +365,6 @@ def make_session(ctx: SkillContext, runner: Any, arena: Any, config: SessionConf
         observers.append(observe)
     return Session(RosSessionRobot(ctx, runner), runner, interpreter or Interpreter(arena),
                    RequestInterpreter(arena), ctx.world, config, observers=observers)
-
-
-@dataclass
-class SessionModeConfig:
-    """The executor node's session-mode parameters."""
-
-    session: SessionConfig
-    start_wait: float = 60.0      # wall seconds for the skill servers and the first /clock
-    busy_wait: float = 120.0      # wall seconds a spoken command waits for a running goal
-    summary_path: str = ""        # write the demo summary here when the session ends
-    stop_wait: float = 8.0        # wall seconds the session gets to stop on shutdown
 
 
 class SessionMode:

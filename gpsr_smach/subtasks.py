@@ -38,9 +38,10 @@ from states.move_arm import MoveArmState
 from states.navigate import NavigateState, NavTarget
 from states.release import ReleaseState
 from states.say import SayState
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.arena import Arena
 from world_model.beliefs import OBJECT, STATUS_HELD
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 #: Outcomes of the composite subtasks (small machines and checks).
@@ -52,7 +53,7 @@ ARRIVED = 0.35  # metres: the robot counts as already at a pose
 class BuildEnv:
     """What a builder needs: the skills, the beliefs, the switches and the task's records."""
 
-    ctx: SkillContext
+    ctx: SkillContextProtocol
     behaviours: Behaviours
     plan: PlanContext
     run: TaskRun
@@ -143,10 +144,10 @@ def build_go_to_place(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         if place == COMMAND_POSITION:
             pose = world.robot.command_pose
             if pose is None:
-                raise GoalUnavailable("NOT_FOUND", "I do not remember where the command was given")
+                raise GoalUnavailable(Reason.NOT_FOUND, "I do not remember where the command was given")
             return NavTarget(pose=pose, use_yaw=True, description="the command position")
         if not place:
-            raise GoalUnavailable("INVALID_GOAL", "the task names no place")
+            raise GoalUnavailable(Reason.INVALID_GOAL, "the task names no place")
         return NavTarget(place=canon(env.arena, place))
     return _navigate(env, label, target)
 
@@ -161,8 +162,8 @@ def build_go_to(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         if zone is None:
             item = world.item(obj)
             if item is not None and item.status == STATUS_HELD:
-                raise GoalUnavailable("INVALID_GOAL", f"I already hold the {env.arena.display(obj)}")
-            raise GoalUnavailable("NOT_FOUND", f"I do not know where the {env.arena.display(obj)} is")
+                raise GoalUnavailable(Reason.INVALID_GOAL, f"I already hold the {env.arena.display(obj)}")
+            raise GoalUnavailable(Reason.NOT_FOUND, f"I do not know where the {env.arena.display(obj)} is")
         item = world.item(obj)
         hint = item.last_known.zone if item is not None and item.last_known is not None else None
         candidates = placements_to_search(env.arena, zone, obj, hint)
@@ -190,7 +191,7 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         who = env.plan.person if not is_arena_person(env.arena, sub.arg(0)) else canon(env.arena, sub.arg(0))
         pose = world.stand_pose_of(who) if who else None
         if pose is None:
-            raise GoalUnavailable("NOT_FOUND", "I do not know where the person is")
+            raise GoalUnavailable(Reason.NOT_FOUND, "I do not know where the person is")
         return NavTarget(pose=pose, use_yaw=True, description=who or "the person")
     return _navigate(env, label, target)
 
@@ -253,7 +254,7 @@ def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         zone = world.location_of(word)
         if zone in env.arena.locations:
             return zone or ""
-        raise GoalUnavailable("NOT_FOUND", f"I do not know on which furniture the {env.arena.display(word)} is")
+        raise GoalUnavailable(Reason.NOT_FOUND, f"I do not know on which furniture the {env.arena.display(word)} is")
     return AttendState(env.ctx, location, attempts=env.budget, on_record=env.run.note, label=label)
 
 
@@ -339,7 +340,7 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         if item is not None and item.status == STATUS_HELD:
             return "known"
         if not env.behaviours.ask_for:
-            run.fail(label, "NOT_FOUND", f"I do not know where the {name} is")
+            run.fail(label, Reason.NOT_FOUND, f"I do not know where the {name} is")
             return "failed"
         return "unknown"
 
@@ -350,12 +351,12 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     def understand(_ud: Any) -> str:
         place = _heard_place(env.arena, plan.heard)
         if place is None:
-            run.fail(label, "NOT_FOUND", f"I did not understand where the {name} is")
+            run.fail(label, Reason.NOT_FOUND, f"I did not understand where the {name} is")
             return "failed"
         try:
             world.told_by_operator(obj, place, env.ctx.belief_time())
         except WorldModelError as exc:
-            run.fail(label, "NOT_FOUND", str(exc))
+            run.fail(label, Reason.NOT_FOUND, str(exc))
             return "failed"
         return "succeeded"
 

@@ -16,7 +16,8 @@ The executor's use::
 ``interpret`` never raises. Modules: ``vocabulary`` (lexicon + arena nouns),
 ``tokens`` (spaCy keyword substitution), ``syntax`` (tags, clauses),
 ``templates`` (data templates, scoring), ``interpreter``, ``paraphrase``,
-``tasks`` (the task list contract), ``results``, ``fallback`` (optional trained
+``tasks`` (the task list contract), ``actions`` (the action catalogue: one record
+per action_type, read by both sides), ``results``, ``fallback`` (optional trained
 pipeline), ``generate`` (command generator with ground truth), ``cli``.
 Names are imported lazily so ``interpretation.tasks`` does not load spaCy.
 """

@@ -12,11 +12,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from .actions import Catalogue, default_catalogue
 from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
-from .templates import ContextValue, Match, Miss, Template, TemplateSet
+from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet
 from .tokens import Token, Tokenizer
 from .vocabulary import NOUN_TYPES, Lexicon, Vocabulary, display
 
@@ -49,7 +50,9 @@ class Interpreter:
     (task list, template, score, tokens, syntax, paraphrase) or an
     ``InterpretationError`` (reason). ``fallback`` is an optional callable
     (see ``interpretation.fallback``) tried when the grammar path fails; its
-    results are marked ``low_confidence``.
+    results are marked ``low_confidence``. ``catalogue`` is the action catalogue the
+    templates' action types come from (default: the shipped one); every template must name
+    action types of it (`TemplateError` otherwise).
     """
 
     def __init__(
@@ -59,6 +62,7 @@ class Interpreter:
         templates: TemplateSet | Path | str | None = None,
         lexicon: Lexicon | Path | str | None = None,
         fallback: Callable[[Interpreter, str], InterpretationResult | None] | None = None,
+        catalogue: Catalogue | None = None,
     ) -> None:
         lex = lexicon if isinstance(lexicon, Lexicon) else (
             Lexicon.load(lexicon) if lexicon is not None else Lexicon.load()
@@ -69,6 +73,11 @@ class Interpreter:
             self.templates = templates
         else:
             self.templates = TemplateSet.load(templates) if templates else TemplateSet.load()
+        self.catalogue = catalogue or default_catalogue()
+        unknown = self.templates.unknown_action_types(self.catalogue.names)
+        if unknown:
+            raise TemplateError(f"templates name action types with no record in {self.catalogue.directory}: "
+                                + ", ".join(unknown))
         self.fallback = fallback
         self._candidates: dict[frozenset[str], list[Template]] = {}
 
@@ -158,7 +167,7 @@ class Interpreter:
             score=min(o.match.score for o in outcomes),
             tokens=tuple(tokens),
             syntax=syntax,
-            paraphrase=paraphrase(task_list, self.vocabulary),
+            paraphrase=paraphrase(task_list, self.vocabulary, self.catalogue),
             clauses=tuple(readings),
         )
 

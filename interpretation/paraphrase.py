@@ -2,11 +2,16 @@
 
 "You want me to get the coke from the kitchen table and hand it to anna in
 the kitchen. Is that right?" The phrases follow the tasks, not the words the
-operator used, so a wrong reading shows as a wrong paraphrase.
+operator used, so a wrong reading shows as a wrong paraphrase. Each action type's
+phrases are the ``confirm`` list of its record (``interpretation/actions/``).
 """
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Sequence
+
+from .actions import Catalogue, KindOf, default_catalogue
 from .tasks import Task, TaskList
 from .vocabulary import Vocabulary, display
 
@@ -30,90 +35,62 @@ def _pronoun(vocab: Vocabulary | None, word: str) -> str:
     return {"female": "her", "male": "him"}.get(gender or "", "them")
 
 
-def _is_person(vocab: Vocabulary | None, word: str) -> bool:
-    return word in UNNAMED_PEOPLE or (vocab is not None and "person" in vocab.types_of(word))
+_A_PERSON = frozenset({"person"})
+_NO_KINDS: frozenset[str] = frozenset()
 
 
-def phrases(tasks: TaskList, vocab: Vocabulary | None = None) -> list[str]:
-    """One phrase per task (or per pair of tasks that say one thing)."""
+def _kinds_of(known: dict[str, frozenset[str]], word: str) -> frozenset[str]:
+    """A word's kinds for a phrase's condition: its noun types, and person for man / man_call."""
+    return _A_PERSON if word in UNNAMED_PEOPLE else known.get(word, _NO_KINDS)
+
+
+def _kinds(vocab: Vocabulary | None) -> KindOf:
+    return functools.partial(_kinds_of, vocab.kinds if vocab is not None else {})
+
+
+def phrases(tasks: TaskList, vocab: Vocabulary | None = None, catalogue: Catalogue | None = None) -> list[str]:
+    """One phrase per task (or per pair of tasks that say one thing): the first ``confirm``
+    phrase of the task's record that fits; the action type's words for a task without."""
+    records = (catalogue or default_catalogue()).records
+    kinds = _kinds(vocab)
     out: list[str] = []
-    items: list[Task] = list(tasks)
+    items: Sequence[Task] = tasks.tasks if isinstance(tasks, TaskList) else list(tasks)
     last_object: str | None = None
-    i = 0
-    while i < len(items):
+
+    def word(w: str, style: str) -> str:
+        """How a confirmation words a param (the styles of `interpretation.actions.STYLES`)."""
+        if not style:
+            return display(w)
+        if style == "person":
+            return _person(w)
+        if style == "place":
+            return _place(vocab, w)
+        if style == "from":
+            return _place(vocab, w, "in", "from")
+        if style == "pronoun":
+            return _pronoun(vocab, w)
+        if style == "thing":
+            return "it" if w == last_object else f"the {display(w)}"
+        if style == "robot":
+            return _as_robot(display(w))
+        return display(w).title() if style == "title" else display(w)
+
+    i, count = 0, len(items)
+    while i < count:
         t = items[i]
-        nxt = items[i + 1] if i + 1 < len(items) else None
-        a, p = t.action_type, t.params
-        if (a == "update_object_location" and len(p) == 2 and nxt is not None
-                and nxt.action_type == "get_object" and nxt.params[:1] == p[:1]):
-            who, where = p
-            if _is_person(vocab, who):
-                text = f"find {_person(who)} {_place(vocab, where)} and follow {_pronoun(vocab, who)}"
-                if len(nxt.params) > 1:
-                    text += f" to the {display(nxt.params[1])}"
-            elif _is_room(vocab, where):
-                text = f"find the {display(who)} in the {display(where)}"
-                last_object = who
-            else:
-                text = f"get the {display(who)} from the {display(where)}"
-                last_object = who
-            out.append(text)
-            i += 2
+        nxt = items[i + 1] if i + 1 < count else None
+        record = records.get(t.action_type)
+        next_action, next_params = (nxt.action_type, nxt.params) if nxt is not None else (None, ())
+        phrase = record.confirm_phrase(t.params, kinds, next_action, next_params) if record is not None else None
+        if phrase is None:
+            out.append(" ".join([display(t.action_type)] + [display(x) for x in t.params]))
+            i += 1
             continue
-        if (a == "find_person_in_room" and len(p) == 2 and nxt is not None
-                and nxt.action_type == "handover_object"):
-            obj = nxt.params[0] if nxt.params else "it"
-            thing = "it" if obj == last_object else f"the {display(obj)}"
-            out.append(f"hand {thing} to {_person(p[0])} {_place(vocab, p[1])}")
-            i += 2
-            continue
-        if (a == "save_position" and nxt is not None and nxt.action_type == "deliver_in_position"):
-            obj = nxt.params[0] if nxt.params else "it"
-            thing = "it" if obj == last_object else f"the {display(obj)}"
-            out.append(f"bring {thing} to you")
-            i += 2
-            continue
-        out.append(_single(t, vocab, last_object))
-        if a == "get_object" and p and not _is_person(vocab, p[0]):
-            last_object = p[0]
-        i += 1
+        out.append(phrase.render(t.params, word, next_params))
+        if phrase.names_object is not None:
+            last_object = t.params[phrase.names_object - 1]
+        i += 2 if phrase.pairs else 1
     return out
-
-
-def _single(t: Task, vocab: Vocabulary | None, last_object: str | None) -> str:
-    a, p = t.action_type, t.params
-    if a == "go_to_location" and p:
-        return f"go to the {display(p[0])}"
-    if a == "get_object" and p:
-        if _is_person(vocab, p[0]):
-            text = f"follow {_person(p[0])}"
-            return text + (f" to the {display(p[1])}" if len(p) > 1 else "")
-        if len(p) > 1:
-            return f"get the {display(p[0])} {_place(vocab, p[1], 'in', 'from')}"
-        return f"get the {display(p[0])}"
-    if a == "update_object_location" and len(p) == 2:
-        return f"go where the {display(p[0])} is, {_place(vocab, p[1])}"
-    if a == "find_person_in_room":
-        if len(p) == 1:
-            return f"find a person {_place(vocab, p[0])}"
-        if len(p) == 2:
-            return f"find {_person(p[0])} {_place(vocab, p[1])}"
-    if a == "wait_for_user_instruction":
-        if not p:
-            return "wait for an instruction"
-        if p[0] == "a_question":
-            return "answer a question"
-        return f"tell {_as_robot(display(p[0]))}"
-    if a == "put_object_in_location" and len(p) == 2:
-        thing = "it" if p[1] == last_object else f"the {display(p[1])}"
-        return f"put {thing} on the {display(p[0])}"
-    if a == "handover_object" and p:
-        return f"hand over the {display(p[0])}"
-    if a == "deliver_in_position" and p:
-        return f"bring the {display(p[0])} to you"
-    if a == "save_position":
-        return "remember where you are"
-    return " ".join([display(a)] + [display(x) for x in p])
 
 
 def _as_robot(phrase: str) -> str:
@@ -131,8 +108,8 @@ def join(parts: list[str]) -> str:
     return ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
-def paraphrase(tasks: TaskList, vocab: Vocabulary | None = None) -> str:
+def paraphrase(tasks: TaskList, vocab: Vocabulary | None = None, catalogue: Catalogue | None = None) -> str:
     """The confirmation question for a task list."""
     if not len(tasks):
         return "I have nothing to do. Is that right?"
-    return f"You want me to {join(phrases(tasks, vocab))}. Is that right?"
+    return f"You want me to {join(phrases(tasks, vocab, catalogue))}. Is that right?"

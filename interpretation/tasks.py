@@ -2,9 +2,10 @@
 
 A task is the thesis's ``(task (plan user_speech) (action_type get_object)
 (params coke kitchen_table) (step 2))``; its JSON form is
-``{"plan": "user_speech", "action_type": "get_object", "params": ["coke",
-"kitchen_table"], "step": 2}``. Both forms print and parse here, and only here,
-so every part of the system writes tasks the same way.
+``{"plan": "user_speech", "action_type": A, "params": ["coke",
+"kitchen_table"], "step": 2}`` (A the action type's name as a JSON string). Both
+forms print and parse here, and only here, so every part of the system writes tasks
+the same way. The action types are the catalogue's (``interpretation/actions/``).
 """
 
 from __future__ import annotations

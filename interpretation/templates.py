@@ -9,7 +9,7 @@ references become the task params.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -151,6 +151,11 @@ class TemplateSet:
             threshold=float(data.get("threshold", 0.75)),
             leftover_weight={str(k): float(v) for k, v in data.get("leftover_weight", {}).items()},
         )
+
+    def unknown_action_types(self, known: Iterable[str]) -> list[str]:
+        """The action types the templates produce that are not ``known`` (the catalogue's)."""
+        names = set(known)
+        return sorted({a for t in self.templates for a, _ in t.conceptual_dependency if a not in names})
 
     def for_verbs(self, verb_classes: frozenset[str]) -> list[Template]:
         """The templates whose verb slot accepts one of these verb classes."""

@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 from gpsr_smach.ros_env import use_local_ros_env  # noqa: E402
+from world_model.reasons import Reason  # noqa: E402
 
 use_local_ros_env()
 
@@ -57,7 +58,7 @@ def leaf_overhead() -> tuple[float, float]:
 
     def execute(handle: Any) -> Any:
         handle.succeed()
-        return Say.Result(success=True, reason="OK", message="said")
+        return Say.Result(success=True, reason=Reason.OK, message="said")
     server = ActionServer(server_node, Say, skill_server_name("say"), execute_callback=execute,
                           callback_group=ReentrantCallbackGroup())
     executor = MultiThreadedExecutor(num_threads=4, context=context)

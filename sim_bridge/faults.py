@@ -13,19 +13,14 @@ import random
 from dataclasses import dataclass, field
 from typing import Any
 
-#: Skill kinds of the thesis's table 5-14 (data/seed/thesis_figures.yaml).
-RATE_KINDS = ("navigation", "object_recognition", "face_recognition", "grasp_object", "place_object",
-              "speech_recognition")
+from world_model import thesis_rates
+
+#: Skill kinds of the thesis's table 5-14 (the rows of `world_model.thesis_rates`).
+RATE_KINDS = thesis_rates.SKILL_ROWS
 
 #: Per-attempt success rates: table 5-14's successes per 100 attempts, in the lab's simulator
-#: (thesis_sim) and on the real robot Justina (thesis_real).
-PROFILES: dict[str, dict[str, float]] = {
-    "ideal": {k: 1.0 for k in RATE_KINDS},
-    "thesis_sim": {"navigation": 0.80, "object_recognition": 0.83, "face_recognition": 0.79,
-                   "grasp_object": 0.88, "place_object": 0.92, "speech_recognition": 0.95},
-    "thesis_real": {"navigation": 0.75, "object_recognition": 0.59, "face_recognition": 0.72,
-                    "grasp_object": 0.37, "place_object": 0.42, "speech_recognition": 0.82},
-}
+#: (thesis_sim) and on the real robot Justina (thesis_real); ideal: every attempt succeeds.
+PROFILES: dict[str, dict[str, float]] = {p: thesis_rates.row_rates(p) for p in thesis_rates.PROFILES}
 
 FAULT_KEYS = ("profile", "rates", "fail_attempts", "object_absent", "object_hidden", "person_absent_until",
               "path_blocked", "grasp_slips", "localisation_drift", "door_opens_at")

@@ -41,6 +41,7 @@ from sim_bridge.scenario import Staging, parse_scripts
 from sim_bridge.scene import PERSON_RADIUS, Scene
 from world_model.arena import Arena, Door, Pose2D
 from world_model.geometry import Point
+from world_model.reasons import Reason
 
 #: Robot radius the planner keeps from obstacles (the arena's robot radius).
 PLAN_MARGIN = 0.03
@@ -66,7 +67,7 @@ class SkillResult:
 
     @staticmethod
     def ok(message: str, **data: Any) -> SkillResult:
-        return SkillResult(True, "OK", message, data)
+        return SkillResult(True, Reason.OK, message, data)
 
     @staticmethod
     def fail(reason: str, message: str, **data: Any) -> SkillResult:
@@ -366,7 +367,7 @@ class Simulation:
             return self.arena.waiting_pose, ""
         name = self.arena.resolve(place)
         if name is None:
-            return None, "NOT_FOUND"
+            return None, Reason.NOT_FOUND
         if name in self.arena.rooms:
             return self.arena.rooms[name].stand_pose, ""
         if name in self.arena.locations:
@@ -374,7 +375,7 @@ class Simulation:
         if name in self.arena.doors:
             d = self.arena.doors[name]
             return Pose2D(d.center[0], d.center[1], math.nan), ""
-        return None, "INVALID_GOAL"
+        return None, Reason.INVALID_GOAL
 
     def place_pose(self, text: str) -> Pose2D | None:
         """A staging place: a place name or "x,y[,yaw]"."""
@@ -436,9 +437,9 @@ class Simulation:
         if self.faults.attempt_fails("speech_recognition"):
             rng = self.faults.rng("speech_recognition")
             if rng.random() < 0.5:
-                return "", "NO_SPEECH"
-            return garble(u.text.lower(), rng), "OK"
-        return u.text.lower(), "OK"
+                return "", Reason.NO_SPEECH
+            return garble(u.text.lower(), rng), Reason.OK
+        return u.text.lower(), Reason.OK
 
     # ------------------------------------------------------------------ perception
     def render(self) -> perception.Frame:

@@ -27,27 +27,28 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, TypeAlias, TypeVar, Union
 
-from action_msgs.msg import GoalStatus  # type: ignore[attr-defined]
-
 import smach_compat as smach
 from states.errors import GoalUnavailable
-from states.skill_context import SkillContext, SkillLimits
+from states.outcomes import ActionOutcome
+from states.skill_context import SkillContextProtocol, SkillLimits
+from world_model.reasons import Reason
 
-SUCCEEDED = "succeeded"
-ABORTED = "aborted"
-CANCELLED = "cancelled"
-REJECTED = "rejected"
-TIMEOUT = "timeout"
-UNAVAILABLE = "unavailable"
-PREEMPTED = "preempted"
+# The outcomes by their short names (the states and the compiler's transitions use these).
+SUCCEEDED = ActionOutcome.SUCCEEDED
+ABORTED = ActionOutcome.ABORTED
+CANCELLED = ActionOutcome.CANCELLED
+REJECTED = ActionOutcome.REJECTED
+TIMEOUT = ActionOutcome.TIMEOUT
+UNAVAILABLE = ActionOutcome.UNAVAILABLE
+PREEMPTED = ActionOutcome.PREEMPTED
 
 #: Every outcome of an action state, in a stable order.
-OUTCOMES = (SUCCEEDED, ABORTED, CANCELLED, REJECTED, TIMEOUT, UNAVAILABLE, PREEMPTED)
+OUTCOMES = tuple(ActionOutcome)
 #: The outcomes that mean the skill did not do its job (everything but succeeded/preempted).
 FAILURES = (ABORTED, CANCELLED, REJECTED, TIMEOUT, UNAVAILABLE)
 
 #: Reason codes (gpsr_interfaces/Reason) a retry cannot fix.
-NO_RETRY_REASONS = frozenset({"INVALID_GOAL", "NOT_HOLDING"})
+NO_RETRY_REASONS = frozenset({Reason.INVALID_GOAL, Reason.NOT_HOLDING})
 
 T = TypeVar("T")
 Lazy: TypeAlias = Union[T, Callable[[], T]]  # noqa: UP007 - a generic alias
@@ -91,7 +92,7 @@ class ActionState(smach.State):
     ``attempts`` is the budget (1 = no retry; a callable is asked when the state runs). ``limits`` overrides the context's bounds.
     """
 
-    def __init__(self, ctx: SkillContext, skill: str, goal: Any = None, *, label: str = "",
+    def __init__(self, ctx: SkillContextProtocol, skill: str, goal: Any = None, *, label: str = "",
                  attempts: int | Callable[[], int] = 1, limits: SkillLimits | None = None,
                  retry_hook: RetryHook | None = None, on_record: RecordCallback | None = None,
                  input_keys: tuple[str, ...] = (), output_keys: tuple[str, ...] = ()) -> None:
@@ -167,7 +168,7 @@ class ActionState(smach.State):
         try:
             message = self.skip()
             if message is not None:
-                record.outcome, record.reason, record.message, record.skipped = SUCCEEDED, "OK", message, True
+                record.outcome, record.reason, record.message, record.skipped = SUCCEEDED, Reason.OK, message, True
                 return SUCCEEDED
             budget = max(1, int(resolve(self.attempts)))
             for attempt in range(1, budget + 1):
@@ -178,7 +179,7 @@ class ActionState(smach.State):
                         break
                 if self.preempt_requested():
                     self.service_preempt()
-                    record.outcome, record.reason, record.message = PREEMPTED, "CANCELLED", "stopped"
+                    record.outcome, record.reason, record.message = PREEMPTED, Reason.CANCELLED, "stopped"
                     return PREEMPTED
                 record.attempts = attempt
                 self._attempt(record)
@@ -212,9 +213,9 @@ class ActionState(smach.State):
         client = self.ctx.client(self.skill)
         if not client.server_is_ready() and not self._wait_for_server(client, limits.server_wait):
             if self.preempt_requested():
-                record.outcome, record.reason, record.message = PREEMPTED, "CANCELLED", "stopped"
+                record.outcome, record.reason, record.message = PREEMPTED, Reason.CANCELLED, "stopped"
                 return
-            record.outcome, record.reason = UNAVAILABLE, "INTERNAL"
+            record.outcome, record.reason = UNAVAILABLE, Reason.INTERNAL
             record.message = f"the {self.skill.replace('_', ' ')} skill is not available"
             return
         self.ctx.emit("goal", self.skill, self.label, {"goal": _fields(goal), "attempt": record.attempts})
@@ -234,7 +235,7 @@ class ActionState(smach.State):
             return
         handle = goal_future.result()
         if handle is None or not handle.accepted:
-            record.outcome, record.reason = REJECTED, "BUSY"
+            record.outcome, record.reason = REJECTED, Reason.BUSY
             record.message = f"the {self.skill.replace('_', ' ')} skill refused the goal"
             self._emit_result(record)
             return
@@ -246,6 +247,8 @@ class ActionState(smach.State):
             self._cancel(handle, result_future, wait=waited == "preempt")
             self._end_without_result(record, waited)
             return
+        from action_msgs.msg import GoalStatus  # type: ignore[attr-defined]  # ROS: only when a goal ran
+
         response = result_future.result()
         status = getattr(response, "status", GoalStatus.STATUS_UNKNOWN)
         result = getattr(response, "result", None)
@@ -255,18 +258,18 @@ class ActionState(smach.State):
         success = bool(getattr(result, "success", status == GoalStatus.STATUS_SUCCEEDED))
         if status == GoalStatus.STATUS_SUCCEEDED and success:
             record.outcome = SUCCEEDED
-            record.reason = record.reason or "OK"
+            record.reason = record.reason or Reason.OK
             rejected = self.check_result(result)
             if rejected is not None:
                 record.outcome = ABORTED
                 record.reason, record.message = rejected
         elif status == GoalStatus.STATUS_CANCELED:
             record.outcome = CANCELLED
-            record.reason = record.reason or "CANCELLED"
+            record.reason = record.reason or Reason.CANCELLED
         else:
             record.outcome = ABORTED
-            if not record.reason or record.reason == "OK":
-                record.reason = "INTERNAL"
+            if not record.reason or record.reason == Reason.OK:
+                record.reason = Reason.INTERNAL
         self._emit_result(record)
 
     def _wait_for_server(self, client: Any, timeout: float) -> bool:
@@ -320,12 +323,12 @@ class ActionState(smach.State):
     def _end_without_result(self, record: ActionRecord, waited: str) -> None:
         name = self.skill.replace("_", " ")
         if waited == "preempt":
-            record.outcome, record.reason, record.message = PREEMPTED, "CANCELLED", "stopped"
+            record.outcome, record.reason, record.message = PREEMPTED, Reason.CANCELLED, "stopped"
         elif waited == "gone":
-            record.outcome, record.reason = UNAVAILABLE, "INTERNAL"
+            record.outcome, record.reason = UNAVAILABLE, Reason.INTERNAL
             record.message = f"the {name} skill stopped answering"
         else:
-            record.outcome, record.reason = TIMEOUT, "TIMEOUT"
+            record.outcome, record.reason = TIMEOUT, Reason.TIMEOUT
             record.message = f"the {name} skill took too long"
         self._emit_result(record)
 

@@ -6,19 +6,19 @@ from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
 from states.errors import GoalUnavailable
-from states.interfaces import Attend
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
+from world_model.reasons import Reason
 
 
 class AttendState(ActionState):
     """Align with ``location`` (a placement; a callable is resolved from the beliefs)."""
 
-    def __init__(self, ctx: SkillContext, location: Lazy[str], **kwargs: Any) -> None:
+    def __init__(self, ctx: SkillContextProtocol, location: Lazy[str], **kwargs: Any) -> None:
         super().__init__(ctx, "attend", **kwargs)
         self.location = location
 
     def make_goal(self) -> Any:
         location = resolve(self.location)
         if not location:
-            raise GoalUnavailable("NOT_FOUND", "I do not know which furniture to align with")
-        return Attend.Goal(location=str(location))
+            raise GoalUnavailable(Reason.NOT_FOUND, "I do not know which furniture to align with")
+        return self.action.Goal(location=str(location))

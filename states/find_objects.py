@@ -10,16 +10,16 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionRecord, ActionState, Lazy, resolve
-from states.interfaces import FindObjects
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 
 class FindObjectsState(ActionState):
     """Look for ``names`` (or a ``category``) at ``location`` (a placement or room, "" for any)."""
 
-    def __init__(self, ctx: SkillContext, names: Lazy[list[str]] = (), category: str = "",  # type: ignore[assignment]
+    def __init__(self, ctx: SkillContextProtocol, names: Lazy[list[str]] = (), category: str = "",  # type: ignore[assignment]
                  location: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "find_objects", **kwargs)
         self.names = names
@@ -31,7 +31,7 @@ class FindObjectsState(ActionState):
         names = [str(n) for n in (resolve(self.names) or [])]
         location = str(resolve(self.location) or "")
         self._asked = (names, location)
-        return FindObjects.Goal(names=names, category=self.category, location=location)
+        return self.action.Goal(names=names, category=self.category, location=location)
 
     def _record_detections(self, result: Any) -> set[str]:
         world, now = self.ctx.world, self.ctx.belief_time()
@@ -55,7 +55,7 @@ class FindObjectsState(ActionState):
     def on_failure(self, record: ActionRecord) -> None:
         seen = self._record_detections(record.result) if record.result is not None else set()
         names, location = self._asked
-        if not location or record.reason != "NOT_FOUND":
+        if not location or record.reason != Reason.NOT_FOUND:
             return
         for name in names:
             if name not in seen:

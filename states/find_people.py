@@ -11,16 +11,16 @@ from collections.abc import Callable
 from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
-from states.interfaces import FindPeople
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 
 class FindPeopleState(ActionState):
     """Look for ``name`` ("" for anyone) making ``gesture`` ("" for any) in ``room``."""
 
-    def __init__(self, ctx: SkillContext, name: Lazy[str] = "", gesture: str = "",
+    def __init__(self, ctx: SkillContextProtocol, name: Lazy[str] = "", gesture: str = "",
                  room: Lazy[str] = "", on_found: Callable[[str], None] | None = None,
                  **kwargs: Any) -> None:
         super().__init__(ctx, "find_people", **kwargs)
@@ -32,7 +32,7 @@ class FindPeopleState(ActionState):
 
     def make_goal(self) -> Any:
         self._room = str(resolve(self.room) or "")
-        return FindPeople.Goal(name=str(resolve(self.name) or ""), gesture=self.gesture, room=self._room)
+        return self.action.Goal(name=str(resolve(self.name) or ""), gesture=self.gesture, room=self._room)
 
     def _wanted(self, det: Any) -> bool:
         wanted = str(resolve(self.name) or "")
@@ -45,7 +45,7 @@ class FindPeopleState(ActionState):
         if any(self._wanted(d) for d in people):
             return None
         where = f" in the {self._room.replace('_', ' ')}" if self._room else ""
-        return "NOT_FOUND", f"I see nobody I am looking for{where}"
+        return Reason.NOT_FOUND, f"I see nobody I am looking for{where}"
 
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()

@@ -5,9 +5,9 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionRecord, ActionState, Lazy, resolve
-from states.interfaces import FollowPerson
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 
@@ -16,7 +16,7 @@ class FollowPersonState(ActionState):
     they stop). Where the person was last seen goes into the beliefs; a person lost is so
     recorded."""
 
-    def __init__(self, ctx: SkillContext, person: Lazy[str] = "", until_room: str = "",
+    def __init__(self, ctx: SkillContextProtocol, person: Lazy[str] = "", until_room: str = "",
                  **kwargs: Any) -> None:
         super().__init__(ctx, "follow_person", **kwargs)
         self.person, self.until_room = person, until_room
@@ -24,7 +24,7 @@ class FollowPersonState(ActionState):
 
     def make_goal(self) -> Any:
         self._who = str(resolve(self.person) or "")
-        return FollowPerson.Goal(person=self._who if self.ctx.world.arena.resolve(self._who) else "",
+        return self.action.Goal(person=self._who if self.ctx.world.arena.resolve(self._who) else "",
                                  until_room=self.until_room)
 
     def on_success(self, result: Any) -> None:
@@ -38,7 +38,7 @@ class FollowPersonState(ActionState):
             pass
 
     def on_failure(self, record: ActionRecord) -> None:
-        if self._who and record.reason in ("NOT_FOUND", "TIMEOUT"):
+        if self._who and record.reason in (Reason.NOT_FOUND, Reason.TIMEOUT):
             try:
                 self.ctx.world.person_lost(self._who, self.ctx.belief_time())
             except WorldModelError:

@@ -5,20 +5,19 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionState
-from states.interfaces import Grasp
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
 
 
 class GraspState(ActionState):
     """Grasp ``object_name``; on success the world model records it as taken."""
 
-    def __init__(self, ctx: SkillContext, object_name: str, **kwargs: Any) -> None:
+    def __init__(self, ctx: SkillContextProtocol, object_name: str, **kwargs: Any) -> None:
         super().__init__(ctx, "grasp", **kwargs)
         self.object_name = object_name
 
     def make_goal(self) -> Any:
-        return Grasp.Goal(object_name=self.object_name)
+        return self.action.Goal(object_name=self.object_name)
 
     def on_success(self, result: Any) -> None:
         held = getattr(result, "held_object", "") or self.object_name

@@ -5,22 +5,21 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
-from states.interfaces import GuidePerson
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
 
 
 class GuidePersonState(ActionState):
     """Guide ``person`` to ``place``; when they arrive, the beliefs put them there."""
 
-    def __init__(self, ctx: SkillContext, place: str, person: Lazy[str] = "", **kwargs: Any) -> None:
+    def __init__(self, ctx: SkillContextProtocol, place: str, person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "guide_person", **kwargs)
         self.place, self.person = place, person
         self._who = ""
 
     def make_goal(self) -> Any:
         self._who = str(resolve(self.person) or "")
-        return GuidePerson.Goal(person=self._who, place=self.place)
+        return self.action.Goal(person=self._who, place=self.place)
 
     def on_success(self, result: Any) -> None:
         if self._who and getattr(result, "person_arrived", False):

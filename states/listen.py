@@ -6,15 +6,15 @@ from collections.abc import Callable
 from typing import Any
 
 from states.action_state import ActionState
-from states.interfaces import Listen
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
+from world_model.reasons import Reason
 
 
 class ListenState(ActionState):
     """Listen for up to ``timeout`` sim seconds (0: the server's default), with ``expected``
     phrases as hints; the text heard is `heard` and goes to ``on_heard``."""
 
-    def __init__(self, ctx: SkillContext, timeout: float = 0.0, expected: tuple[str, ...] = (),
+    def __init__(self, ctx: SkillContextProtocol, timeout: float = 0.0, expected: tuple[str, ...] = (),
                  on_heard: Callable[[str, str], None] | None = None,
                  understood: Callable[[str], bool] | None = None, **kwargs: Any) -> None:
         super().__init__(ctx, "listen", **kwargs)
@@ -25,14 +25,14 @@ class ListenState(ActionState):
 
     def make_goal(self) -> Any:
         self.heard = ""
-        return Listen.Goal(timeout=float(self.timeout), expected=list(self.expected))
+        return self.action.Goal(timeout=float(self.timeout), expected=list(self.expected))
 
     def check_result(self, result: Any) -> tuple[str, str] | None:
         """Words that make no sense as the answer awaited (``understood`` says no) count as a
         failed hearing: the attempt is a speech-recognition failure and may be retried."""
         text = str(getattr(result, "text", "") or "")
         if self.understood is not None and not self.understood(text):
-            return "NOT_UNDERSTOOD", f"I did not understand '{text}'"
+            return Reason.NOT_UNDERSTOOD, f"I did not understand '{text}'"
         return None
 
     def on_success(self, result: Any) -> None:

@@ -5,20 +5,19 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionState
-from states.interfaces import Look
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 
 
 class LookState(ActionState):
     """Point the head: at ``(pan, tilt)`` radians, or at ``target`` (x, y, z) when given."""
 
-    def __init__(self, ctx: SkillContext, pan: float = 0.0, tilt: float = 0.0,
+    def __init__(self, ctx: SkillContextProtocol, pan: float = 0.0, tilt: float = 0.0,
                  target: tuple[float, float, float] | None = None, **kwargs: Any) -> None:
         super().__init__(ctx, "look", **kwargs)
         self.pan, self.tilt, self.target = pan, tilt, target
 
     def make_goal(self) -> Any:
-        goal = Look.Goal(pan=float(self.pan), tilt=float(self.tilt))
+        goal = self.action.Goal(pan=float(self.pan), tilt=float(self.tilt))
         if self.target is not None:
             goal.use_target = True
             goal.target_x, goal.target_y, goal.target_z = (float(v) for v in self.target)

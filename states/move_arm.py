@@ -5,20 +5,19 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
-from states.interfaces import MoveArm
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 
 
 class MoveArmState(ActionState):
     """Move the arm to ``pose`` ("home" | "reach" | "handover" | "place") for an object,
     a placement or a person."""
 
-    def __init__(self, ctx: SkillContext, pose: str, object_name: Lazy[str] = "",
+    def __init__(self, ctx: SkillContextProtocol, pose: str, object_name: Lazy[str] = "",
                  location: Lazy[str] = "", person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "move_arm", **kwargs)
         self.pose, self.object_name, self.location, self.person = pose, object_name, location, person
 
     def make_goal(self) -> Any:
-        return MoveArm.Goal(pose=self.pose, object_name=str(resolve(self.object_name) or ""),
+        return self.action.Goal(pose=self.pose, object_name=str(resolve(self.object_name) or ""),
                             location=str(resolve(self.location) or ""),
                             person=str(resolve(self.person) or ""))

@@ -14,9 +14,9 @@ from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
 from states.errors import GoalUnavailable
-from states.interfaces import Navigate
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 
@@ -38,7 +38,7 @@ class NavigateState(ActionState):
     """Drive to ``target`` (a `NavTarget`, or a callable returning one, raising
     `GoalUnavailable` when the robot does not know where the thing is)."""
 
-    def __init__(self, ctx: SkillContext, target: Lazy[NavTarget], *,
+    def __init__(self, ctx: SkillContextProtocol, target: Lazy[NavTarget], *,
                  already_there: Callable[[NavTarget], bool] | None = None,
                  tolerance: float = 0.0, **kwargs: Any) -> None:
         super().__init__(ctx, "navigate", **kwargs)
@@ -50,7 +50,7 @@ class NavigateState(ActionState):
     def _target(self) -> NavTarget:
         target = resolve(self.target)
         if target is None:
-            raise GoalUnavailable("NOT_FOUND", "I do not know where to go")
+            raise GoalUnavailable(Reason.NOT_FOUND, "I do not know where to go")
         self._resolved = target
         return target
 
@@ -67,7 +67,7 @@ class NavigateState(ActionState):
 
     def make_goal(self) -> Any:
         target = self._target()
-        goal = Navigate.Goal()
+        goal = self.action.Goal()
         goal.place = target.place
         if not target.place and target.pose is not None:
             goal.x, goal.y, goal.yaw = float(target.pose.x), float(target.pose.y), float(target.pose.yaw)

@@ -5,8 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
-from states.interfaces import Release
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
 
 
@@ -14,7 +13,7 @@ class ReleaseState(ActionState):
     """Release ``object_name`` onto ``location`` or to ``person`` ("operator" for the one who
     gave the command); the world model records where it went."""
 
-    def __init__(self, ctx: SkillContext, object_name: str, location: Lazy[str] = "",
+    def __init__(self, ctx: SkillContextProtocol, object_name: str, location: Lazy[str] = "",
                  person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "release", **kwargs)
         self.object_name, self.location, self.person = object_name, location, person
@@ -23,7 +22,7 @@ class ReleaseState(ActionState):
     def make_goal(self) -> Any:
         location, person = str(resolve(self.location) or ""), str(resolve(self.person) or "")
         self._target = (location, person)
-        return Release.Goal(object_name=self.object_name, location=location, person=person)
+        return self.action.Goal(object_name=self.object_name, location=location, person=person)
 
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()

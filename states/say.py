@@ -5,14 +5,13 @@ from __future__ import annotations
 from typing import Any
 
 from states.action_state import ActionState, Lazy, resolve
-from states.interfaces import Say
-from states.skill_context import SkillContext
+from states.skill_context import SkillContextProtocol
 
 
 class SayState(ActionState):
     """Say ``text`` (a callable is evaluated when the state runs); a "speech" event is emitted."""
 
-    def __init__(self, ctx: SkillContext, text: Lazy[str], **kwargs: Any) -> None:
+    def __init__(self, ctx: SkillContextProtocol, text: Lazy[str], **kwargs: Any) -> None:
         kwargs.setdefault("attempts", 1)
         super().__init__(ctx, "say", **kwargs)
         self.text = text
@@ -20,4 +19,4 @@ class SayState(ActionState):
     def make_goal(self) -> Any:
         text = str(resolve(self.text) or "")
         self.ctx.emit("speech", "say", self.label, {"speaker": "robot", "text": text})
-        return Say.Goal(text=text)
+        return self.action.Goal(text=text)

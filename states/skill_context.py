@@ -4,6 +4,10 @@ the time limits and the observers of skill events.
 The context is built once per executor (clients are created up front, so discovery happens
 before the first command, not inside a leaf). The node must be spun by an executor in another
 thread (the executor node does that): leaf states only wait on futures, they never spin.
+
+The module imports without ROS (rclpy is imported when a `SkillContext` is built), so plans
+can be compiled on any `SkillContextProtocol`; the skills are the registry's
+(`world_model.skills`).
 """
 
 from __future__ import annotations
@@ -12,53 +16,41 @@ import logging
 import math
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol
 
-from rclpy.action import ActionClient
-from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.node import Node
-
-from states.action_client import GoalSafeActionClient
 from states.errors import UnknownSkillError
-from states.interfaces import (
-    Attend,
-    FindObjects,
-    FindPeople,
-    FollowPerson,
-    Grasp,
-    GuidePerson,
-    Listen,
-    Look,
-    MoveArm,
-    Navigate,
-    Release,
-    Say,
-    WaitForDoor,
-)
+from states.interfaces import action_type as registry_action_type
+from world_model import skills as registry
 from world_model.world import WorldModel
+
+if TYPE_CHECKING:
+    from rclpy.action import ActionClient
+    from rclpy.node import Node
 
 log = logging.getLogger(__name__)
 
-#: The robot's skills: name -> action type. Servers live at ``/gpsr/skills/<name>``.
-SKILLS: Mapping[str, Any] = {
-    "navigate": Navigate,
-    "look": Look,
-    "find_objects": FindObjects,
-    "find_people": FindPeople,
-    "attend": Attend,
-    "move_arm": MoveArm,
-    "grasp": Grasp,
-    "release": Release,
-    "follow_person": FollowPerson,
-    "guide_person": GuidePerson,
-    "say": Say,
-    "listen": Listen,
-    "wait_for_door": WaitForDoor,
-}
 
-SKILL_NAMESPACE = "/gpsr/skills"
+class _RegistryActionTypes(Mapping[str, Any]):
+    """The registry's skills as name -> action type, each type imported when first read."""
+
+    def __getitem__(self, skill: str) -> Any:
+        if skill not in registry.SKILLS:
+            raise KeyError(skill)
+        return registry_action_type(skill)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(registry.SKILLS)
+
+    def __len__(self) -> int:
+        return len(registry.SKILLS)
+
+
+#: The robot's skills: name -> action type. Servers live at ``/gpsr/skills/<name>``.
+SKILLS: Mapping[str, Any] = _RegistryActionTypes()
+
+SKILL_NAMESPACE = registry.SKILL_NAMESPACE
 
 
 def skill_server_name(skill: str, namespace: str = SKILL_NAMESPACE) -> str:
@@ -82,15 +74,17 @@ class SkillLimits:
     cancel_wait: float = 3.0
 
 
-#: Skills that legitimately take long (following, guiding, waiting for a door).
-LONG_SKILLS = ("follow_person", "guide_person", "wait_for_door", "listen")
+#: Skills that legitimately take long (following, guiding, waiting for a door, listening).
+LONG_SKILLS = registry.LONG_SKILLS
+#: The default sim-time bound of a long skill's call (never shorter than the skill timeout).
+LONG_SKILL_TIMEOUT = 300.0
 
 
 @dataclass
 class SkillConfig:
     """Time bounds and the attempt budget of skill calls; per-skill overrides by name."""
 
-    attempts: int = 4
+    attempts: int = registry.DEFAULT_ATTEMPTS
     limits: SkillLimits = field(default_factory=SkillLimits)
     per_skill: dict[str, SkillLimits] = field(default_factory=dict)
 
@@ -98,14 +92,15 @@ class SkillConfig:
         return self.per_skill.get(skill, self.limits)
 
     @classmethod
-    def with_timeouts(cls, attempts: int = 4, skill_timeout: float = 120.0,
-                      wall_timeout: float | None = None, server_wait: float = 10.0,
+    def with_timeouts(cls, attempts: int = registry.DEFAULT_ATTEMPTS,
+                      skill_timeout: float = SkillLimits.sim_timeout,
+                      wall_timeout: float | None = None, server_wait: float = SkillLimits.server_wait,
                       long_timeout: float | None = None) -> SkillConfig:
         """A config from the executor's parameters: one sim timeout, a wall cap (default: the
         same number of seconds) and a longer bound for the skills in `LONG_SKILLS`."""
         wall = skill_timeout if wall_timeout is None else wall_timeout
         base = SkillLimits(skill_timeout, wall, server_wait)
-        long_t = long_timeout if long_timeout is not None else max(skill_timeout, 300.0)
+        long_t = long_timeout if long_timeout is not None else max(skill_timeout, LONG_SKILL_TIMEOUT)
         per = {s: SkillLimits(long_t, max(wall, long_t if wall_timeout is None else wall), server_wait)
                for s in LONG_SKILLS}
         return cls(attempts=max(1, attempts), limits=base, per_skill=per)
@@ -127,6 +122,35 @@ class SkillEvent:
 SkillObserver = Callable[[SkillEvent], None]
 
 
+class SkillContextProtocol(Protocol):
+    """What leaf states and plan builders use of a skill context: the beliefs, the limits, the
+    skills' action types and clients, time and events. `SkillContext` is the ROS one."""
+
+    world: WorldModel
+    config: SkillConfig
+    observers: list[SkillObserver]
+
+    def action_type(self, skill: str) -> Any:
+        """The interface action type of a skill; `UnknownSkillError` if there is no such skill."""
+        ...
+
+    def client(self, skill: str) -> Any:
+        """The action client that calls a skill's server."""
+        ...
+
+    def sim_now(self) -> float:
+        """Seconds of simulated time."""
+        ...
+
+    def belief_time(self) -> float:
+        """A time stamp for a world-model update."""
+        ...
+
+    def emit(self, kind: str, skill: str, label: str, data: Mapping[str, Any]) -> None:
+        """Hand a skill event to the observers."""
+        ...
+
+
 class SkillContext:
     """The node, the skill clients, the world model, limits and observers shared by all leaves."""
 
@@ -138,6 +162,7 @@ class SkillContext:
         self.namespace = namespace
         self.observers: list[SkillObserver] = []
         self._lock = threading.Lock()
+        from rclpy.callback_groups import ReentrantCallbackGroup
         self._group = ReentrantCallbackGroup()
         self._clients: dict[str, ActionClient] = {}
         self._skills = dict(skills or SKILLS)
@@ -159,6 +184,7 @@ class SkillContext:
             action = self._skills.get(skill)
             if action is None:
                 raise UnknownSkillError(f"the robot has no skill called '{skill}'")
+            from states.action_client import GoalSafeActionClient
             made = GoalSafeActionClient(self.node, action, skill_server_name(skill, self.namespace),
                                 callback_group=self._group)
             self._clients[skill] = made

@@ -14,6 +14,7 @@ The module also carries the plain-dict codec the journal stores items with.
 
 from __future__ import annotations
 
+import enum
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
@@ -28,29 +29,58 @@ LOCATION = "location"
 ROOM = "room"
 ROBOT = "robot"
 
-# Where a fact came from (Provenance.source).
-PRIOR = "prior"        # the arena file (start placement, a person's usual room)
-SEEN = "seen"          # a perception skill saw it
-NOT_FOUND = "not_found"  # a perception skill looked and did not see it
-TOLD = "told"          # the operator (or another person) said so
-ACTED = "acted"        # the robot's own action (took, placed, handed over)
-LOST = "lost"          # a person being followed or tracked was lost
-RESTORED = "restored"  # read back from a journal
-FORGOTTEN = "forgotten"  # dropped on purpose: back to the arena's priors
+
+
+class BeliefSource(enum.StrEnum):
+    """Where a fact came from (`Provenance.source`)."""
+
+    PRIOR = "prior"          # the arena file (start placement, a person's usual room)
+    SEEN = "seen"            # a perception skill saw it
+    NOT_FOUND = "not_found"  # a perception skill looked and did not see it
+    TOLD = "told"            # the operator (or another person) said so
+    ACTED = "acted"          # the robot's own action (took, placed, handed over)
+    LOST = "lost"            # a person being followed or tracked was lost
+    RESTORED = "restored"    # read back from a journal
+    FORGOTTEN = "forgotten"  # dropped on purpose: back to the arena's priors
+
+
+# The sources by their short names.
+PRIOR = BeliefSource.PRIOR
+SEEN = BeliefSource.SEEN
+NOT_FOUND = BeliefSource.NOT_FOUND
+TOLD = BeliefSource.TOLD
+ACTED = BeliefSource.ACTED
+LOST = BeliefSource.LOST
+RESTORED = BeliefSource.RESTORED
+FORGOTTEN = BeliefSource.FORGOTTEN
 
 # Possession.kind values.
 HELD_BY_ROBOT = "robot"
 HELD_BY_PERSON = "person"
 ON_PLACEMENT = "placement"
 
-# Item.status values.
-STATUS_UNKNOWN = "unknown"      # no idea where it is
-STATUS_EXPECTED = "expected"    # a prior or a report: not yet confirmed by the robot
-STATUS_SEEN = "seen"            # confirmed by the robot (perception or its own action)
-STATUS_HELD = "held"            # in the robot's gripper
-STATUS_GIVEN = "given"          # handed to a person
-STATUS_MISSING = "missing"      # looked for where believed, not there
-STATUS_LOST = "lost"            # a person the robot lost sight of
+
+
+class BeliefStatus(enum.StrEnum):
+    """What the robot believes about where an item is (`Item.status`)."""
+
+    UNKNOWN = "unknown"      # no idea where it is
+    EXPECTED = "expected"    # a prior or a report: not yet confirmed by the robot
+    SEEN = "seen"            # confirmed by the robot (perception or its own action)
+    HELD = "held"            # in the robot's gripper
+    GIVEN = "given"          # handed to a person
+    MISSING = "missing"      # looked for where believed, not there
+    LOST = "lost"            # a person the robot lost sight of
+
+
+# The statuses by their older names.
+STATUS_UNKNOWN = BeliefStatus.UNKNOWN
+STATUS_EXPECTED = BeliefStatus.EXPECTED
+STATUS_SEEN = BeliefStatus.SEEN
+STATUS_HELD = BeliefStatus.HELD
+STATUS_GIVEN = BeliefStatus.GIVEN
+STATUS_MISSING = BeliefStatus.MISSING
+STATUS_LOST = BeliefStatus.LOST
 
 
 @dataclass(frozen=True)
@@ -58,7 +88,7 @@ class Provenance:
     """The evidence for a belief: its source, the simulated time, who produced it (a skill
     name, "operator", the arena file) and the robot's pose at that moment."""
 
-    source: str
+    source: BeliefSource
     time: float | None = None
     by: str | None = None
     robot_pose: Pose2D | None = None
@@ -108,7 +138,7 @@ class Item:
 
     type: str
     name: str
-    status: str = STATUS_UNKNOWN
+    status: BeliefStatus = BeliefStatus.UNKNOWN
     attributes: Mapping[str, str] = field(default_factory=_frozen)
     pose: Pose2D | None = None
     grasp: str | None = None
@@ -189,7 +219,7 @@ def provenance_to_dict(p: Provenance) -> dict[str, Any]:
 
 
 def provenance_from_dict(d: Mapping[str, Any]) -> Provenance:
-    return Provenance(d["source"], d.get("time"), d.get("by"), pose_from_dict(d.get("robot_pose")), d.get("note", ""))
+    return Provenance(BeliefSource(d["source"]), d.get("time"), d.get("by"), pose_from_dict(d.get("robot_pose")), d.get("note", ""))
 
 
 def item_to_dict(item: Item) -> dict[str, Any]:
@@ -214,7 +244,7 @@ def item_from_dict(d: Mapping[str, Any]) -> Item:
     poss = d.get("possession")
     last = d.get("last_known")
     return Item(
-        type=d["type"], name=d["name"], status=d["status"], attributes=d.get("attributes") or {},
+        type=d["type"], name=d["name"], status=BeliefStatus(d["status"]), attributes=d.get("attributes") or {},
         pose=pose_from_dict(d.get("pose")), grasp=d.get("grasp"), zone=d.get("zone"), room=d.get("room"),
         possession=None if poss is None else Possession(poss["kind"], poss["holder"]),
         num=int(d.get("num", 1)), provenance=provenance_from_dict(d["provenance"]),

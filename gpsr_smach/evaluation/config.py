@@ -9,8 +9,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from world_model.skills import DEFAULT_ATTEMPTS
+from world_model.thesis_rates import PROFILES
+
 GRAMMARS = ("thesis", "2016-cat1")
-PROFILES = ("ideal", "thesis_sim", "thesis_real")
 RECOVERY_CHOICES = ("on", "off", "both")
 RUNNERS = ("ros", "fake")
 
@@ -39,7 +41,7 @@ class EvaluationConfig:
     runner: str = "ros"
     progress: bool = True
     #: The attempts budget passed to the executor (DESIGN.md: 4 by default).
-    attempts: int = 4
+    attempts: int = DEFAULT_ATTEMPTS
     #: Record each executor's run to ``out/traces/`` (rerun .rrd) — off: 100 commands' traces
     #: are not what an evaluation is for, but a check of the counts against them is.
     traces: bool = False
@@ -122,8 +124,8 @@ def build_parser() -> argparse.ArgumentParser:
                         dest="command_timeout_s",
                         help="wall-clock cap of one command in seconds (default 30; commands "
                              "take about 1 s, the slowest about 4 s)")
-    parser.add_argument("--attempts", type=_positive_int, default=4, metavar="N",
-                        help="the executor's attempts budget per skill call (default 4)")
+    parser.add_argument("--attempts", type=_positive_int, default=DEFAULT_ATTEMPTS, metavar="N",
+                        help="the executor's attempts budget per skill call (default %(default)s)")
     parser.add_argument("--domains", type=parse_domains, default=None, metavar="LO-HI",
                         help="ROS domain ids the workers may claim (default $GPSR_EVAL_DOMAINS "
                              "or 10-100)")

@@ -6,6 +6,7 @@ import csv
 import json
 from pathlib import Path
 
+from ..outcomes import TaskOutcome
 from .metrics import RunMetrics
 from .records import CommandRecord
 from .thesis import SKILL_ROWS, ThesisRow
@@ -33,7 +34,7 @@ def command_row(rec: CommandRecord) -> dict[str, object]:
             f"{t.get('step')}:{t.get('action_type')}({','.join(map(str, t.get('params', [])))})"
             for t in rec.tasks),
         "task_outcomes": "; ".join(
-            f"{o.step}:{o.action_type}:{o.outcome}" + (f":{o.reason}" if o.outcome != "succeeded"
+            f"{o.step}:{o.action_type}:{o.outcome}" + (f":{o.reason}" if o.outcome != TaskOutcome.SUCCEEDED
                                                        else "")
             for o in rec.outcomes),
         "n_attempts": len(rec.attempts),

@@ -7,22 +7,19 @@ from synthetic summaries without ROS.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from world_model.thesis_rates import ROW_OF_SKILL
+
+from ..outcomes import CommandOutcome, TaskOutcome
 from .records import Attempt, CommandRecord
 from .thesis import SKILL_ROWS
 
 #: Executor skill -> row of table 5-14. Skills not listed (look, attend, move_arm, say,
 #: follow, guide, wait_for_door) have no row in the thesis's table and are not counted there.
-SKILL_TO_ROW: dict[str, str] = {
-    "navigate": "navigation",
-    "find_objects": "object_recognition",
-    "find_people": "face_recognition",
-    "grasp": "grasp_object",
-    "release": "place_object",
-    "listen": "speech_recognition",
-}
+SKILL_TO_ROW: Mapping[str, str] = ROW_OF_SKILL
 
 #: Release modes that hand an object to a person: not "place_object" in the thesis's sense.
 HANDOVER_MODES = frozenset({"handover", "person", "hand", "give"})
@@ -91,7 +88,7 @@ class RunMetrics:
 
     @property
     def command_success_rate(self) -> float | None:
-        return self.command_outcomes["succeeded"] / self.commands if self.commands else None
+        return self.command_outcomes[CommandOutcome.SUCCEEDED] / self.commands if self.commands else None
 
     @property
     def task_total(self) -> int:
@@ -100,7 +97,7 @@ class RunMetrics:
     @property
     def task_success_rate(self) -> float | None:
         total = self.task_total
-        return self.task_outcomes["succeeded"] / total if total else None
+        return self.task_outcomes[TaskOutcome.SUCCEEDED] / total if total else None
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -138,8 +135,8 @@ def aggregate(records: list[CommandRecord], recovery: bool) -> RunMetrics:
             m.task_outcomes[task.outcome] += 1
             tally = m.tasks.setdefault(task.action_type, Tally())
             # skipped and cancelled tasks did not succeed: they count as failures of the task
-            tally.add(task.outcome == "succeeded")
-            if task.outcome != "succeeded":
+            tally.add(task.outcome == TaskOutcome.SUCCEEDED)
+            if task.outcome != TaskOutcome.SUCCEEDED:
                 m.task_failure_reasons[f"{task.action_type}: {task.reason or task.outcome.upper()}"] += 1
         if rec.interpreted_as_truth is not None:
             m.interpreted_as_truth.add(rec.interpreted_as_truth)

@@ -13,11 +13,15 @@ import json
 from dataclasses import dataclass, field
 from typing import Any
 
+from world_model.reasons import Reason
+
+from ..outcomes import CommandOutcome, TaskOutcome
+
 #: Command outcomes of the command summary contract.
-COMMAND_OUTCOMES = ("succeeded", "failed", "cancelled", "not_understood")
+COMMAND_OUTCOMES = tuple(CommandOutcome)
 
 #: Task outcomes of the command summary contract.
-TASK_OUTCOMES = ("succeeded", "failed", "skipped", "cancelled")
+TASK_OUTCOMES = tuple(TaskOutcome)
 
 
 @dataclass(frozen=True)
@@ -38,7 +42,7 @@ class Attempt:
             step=int(data.get("step", 0) or 0),
             skill=str(data.get("skill", "")),
             success=success,
-            reason=str(data.get("reason") or ("OK" if success else "INTERNAL")),
+            reason=str(data.get("reason") or (Reason.OK if success else Reason.INTERNAL)),
             mode=str(data.get("mode") or data.get("target_kind") or ""),
         )
 
@@ -58,7 +62,7 @@ class TaskResult:
         return cls(
             step=int(data.get("step", 0) or 0),
             action_type=str(data.get("action_type", "")),
-            outcome=str(data.get("outcome", "failed")),
+            outcome=str(data.get("outcome", TaskOutcome.FAILED)),
             reason=str(data.get("reason") or ""),
             message=str(data.get("message") or ""),
         )
@@ -95,12 +99,12 @@ class CommandRecord:
 
     @property
     def succeeded(self) -> bool:
-        return self.outcome == "succeeded"
+        return self.outcome == CommandOutcome.SUCCEEDED
 
     @property
     def interpreted_as_truth(self) -> bool | None:
         """Whether the executor's task list is the ground truth's (None when either is unknown)."""
-        if not self.truth_tasks or self.outcome == "failed" and not self.tasks:
+        if not self.truth_tasks or self.outcome == CommandOutcome.FAILED and not self.tasks:
             return None
         return _task_keys(self.tasks) == _task_keys(self.truth_tasks)
 
@@ -112,7 +116,7 @@ def _task_keys(tasks: list[dict[str, Any]]) -> list[tuple[str, tuple[str, ...]]]
 def first_failure_reason(outcomes: list[TaskResult]) -> str:
     """The reason of the first task that did not succeed, or "" if all did."""
     for task in outcomes:
-        if task.outcome != "succeeded":
+        if task.outcome != TaskOutcome.SUCCEEDED:
             return task.reason or task.outcome.upper()
     return ""
 
@@ -124,11 +128,12 @@ def record_from_summary(index: int, recovery: bool, summary: dict[str, Any], *,
     outcomes = [TaskResult.from_dict(o) for o in summary.get("outcomes") or []]
     raw_attempts = summary.get("attempts")
     attempts = [Attempt.from_dict(a) for a in raw_attempts or []]
-    outcome = str(summary.get("outcome", "failed"))
-    if outcome == "succeeded":
-        reason = "OK"
-    elif outcome == "not_understood":
-        reason = "NOT_UNDERSTOOD"
+    outcome = str(summary.get("outcome", CommandOutcome.FAILED))
+    reason: str
+    if outcome == CommandOutcome.SUCCEEDED:
+        reason = Reason.OK
+    elif outcome == CommandOutcome.NOT_UNDERSTOOD:
+        reason = Reason.NOT_UNDERSTOOD
     else:
         reason = first_failure_reason(outcomes) or str(summary.get("reason") or outcome.upper())
     return CommandRecord(
@@ -155,9 +160,9 @@ def broken_record(index: int, recovery: bool, text: str, tasks: list[dict[str, A
                   ) -> CommandRecord:
     """A record of a command the harness could not run to its end (node died, cap hit);
     ``tasks`` are the ground truth's (what the executor made of the text is unknown)."""
-    summary = {"text": text, "tasks": [], "outcomes": [], "outcome": "failed",
+    summary = {"text": text, "tasks": [], "outcomes": [], "outcome": CommandOutcome.FAILED,
                "reason": reason, "message": message}
-    return CommandRecord(index=index, recovery=recovery, text=text, outcome="failed",
+    return CommandRecord(index=index, recovery=recovery, text=text, outcome=CommandOutcome.FAILED,
                          reason=reason, message=message, tasks=[], truth_tasks=list(tasks),
                          from_executor=False,
                          wall_s=wall_s, worker=worker, summary=summary)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import enum
 import json
+import math
 import threading
 import time
 from dataclasses import dataclass, field
@@ -40,14 +41,20 @@ from std_srvs.srv import Trigger  # noqa: E402
 from gpsr_interfaces.action import ExecuteCommand  # noqa: E402
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # noqa: E402
 from states.action_client import GoalSafeActionClient  # noqa: E402
+from world_model.reasons import Reason  # noqa: E402
+
+from ..tracing.executor_bridge import last_pose_belief  # noqa: E402
 
 #: Wall-clock caps of the small calls, seconds.
 SERVICE_TIMEOUT_S = 15.0
 ACCEPT_TIMEOUT_S = 10.0
 CANCEL_TIMEOUT_S = 5.0
-#: Wall seconds after staging before the command goes out, so the executor's pose belief
-#: (from /gpsr/robot/pose, published every 50 ms) is the staged pose.
-POSE_SETTLE_S = 0.12
+
+
+def robot_moved(before: tuple[float, float, float], after: tuple[float, float, float]) -> bool:
+    """Whether a pose change is one the executor takes as a new belief (5 cm or 0.05 rad)."""
+    turn = abs(math.remainder(after[2] - before[2], math.tau))
+    return math.dist(before[:2], after[:2]) >= 0.05 or turn >= 0.05
 
 
 class Wait(enum.Enum):
@@ -65,8 +72,10 @@ def simulator_argv(config: EvaluationConfig, seed: int) -> list[str]:
             "-p", f"seed:={seed}"]
 
 
-def executor_argv(config: EvaluationConfig, recovery: bool, seed: int, trace: Path | None = None) -> list[str]:
-    """The executor's command line; ``trace`` names its recording (None: tracing off)."""
+def executor_argv(config: EvaluationConfig, recovery: bool, seed: int, trace: Path | None = None,
+                  events: Path | None = None) -> list[str]:
+    """The executor's command line; ``trace`` names its recording (None: tracing off),
+    ``events`` its events log (which the worker reads for the robot's pose belief)."""
     flag = "true" if recovery else "false"
     return [console_script("executor"), "--ros-args",
             "-p", "use_sim_time:=true",
@@ -74,7 +83,8 @@ def executor_argv(config: EvaluationConfig, recovery: bool, seed: int, trace: Pa
             "-p", f"seed:={seed}", "-p", f"recovery:={flag}",
             "-p", f"attempts:={config.attempts if recovery else 1}",
             "-p", "confirm:=false",
-            "-p", f"trace:={trace}" if trace is not None else "trace:=off"]
+            "-p", f"trace:={trace}" if trace is not None else "trace:=off",
+            *(["-p", f"events_log:={events}"] if events is not None else [])]
 
 
 @dataclass
@@ -105,7 +115,7 @@ class RosWorker:
 
     def start(self) -> None:
         """Start both nodes and the client; raises RuntimeError if they do not come up."""
-        tag = f"worker{self.index}_recovery_{'on' if self.recovery else 'off'}"
+        tag = self._tag()
         # every worker's simulator gets its own fault seed, fixed by the run's seed
         seed = self.config.seed * 100 + self.index
         trace = None
@@ -115,7 +125,7 @@ class RosWorker:
         self._nodes = [
             NodeProcess("simulator", simulator_argv(self.config, seed), self.domain_id,
                         self.log_dir / f"{tag}_simulator.log"),
-            NodeProcess("executor", executor_argv(self.config, self.recovery, seed, trace),
+            NodeProcess("executor", executor_argv(self.config, self.recovery, seed, trace, self._events_path(tag)),
                         self.domain_id, self.log_dir / f"{tag}_executor.log"),
         ]
         for node in self._nodes:
@@ -189,11 +199,6 @@ class RosWorker:
             self._executor.spin_once(timeout_sec=0.05)
         return Wait.DONE
 
-    def _pause(self, seconds: float) -> None:
-        deadline = time.monotonic() + seconds
-        while time.monotonic() < deadline:
-            self._executor.spin_once(timeout_sec=max(0.0, deadline - time.monotonic()))
-
     def _sim_time(self, timeout_s: float = SERVICE_TIMEOUT_S) -> float | None:
         future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
         if self._wait(future, timeout_s) is not Wait.DONE:
@@ -206,7 +211,7 @@ class RosWorker:
             try:
                 self.restart()
             except RuntimeError as exc:
-                return self._broken(job, "INTERNAL", f"nodes could not restart: {exc}", 0.0)
+                return self._broken(job, Reason.INTERNAL, f"nodes could not restart: {exc}", 0.0)
         t0 = time.monotonic()
         how, staging_problem = self._stage_world(job)
         if how is not Wait.DONE:
@@ -221,7 +226,7 @@ class RosWorker:
             return self._fail_and_restart(job, how, "sending the goal", time.monotonic() - t1)
         handle = goal_future.result()
         if not handle.accepted:
-            return self._broken(job, "INTERNAL", "the executor rejected the command goal",
+            return self._broken(job, Reason.INTERNAL, "the executor rejected the command goal",
                                 time.monotonic() - t1)
         result_future = handle.get_result_async()
         how = self._wait(result_future, self.config.command_timeout_s)
@@ -230,7 +235,7 @@ class RosWorker:
             self._wait(cancel, CANCEL_TIMEOUT_S)
             settled = self._wait(result_future, CANCEL_TIMEOUT_S)
             wall = time.monotonic() - t1
-            record = self._broken(job, "TIMEOUT", f"no result within the "
+            record = self._broken(job, Reason.TIMEOUT, f"no result within the "
                                   f"{self.config.command_timeout_s:.0f} s wall-clock cap", wall)
             if settled is not Wait.DONE:
                 self._restart_quietly()
@@ -262,7 +267,39 @@ class RosWorker:
             how, problem = self._call_stage(staging_for(job, self.arena, clear=crowd))
         return how, "; ".join(p for p in (*request.problems, problem) if p)
 
+    def _tag(self) -> str:
+        return f"worker{self.index}_recovery_{'on' if self.recovery else 'off'}"
+
+    def _events_path(self, tag: str) -> Path:
+        return (self.log_dir / f"{tag}_start{self.restarts}_executor.events.jsonl").resolve()
+
+    def _robot_pose(self) -> tuple[float, float, float] | None:
+        """Where the simulated robot truly is (x, y, yaw), or None without an answer."""
+        future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
+        if self._wait(future, SERVICE_TIMEOUT_S) is not Wait.DONE:
+            return None
+        robot = next((e for e in future.result().entities if e.name == "robot"), None)
+        return None if robot is None else (float(robot.x), float(robot.y), float(robot.yaw))
+
+    def _wait_pose_belief(self, x: float, y: float) -> Wait:
+        """Wait (bounded) until the executor believes the robot where the staging put it (x, y;
+        within 0.1 m): after a staging moved the robot, a command must not start from the old
+        pose."""
+        events = self._events_path(self._tag())
+        deadline = time.monotonic() + SERVICE_TIMEOUT_S
+        while True:
+            belief = last_pose_belief(events)
+            if belief is not None and math.dist(belief, (x, y)) <= 0.1:
+                break
+            if self.stop_event.is_set():
+                return Wait.STOPPED
+            if time.monotonic() >= deadline or not self._nodes_alive():
+                return Wait.TIMEOUT
+            self._executor.spin_once(timeout_sec=0.02)
+        return Wait.DONE
+
     def _call_stage(self, staged: StagingRequest) -> tuple[Wait, str]:
+        before = self._robot_pose()
         future = self._stage.call_async(Stage.Request(
             reset=staged.reset, clear_faults=True, objects=list(staged.objects),
             people=list(staged.people), robot_place=staged.robot_place))
@@ -275,8 +312,15 @@ class RosWorker:
         how = self._wait(forgot, SERVICE_TIMEOUT_S)
         if how is not Wait.DONE:
             return how, ""
-        # let the executor hear the staged robot pose (/gpsr/robot/pose, every 50 ms)
-        self._pause(POSE_SETTLE_S)
+        # the executor must hear where the staging put the robot (/gpsr/robot/pose, 20 Hz)
+        after = self._robot_pose()
+        if before is not None and after is not None and robot_moved(before, after):
+            heard = self._wait_pose_belief(after[0], after[1])
+            if heard is Wait.STOPPED:
+                return heard, ""
+            if heard is Wait.TIMEOUT:  # the command still runs; the record says why it may fail
+                note = f"the executor did not hear the staged robot pose within {SERVICE_TIMEOUT_S:.0f} s"
+                return how, "; ".join(p for p in (note, "" if result.success else str(result.message)) if p)
         return how, ("" if result.success else str(result.message))
 
     def _broken(self, job: CommandJob, reason: str, message: str, wall: float) -> CommandRecord:
@@ -286,11 +330,11 @@ class RosWorker:
     def _fail_and_restart(self, job: CommandJob, how: Wait, doing: str,
                           wall: float) -> CommandRecord:
         if how is Wait.STOPPED:
-            return self._broken(job, "CANCELLED", f"evaluation stopped while {doing}", wall)
+            return self._broken(job, Reason.CANCELLED, f"evaluation stopped while {doing}", wall)
         dead = [n.name for n in self._nodes if not n.alive]
         what = (f"{' and '.join(dead)} died while {doing}" if dead
                 else f"no answer while {doing} within its wall-clock cap")
-        record = self._broken(job, "INTERNAL", what, wall)
+        record = self._broken(job, Reason.INTERNAL, what, wall)
         self._restart_quietly()
         return record
 

@@ -17,6 +17,8 @@ from typing import Protocol
 
 from tqdm import tqdm
 
+from world_model.reasons import Reason
+
 from .jobs import CommandJob
 from .records import CommandRecord, broken_record
 from .result import ModeResult
@@ -45,7 +47,7 @@ def _worker_loop(index: int, recovery: bool, jobs: list[CommandJob], factory: Wo
         worker = factory(index, recovery, stop)
     except Exception as exc:  # a worker that cannot start fails its commands, not the run
         for job in jobs:
-            out.put(broken_record(job.index, recovery, job.text, job.tasks, "INTERNAL",
+            out.put(broken_record(job.index, recovery, job.text, job.tasks, Reason.INTERNAL,
                                   f"worker {index} could not start: {exc}", worker=index))
         return
     try:
@@ -55,7 +57,7 @@ def _worker_loop(index: int, recovery: bool, jobs: list[CommandJob], factory: Wo
             try:
                 record = worker.run(job)
             except Exception as exc:
-                record = broken_record(job.index, recovery, job.text, job.tasks, "INTERNAL",
+                record = broken_record(job.index, recovery, job.text, job.tasks, Reason.INTERNAL,
                                        f"worker {index}: {type(exc).__name__}: {exc}",
                                        worker=index)
             out.put(record)

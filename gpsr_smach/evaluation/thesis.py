@@ -1,57 +1,19 @@
-"""The thesis's table 5-14 (per-skill attempt outcomes in its simulator and on Justina).
+"""The thesis's table 5-14 (per-skill attempt outcomes in its simulator and on Justina),
+as the evaluation's reports read it.
 
-Kept as package data so an evaluation report can put our figures next to the
-thesis's without reaching outside the installed package.
+The table itself is `world_model.thesis_rates`'s (package data of the bottom package, the
+one source the simulator's fault profiles and the fake runner read too).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
+from world_model.thesis_rates import SKILL_ROWS, TABLE_PATH, ThesisRow, load_table
 
-TABLE_PATH = Path(__file__).with_name("thesis_table_5_14.yaml")
-
-#: The rows of table 5-14, in the thesis's order.
-SKILL_ROWS: tuple[str, ...] = (
-    "navigation", "object_recognition", "face_recognition",
-    "grasp_object", "place_object", "speech_recognition",
-)
-
-
-@dataclass(frozen=True)
-class ThesisRow:
-    """One row of table 5-14: attempt successes and failures, simulator and real robot."""
-
-    skill: str
-    sim_success: int
-    sim_failure: int
-    real_success: int
-    real_failure: int
-    ratio: float
-
-    @property
-    def sim_rate(self) -> float:
-        return self.sim_success / (self.sim_success + self.sim_failure)
-
-    @property
-    def real_rate(self) -> float:
-        return self.real_success / (self.real_success + self.real_failure)
+__all__ = ["SKILL_ROWS", "TABLE_PATH", "ThesisRow", "load_thesis_table"]
 
 
 def load_thesis_table(path: Path = TABLE_PATH) -> dict[str, ThesisRow]:
     """Table 5-14 by skill row name, in the thesis's order."""
-    with open(path, encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
-    return {
-        skill: ThesisRow(
-            skill=skill,
-            sim_success=int(data[skill]["sim_success"]),
-            sim_failure=int(data[skill]["sim_failure"]),
-            real_success=int(data[skill]["real_success"]),
-            real_failure=int(data[skill]["real_failure"]),
-            ratio=float(data[skill]["ratio"]),
-        )
-        for skill in SKILL_ROWS
-    }
+    return load_table(path)

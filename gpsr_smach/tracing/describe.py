@@ -11,6 +11,8 @@ import json
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from world_model.reasons import Reason
+
 #: The short label of each event kind in the timeline's second column.
 LABELS: dict[str, str] = {
     "run": "run",
@@ -78,7 +80,7 @@ def _command_result(data: Mapping[str, Any]) -> str:
     parts = []
     for o in data.get("outcomes", ()):
         part = f"{o.get('step')} {o.get('action_type')} {o.get('outcome')}"
-        if o.get("reason") and o.get("reason") != "OK":
+        if o.get("reason") and o.get("reason") != Reason.OK:
             part += f" ({o['reason']})"
         parts.append(part)
     return f"{data.get('outcome')}" + (f": {', '.join(parts)}" if parts else "")

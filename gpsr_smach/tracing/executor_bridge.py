@@ -38,6 +38,7 @@ import math
 import threading
 from collections import deque
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 from gpsr_smach.tracing.config import TraceConfig
@@ -399,6 +400,35 @@ class EventLog:
             if self._file is not None:
                 self._file.close()
                 self._file = None
+
+
+def last_pose_belief(path: str | Path) -> tuple[float, float] | None:
+    """Where the executor last believed the robot to be (x, y), from its events log; None
+    before any change of that belief (or without the file)."""
+    try:
+        lines = Path(path).read_text(encoding="utf-8", errors="replace").splitlines()
+    except OSError:
+        return None
+    for line in reversed(lines):
+        if '"name": "robot_pose"' not in line:
+            continue
+        try:
+            pose = json.loads(line)["data"]["pose"]
+            return float(pose["x"]), float(pose["y"])
+        except (ValueError, KeyError, TypeError):
+            continue  # a line still being written, or without a pose
+    return None
+
+
+def pose_beliefs(path: str | Path) -> int:
+    """How many times the executor's belief of the robot's pose changed, from its events log
+    (0 before the file exists). Harnesses that move the robot behind the executor's back
+    (staging) wait on it: the next command must start from the pose localisation reports."""
+    try:
+        text = Path(path).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return 0
+    return text.count('"name": "robot_pose"')
 
 
 def open_bridge(executor: Any, node: Any, arena: Any, trace: Any = "", enabled: Any = True,

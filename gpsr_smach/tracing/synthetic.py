@@ -27,12 +27,14 @@ import numpy as np
 import smach_compat as smach
 from gpsr_smach.introspection import EventBus, EventRecorder, instrument
 from gpsr_smach.tracing.protocol import Recorder
+from interpretation.actions import Role, action_for
+from world_model.reasons import Reason
 
 TICK = 0.1  # sim seconds between robot poses (10 Hz)
 ROOT = "SM_ROOT"
 COMMAND = "get the coke from the kitchen table and deliver it to anna in the kitchen"
 TASKS = [
-    {"plan": "user_speech", "action_type": "get_object", "params": ["coke", "kitchen_table"],
+    {"plan": "user_speech", "action_type": action_for(Role.TAKE_OBJECT), "params": ["coke", "kitchen_table"],
      "step": 1},
     {"plan": "user_speech", "action_type": "deliver_object", "params": ["anna", "kitchen"],
      "step": 2},
@@ -47,7 +49,7 @@ class SkillCall:
     skill: str
     goal: dict[str, Any]
     duration: float
-    reason: str = "OK"
+    reason: str = Reason.OK
     target: tuple[float, float] | None = None  # navigate: where the robot drives to
     frames: int = 0
     said: str | None = None
@@ -144,7 +146,7 @@ class SyntheticRun:
                                     {"type": kind, "status": status, "zone": zone,
                                      "pose": {"x": self.pose[0], "y": self.pose[1], "yaw": 0.0}},
                                     sim_time=self.sim_time)
-        success = call.reason == "OK"
+        success = call.reason == Reason.OK
         rec.record_action_result(call.skill, success, call.reason,
                                  "done" if success else call.reason.lower(),
                                  {"pose": list(self.pose)}, goal_id=goal_id,
@@ -211,7 +213,7 @@ class SyntheticRun:
         rec.record_command_result({
             "text": COMMAND, "tasks": TASKS, "outcome": self.outcome,
             "outcomes": [{"step": t["step"], "action_type": t["action_type"],
-                          "outcome": "succeeded", "reason": "OK", "message": ""} for t in TASKS],
+                          "outcome": "succeeded", "reason": Reason.OK, "message": ""} for t in TASKS],
         }, sim_time=self.sim_time)
         return self.outcome
 

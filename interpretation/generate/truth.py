@@ -14,6 +14,7 @@ from typing import Any
 
 from world_model import yamlfile
 
+from ..actions import Catalogue, default_catalogue
 from ..tasks import TaskList
 from ..vocabulary import DATA_DIR, canonical
 
@@ -151,30 +152,33 @@ class Staging:
     people: dict[str, str]
 
 
-def staging_of(tasks: TaskList, arena: Any) -> Staging:
-    """Objects on placements and people at places, as the task list presumes them.
+def staging_of(tasks: TaskList, arena: Any, catalogue: Catalogue | None = None) -> Staging:
+    """Objects on placements and people at places, as the task list presumes them (the
+    ``staging`` rules of each task's record: the first that fits).
 
     An object looked for in a room is put on a placement of that room (its
     category's usual place when that is in the room), or stays the room when
     the room has no placement (it is then on the floor). Unnamed people
     (``man``, ``man_call``) are keyed by those words.
     """
+    records = catalogue or default_catalogue()
     objects: dict[str, str] = {}
     people: dict[str, str] = {}
     placements = arena.placements
     for t in tasks:
-        p = t.params
-        if t.action_type == "update_object_location" and len(p) == 2:
-            thing, place = p
-            if thing in arena.objects:
-                objects.setdefault(thing, _placement_for(thing, place, arena, placements))
-            elif thing in arena.people or thing in UNNAMED_PEOPLE:
-                people.setdefault(thing, place)
-        elif t.action_type == "find_person_in_room":
-            if len(p) == 1:
-                people.setdefault("man", p[0])
-            elif len(p) == 2:
-                people.setdefault(p[0], p[1])
+        record = records.get(t.action_type)
+        rule = next((r for r in record.staging if r.when.matches(t.params)), None) if record else None
+        if rule is None:
+            continue
+        thing, place = rule.bind(t.params)
+        if thing is None or place is None:
+            continue
+        if rule.person:
+            people.setdefault(thing, place)
+        elif thing in arena.objects:
+            objects.setdefault(thing, _placement_for(thing, place, arena, placements))
+        elif thing in arena.people or thing in UNNAMED_PEOPLE:
+            people.setdefault(thing, place)
     return Staging(objects, people)
 
 

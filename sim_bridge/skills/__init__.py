@@ -3,27 +3,27 @@
 Each takes the `Simulation`, a `SkillContext` (cancel, feedback) and the goal's fields as
 keyword arguments named as in `gpsr_interfaces`, and returns a `SkillResult` whose `data`
 holds the result's other fields. `servers` turns them into ROS 2 action servers.
+Which function serves which skill is the skill registry's (`world_model.skills`, the
+record's ``server``).
 """
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 
 from sim_bridge.simulation import SkillResult
-from sim_bridge.skills.manipulation import grasp, move_arm, release
-from sim_bridge.skills.navigation import (
-    attend,
-    follow_person,
-    guide_person,
-    navigate,
-    wait_for_door,
-)
-from sim_bridge.skills.sensing import find_objects, find_people, look
-from sim_bridge.skills.speech import listen, say
+from world_model.skills import SKILL_RECORDS, split_dotted
 
-SKILLS: dict[str, Callable[..., SkillResult]] = {
-    "navigate": navigate, "look": look, "find_objects": find_objects, "find_people": find_people,
-    "attend": attend, "move_arm": move_arm, "grasp": grasp, "release": release,
-    "follow_person": follow_person, "guide_person": guide_person, "say": say, "listen": listen,
-    "wait_for_door": wait_for_door,
-}
+SkillFunction = Callable[..., SkillResult]
+
+
+def server_function(path: str) -> SkillFunction:
+    """The skill function a registry record's ``server`` names (``"module.function"``)."""
+    module, name = split_dotted(path)
+    found: SkillFunction = getattr(importlib.import_module(module), name)
+    return found
+
+
+#: The robot's skills: name -> the function that runs it on the simulation.
+SKILLS: dict[str, SkillFunction] = {r.name: server_function(r.server) for r in SKILL_RECORDS}

@@ -14,6 +14,7 @@ from sim_bridge.robot import ARM_EXTEND, ARM_LIFT, NAMED_ARM_POSES, BaseMotion, 
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult
 from sim_bridge.skills.navigation import _nearest_on_polygon, _reason_of
+from world_model.reasons import Reason
 
 HANDOVER_RANGE = 1.6
 ARM_TIMEOUT = 30.0
@@ -90,33 +91,33 @@ def move_arm(sim: Sim, ctx: SkillContext, pose: str = "home", object_name: str =
         elif pose == "reach":
             name = sim.arena.resolve(object_name) if object_name else None
             if name is None or name not in sim.scene.objects or not sim.scene.object_in_scene(name):
-                return _arm_result(sim, SkillResult.fail("NOT_FOUND", f"I see no {object_name or 'object'} to reach"))
+                return _arm_result(sim, SkillResult.fail(Reason.NOT_FOUND, f"I see no {object_name or 'object'} to reach"))
             (ox, oy, oz), _ = sim.scene.object_pose(name)
             found = _reach_motions(sim, (ox, oy, oz))
             if found is None:
-                return _arm_result(sim, SkillResult.fail("OUT_OF_REACH", f"the {sim.arena.display(name)} is out of "
+                return _arm_result(sim, SkillResult.fail(Reason.OUT_OF_REACH, f"the {sim.arena.display(name)} is out of "
                                                          "reach from here"))
             motions = found
         elif pose == "place":
             name = sim.arena.resolve(location) if location else None
             if name is None or name not in sim.arena.locations:
-                return _arm_result(sim, SkillResult.fail("NOT_FOUND", f"I know no placement called {location!r}"))
+                return _arm_result(sim, SkillResult.fail(Reason.NOT_FOUND, f"I know no placement called {location!r}"))
             found = _reach_motions(sim, _place_target(sim, name))
             if found is None:
-                return _arm_result(sim, SkillResult.fail("OUT_OF_REACH", f"the {sim.arena.display(name)} is out of "
+                return _arm_result(sim, SkillResult.fail(Reason.OUT_OF_REACH, f"the {sim.arena.display(name)} is out of "
                                                          "reach from here"))
             motions = found
         elif pose == "handover":
             who, why = _handover_person(sim, sim.arena.resolve(person) or person if person else "")
             if who is None:
-                return _arm_result(sim, SkillResult.fail("OUT_OF_REACH", why))
+                return _arm_result(sim, SkillResult.fail(Reason.OUT_OF_REACH, why))
             st = sim.scene.people[who]
             x, y, _ = sim.robot.base_pose()
             face = math.atan2(st.pose.y - y, st.pose.x - x)
             motions = [BaseMotion(final_yaw=face), JointMotion(targets={ARM_LIFT: st.hand_point()[2]}),
                        JointMotion(targets={ARM_EXTEND: 0.3})]
         else:
-            return _arm_result(sim, SkillResult.fail("INVALID_GOAL", f"unknown arm pose {pose!r}; "
+            return _arm_result(sim, SkillResult.fail(Reason.INVALID_GOAL, f"unknown arm pose {pose!r}; "
                                                      "known: home, reach, place, handover"))
     status = _run(sim, ctx, *motions)
     if status != "done":
@@ -132,12 +133,12 @@ def grasp(sim: Sim, ctx: SkillContext, object_name: str = "") -> SkillResult:
         if sim.robot.held is not None:
             if sim.robot.held == name:
                 return SkillResult.ok(f"I already hold the {sim.arena.display(name)}", held_object=name)
-            return SkillResult.fail("INVALID_GOAL", f"I already hold the {sim.arena.display(sim.robot.held)}",
+            return SkillResult.fail(Reason.INVALID_GOAL, f"I already hold the {sim.arena.display(sim.robot.held)}",
                                     held_object=sim.robot.held)
         if name is None or name not in sim.scene.objects or not sim.scene.object_in_scene(name):
-            return SkillResult.fail("NOT_FOUND", f"there is no {object_name or 'object'} here", held_object="")
+            return SkillResult.fail(Reason.NOT_FOUND, f"there is no {object_name or 'object'} here", held_object="")
         if name in sim.scene.held_by_person:
-            return SkillResult.fail("OUT_OF_REACH", f"{sim.scene.held_by_person[name][0]} holds the "
+            return SkillResult.fail(Reason.OUT_OF_REACH, f"{sim.scene.held_by_person[name][0]} holds the "
                                     f"{sim.arena.display(name)}", held_object="")
         (ox, oy, oz), _ = sim.scene.object_pose(name)
         gx, gy, gz = sim.robot.gripper_point()
@@ -145,7 +146,7 @@ def grasp(sim: Sim, ctx: SkillContext, object_name: str = "") -> SkillResult:
         if math.dist((gx, gy, gz), (ox, oy, oz)) > 0.05:
             found = _reach_motions(sim, (ox, oy, oz))
             if found is None:
-                return SkillResult.fail("OUT_OF_REACH", f"the {sim.arena.display(name)} is out of reach from here",
+                return SkillResult.fail(Reason.OUT_OF_REACH, f"the {sim.arena.display(name)} is out of reach from here",
                                         held_object="")
             motions = found
     status = _run(sim, ctx, *motions)
@@ -171,10 +172,10 @@ def grasp(sim: Sim, ctx: SkillContext, object_name: str = "") -> SkillResult:
         held = sim.robot.held or ""
         sim.held_since = sim.now  # a slip's timer runs from the end of the grasp
     if missed:
-        return SkillResult.fail("SLIPPED", f"the gripper closed but missed the {sim.arena.display(name)}",
+        return SkillResult.fail(Reason.SLIPPED, f"the gripper closed but missed the {sim.arena.display(name)}",
                                 held_object=held)
     if held != name:
-        return SkillResult.fail("SLIPPED", f"the {sim.arena.display(name)} slipped out of the gripper",
+        return SkillResult.fail(Reason.SLIPPED, f"the {sim.arena.display(name)} slipped out of the gripper",
                                 held_object=held)
     if status != "done":
         reason, text = _reason_of(status)
@@ -189,26 +190,26 @@ def release(sim: Sim, ctx: SkillContext, object_name: str = "", location: str = 
         want = sim.arena.resolve(object_name) if object_name else held
         if held is None or (object_name and want != held):
             what = f"the {object_name}" if object_name else "anything"
-            return SkillResult.fail("NOT_HOLDING", f"I am not holding {what}", landed_on="")
+            return SkillResult.fail(Reason.NOT_HOLDING, f"I am not holding {what}", landed_on="")
         if location:
             loc = sim.arena.resolve(location)
             if loc is None or loc not in sim.arena.locations:
-                return SkillResult.fail("NOT_FOUND", f"I know no placement called {location!r}", landed_on="")
+                return SkillResult.fail(Reason.NOT_FOUND, f"I know no placement called {location!r}", landed_on="")
             found = _reach_motions(sim, _place_target(sim, loc))
             if found is None:
-                return SkillResult.fail("OUT_OF_REACH", f"the {sim.arena.display(loc)} is out of reach from here",
+                return SkillResult.fail(Reason.OUT_OF_REACH, f"the {sim.arena.display(loc)} is out of reach from here",
                                         landed_on="")
             if sim.faults.attempt_fails("place_object"):
-                return SkillResult.fail("OUT_OF_REACH", f"I found no free spot on the {sim.arena.display(loc)}",
+                return SkillResult.fail(Reason.OUT_OF_REACH, f"I found no free spot on the {sim.arena.display(loc)}",
                                         landed_on="")
             motions = found
             who = None
         elif person:
             who, why = _handover_person(sim, sim.arena.resolve(person) or person)
             if who is None:
-                return SkillResult.fail("OUT_OF_REACH", why, landed_on="")
+                return SkillResult.fail(Reason.OUT_OF_REACH, why, landed_on="")
             if sim.faults.attempt_fails("place_object"):
-                return SkillResult.fail("OUT_OF_REACH", f"{sim.arena.display(who)} could not take it", landed_on="")
+                return SkillResult.fail(Reason.OUT_OF_REACH, f"{sim.arena.display(who)} could not take it", landed_on="")
             st = sim.scene.people[who]
             x, y, _ = sim.robot.base_pose()
             face = math.atan2(st.pose.y - y, st.pose.x - x)
@@ -223,7 +224,7 @@ def release(sim: Sim, ctx: SkillContext, object_name: str = "", location: str = 
     with sim.lock:
         obj = sim.robot.detach()
         if obj is None:
-            return SkillResult.fail("NOT_HOLDING", "the object had slipped out of the gripper", landed_on="")
+            return SkillResult.fail(Reason.NOT_HOLDING, "the object had slipped out of the gripper", landed_on="")
         if who is not None:
             sim.scene.give_to_person(obj, who)
     sim.sleep(1.0, ctx)
@@ -233,6 +234,6 @@ def release(sim: Sim, ctx: SkillContext, object_name: str = "", location: str = 
             return SkillResult.ok(f"handed the {sim.arena.display(obj)} to {sim.arena.display(who)}", landed_on=who)
         landed = sim.scene.location_of(obj) or "floor"
     if location and landed != sim.arena.resolve(location):
-        return SkillResult.fail("SLIPPED", f"the {sim.arena.display(obj)} fell onto the {sim.arena.display(landed)}",
+        return SkillResult.fail(Reason.SLIPPED, f"the {sim.arena.display(obj)} fell onto the {sim.arena.display(landed)}",
                                 landed_on=landed)
     return SkillResult.ok(f"put the {sim.arena.display(obj)} on the {sim.arena.display(landed)}", landed_on=landed)

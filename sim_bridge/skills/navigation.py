@@ -22,6 +22,7 @@ from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult, Walker
 from world_model.arena import Pose2D
 from world_model.geometry import Point, distance_to_polygon, segment_distance
+from world_model.reasons import Reason
 
 DEFAULT_TOLERANCE = 0.15
 DEFAULT_TIMEOUT = 120.0
@@ -34,8 +35,8 @@ GOAL_SEARCH = 1.0
 
 
 def _reason_of(status: str) -> tuple[str, str]:
-    return {"cancelled": ("CANCELLED", "cancelled"), "timeout": ("TIMEOUT", "ran out of time"),
-            "wall_timeout": ("TIMEOUT", "the simulation did not advance in time")}.get(status, ("INTERNAL", status))
+    return {"cancelled": (Reason.CANCELLED, "cancelled"), "timeout": (Reason.TIMEOUT, "ran out of time"),
+            "wall_timeout": (Reason.TIMEOUT, "the simulation did not advance in time")}.get(status, (Reason.INTERNAL, status))
 
 
 @dataclass
@@ -131,14 +132,14 @@ def navigate(sim: Sim, ctx: SkillContext, place: str = "", x: float = 0.0, y: fl
     if place:
         pose, why = sim.resolve_place(place)
         if pose is None:
-            msg = f"I know no place called {place!r}" if why == "NOT_FOUND" else \
+            msg = f"I know no place called {place!r}" if why == Reason.NOT_FOUND else \
                 f"{place!r} is not a place I can drive to (it is a {sim.arena.kind_of(place)})"
             return _nav_result(sim, SkillResult.fail(why, msg), 0.0)
         final_yaw = None if math.isnan(pose.yaw) else pose.yaw
         goal: Point = pose.point
     else:
         if not all(math.isfinite(v) for v in (x, y, yaw)):
-            return _nav_result(sim, SkillResult.fail("INVALID_GOAL", "the goal pose is not a number"), 0.0)
+            return _nav_result(sim, SkillResult.fail(Reason.INVALID_GOAL, "the goal pose is not a number"), 0.0)
         goal, final_yaw = (x, y), (yaw if use_yaw else None)
     drive = drive_to(sim, ctx, goal, final_yaw, tolerance, timeout)
     where = place or f"({goal[0]:.2f}, {goal[1]:.2f})"
@@ -146,17 +147,17 @@ def navigate(sim: Sim, ctx: SkillContext, place: str = "", x: float = 0.0, y: fl
         b = sim.believed_pose()
         short = math.dist(b.point, goal)
         if short > tolerance + GOAL_SEARCH:
-            return _nav_result(sim, SkillResult.fail("UNREACHABLE", f"ended {short:.1f} m from {where}"),
+            return _nav_result(sim, SkillResult.fail(Reason.UNREACHABLE, f"ended {short:.1f} m from {where}"),
                                drive.travelled)
         msg = f"arrived at {where}" if short <= tolerance + 0.05 else \
             f"stopped {short:.1f} m from {where}: the goal itself is not free"
         return _nav_result(sim, SkillResult.ok(msg), drive.travelled)
     if drive.status == "unreachable":
-        return _nav_result(sim, SkillResult.fail("UNREACHABLE", f"cannot reach {where}: {drive.message}"),
+        return _nav_result(sim, SkillResult.fail(Reason.UNREACHABLE, f"cannot reach {where}: {drive.message}"),
                            drive.travelled)
     if drive.status == "blocked":
         msg = "the planner found no way out of a cluttered spot" if drive.faulted else "an obstacle blocks the way"
-        return _nav_result(sim, SkillResult.fail("BLOCKED", f"stopped on the way to {where}: {msg}"),
+        return _nav_result(sim, SkillResult.fail(Reason.BLOCKED, f"stopped on the way to {where}: {msg}"),
                            drive.travelled)
     reason, text = _reason_of(drive.status)
     return _nav_result(sim, SkillResult.fail(reason, f"navigation to {where} {text}"), drive.travelled)
@@ -173,19 +174,19 @@ def attend(sim: Sim, ctx: SkillContext, location: str = "") -> SkillResult:
     """Face a piece of furniture and move up to it, so the arm can work on it."""
     name = sim.arena.resolve(location)
     if name is None:
-        return SkillResult.fail("NOT_FOUND", f"I know no furniture called {location!r}", distance=0.0)
+        return SkillResult.fail(Reason.NOT_FOUND, f"I know no furniture called {location!r}", distance=0.0)
     if name not in sim.arena.locations:
-        return SkillResult.fail("INVALID_GOAL", f"{location!r} is not furniture", distance=0.0)
+        return SkillResult.fail(Reason.INVALID_GOAL, f"{location!r} is not furniture", distance=0.0)
     loc = sim.arena.locations[name]
     with sim.lock:
         x, y, _ = sim.robot.base_pose()
         edge = distance_to_polygon(loc.footprint, (x, y)) - BASE_RADIUS
         if edge > ATTEND_RANGE:
-            return SkillResult.fail("OUT_OF_REACH", f"the {sim.arena.display(name)} is {edge:.1f} m away: "
+            return SkillResult.fail(Reason.OUT_OF_REACH, f"the {sim.arena.display(name)} is {edge:.1f} m away: "
                                     "navigate there first", distance=edge)
         near = _nearest_on_polygon(loc.footprint, (x, y))
         if any(_crosses((x, y), near, a, b) for a, b in sim.scene.wall_segments):
-            return SkillResult.fail("OUT_OF_REACH", f"a wall stands between me and the {sim.arena.display(name)}: "
+            return SkillResult.fail(Reason.OUT_OF_REACH, f"a wall stands between me and the {sim.arena.display(name)}: "
                                     "navigate there first", distance=edge)
         d = math.dist((x, y), near)
         face = math.atan2(near[1] - y, near[0] - x)
@@ -295,10 +296,10 @@ def follow_person(sim: Sim, ctx: SkillContext, person: str = "", until_room: str
     with sim.lock:
         name, why = _person_near(sim, sim.arena.resolve(person) or person if person else "")
         if name is None:
-            return _follow_result(sim, SkillResult.fail("NOT_FOUND", why), "")
+            return _follow_result(sim, SkillResult.fail(Reason.NOT_FOUND, why), "")
         room = sim.arena.resolve(until_room) if until_room else ""
         if until_room and room not in sim.arena.rooms:
-            return _follow_result(sim, SkillResult.fail("NOT_FOUND", f"I know no room called {until_room!r}"), name)
+            return _follow_result(sim, SkillResult.fail(Reason.NOT_FOUND, f"I know no room called {until_room!r}"), name)
         st = sim.scene.people[name]
         goals: list[Point] = [p.point for p in st.route]
         if room and (not goals or sim.room_at(goals[-1]) != room):
@@ -354,13 +355,13 @@ def follow_person(sim: Sim, ctx: SkillContext, person: str = "", until_room: str
     if status == "ok" and motion.status == "done" and room and final != room:
         # the person stopped (no way for them to walk there) before the room asked for
         return _follow_result(sim, SkillResult.fail(
-            "UNREACHABLE", f"{sim.arena.display(name)} stopped in the {sim.arena.display(final) or 'outside'}, "
+            Reason.UNREACHABLE, f"{sim.arena.display(name)} stopped in the {sim.arena.display(final) or 'outside'}, "
             f"not in the {sim.arena.display(room)}", final_room=final), name)
     if status == "ok" and motion.status == "done":
         return _follow_result(sim, SkillResult.ok(f"followed {sim.arena.display(name)} to the "
                                                   f"{sim.arena.display(final) or 'outside'}", final_room=final), name)
     if motion.status == "lost":
-        return _follow_result(sim, SkillResult.fail("NOT_FOUND", f"I lost {sim.arena.display(name)}",
+        return _follow_result(sim, SkillResult.fail(Reason.NOT_FOUND, f"I lost {sim.arena.display(name)}",
                                                     final_room=final), name)
     reason, text = _reason_of(status)
     return _follow_result(sim, SkillResult.fail(reason, f"following {text}", final_room=final), name)
@@ -392,10 +393,10 @@ def guide_person(sim: Sim, ctx: SkillContext, person: str = "", place: str = "",
     with sim.lock:
         name, why = _person_near(sim, sim.arena.resolve(person) or person if person else "")
         if name is None:
-            return SkillResult.fail("NOT_FOUND", why, person_arrived=False)
+            return SkillResult.fail(Reason.NOT_FOUND, why, person_arrived=False)
         pose, why = sim.resolve_place(place)
         if pose is None:
-            return SkillResult.fail(why, f"I know no place called {place!r}" if why == "NOT_FOUND"
+            return SkillResult.fail(why, f"I know no place called {place!r}" if why == Reason.NOT_FOUND
                                     else f"{place!r} is not a place", person_arrived=False)
         walker = Walker(name, follow_robot=True, keep=1.0)
         sim.walkers[name] = walker
@@ -408,13 +409,13 @@ def guide_person(sim: Sim, ctx: SkillContext, person: str = "", place: str = "",
         sim.walkers.pop(name, None)
         arrived = math.dist(sim.scene.people[name].pose.point, sim.robot.base_pose()[:2]) <= 1.6
     if drive.status == "done":
-        return SkillResult(arrived, "OK" if arrived else "TIMEOUT",
+        return SkillResult(arrived, Reason.OK if arrived else Reason.TIMEOUT,
                            f"guided {sim.arena.display(name)} to {place}" if arrived
                            else f"{sim.arena.display(name)} did not keep up", {"person_arrived": arrived})
     if drive.status == "unreachable":
-        return SkillResult.fail("UNREACHABLE", f"cannot reach {place}: {drive.message}", person_arrived=arrived)
+        return SkillResult.fail(Reason.UNREACHABLE, f"cannot reach {place}: {drive.message}", person_arrived=arrived)
     if drive.status == "blocked":
-        return SkillResult.fail("BLOCKED", f"stopped on the way to {place}", person_arrived=arrived)
+        return SkillResult.fail(Reason.BLOCKED, f"stopped on the way to {place}", person_arrived=arrived)
     reason, text = _reason_of(drive.status)
     return SkillResult.fail(reason, f"guiding {text}", person_arrived=arrived)
 
@@ -424,7 +425,7 @@ def wait_for_door(sim: Sim, ctx: SkillContext, door: str = "", timeout: float = 
     timeout = timeout or 300.0
     name = sim.arena.resolve(door) if door else sim.arena.entrance_door
     if name is None or name not in sim.scene.doors:
-        return SkillResult.fail("NOT_FOUND", f"I know no door called {door!r}", opened_at=0.0)
+        return SkillResult.fail(Reason.NOT_FOUND, f"I know no door called {door!r}", opened_at=0.0)
     state = sim.scene.doors[name]
     start = sim.now
     last = [start]

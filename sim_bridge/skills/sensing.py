@@ -15,6 +15,7 @@ from sim_bridge.robot import HEAD_PAN, HEAD_TILT, PAN_LIMITS, TILT_LIMITS, Joint
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult
 from sim_bridge.skills.navigation import _reason_of
+from world_model.reasons import Reason
 
 #: Head pans tried in turn when looking for people (radians from the current heading).
 PEOPLE_SCAN = (0.0, 0.75, -0.75)
@@ -33,7 +34,7 @@ def look(sim: Sim, ctx: SkillContext, pan: float = 0.0, tilt: float = 0.0, use_t
         with sim.lock:
             pan, tilt = sim.robot.look_angles((target_x, target_y, target_z))
     if not all(math.isfinite(v) for v in (pan, tilt)):
-        return SkillResult.fail("INVALID_GOAL", "pan and tilt must be numbers", pan=0.0, tilt=0.0)
+        return SkillResult.fail(Reason.INVALID_GOAL, "pan and tilt must be numbers", pan=0.0, tilt=0.0)
     status = _point_head(sim, ctx, pan, tilt)
     with sim.lock:
         now_pan, now_tilt = sim.robot.joint(HEAD_PAN), sim.robot.joint(HEAD_TILT)
@@ -69,15 +70,15 @@ def find_objects(sim: Sim, ctx: SkillContext, names: list[str] | None = None, ca
     for n in names or []:
         canon = sim.arena.resolve(n)
         if canon is None or canon not in sim.arena.objects:
-            return SkillResult.fail("NOT_FOUND", f"I do not know an object called {n!r}", detections=[])
+            return SkillResult.fail(Reason.NOT_FOUND, f"I do not know an object called {n!r}", detections=[])
         wanted.append(canon)
     cat = sim.arena.resolve(category) if category else ""
     if category and cat not in sim.arena.categories:
-        return SkillResult.fail("NOT_FOUND", f"I do not know a category called {category!r}", detections=[])
+        return SkillResult.fail(Reason.NOT_FOUND, f"I do not know a category called {category!r}", detections=[])
     if location:
         loc = sim.arena.resolve(location)
         if loc is None or loc not in sim.arena.locations:
-            return SkillResult.fail("NOT_FOUND", f"I know no placement called {location!r}", detections=[])
+            return SkillResult.fail(Reason.NOT_FOUND, f"I know no placement called {location!r}", detections=[])
         spec = sim.arena.locations[loc]
         with sim.lock:
             pan, tilt = sim.robot.look_angles((spec.center[0], spec.center[1], spec.height))
@@ -106,7 +107,7 @@ def find_objects(sim: Sim, ctx: SkillContext, names: list[str] | None = None, ca
     if wanted and all(any(d["name"] == w for d in found) for w in wanted) or (not wanted and found):
         return SkillResult.ok(f"I see {', '.join(sim.arena.display(d['name']) for d in found)}",
                               detections=detections)
-    return SkillResult.fail("NOT_FOUND", f"I do not see {what}", detections=detections)
+    return SkillResult.fail(Reason.NOT_FOUND, f"I do not see {what}", detections=detections)
 
 
 def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", room: str = "",
@@ -124,7 +125,7 @@ def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str
     if name:
         who = sim.arena.resolve(name) or ("operator" if name == "operator" else "")
         if not who or (who not in sim.scene.people):
-            return SkillResult.fail("NOT_FOUND", f"I do not know a person called {name!r}", detections=[])
+            return SkillResult.fail(Reason.NOT_FOUND, f"I do not know a person called {name!r}", detections=[])
     want_gesture = gesture.replace("_", " ").strip().lower()
     # the room searched: people seen through a door in another room are reported, but they are
     # not who the search is for (and do not end the scan)
@@ -179,4 +180,4 @@ def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str
         what += f" {want_gesture}"
     if in_room:
         what += f" in the {sim.arena.display(in_room)}"
-    return SkillResult.fail("NOT_FOUND", f"I do not see {what}", detections=ordered)
+    return SkillResult.fail(Reason.NOT_FOUND, f"I do not see {what}", detections=ordered)

@@ -22,14 +22,12 @@ from rclpy.node import Node
 from gpsr_interfaces.msg import Detection  # type: ignore[attr-defined]
 from sim_bridge.simulation import Simulation, SkillContext, SkillResult
 from sim_bridge.skills import SKILLS
+from world_model.reasons import Reason
+from world_model.skills import SKILL_NAMESPACE, SKILL_RECORDS
 
 act: Any = importlib.import_module("gpsr_interfaces.action")  # generated: attributes mypy cannot see
-ACTION_TYPES: dict[str, Any] = {
-    "navigate": act.Navigate, "look": act.Look, "find_objects": act.FindObjects, "find_people": act.FindPeople,
-    "attend": act.Attend, "move_arm": act.MoveArm, "grasp": act.Grasp, "release": act.Release,
-    "follow_person": act.FollowPerson, "guide_person": act.GuidePerson, "say": act.Say, "listen": act.Listen,
-    "wait_for_door": act.WaitForDoor,
-}
+#: Each skill's interface action type, as the skill registry names it.
+ACTION_TYPES: dict[str, Any] = {r.name: getattr(act, r.action) for r in SKILL_RECORDS}
 BUSY_WAIT = 2.0
 
 
@@ -70,14 +68,14 @@ class SkillServer:
         self.goal_fields = list(self.action_type.Goal.get_fields_and_field_types())
         self._busy = threading.Lock()
         self.server = ActionServer(
-            node, self.action_type, f"/gpsr/skills/{skill}", execute_callback=self.execute,
+            node, self.action_type, f"{SKILL_NAMESPACE}/{skill}", execute_callback=self.execute,
             goal_callback=lambda goal: GoalResponse.ACCEPT, cancel_callback=lambda handle: CancelResponse.ACCEPT,
             callback_group=ReentrantCallbackGroup())
 
     def execute(self, goal_handle: Any) -> Any:
         goal = goal_handle.request
         if not self._busy.acquire(timeout=BUSY_WAIT):
-            result = SkillResult.fail("BUSY", f"{self.skill} is busy with another goal")
+            result = SkillResult.fail(Reason.BUSY, f"{self.skill} is busy with another goal")
             goal_handle.abort()
             return self._result(result)
         try:
@@ -89,10 +87,10 @@ class SkillServer:
                 result = self.function(self.sim, ctx, **kwargs)
             except Exception as exc:  # a bug must not kill the server: report it
                 self.node.get_logger().error(f"{self.skill} failed: {type(exc).__name__}: {exc}")
-                result = SkillResult.fail("INTERNAL", f"{type(exc).__name__}: {exc}")
+                result = SkillResult.fail(Reason.INTERNAL, f"{type(exc).__name__}: {exc}")
             self.node.get_logger().debug(f"{self.skill} {result.reason} in {time.monotonic() - started:.3f}s wall")
-            if result.reason == "CANCELLED" or (goal_handle.is_cancel_requested and not result.success):
-                result.reason, result.success = "CANCELLED", False
+            if result.reason == Reason.CANCELLED or (goal_handle.is_cancel_requested and not result.success):
+                result.reason, result.success = Reason.CANCELLED, False
                 goal_handle.canceled()
             elif result.success:
                 goal_handle.succeed()

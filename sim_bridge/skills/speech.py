@@ -12,6 +12,7 @@ from sim_bridge.simulation import (
 )
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.skills.navigation import _reason_of
+from world_model.reasons import Reason
 
 DEFAULT_LISTEN_TIMEOUT = 10.0
 
@@ -19,7 +20,7 @@ DEFAULT_LISTEN_TIMEOUT = 10.0
 def say(sim: Sim, ctx: SkillContext, text: str = "") -> SkillResult:
     """Speak a sentence: it takes sim time by its length."""
     if not text.strip():
-        return SkillResult.fail("INVALID_GOAL", "nothing to say", duration=0.0)
+        return SkillResult.fail(Reason.INVALID_GOAL, "nothing to say", duration=0.0)
     duration = max(0.5, len(text.split()) / SPEECH_WORDS_PER_SECOND)
     with sim.lock:
         start = sim.now
@@ -52,12 +53,12 @@ def listen(sim: Sim, ctx: SkillContext, timeout: float = 0.0, expected: list[str
 
     status = sim.wait_until(heard, timeout, ctx)
     if status == "timeout":
-        return SkillResult.fail("NO_SPEECH", "I heard nothing", text="", speaker="")
+        return SkillResult.fail(Reason.NO_SPEECH, "I heard nothing", text="", speaker="")
     if status != "ok":
         reason, msg = _reason_of(status)
         return SkillResult.fail(reason, f"listening {msg}", text="", speaker="")
     with sim.lock:
         text, reason = sim.hear(found[0])
-    if reason == "NO_SPEECH":
-        return SkillResult.fail("NO_SPEECH", "I could not make out what was said", text="", speaker="")
+    if reason == Reason.NO_SPEECH:
+        return SkillResult.fail(Reason.NO_SPEECH, "I could not make out what was said", text="", speaker="")
     return SkillResult.ok(f"heard {text!r}", text=text, speaker=found[0].speaker)

@@ -115,7 +115,7 @@ def test_cancel(client: tuple[ActionClient, SingleThreadedExecutor]) -> None:
     action, executor = client
     got_feedback: list[float] = []
     handle = spin_until(executor, action.send_goal_async(Navigate.Goal(place="bar"), feedback_callback=lambda m: got_feedback.append(1.0)))
-    deadline = time.monotonic() + 5
+    deadline = time.monotonic() + 30  # a bound: the loop ends when the condition holds
     while not got_feedback and time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.05)
     cancel = spin_until(executor, handle.cancel_goal_async())

@@ -133,3 +133,64 @@ def test_behaviours_from_params() -> None:
     some = Behaviours.from_params({"recovery": False, "attempts": 3, "retries": True})
     assert some.budget == 3
     assert task_label(DELIVERY[1]) == "STEP_2_GET_OBJECT"
+
+
+# ---------------------------------------------------------------------------- already done
+
+
+def check(plan: Any, label: str) -> str:
+    """Run one task's CHECK_PRECONDITIONS state (no skill is called)."""
+    import smach_compat as smach
+    return str(plan.machine.get_children()[label].get_children()["CHECK_PRECONDITIONS"].execute(smach.UserData()))
+
+
+def test_fetching_what_the_robot_holds_is_already_done(compiler: PlanCompiler) -> None:
+    compiler.ctx.world.taken("coke", 1.0)
+    plan = compiler.compile(tasks(("update_object_location", ["coke", "kitchen_table"]),
+                                  ("get_object", ["coke", "kitchen_table"])))
+    assert plan.machine.execute() == "succeeded"  # no skill runs: both goals hold already
+    assert plan.outcomes() == [
+        {"step": 1, "action_type": "update_object_location", "outcome": "succeeded", "reason": "OK",
+         "message": "I already have the coke"},
+        {"step": 2, "action_type": "get_object", "outcome": "succeeded", "reason": "OK",
+         "message": "I already have the coke"}]
+
+
+def test_going_where_the_robot_is_is_already_done(compiler: PlanCompiler) -> None:
+    from world_model.arena import Pose2D
+    world = compiler.ctx.world
+    world.set_robot_pose(Pose2D(0.0, 0.0, 0.0), 1.0, room="kitchen")
+    plan = compiler.compile(tasks(("go_to_location", ["kitchen"])))
+    assert plan.machine.execute() == "succeeded"
+    assert plan.outcomes()[0]["message"] == "I am already in the kitchen"
+    world.set_robot_pose(world.arena.locations["kitchen_table"].stand_pose, 2.0, room="kitchen")
+    plan = compiler.compile(tasks(("go_to_location", ["kitchen_table"])))
+    assert plan.machine.execute() == "succeeded"
+    assert plan.outcomes()[0] == {"step": 1, "action_type": "go_to_location", "outcome": "succeeded",
+                                  "reason": "OK", "message": "I am already at the kitchen table"}
+
+
+def test_a_goal_not_yet_held_is_done_by_the_skills(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(tasks(("get_object", ["coke"]), ("go_to_location", ["bedroom"])))
+    assert check(plan, "STEP_1_GET_OBJECT") == "ok"
+    assert check(plan, "STEP_2_GO_TO_LOCATION") == "ok"
+    compiler.ctx.world.taken("coke", 1.0)
+    off = PlanCompiler(compiler.ctx, Behaviours(preconditions=False)).compile(tasks(("get_object", ["coke"])))
+    assert check(off, "STEP_1_GET_OBJECT") == "ok"   # the behaviour is switchable (recovery:=false)
+    # a task without a done condition keeps its outcomes
+    plan = compiler.compile(tasks(("find_person_in_room", ["kitchen"])))
+    outcomes = plan.machine.get_children()["STEP_1_FIND_PERSON_IN_ROOM"].get_children()["CHECK_PRECONDITIONS"]
+    assert set(outcomes.get_registered_outcomes()) == {"ok", "unmet"}
+
+
+@pytest.mark.parametrize(("task", "said"), [
+    (("handover_object", ["coke"]), "I cannot hand over the coke because I do not have the coke"),
+    (("deliver_in_position", ["coke", "current_loc"]), "I cannot deliver the coke because I do not have the coke"),
+    (("put_object_in_location", ["desk", "coke"]), "I cannot put the coke on the desk because I do not have the coke"),
+])
+def test_a_skipped_task_is_announced_with_its_records_words(compiler: PlanCompiler, task: tuple[str, list[str]],
+                                                            said: str) -> None:
+    plan = compiler.compile(tasks(task))
+    assert check(plan, plan.labels[0]) == "unmet"
+    failure = plan.context.runs[1].failure
+    assert failure is not None and (failure.reason, failure.message) == ("NOT_HOLDING", said)

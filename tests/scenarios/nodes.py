@@ -3,6 +3,7 @@ test session's ROS domain, discovery on loopback, and SIGINT-then-SIGKILL on the
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from gpsr_smach.ros_env import local_ros_env
+from gpsr_smach.tracing.executor_bridge import last_pose_belief, pose_beliefs
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -65,11 +67,7 @@ class Node:
     def pose_beliefs(self) -> int:
         """How many times the executor's belief of the robot's pose changed (0 for other nodes,
         or before its events log exists)."""
-        try:
-            text = Path(self.events).read_text(errors="replace") if self.events else ""
-        except OSError:
-            return 0
-        return text.count('"name": "robot_pose"')
+        return pose_beliefs(self.events) if self.events else 0
 
     def wait_pose_belief(self, before: int, timeout: float = 60.0) -> bool:
         """Wait (bounded) until the executor's belief of the robot's pose changed more often
@@ -80,6 +78,18 @@ class Node:
                 return False
             time.sleep(0.02)
         return True
+
+    def wait_pose_belief_at(self, x: float, y: float, timeout: float = 60.0, tolerance: float = 0.1) -> bool:
+        """Wait (bounded) until the executor believes the robot within ``tolerance`` metres of
+        (x, y) (where a staging put it); whether it does."""
+        deadline = time.monotonic() + timeout
+        while True:
+            belief = last_pose_belief(self.events) if self.events else None
+            if belief is not None and math.dist(belief, (x, y)) <= tolerance:
+                return True
+            if time.monotonic() >= deadline or not self.alive():
+                return False
+            time.sleep(0.02)
 
     def alive(self) -> bool:
         return self.proc.poll() is None

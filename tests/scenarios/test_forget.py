@@ -1,6 +1,7 @@
 """``/gpsr/executor/forget``: after the world is staged anew, the robot drops the last
-command's beliefs. Without it the robot still believes it holds the coke it took before
-(the evaluation's stale-belief failures); with it the same command runs again."""
+command's beliefs. Without it the robot still believes it holds the coke it took before, so
+taking it again is "already done" and nothing is grasped (the evaluation's stale-belief
+failures); with it the same command runs again."""
 
 from __future__ import annotations
 
@@ -34,13 +35,14 @@ def test_forget_after_staging() -> None:
             restage = {"reset": True, "objects": ["coke=kitchen_table"], "robot_place": "waiting_pose"}
             assert client.stage(**restage).success
             stale = client.execute(TAKE, timeout=120.0)
-            assert stale.summary["outcome"] == "failed", stale.summary  # believes it holds the coke
+            # it believes it holds the coke: the task is already done, and nothing is grasped
+            assert client.ground_truth().robot_holding == "", stale.summary
 
-            beliefs = nodes[1].pose_beliefs()
             assert client.stage(**restage).success
             # the staging moved the robot: the executor must hear it, or "already there"
             # skips the drive from a pose it no longer has
-            assert nodes[1].wait_pose_belief(beliefs)
+            x, y, _ = client.robot_pose()
+            assert nodes[1].wait_pose_belief_at(x, y)
             reply = client.forget()
             assert reply.success, reply.message
             again = client.execute(TAKE, timeout=120.0)

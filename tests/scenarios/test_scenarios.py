@@ -136,7 +136,6 @@ def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, 
     failures: list[str] = []
     for i, command in enumerate(scenario["commands"], 1):
         if command.get("stage") is not None:
-            beliefs = nodes[1].pose_beliefs()
             before = client.robot_pose()
             reply = client.stage(**stage_request(command["stage"]))
             if not reply.success:
@@ -147,8 +146,9 @@ def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, 
                 # executor's /gpsr/executor/forget), as a freshly started one knows nothing
                 reply = client.forget()
                 assert reply.success, f"command {i}: forget refused: {reply.message}"
-            if moved(before, client.robot_pose()):
-                nodes[1].wait_pose_belief(beliefs)
+            after = client.robot_pose()
+            if moved(before, after):
+                nodes[1].wait_pose_belief_at(after[0], after[1])
         problems = run_command(client, i, command, nodes)
         if command.get("known_issue"):
             for problem in problems:

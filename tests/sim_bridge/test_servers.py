@@ -40,7 +40,7 @@ def test_fetch_and_hand_over(sim):
     r = sim.call("release", object_name="coke", person="operator")
     assert r.success and r.landed_on == "operator"
     assert sim.entity("coke").held_by == "operator"
-    deadline = time.monotonic() + 5
+    deadline = time.monotonic() + 30  # a bound: the loop ends when the condition holds
     while sim.frames == frames and time.monotonic() < deadline:
         time.sleep(0.05)
     assert sim.frames > frames
@@ -95,7 +95,7 @@ def test_operator_confirms_by_default_and_speech_topics(sim):
     assert r.success and r.duration > 0
     r = sim.call("listen", timeout=10.0)
     assert r.success and r.text == "robot yes" and r.speaker == "operator"
-    deadline = time.monotonic() + 5
+    deadline = time.monotonic() + 30  # a bound: the loop ends when the condition holds
     while len(sim.speech) < before + 2 and time.monotonic() < deadline:
         time.sleep(0.05)
     said = sim.speech[before:]

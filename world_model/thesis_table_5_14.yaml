@@ -2,6 +2,8 @@
 # action, in the lab's simulator and on the real robot Justina (per-attempt
 # outcomes of the skills). "ratio" is real successes over simulated successes.
 # Copied from the project's seed data (data/seed/thesis_figures.yaml).
+# The one source of these figures: world_model/thesis_rates.py reads it for the
+# simulator's fault profiles, the evaluation's fake runner and its reports.
 navigation:          {sim_success: 80, sim_failure: 20, real_success: 75, real_failure: 25, ratio: 0.94}
 object_recognition:  {sim_success: 83, sim_failure: 17, real_success: 59, real_failure: 41, ratio: 0.71}
 face_recognition:    {sim_success: 79, sim_failure: 21, real_success: 72, real_failure: 28, ratio: 0.91}
