@@ -58,6 +58,13 @@ class Listener:
     statuses: list[Any] = field(default_factory=list)
     lock: threading.Lock = field(default_factory=threading.Lock)
 
+    def keep(self, store: list[Any]) -> Callable[[Any], None]:
+        """A subscription callback that appends to ``store`` under the lock."""
+        def cb(msg: Any) -> None:
+            with self.lock:
+                store.append(msg)
+        return cb
+
     def wait_for(self, what: Callable[[], bool]) -> bool:
         deadline = time.monotonic() + WAIT_S
         while time.monotonic() < deadline:
@@ -117,17 +124,11 @@ def test_server_publishes_structure_and_status_and_sets_initial_state(ros: Any) 
                                  period_s=0.2)
     heard = Listener()
 
-    def keep(store: list[Any]) -> Callable[[Any], None]:
-        def cb(msg: Any) -> None:
-            with heard.lock:
-                store.append(msg)
-        return cb
-
     latched = QoSProfile(depth=20, durability=DurabilityPolicy.TRANSIENT_LOCAL)
     client_node.create_subscription(SmachContainerStructure, f"{PREFIX}/smach/container_structure",
-                                    keep(heard.structures), latched)
+                                    heard.keep(heard.structures), latched)
     client_node.create_subscription(SmachContainerStatus, f"{PREFIX}/smach/container_status",
-                                    keep(heard.statuses), 20)
+                                    heard.keep(heard.statuses), 20)
     server.start()
     try:
         # Structure of both containers, periodically.
@@ -200,16 +201,11 @@ def test_one_server_serves_plan_after_plan_and_keeps_its_entities(ros: Any) -> N
     server = IntrospectionServer(server_node, root_path="PLAN", prefix=PREFIX, period_s=0.1)
     heard = Listener()
 
-    def keep(store: list[Any]) -> Callable[[Any], None]:
-        def cb(msg: Any) -> None:
-            with heard.lock:
-                store.append(msg)
-        return cb
     client_node.create_subscription(SmachContainerStructure, f"{PREFIX}/smach/container_structure",
-                                    keep(heard.structures),
+                                    heard.keep(heard.structures),
                                     QoSProfile(depth=500, durability=DurabilityPolicy.TRANSIENT_LOCAL))
     client_node.create_subscription(SmachContainerStatus, f"{PREFIX}/smach/container_status",
-                                    keep(heard.statuses), QoSProfile(depth=500))
+                                    heard.keep(heard.statuses), QoSProfile(depth=500))
     server.start()
     try:
         assert server.paths == []

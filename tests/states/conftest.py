@@ -24,6 +24,9 @@ from states.skill_context import SKILLS, SkillConfig, SkillContext, SkillLimits,
 from world_model.arena import load_arena  # noqa: E402
 from world_model.world import WorldModel  # noqa: E402
 
+#: Wall seconds the rig waits for its skill servers to be discovered (a bound).
+SERVER_WAIT_S = 30.0
+
 Behaviour = Callable[[Any, Any], Any]
 """(goal_handle, Action) -> result (the handle is already succeeded/aborted/canceled by it)."""
 
@@ -115,13 +118,16 @@ class Rig:
 
 @pytest.fixture()
 def rig() -> Iterator[Rig]:
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    client_node = rclpy.create_node("states_test_client", context=context)
-    server_node = rclpy.create_node("states_test_servers", context=context)
-    executor = MultiThreadedExecutor(num_threads=6, context=context)
-    executor.add_node(client_node)
-    executor.add_node(server_node)
+    # Client and servers in two contexts (two DDS participants, as the executor and the
+    # simulator are): within one participant the servers were, now and then, never seen.
+    contexts = [rclpy.Context(), rclpy.Context()]
+    for context in contexts:
+        rclpy.init(context=context)
+    client_node = rclpy.create_node("states_test_client", context=contexts[0])
+    server_node = rclpy.create_node("states_test_servers", context=contexts[1])
+    executors = [MultiThreadedExecutor(num_threads=6, context=c) for c in contexts]
+    executors[0].add_node(client_node)
+    executors[1].add_node(server_node)
     fake = FakeSkills(server_node)
     world = WorldModel(load_arena("leipzig_2016"))
     config = SkillConfig(attempts=4, limits=SkillLimits(sim_timeout=5.0, wall_timeout=5.0,
@@ -129,16 +135,22 @@ def rig() -> Iterator[Rig]:
     ctx = SkillContext(client_node, world, config)
     # the executor node's own loop: a test that destroys a client while it spins must not end it
     STOP_WORK.clear()
-    spinner = threading.Thread(target=spin, args=(executor,), daemon=True)
-    spinner.start()
+    spinners = [threading.Thread(target=spin, args=(e,), daemon=True) for e in executors]
+    for spinner in spinners:
+        spinner.start()
     try:  # a failed wait still tears everything down (a leaked rig would serve the next test)
-        assert not ctx.wait_for_servers(60.0)  # a bound: it returns once they are seen
+        # a bound below the tests' own timeout, so a miss names the servers not seen
+        missing = ctx.wait_for_servers(SERVER_WAIT_S)
+        assert not missing, f"skill servers not discovered within {SERVER_WAIT_S} s: {missing}"
         yield Rig(ctx, fake, world)
     finally:
         STOP_WORK.set()
-        executor.shutdown(timeout_sec=2.0)
-        spinner.join(timeout=5.0)  # nothing is destroyed while it still spins
+        for executor in executors:
+            executor.shutdown(timeout_sec=2.0)
+        for spinner in spinners:
+            spinner.join(timeout=5.0)  # nothing is destroyed while it still spins
         ctx.destroy()
         client_node.destroy_node()
         server_node.destroy_node()
-        rclpy.try_shutdown(context=context)
+        for context in contexts:
+            rclpy.try_shutdown(context=context)
