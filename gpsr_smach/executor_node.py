@@ -63,6 +63,7 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
+from rclpy.qos import QoSProfile
 from rclpy.signals import SignalHandlerOptions
 from std_srvs.srv import Trigger
 
@@ -83,6 +84,8 @@ from world_model.world import WorldModel, WorldModelError
 log = logging.getLogger(__name__)
 
 COMMAND_ACTION = "/gpsr/execute_command"
+#: Feedback messages of /gpsr/execute_command kept for a slow client (rclpy: 10).
+FEEDBACK_DEPTH = 100
 STATUS_TOPIC = "/gpsr/executor/status"
 POSE_TOPIC = "/gpsr/robot/pose"
 FORGET_SERVICE = "/gpsr/executor/forget"
@@ -168,9 +171,11 @@ class ExecutorNode(Node):
         self._reserved = False
         self._reserved_by = ""
         self._state = "idle"
+        # Feedback is every active state path; a fast run of states (checks, announcements)
+        # is a burst, and with rclpy's default depth of 10 a busy client lost some.
         self._server = ActionServer(self, ExecuteCommand, COMMAND_ACTION, execute_callback=self._execute,
                                     goal_callback=self._on_goal, cancel_callback=self._on_cancel,
-                                    callback_group=self._group)
+                                    callback_group=self._group, feedback_pub_qos_profile=QoSProfile(depth=FEEDBACK_DEPTH))
         from gpsr_smach.tracing.executor_bridge import EventLog, open_bridge
         self._events_log = EventLog(self.core, str(p["events_log"])) if p["events_log"] else None
         self._tracing = open_bridge(self.core, self, arena, p["trace"], p["trace_enabled"], p["trace_viewer"])

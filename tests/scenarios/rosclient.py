@@ -12,12 +12,14 @@ from typing import Any
 
 import rclpy
 from rclpy.executors import MultiThreadedExecutor
+from rclpy.qos import QoSProfile
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
 from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
+from gpsr_smach.executor_node import FEEDBACK_DEPTH
 from states.action_client import GoalSafeActionClient
 from tests.ros_calls import call_again
 
@@ -40,7 +42,8 @@ class ExecutorClient:
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node(name, context=self.context)
-        self.action = GoalSafeActionClient(self.node, ExecuteCommand, "/gpsr/execute_command")
+        self.action = GoalSafeActionClient(self.node, ExecuteCommand, "/gpsr/execute_command",
+                                           feedback_sub_qos_profile=QoSProfile(depth=FEEDBACK_DEPTH))
         self.truth = self.node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
         self.stage_srv = self.node.create_client(Stage, "/gpsr/sim/stage")
         self.forget_srv = self.node.create_client(Trigger, "/gpsr/executor/forget")
