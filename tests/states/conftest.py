@@ -9,6 +9,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -24,8 +25,10 @@ from states.skill_context import SKILLS, SkillConfig, SkillContext, SkillLimits,
 from world_model.arena import load_arena  # noqa: E402
 from world_model.world import WorldModel  # noqa: E402
 
-#: Wall seconds the rig waits for its skill servers to be discovered (a bound).
-SERVER_WAIT_S = 30.0
+#: Wall seconds a rig waits for its skill servers to be discovered (a bound), and how many
+#: rigs are tried; together below the tests' own timeout.
+SERVER_WAIT_S = 12.0
+RIG_ATTEMPTS = 3
 
 Behaviour = Callable[[Any, Any], Any]
 """(goal_handle, Action) -> result (the handle is already succeeded/aborted/canceled by it)."""
@@ -116,10 +119,12 @@ class Rig:
     world: WorldModel
 
 
-@pytest.fixture()
-def rig() -> Iterator[Rig]:
+@contextmanager
+def _rig_attempt() -> Iterator[Rig | list[str]]:
+    """One rig: a Rig once every server is discovered, else the skills not seen. Torn down
+    on the way out either way (a leaked rig would serve the next test)."""
     # Client and servers in two contexts (two DDS participants, as the executor and the
-    # simulator are): within one participant the servers were, now and then, never seen.
+    # simulator are).
     contexts = [rclpy.Context(), rclpy.Context()]
     for context in contexts:
         rclpy.init(context=context)
@@ -138,11 +143,9 @@ def rig() -> Iterator[Rig]:
     spinners = [threading.Thread(target=spin, args=(e,), daemon=True) for e in executors]
     for spinner in spinners:
         spinner.start()
-    try:  # a failed wait still tears everything down (a leaked rig would serve the next test)
-        # a bound below the tests' own timeout, so a miss names the servers not seen
+    try:
         missing = ctx.wait_for_servers(SERVER_WAIT_S)
-        assert not missing, f"skill servers not discovered within {SERVER_WAIT_S} s: {missing}"
-        yield Rig(ctx, fake, world)
+        yield missing if missing else Rig(ctx, fake, world)
     finally:
         STOP_WORK.set()
         for executor in executors:
@@ -154,3 +157,18 @@ def rig() -> Iterator[Rig]:
         server_node.destroy_node()
         for context in contexts:
             rclpy.try_shutdown(context=context)
+
+
+@pytest.fixture()
+def rig() -> Iterator[Rig]:
+    # Now and then (about once in three whole-suite runs) an in-process rig's servers were
+    # never discovered, with one context and with two; a new rig is then tried, so the
+    # leaf-state tests test leaf states. The cause in DDS discovery is not found yet.
+    missing: list[str] = []
+    for _ in range(RIG_ATTEMPTS):
+        with _rig_attempt() as built:
+            if isinstance(built, Rig):
+                yield built
+                return
+            missing = built
+    pytest.fail(f"skill servers not discovered in {RIG_ATTEMPTS} rigs of {SERVER_WAIT_S} s each: {missing}")
