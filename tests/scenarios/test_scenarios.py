@@ -5,7 +5,6 @@ truth are checked."""
 
 from __future__ import annotations
 
-import math
 import time
 import warnings
 from pathlib import Path
@@ -16,6 +15,8 @@ import yaml
 
 pytest.importorskip("rclpy")
 pytest.importorskip("pybullet")
+
+from gpsr_smach.evaluation.ros_worker import robot_moved  # noqa: E402
 
 from .nodes import Node, report, running  # noqa: E402
 from .rosclient import ExecutorClient  # noqa: E402
@@ -62,13 +63,6 @@ def check_truth(truth: Any, expected: dict[str, dict[str, Any]]) -> list[str]:
             if got != want:
                 problems.append(f"{name}.{field} is {got!r}, expected {want!r}")
     return problems
-
-
-def moved(before: tuple[float, float, float], after: tuple[float, float, float]) -> bool:
-    """Whether the robot's belief must change: the pose moved by more than the executor's
-    5 cm / 0.05 rad threshold for a new belief."""
-    turn = abs(math.remainder(after[2] - before[2], math.tau))
-    return math.dist(before[:2], after[:2]) >= 0.05 or turn >= 0.05
 
 
 def check_stopped(client: ExecutorClient, sim_seconds: float = 2.0) -> list[str]:
@@ -147,7 +141,7 @@ def run_scenario(client: ExecutorClient, nodes: list[Node], scenario: dict[str, 
                 reply = client.forget()
                 assert reply.success, f"command {i}: forget refused: {reply.message}"
             after = client.robot_pose()
-            if moved(before, after):
+            if robot_moved(before, after):
                 nodes[1].wait_pose_belief_at(after[0], after[1])
         problems = run_command(client, i, command, nodes)
         if command.get("known_issue"):
