@@ -10,9 +10,15 @@ The plan machine ``PLAN`` has one container per task, labelled by step and actio
   ("I already have the coke");
 - the subtask states the task decomposes into (the ``decomposition`` of the action type's
   record in ``interpretation/actions/``, the variant chosen by the number and kind of
-  params), chained on ``succeeded``;
+  params), chained on ``succeeded``; a skill call is an ``<LABEL>_ATTEMPTS`` container
+  (`states.attempts.AttemptBudget`) whose children are the attempts and the recovery steps
+  between them;
 - ``ANNOUNCE_FAILURE``: any other outcome of a subtask ends there, the robot says what it
   could not do and why, and the task ends ``failed``; the plan goes on with the next task.
+
+Plan data travels in userdata: the plan machine holds the plan-wide keys (`PlanKey`: the
+person found, the words heard, the answer, the command position), each task container its
+own (``step``, ``search``); every container declares the keys its children use.
 
 Task outcomes: succeeded, failed, skipped, preempted. The plan ends ``succeeded`` when every
 task succeeded, ``failed`` otherwise, ``preempted`` when cancelled. A task's record (outcome,
@@ -45,8 +51,22 @@ from gpsr_smach.plan_context import (
     PlanContext,
     TaskRun,
 )
-from gpsr_smach.subtasks import BuildEnv, already_there, build, canon, finish_transitions, kind_of
+from gpsr_smach.recovery import ObjectSearch
+from gpsr_smach.subtasks import (
+    BuildEnv,
+    PlanKey,
+    already_there,
+    build,
+    canon,
+    child_label,
+    finish_transitions,
+    initial_userdata,
+    kind_of,
+    label_of,
+)
 from interpretation.actions import Catalogue, Role, default_catalogue, first_phrase
+from states.action_state import STEP_KEY
+from states.attempts import AttemptBudget, expose_keys
 from states.navigate import NavTarget
 from states.say import SayState
 from states.skill_context import SkillContextProtocol as SkillContext  # any skill context compiles
@@ -95,6 +115,25 @@ class CompiledPlan:
 
     def outcomes(self) -> list[dict[str, Any]]:
         return [self.context.runs[int(t.step)].to_dict() for t in self.tasks]
+
+    def step_of(self, label: str) -> int:
+        """The step of the task whose container is ``label`` (0 for none)."""
+        for task, own in zip(self.tasks, self.labels, strict=True):
+            if own == label:
+                return int(task.step)
+        return 0
+
+    def execute(self, command_pose: Any = None) -> str:
+        """Run the plan machine from where the command was given (a `Pose2D`, or None when
+        the robot does not know: "come back" then fails NOT_FOUND)."""
+        ud = smach.UserData()
+        ud[PlanKey.COMMAND_POSE] = command_pose
+        return str(self.machine.execute(ud))
+
+    @property
+    def userdata(self) -> Any:
+        """The plan machine's userdata: the plan-wide keys (`PlanKey`), as the plan left them."""
+        return self.machine.userdata
 
 
 class PlanCompiler:
@@ -150,7 +189,8 @@ class PlanCompiler:
         labels = [task_label(t) for t in task_list]
         if len(set(labels)) != len(labels):
             raise CompileError("two tasks have the same step")
-        machine = smach.StateMachine(outcomes=PLAN_OUTCOMES)
+        machine = smach.StateMachine(outcomes=PLAN_OUTCOMES, input_keys=[PlanKey.COMMAND_POSE])
+        machine.userdata.update(initial_userdata())
         sentences: list[str] = []
         with machine:
             for i, task in enumerate(task_list):
@@ -183,16 +223,16 @@ class PlanCompiler:
         variant = self.variant(task)
         done_if, done = variant.bind_done(params), _Done()
         verb = _task_verb(task, arena, self.catalogue)
-        built = [build(env, s) for s in subtasks]
-        labels = _unique([label for label, _ in built])
-        for (_, state), label, sub in zip(built, labels, subtasks, strict=True):
-            run.phrases[label] = failure_phrase(arena, sub, self._where(task, sub))
-            if hasattr(state, "label"):
-                state.label = label
-            if isinstance(state, smach.StateMachine):
-                for inner in state.get_children():
-                    run.aliases[str(inner)] = label
+        names = _unique([label_of(arena, s) for s in subtasks])
+        built = [build(env, s, label) for s, label in zip(subtasks, names, strict=True)]
+        labels = [child_label(label, state) for label, state in built]
+        for (name, state), sub in zip(built, subtasks, strict=True):
+            run.phrases[name] = failure_phrase(arena, sub, self._where(task, sub))
+            if isinstance(state, smach.StateMachine) and not isinstance(state, AttemptBudget):
+                for inner in _descendants(state):
+                    run.aliases[inner] = name
         sm = smach.StateMachine(outcomes=TASK_OUTCOMES)
+        sm.userdata[STEP_KEY] = int(task.step)
         announce = behaviours.announce_failures
         failed_to = "ANNOUNCE_FAILURE" if announce else "failed"
 
@@ -205,10 +245,12 @@ class PlanCompiler:
             there = already_there(env) if place else None
             return there is not None and there(NavTarget(place=canon(arena, place)))
 
-        @smach.cb_interface(outcomes=["ok", "unmet", "done"] if done_if else ["ok", "unmet"])
-        def check(_ud: Any) -> str:
+        @smach.cb_interface(outcomes=["ok", "unmet", "done"] if done_if else ["ok", "unmet"],
+                            input_keys=[PlanKey.PERSON_FOUND], output_keys=[PlanKey.SEARCH])
+        def check(ud: Any) -> str:
             run.reset()
             done.message = None
+            ud[PlanKey.SEARCH] = ObjectSearch()  # where this task looks for its object: none yet
             if not behaviours.preconditions:
                 return "ok"
             if done_if and already_done():
@@ -220,7 +262,7 @@ class PlanCompiler:
                 run.fail("CHECK_PRECONDITIONS", Reason.NOT_HOLDING,
                          f"I cannot {verb} because I do not have the {display(arena, held)}")
                 return "unmet"
-            if requires.get("person_found") and not plan.person_found:
+            if requires.get("person_found") and not ud[PlanKey.PERSON_FOUND]:
                 run.fail("CHECK_PRECONDITIONS", Reason.NOT_FOUND,
                          f"I cannot {verb} because I did not find the person")
                 return "unmet"
@@ -254,6 +296,7 @@ class PlanCompiler:
                 smach.StateMachine.add("ANNOUNCE_SKIP", skip_say,
                                        transitions=finish_transitions(skip_say, "skipped", "skipped"))
         sm.register_termination_cb(_record_outcome, [run, done])
+        expose_keys(sm, own=(STEP_KEY, PlanKey.SEARCH))
         return sm
 
     def _where(self, task: Any, sub: Subtask) -> str | None:
@@ -321,6 +364,16 @@ def _task_verb(task: Any, arena: Any, catalogue: Catalogue | None = None) -> str
     params = [str(p) for p in task.params]
     phrase = first_phrase(record.announce, params) if record is not None else None
     return phrase.render(params, arena_words(arena)) if phrase is not None else "do this"
+
+
+def _descendants(container: Any) -> list[str]:
+    """The labels of every state inside ``container`` (the leaves of its budgets too)."""
+    out: list[str] = []
+    for label, child in container.get_children().items():
+        out.append(str(label))
+        if isinstance(child, smach.StateMachine):
+            out += _descendants(child)
+    return out
 
 
 def _unique(labels: list[str]) -> list[str]:

@@ -26,7 +26,6 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, cast
 
-import smach_compat as smach
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.compiler import PLAN_LABEL, CompiledPlan, PlanCompiler
 from gpsr_smach.decomposition import Decomposition
@@ -234,7 +233,7 @@ class Executor:
             if self._cancelled.is_set():
                 plan.machine.request_preempt()
             timer.start()
-            outcome = plan.machine.execute(smach.UserData())
+            outcome = plan.execute(self.world.robot.command_pose)
         except Exception as exc:  # a bug in a state: the command fails, the executor does not
             log.exception("the plan failed")
             message = f"the plan failed inside: {exc}"
@@ -347,7 +346,7 @@ class Executor:
             self._release_modes[event.label] = "handover" if goal.get("person") else "place"
         elif event.kind == "result":
             data = dict(event.data)
-            entry = {"step": _step_of(self.active_path, self._plan)[0], "skill": event.skill,
+            entry = {"step": int(data.get("step") or _step_of(self.active_path, self._plan)[0]), "skill": event.skill,
                      "success": data.get("outcome") == ActionOutcome.SUCCEEDED, "reason": data.get("reason", "")}
             if event.skill == "release":
                 entry["mode"] = self._release_modes.get(event.label, "")
@@ -370,12 +369,10 @@ def _task_dict(task: Any) -> dict[str, Any]:
 
 
 def _step_of(path: str, plan: CompiledPlan | None) -> tuple[int, str]:
+    """The step and action type of the task an active path is in (0, "" outside tasks)."""
     parts = path.split("/")
-    if len(parts) < 2 or plan is None or not parts[1].startswith("STEP_"):
+    if len(parts) < 2 or plan is None:
         return 0, ""
-    try:
-        step = int(parts[1].split("_")[1])
-    except (IndexError, ValueError):
-        return 0, ""
+    step = plan.step_of(parts[1])
     run = plan.context.runs.get(step)
-    return step, run.action_type if run else ""
+    return (step, run.action_type) if run else (0, "")

@@ -1,5 +1,4 @@
-"""What one run of a plan shares between its states: per-task records and failures, the
-person the robot is dealing with, what it heard.
+"""What one run of a plan keeps beside its machine: per-task records and failures.
 
 Leaf states report through callbacks (`TaskRun.note`), the compiler's announcement states
 read the failure back, and the executor turns the records into the command summary.
@@ -7,7 +6,6 @@ read the failure back, and the executor turns the records into the command summa
 
 from __future__ import annotations
 
-import threading
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -75,25 +73,13 @@ class TaskRun:
 
 
 class PlanContext:
-    """The shared state of one plan run (thread-safe for the few fields that need it)."""
+    """The records of one plan run, one `TaskRun` per step. What the tasks hand each other
+    (the person found, the words heard) is not here: it is the plan machine's userdata."""
 
     def __init__(self, tasks: Sequence[TaskProtocol]) -> None:
         self.tasks = list(tasks)
         self.runs: dict[int, TaskRun] = {}
-        self._lock = threading.Lock()
-        self.person: str | None = None       # the person found last (a name or a track id)
-        self.person_found = False
-        self.heard = ""
-        self.answer = ""
-
-    def run_of(self, step: int) -> TaskRun:
-        return self.runs[step]
-
-    def found_person(self, who: str) -> None:
-        with self._lock:
-            self.person, self.person_found = who, True
 
     def reset(self) -> None:
-        self.person, self.person_found, self.heard, self.answer = None, False, "", ""
         for run in self.runs.values():
             run.reset()

@@ -1,20 +1,23 @@
-"""Perception retries from other viewpoints, and the search of a room for an object.
+"""What the robot does between two attempts of a perception or a listen, as states: the
+recoveries (`states.attempts.Recovery`) of the compiled plan's `AttemptBudget` containers.
 
-A retry hook (`states.action_state.RetryHook`) runs before attempt 2, 3, ... of a
-perception skill and moves the robot's view: for an object on a piece of furniture, turn
-the head, step sideways, go to the other side of the furniture; for a person in a room,
-turn around, step sideways one way, then the other. When the object is only believed to be
-in a room, the retries first visit the room's other placements. The viewpoint states run
-inside the perception state (`ActionState.run_helper`), so a preempt reaches them.
+For an object on a piece of furniture: turn the head, step sideways, go to the other side
+of the furniture, step the other way; when the object is only believed to be in a room, the
+retries first visit the room's other placements (and align with each). For a person in a
+room: turn the head one way, the other, then walk further into the room and look ahead.
+For a listen not heard or not understood: say so and ask again. Each step is a state of the
+budget's container, so introspection and the trace show every viewpoint the robot tried.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
-from states.action_state import ActionRecord, ActionState
+from states.action_state import ActionRecord, FromUserdata
+from states.attempts import RecoveryStep
+from states.attend import AttendState
 from states.look import LookState
 from states.navigate import NavigateState, NavTarget
 from states.say import SayState
@@ -24,7 +27,12 @@ from world_model.arena import Arena, Location, Pose2D
 from world_model.reasons import Reason
 
 LATERAL_STEP = 0.4     # metres sideways, for objects
-HEAD_TURN = 0.35       # radians
+HEAD_TURN = 0.35       # radians, for objects on furniture
+OBJECT_TILT = 0.5      # radians down, at a furniture top
+PERSON_HEAD_SIDES = (1.6, -1.6)  # radians: one look scans three pans around where the head points
+PERSON_TILT = 0.15     # radians down, at people
+#: The userdata key of a task's object search (`ObjectSearch`).
+SEARCH_KEY = "search"
 
 
 @dataclass
@@ -111,96 +119,141 @@ def other_sides(arena: Arena, loc: Location) -> list[Pose2D]:
 
 
 class ObjectViewpoints:
-    """Retry hook of an object search: next placement of the room first, then head turn,
-    lateral step (to the side the map leaves free), another side of the furniture (a free one
-    from the map, facing it), the other lateral step."""
+    """Recovery of an object search: the room's next placement first (then align with it),
+    else head turn, lateral step (to the side the map leaves free), another side of the
+    furniture (a free one from the map, facing it), the other lateral step."""
 
-    def __init__(self, ctx: SkillContextProtocol, search: ObjectSearch, use_viewpoints: bool,
-                 attend: Callable[[str], ActionState] | None = None) -> None:
-        self.ctx, self.search, self.use_viewpoints = ctx, search, use_viewpoints
-        self.owner: ActionState | None = None
-        self.attend = attend
-        self._changes = 0
-
-    def __call__(self, attempt: int, record: ActionRecord) -> bool:
-        owner = self.owner
-        if owner is None:
-            return True
-        nxt = self.search.advance()
-        if nxt is not None:  # a room search: go to the next placement
-            owner.run_helper(NavigateState(self.ctx, NavTarget(place=nxt), label="NEXT_PLACEMENT"))
-            if self.attend is not None:
-                owner.run_helper(self.attend(nxt))
-            return True
-        if not self.use_viewpoints:
-            return True
-        place = self.search.current
-        arena = self.ctx.world.arena
-        loc = arena.locations.get(place or "")
-        change = self._changes % 4
-        self._changes += 1
-        if loc is None or change == 0:
-            owner.run_helper(LookState(self.ctx, pan=HEAD_TURN if self._changes % 2 else -HEAD_TURN,
-                                       tilt=0.5, label="TURN_HEAD"))
-            return True
-        steps = lateral_steps(arena, loc)
-        if change == 1:
-            target = steps[0]
-        elif change == 2:
-            sides = other_sides(arena, loc)
-            target = sides[0] if sides else steps[1]
-        else:
-            target = steps[1]
-        owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
-        return True
-
-
-class PersonViewpoints:
-    """Retry hook of a people search: turn the head to one side, to the other (one look scans
-    three head pans around where the head points), then walk further into the room and look
-    ahead again; then the same from there."""
-
-    HEAD_SIDES = (1.6, -1.6)
+    keys = (SEARCH_KEY,)
 
     def __init__(self, ctx: SkillContextProtocol, use_viewpoints: bool) -> None:
         self.ctx, self.use_viewpoints = ctx, use_viewpoints
-        self.owner: ActionState | None = None
+        self._changes = 0
+        self._pan = HEAD_TURN
+        self._target: Pose2D | None = None
+        self._place = ""
+
+    def steps(self) -> list[RecoveryStep]:
+        ctx = self.ctx
+        def go() -> NavTarget:
+            assert self._target is not None
+            return NavTarget(pose=self._target, use_yaw=True)
+        return [
+            RecoveryStep("NEXT_PLACEMENT", NavigateState(ctx, lambda: NavTarget(place=self._place),
+                                                         label="NEXT_PLACEMENT"), then="ATTEND_NEXT"),
+            RecoveryStep("ATTEND_NEXT", AttendState(ctx, lambda: self._place, label="ATTEND_NEXT")),
+            RecoveryStep("TURN_HEAD", LookState(ctx, pan=lambda: self._pan, tilt=OBJECT_TILT, label="TURN_HEAD")),
+            RecoveryStep("STEP_ASIDE", NavigateState(ctx, go, label="STEP_ASIDE")),
+            RecoveryStep("OTHER_SIDE", NavigateState(ctx, go, label="OTHER_SIDE")),
+            RecoveryStep("STEP_OTHER_WAY", NavigateState(ctx, go, label="STEP_OTHER_WAY")),
+        ]
+
+    def reset(self) -> None:
         self._changes = 0
 
-    def __call__(self, attempt: int, record: ActionRecord) -> bool:
-        owner = self.owner
-        if owner is None or not self.use_viewpoints:
-            return True
+    def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
+        search: ObjectSearch = ud[SEARCH_KEY]
+        nxt = search.advance()
+        if nxt is not None:  # a room search: go to the next placement
+            self._place = nxt
+            return "NEXT_PLACEMENT"
+        if not self.use_viewpoints:
+            return None
+        arena = self.ctx.world.arena
+        loc = arena.locations.get(search.current or "")
+        change = self._changes % 4
+        self._changes += 1
+        if loc is None or change == 0:
+            self._pan = HEAD_TURN if self._changes % 2 else -HEAD_TURN
+            return "TURN_HEAD"
+        steps = lateral_steps(arena, loc)
+        if change == 1:
+            self._target = steps[0]
+            return "STEP_ASIDE"
+        if change == 2:
+            sides = other_sides(arena, loc)
+            self._target = sides[0] if sides else steps[1]
+            return "OTHER_SIDE"
+        self._target = steps[1]
+        return "STEP_OTHER_WAY"
+
+
+class PersonViewpoints:
+    """Recovery of a people search: turn the head to one side, to the other, then walk
+    further into the room (when the robot knows where it is) and look ahead; then the same
+    from there."""
+
+    keys: tuple[str, ...] = ()
+
+    def __init__(self, ctx: SkillContextProtocol, use_viewpoints: bool) -> None:
+        self.ctx, self.use_viewpoints = ctx, use_viewpoints
+        self._changes = 0
+        self._target: Pose2D | None = None
+
+    def steps(self) -> list[RecoveryStep]:
+        ctx = self.ctx
+        def walk_in() -> NavTarget:
+            assert self._target is not None
+            return NavTarget(pose=self._target, use_yaw=True)
+        left, right = PERSON_HEAD_SIDES
+        return [
+            RecoveryStep("TURN_HEAD_LEFT", LookState(ctx, pan=left, tilt=PERSON_TILT, label="TURN_HEAD_LEFT")),
+            RecoveryStep("TURN_HEAD_RIGHT", LookState(ctx, pan=right, tilt=PERSON_TILT, label="TURN_HEAD_RIGHT")),
+            RecoveryStep("WALK_IN", NavigateState(ctx, walk_in, label="WALK_IN"), then="LOOK_AHEAD"),
+            RecoveryStep("LOOK_AHEAD", LookState(ctx, pan=0.0, tilt=PERSON_TILT, label="LOOK_AHEAD")),
+        ]
+
+    def reset(self) -> None:
+        self._changes = 0
+
+    def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
+        if not self.use_viewpoints:
+            return None
         change = self._changes % 3
         self._changes += 1
-        if change < 2:
-            owner.run_helper(LookState(self.ctx, pan=self.HEAD_SIDES[change], tilt=0.15, label="TURN_HEAD"))
-            return True
+        if change == 0:
+            return "TURN_HEAD_LEFT"
+        if change == 1:
+            return "TURN_HEAD_RIGHT"
         world = self.ctx.world
         pose, room = world.robot.pose, world.robot.room
         arena = world.arena
-        if pose is not None and room in arena.rooms:
-            outline = arena.rooms[room].outline
-            cx = sum(p[0] for p in outline) / len(outline)
-            cy = sum(p[1] for p in outline) / len(outline)
-            target = Pose2D((pose.x + cx) / 2, (pose.y + cy) / 2, math.atan2(cy - pose.y, cx - pose.x))
-            owner.run_helper(NavigateState(self.ctx, NavTarget(pose=target, use_yaw=True), label="CHANGE_VIEWPOINT"))
-        owner.run_helper(LookState(self.ctx, pan=0.0, tilt=0.15, label="TURN_HEAD"))
-        return True
+        if pose is None or room not in arena.rooms:
+            return "LOOK_AHEAD"
+        outline = arena.rooms[room].outline
+        cx = sum(p[0] for p in outline) / len(outline)
+        cy = sum(p[1] for p in outline) / len(outline)
+        self._target = Pose2D((pose.x + cx) / 2, (pose.y + cy) / 2, math.atan2(cy - pose.y, cx - pose.x))
+        return "WALK_IN"
 
 
 class AskAgain:
-    """Retry hook of a listen whose answer was not heard or not understood: say so and ask
-    again, so that the person answers anew (listening again in silence would hear nothing)."""
+    """Recovery of a listen whose answer was not heard or not understood: say so and ask
+    again, so that the person answers anew (listening again in silence would hear nothing).
+    When the robot cannot even say it, the call gives up."""
+
+    keys: tuple[str, ...] = ()
 
     def __init__(self, ctx: SkillContextProtocol, question: str) -> None:
         self.ctx, self.question = ctx, question
-        self.owner: ActionState | None = None
+        self._sorry = ""
 
-    def __call__(self, attempt: int, record: ActionRecord) -> bool:
-        owner = self.owner
-        if owner is None:
-            return True
-        sorry = "Sorry, I did not understand." if record.reason == Reason.NOT_UNDERSTOOD else "Sorry, I did not hear you."
-        said = owner.run_helper(SayState(self.ctx, f"{sorry} {self.question}", label="ASK_AGAIN"))
-        return said == "succeeded"
+    def steps(self) -> list[RecoveryStep]:
+        say = SayState(self.ctx, lambda: f"{self._sorry} {self.question}", label="ASK_AGAIN")
+        return [RecoveryStep("ASK_AGAIN", say, needed=True)]
+
+    def reset(self) -> None:
+        self._sorry = ""
+
+    def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
+        self._sorry = sorry_phrase(record.reason)
+        return "ASK_AGAIN"
+
+
+def sorry_phrase(reason: str) -> str:
+    """What the robot says before asking again."""
+    return "Sorry, I did not understand." if reason == Reason.NOT_UNDERSTOOD else "Sorry, I did not hear you."
+
+
+def search_of(read: Any) -> FromUserdata[Any]:
+    """A goal field computed from the task's `ObjectSearch`: ``read(search)``."""
+    return FromUserdata((SEARCH_KEY,), lambda ud: read(ud[SEARCH_KEY]))

@@ -24,6 +24,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Protocol
 
+import smach_compat as smach
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import Subtask
 from gpsr_smach.open_challenge import WITH_PERSON_RADIUS, BeliefCheck, Sighting
@@ -38,13 +39,14 @@ from gpsr_smach.session import (
     SessionReport,
 )
 from gpsr_smach.session_config import SessionModeConfig
-from gpsr_smach.subtasks import BuildEnv, build
+from gpsr_smach.subtasks import BuildEnv, PlanKey, build, initial_userdata
 from interpretation.actions import Role, action_for
 from interpretation.interpreter import Interpreter
 from interpretation.requests import RequestInterpreter
 from interpretation.results import InterpretationResult
 from interpretation.tasks import Task
-from states.action_state import ActionRecord
+from states.action_state import STEP_KEY, ActionRecord
+from states.attempts import with_attempts
 from states.attend import AttendState
 from states.find_objects import FindObjectsState
 from states.find_people import FindPeopleState
@@ -107,13 +109,16 @@ class RosSessionRobot:
         self._current: Any = None
         self._stopped = False
 
-    def _run(self, state: Any) -> str:
+    def _run(self, state: Any, ud: Any = None) -> str:
         with self._lock:
             if self._stopped:
                 return "preempted"
             self._current = state
+        if ud is None:
+            ud = smach.UserData()
+            ud[STEP_KEY] = 0  # no task: the check's own calls
         try:
-            return str(state.execute(None))
+            return str(state.execute(ud))
         finally:
             with self._lock:
                 self._current = None
@@ -128,8 +133,7 @@ class RosSessionRobot:
         self._run(SayState(ctx=self.ctx, text=text, label="SESSION_SAY"))
 
     def listen(self, timeout: float, expected: Sequence[str]) -> Heard:
-        state = ListenState(self.ctx, timeout=timeout, expected=tuple(expected), attempts=1,
-                            label="SESSION_LISTEN")
+        state = ListenState(self.ctx, timeout=timeout, expected=tuple(expected), label="SESSION_LISTEN")
         outcome = self._run(state)
         record = state.record
         if outcome != ActionOutcome.SUCCEEDED or not state.heard.strip():
@@ -191,24 +195,23 @@ class RosSessionRobot:
                     for record in run.records:
                         if record.skill == "find_people":
                             seen += _sightings(record.result)
-                found = plan.context.person_found and plan.context.person == person
+                found = bool(plan.userdata[PlanKey.PERSON_FOUND]) and plan.userdata[PlanKey.PERSON] == person
         else:  # nowhere to go: look for the person from here
-            people = FindPeopleState(self.ctx, name=person, attempts=self._behaviours().budget,
-                                     label="CHECK_FIND_PERSON")
-            found = self._run(people) == ActionOutcome.SUCCEEDED
+            people = FindPeopleState(self.ctx, name=person, label="CHECK_FIND_PERSON")
+            found = self._run(with_attempts(people, self._behaviours().budget)) == ActionOutcome.SUCCEEDED
             seen += _sightings(people.record.result)
         if not found:
             return seen
         # approach the person (the compiler's builder, as before a handover) and look at their hands
-        context = PlanContext([])
-        context.found_person(person)
-        env = BuildEnv(self.ctx, self._behaviours(), context, TaskRun(Task("verify_holder"), "CHECK"))
+        env = BuildEnv(self.ctx, self._behaviours(), PlanContext([]), TaskRun(Task("verify_holder"), "CHECK"))
         _label, approach = build(env, Subtask("go_to_person", (person,)))
-        self._run(approach)
+        found_ud = smach.UserData()
+        found_ud.update({**initial_userdata(), STEP_KEY: 0, PlanKey.PERSON: person, PlanKey.PERSON_FOUND: True})
+        self._run(approach, found_ud)
         pose = world.pose_of(person)
         if pose is not None:
             self._run(LookState(self.ctx, target=(pose.x, pose.y, HAND_HEIGHT), label="CHECK_LOOK_AT_HANDS"))
-        hands = _LookOnlyFindObjects(self.ctx, names=[], location="", attempts=1, label="CHECK_FIND_OBJECTS")
+        hands = _LookOnlyFindObjects(self.ctx, names=[], location="", label="CHECK_FIND_OBJECTS")
         self._run(hands)
         seen += _sightings(hands.record.result)
         who = next((s for s in seen if s.kind == "person" and s.name == person), None)
@@ -219,8 +222,7 @@ class RosSessionRobot:
         for place in self._placements_to_look_at(check.obj, room or str(world.robot.room or "")):
             if self._stopped:
                 break
-            look = _LookOnlyFindObjects(self.ctx, names=[check.obj], location=place, attempts=1,
-                                        label="CHECK_FIND_OBJECTS")
+            look = _LookOnlyFindObjects(self.ctx, names=[check.obj], location=place, label="CHECK_FIND_OBJECTS")
             outcome = self._run(look)
             seen += _sightings(look.record.result)
             if outcome == ActionOutcome.SUCCEEDED:
@@ -251,10 +253,10 @@ class RosSessionRobot:
             return None
         seen: list[Sighting] = []
         if place in arena.locations:
-            self._run(AttendState(self.ctx, place, attempts=self._behaviours().budget, label="CHECK_ATTEND"))
+            self._run(with_attempts(AttendState(self.ctx, place, label="CHECK_ATTEND"), self._behaviours().budget))
         look = _LookOnlyFindObjects(self.ctx, names=[], location=place if place in arena.locations else "",
-                                    attempts=2, label="CHECK_FIND_OBJECTS")
-        self._run(look)
+                                    label="CHECK_FIND_OBJECTS")
+        self._run(with_attempts(look, 2))
         seen += _sightings(look.record.result)
         return seen
 

@@ -1,9 +1,12 @@
 """Subtask builders: one thesis subtask (go_to_place, find-object, grab manipulator, ...) ->
-one SMACH state (a skill leaf, or a small machine of them).
+one SMACH state: a skill call in its `AttemptBudget` (``<LABEL>_ATTEMPTS``, with the
+recovery steps between attempts), or a small machine of them.
 
-Everything the robot needs to know at run time (where an object is, where the person it
-found stands, where the command was given) is read from the world model when the state
-runs, never fixed at compile time and never taken from the simulator.
+Everything the robot needs to know at run time is read when the state runs, never fixed at
+compile time and never taken from the simulator: where an object is from the world model;
+what the plan learnt (the person found, the words heard, the answer, the task's object
+search, the command position) from the plan's userdata, through declared keys
+(`PlanKey`).
 """
 
 from __future__ import annotations
@@ -11,7 +14,7 @@ from __future__ import annotations
 import datetime as _dt
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import smach_compat as smach
@@ -20,26 +23,29 @@ from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from gpsr_smach.errors import CompileError
 from gpsr_smach.plan_context import PlanContext, TaskRun
 from gpsr_smach.recovery import (
+    SEARCH_KEY,
     AskAgain,
     ObjectSearch,
     ObjectViewpoints,
     PersonViewpoints,
     placements_to_search,
+    search_of,
 )
-from states.action_state import FAILURES, PREEMPTED, SUCCEEDED, ActionState
+from states.action_state import FAILURES, PREEMPTED, SUCCEEDED, ActionState, FromUserdata, from_key
+from states.attempts import AttemptBudget, Recovery, expose_keys
 from states.attend import AttendState
 from states.errors import GoalUnavailable
 from states.find_objects import FindObjectsState
-from states.find_people import FindPeopleState
+from states.find_people import PERSON_FOUND_KEY, PERSON_KEY, FindPeopleState
 from states.follow_person import FollowPersonState
 from states.grasp import GraspState
-from states.listen import ListenState
+from states.listen import HEARD_KEY, ListenState
 from states.move_arm import MoveArmState
 from states.navigate import NavigateState, NavTarget
 from states.release import ReleaseState
 from states.say import SayState
 from states.skill_context import SkillContextProtocol
-from world_model.arena import Arena
+from world_model.arena import Arena, Pose2D
 from world_model.beliefs import OBJECT, STATUS_HELD
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
@@ -47,6 +53,26 @@ from world_model.world import WorldModelError
 #: Outcomes of the composite subtasks (small machines and checks).
 SUB_OUTCOMES = ["succeeded", "failed", "preempted"]
 ARRIVED = 0.35  # metres: the robot counts as already at a pose
+NO_ANSWER = "I am sorry, I do not know the answer to that question."
+
+
+class PlanKey:
+    """The userdata keys of a plan: what one task hands the next. The plan machine holds
+    them (`initial_userdata`); each task's own keys (its step, its object search) live in
+    its container."""
+
+    PERSON = PERSON_KEY              # the person found last (a name or a track id)
+    PERSON_FOUND = PERSON_FOUND_KEY  # whether a person search of the plan succeeded
+    HEARD = HEARD_KEY                # the words heard last
+    ANSWER = "answer"                # the answer to the question heard
+    COMMAND_POSE = "command_pose"    # where the command was given (Pose2D or None)
+    SEARCH = SEARCH_KEY              # the task's object search (`ObjectSearch`)
+
+
+def initial_userdata() -> dict[str, Any]:
+    """The plan-wide keys with their values before the first task."""
+    return {PlanKey.PERSON: "", PlanKey.PERSON_FOUND: False, PlanKey.HEARD: "", PlanKey.ANSWER: "",
+            PlanKey.COMMAND_POSE: None}
 
 
 @dataclass
@@ -58,7 +84,6 @@ class BuildEnv:
     plan: PlanContext
     run: TaskRun
     receives_later: bool = False
-    search: ObjectSearch = field(default_factory=ObjectSearch)
 
     @property
     def arena(self) -> Arena:
@@ -93,6 +118,17 @@ def canon(arena: Arena, word: str | None) -> str:
 
 def is_arena_person(arena: Arena, word: str | None) -> bool:
     return bool(word) and arena.kind_of(word or "") == "person"
+
+
+def attempts(env: BuildEnv, leaf: ActionState, recovery: Recovery | None = None,
+             budget: Any = None) -> AttemptBudget:
+    """A skill call of the plan: ``leaf`` in its budget of attempts (the behaviours')."""
+    return AttemptBudget(leaf, env.budget if budget is None else budget, recovery)
+
+
+def child_label(label: str, state: smach.State) -> str:
+    """The label a subtask's state is added under: ``<LABEL>_ATTEMPTS`` for a skill call."""
+    return state.label if isinstance(state, AttemptBudget) else label
 
 
 def finish_transitions(state: smach.State, next_label: str, failed: str) -> dict[str, str]:
@@ -131,21 +167,22 @@ def already_there(env: BuildEnv) -> Callable[[NavTarget], bool] | None:
     return check
 
 
-def _navigate(env: BuildEnv, label: str, target: Any) -> ActionState:
-    return NavigateState(env.ctx, target, already_there=already_there(env), attempts=env.budget,
-                         on_record=env.run.note, label=label)
+def _navigate(env: BuildEnv, label: str, target: Any, output_keys: tuple[str, ...] = ()) -> AttemptBudget:
+    return attempts(env, NavigateState(env.ctx, target, already_there=already_there(env), on_record=env.run.note,
+                                       label=label, output_keys=output_keys))
 
 
 def build_go_to_place(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     place = sub.arg(0)
-    world = env.ctx.world
-
-    def target() -> NavTarget:
-        if place == COMMAND_POSITION:
-            pose = world.robot.command_pose
+    if place == COMMAND_POSITION:
+        def back(ud: Any) -> NavTarget:
+            pose = ud[PlanKey.COMMAND_POSE]
             if pose is None:
                 raise GoalUnavailable(Reason.NOT_FOUND, "I do not remember where the command was given")
-            return NavTarget(pose=pose, use_yaw=True, description="the command position")
+            return NavTarget(pose=Pose2D(pose.x, pose.y, pose.yaw), use_yaw=True, description="the command position")
+        return _navigate(env, label, FromUserdata((PlanKey.COMMAND_POSE,), back))
+
+    def target() -> NavTarget:
         if not place:
             raise GoalUnavailable(Reason.INVALID_GOAL, "the task names no place")
         return NavTarget(place=canon(env.arena, place))
@@ -153,11 +190,12 @@ def build_go_to_place(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 
 def build_go_to(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
-    """Go to where the object is believed to be (a placement; in a room: its likeliest one)."""
+    """Go to where the object is believed to be (a placement; in a room: its likeliest one,
+    the first of the task's object search)."""
     obj = canon(env.arena, sub.arg(0))
-    world, search = env.ctx.world, env.search
+    world = env.ctx.world
 
-    def target() -> NavTarget:
+    def target(search: ObjectSearch) -> NavTarget:
         zone = world.location_of(obj)
         if zone is None:
             item = world.item(obj)
@@ -170,37 +208,38 @@ def build_go_to(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         if search.candidates != candidates:
             search.candidates, search.index = candidates, 0
         return NavTarget(place=search.current or zone)
-    return _navigate(env, label, target)
+    return _navigate(env, label, search_of(target), output_keys=(SEARCH_KEY,))
 
 
-def _person_arg(env: BuildEnv, word: str | None) -> Callable[[], str]:
+def _person_arg(env: BuildEnv, word: str | None) -> str | FromUserdata[str]:
     """The person a skill deals with: a named arena person, else the one found last (by name
     when recognised, "" = whoever is in front when not)."""
-    def who() -> str:
-        if is_arena_person(env.arena, word):
-            return canon(env.arena, word)
-        person = env.plan.person
+    if is_arena_person(env.arena, word):
+        return canon(env.arena, word)
+
+    def found(ud: Any) -> str:
+        person = ud[PlanKey.PERSON]
         return str(person) if person and is_arena_person(env.arena, person) else ""
-    return who
+    return FromUserdata((PlanKey.PERSON,), found)
 
 
 def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     world = env.ctx.world
+    named = canon(env.arena, sub.arg(0)) if is_arena_person(env.arena, sub.arg(0)) else ""
 
-    def target() -> NavTarget:
-        who = env.plan.person if not is_arena_person(env.arena, sub.arg(0)) else canon(env.arena, sub.arg(0))
+    def target(ud: Any) -> NavTarget:
+        who = named or str(ud[PlanKey.PERSON] or "")
         pose = world.stand_pose_of(who) if who else None
         if pose is None:
             raise GoalUnavailable(Reason.NOT_FOUND, "I do not know where the person is")
         return NavTarget(pose=pose, use_yaw=True, description=who or "the person")
-    return _navigate(env, label, target)
+    return _navigate(env, label, FromUserdata((PlanKey.PERSON,), target))
 
 
 # ---------------------------------------------------------------------------- perception
 
 
-def _find_person(env: BuildEnv, who: str | None, room: str | None, label: str) -> ActionState:
-    hook = PersonViewpoints(env.ctx, env.behaviours.viewpoints)
+def _find_person(env: BuildEnv, who: str | None, room: str | None, label: str) -> AttemptBudget:
     world = env.ctx.world
     name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
     gesture = "waving" if who == "man_call" else ""
@@ -210,10 +249,9 @@ def _find_person(env: BuildEnv, who: str | None, room: str | None, label: str) -
         if r in env.arena.rooms:
             return r
         return str(world.robot.room or env.arena.room_of(r) or "")
-    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=where, on_found=env.plan.found_person,
-                            attempts=env.budget, retry_hook=hook, on_record=env.run.note, label=label)
-    hook.owner = state
-    return state
+    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=where, on_record=env.run.note, label=label,
+                            output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
+    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints))
 
 
 def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
@@ -221,9 +259,9 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     if what in PERSON_WORDS or is_arena_person(env.arena, what):
         return _find_person(env, what, where, label)
     obj = canon(env.arena, what)
-    world, search = env.ctx.world, env.search
+    world = env.ctx.world
 
-    def location() -> str:
+    def location(search: ObjectSearch) -> str:
         if search.current:
             return search.current
         zone = world.location_of(obj)
@@ -231,22 +269,19 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
             search.candidates, search.index = placements_to_search(env.arena, zone, obj), 0
         return search.current or zone or ""
 
-    hook = ObjectViewpoints(env.ctx, search, env.behaviours.viewpoints,
-                            attend=lambda place: AttendState(env.ctx, place, label="ATTEND"))
-    def attempts() -> int:  # a room search visits every placement of the room, then the viewpoints
+    def budget(search: ObjectSearch) -> int:  # a room search visits every placement, then the viewpoints
         return env.budget + max(0, len(search.candidates) - 1)
 
-    state = FindObjectsState(env.ctx, names=[obj], location=location, attempts=attempts,
-                             retry_hook=hook, on_record=env.run.note, label=label)
-    hook.owner = state
-    return state
+    state = FindObjectsState(env.ctx, names=[obj], location=search_of(location), on_record=env.run.note,
+                             label=label, output_keys=(SEARCH_KEY,))
+    return attempts(env, state, ObjectViewpoints(env.ctx, env.behaviours.viewpoints), budget=search_of(budget))
 
 
 def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     word = canon(env.arena, sub.arg(0))
-    world, search = env.ctx.world, env.search
+    world = env.ctx.world
 
-    def location() -> str:
+    def location(search: ObjectSearch) -> str:
         if word in env.arena.locations:
             return word
         if search.current in env.arena.locations:
@@ -255,7 +290,7 @@ def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         if zone in env.arena.locations:
             return zone or ""
         raise GoalUnavailable(Reason.NOT_FOUND, f"I do not know on which furniture the {env.arena.display(word)} is")
-    return AttendState(env.ctx, location, attempts=env.budget, on_record=env.run.note, label=label)
+    return attempts(env, AttendState(env.ctx, search_of(location), on_record=env.run.note, label=label))
 
 
 # ---------------------------------------------------------------------------- the arm
@@ -263,29 +298,28 @@ def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 def build_move_manipulator(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     what, where = sub.arg(0), sub.arg(1)
-    common: dict[str, Any] = {"attempts": env.budget, "on_record": env.run.note, "label": label}
+    common: dict[str, Any] = {"on_record": env.run.note, "label": label}
     if what == "place":
-        return MoveArmState(env.ctx, "place", location=canon(env.arena, where), **common)
+        return attempts(env, MoveArmState(env.ctx, "place", location=canon(env.arena, where), **common))
     if what in ("operator", "me"):
-        return MoveArmState(env.ctx, "handover", person="operator", **common)
+        return attempts(env, MoveArmState(env.ctx, "handover", person="operator", **common))
     if what in PERSON_WORDS or is_arena_person(env.arena, what):
-        return MoveArmState(env.ctx, "handover", person=_person_arg(env, what), **common)
-    return MoveArmState(env.ctx, "reach", object_name=canon(env.arena, what), **common)
+        return attempts(env, MoveArmState(env.ctx, "handover", person=_person_arg(env, what), **common))
+    return attempts(env, MoveArmState(env.ctx, "reach", object_name=canon(env.arena, what), **common))
 
 
 def build_grab(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
-    return GraspState(env.ctx, canon(env.arena, sub.arg(0)), attempts=env.budget, on_record=env.run.note,
-                      label=label)
+    return attempts(env, GraspState(env.ctx, canon(env.arena, sub.arg(0)), on_record=env.run.note, label=label))
 
 
 def build_drop(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     obj, to = canon(env.arena, sub.arg(0)), sub.arg(1)
-    common: dict[str, Any] = {"attempts": env.budget, "on_record": env.run.note, "label": label}
+    common: dict[str, Any] = {"on_record": env.run.note, "label": label}
     if to in ("operator", "me"):
-        return ReleaseState(env.ctx, obj, person="operator", **common)
+        return attempts(env, ReleaseState(env.ctx, obj, person="operator", **common))
     if to in PERSON_WORDS or is_arena_person(env.arena, to):
-        return ReleaseState(env.ctx, obj, person=lambda: _person_arg(env, to)() or "", **common)
-    return ReleaseState(env.ctx, obj, location=canon(env.arena, to), **common)
+        return attempts(env, ReleaseState(env.ctx, obj, person=_person_arg(env, to), **common))
+    return attempts(env, ReleaseState(env.ctx, obj, location=canon(env.arena, to), **common))
 
 
 # ---------------------------------------------------------------------------- people
@@ -301,15 +335,22 @@ def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.Stat
     room = canon(env.arena, to) if to else ""
     if room and room not in env.arena.rooms:
         room = env.arena.room_of(room) or ""
-    follow = FollowPersonState(env.ctx, person=lambda: env.plan.person or "", until_room=room, attempts=1,
+    # following is one long call: a person lost is not found again by following again
+    follow = FollowPersonState(env.ctx, person=from_key(PlanKey.PERSON), until_room=room,
                                on_record=env.run.note, label="FOLLOW_PERSON")
     approach = build_go_to_person(env, Subtask("go_to_person", (who,)), "GO_TO_PERSON")
-    with sm:
-        smach.StateMachine.add("FIND_PERSON", find, transitions=finish_transitions(find, "GO_TO_PERSON", "failed"))
-        smach.StateMachine.add("GO_TO_PERSON", approach,
-                               transitions=finish_transitions(approach, "FOLLOW_PERSON", "failed"))
-        smach.StateMachine.add("FOLLOW_PERSON", follow, transitions=finish_transitions(follow, "succeeded", "failed"))
+    _chain(sm, [(find.label, find), (child_label("GO_TO_PERSON", approach), approach), ("FOLLOW_PERSON", follow)])
     return sm
+
+
+def _chain(sm: smach.StateMachine, states: list[tuple[str, smach.State]]) -> None:
+    """Add ``states`` to ``sm`` one after the other (on succeeded), any failure -> failed;
+    ``sm`` declares the keys they use."""
+    with sm:
+        for i, (label, state) in enumerate(states):
+            nxt = states[i + 1][0] if i + 1 < len(states) else "succeeded"
+            smach.StateMachine.add(label, state, transitions=finish_transitions(state, nxt, "failed"))
+    expose_keys(sm)
 
 
 def _heard_place(arena: Arena, text: str) -> str | None:
@@ -330,7 +371,7 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     record the answer as told by the operator."""
     obj = canon(env.arena, sub.arg(0))
     name = env.arena.display(obj)
-    world, run, plan = env.ctx.world, env.run, env.plan
+    world, run = env.ctx.world, env.run
 
     @smach.cb_interface(outcomes=["known", "unknown", "failed"])
     def check(_ud: Any) -> str:
@@ -344,12 +385,9 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
             return "failed"
         return "unknown"
 
-    def heard(text: str, _speaker: str) -> None:
-        plan.heard = text
-
-    @smach.cb_interface(outcomes=["succeeded", "failed"])
-    def understand(_ud: Any) -> str:
-        place = _heard_place(env.arena, plan.heard)
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD])
+    def understand(ud: Any) -> str:
+        place = _heard_place(env.arena, str(ud[PlanKey.HEARD]))
         if place is None:
             run.fail(label, Reason.NOT_FOUND, f"I did not understand where the {name} is")
             return "failed"
@@ -363,17 +401,17 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
     question = f"Where is the {name}?"
     ask = SayState(env.ctx, question, on_record=run.note, label="ASK")
-    again = AskAgain(env.ctx, question)
-    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN",
-                         understood=lambda text: _heard_place(env.arena, text) is not None, retry_hook=again)
-    again.owner = listen
+    listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
+                                       understood=lambda text: _heard_place(env.arena, text) is not None),
+                      AskAgain(env.ctx, question))
     with sm:
         smach.StateMachine.add("CHECK_KNOWN", smach.CBState(check),
                                transitions={"known": "succeeded", "unknown": "ASK", "failed": "failed"})
-        smach.StateMachine.add("ASK", ask, transitions=finish_transitions(ask, "LISTEN", "failed"))
-        smach.StateMachine.add("LISTEN", listen, transitions=finish_transitions(listen, "UNDERSTAND", "failed"))
+        smach.StateMachine.add("ASK", ask, transitions=finish_transitions(ask, listen.label, "failed"))
+        smach.StateMachine.add(listen.label, listen, transitions=finish_transitions(listen, "UNDERSTAND", "failed"))
         smach.StateMachine.add("UNDERSTAND", smach.CBState(understand),
                                transitions={"succeeded": "succeeded", "failed": "failed"})
+    expose_keys(sm)
     return sm
 
 
@@ -415,18 +453,14 @@ def answer_question(arena: Arena, text: str) -> str | None:
 
 def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     instruction = sub.arg(0) or ""
-    run, plan = env.run, env.plan
+    run = env.run
     if instruction != "a_question":
         return SayState(env.ctx, lambda: instruction_reply(env.arena, instruction), on_record=run.note,
                         label=label)
 
-    def heard(text: str, _speaker: str) -> None:
-        plan.heard = text
-
-    @smach.cb_interface(outcomes=["succeeded", "failed"])
-    def think(_ud: Any) -> str:
-        answer = answer_question(env.arena, plan.heard)
-        plan.answer = answer or "I am sorry, I do not know the answer to that question."
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD], output_keys=[PlanKey.ANSWER])
+    def think(ud: Any) -> str:
+        ud[PlanKey.ANSWER] = answer_question(env.arena, str(ud[PlanKey.HEARD])) or NO_ANSWER
         return "succeeded"
 
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
@@ -434,16 +468,12 @@ def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.Sta
     # like the thesis's grammar-bound recogniser, the robot takes a question it knows: other
     # words were misheard, and it asks again
     again = AskAgain(env.ctx, "Please ask your question again.")
-    listen = ListenState(env.ctx, attempts=env.budget, on_heard=heard, on_record=run.note, label="LISTEN",
-                         understood=lambda text: answer_question(env.arena, text) is not None, retry_hook=again)
-    again.owner = listen
-    reply = SayState(env.ctx, lambda: plan.answer, on_record=run.note, label="ANSWER")
-    with sm:
-        smach.StateMachine.add("SAY_READY", ready, transitions=finish_transitions(ready, "LISTEN", "failed"))
-        smach.StateMachine.add("LISTEN", listen, transitions=finish_transitions(listen, "THINK", "failed"))
-        smach.StateMachine.add("THINK", smach.CBState(think), transitions={"succeeded": "ANSWER",
-                                                                           "failed": "failed"})
-        smach.StateMachine.add("ANSWER", reply, transitions=finish_transitions(reply, "succeeded", "failed"))
+    listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
+                                       understood=lambda text: answer_question(env.arena, text) is not None),
+                      again)
+    reply = SayState(env.ctx, from_key(PlanKey.ANSWER), on_record=run.note, label="ANSWER")
+    _chain(sm, [("SAY_READY", ready), (listen.label, listen), ("THINK", smach.CBState(think)),
+                ("ANSWER", reply)])
     return sm
 
 
@@ -486,15 +516,21 @@ BUILDERS: dict[str, tuple[str, Builder]] = {
 }
 
 
-def build(env: BuildEnv, sub: Subtask) -> tuple[str, smach.State]:
-    """The label and state of one subtask."""
+def label_of(arena: Arena, sub: Subtask) -> str:
+    """The label of a subtask's state (before the compiler numbers repeated ones)."""
     found = BUILDERS.get(sub.name)
     if found is None:
         raise CompileError(f"no state is known for the subtask '{sub.name}'")
-    label, builder = found
-    if sub.name == "find-object" and (sub.arg(0) in PERSON_WORDS or is_arena_person(env.arena, sub.arg(0))):
-        label = "FIND_PERSON"
-    return label, builder(env, sub, label)
+    if sub.name == "find-object" and (sub.arg(0) in PERSON_WORDS or is_arena_person(arena, sub.arg(0))):
+        return "FIND_PERSON"
+    return found[0]
 
 
-__all__ = ["BUILDERS", "BuildEnv", "build", "kind_of", "finish_transitions", "FAILURES", "SUB_OUTCOMES"]
+def build(env: BuildEnv, sub: Subtask, label: str | None = None) -> tuple[str, smach.State]:
+    """The label and state of one subtask (``label``: the one the compiler gives it)."""
+    label = label or label_of(env.arena, sub)
+    return label, BUILDERS[sub.name][1](env, sub, label)
+
+
+__all__ = ["BUILDERS", "BuildEnv", "PlanKey", "build", "child_label", "initial_userdata", "kind_of", "label_of",
+           "finish_transitions", "FAILURES", "SUB_OUTCOMES"]

@@ -10,10 +10,15 @@ goal, busy-waits on preempt and never notices a server that died mid-goal. This 
   ``success=false``), ``cancelled`` (the server cancelled it), ``rejected``, ``timeout``,
   ``unavailable`` (no server within ``server_wait``, or the server vanished mid-goal) and
   ``preempted`` (the state was preempted: the goal is cancelled, with a bounded wait);
-- has a budget of attempts, with an optional hook that runs before each retry (another
-  viewpoint for perception) and may stop the retries;
-- keeps the outcome of its last call as an `ActionRecord` (reason code, message, result),
-  handed to an optional callback so a task can announce why it failed.
+- runs ONE attempt per ``execute``: the budget of attempts, and what the robot does
+  between them (another viewpoint, asking again), are states of an `AttemptBudget`
+  container (`states.attempts`), so every attempt is a transition the machine shows. Inside
+  one, the state reads the attempt number from the userdata key ``attempt`` and keeps
+  one `ActionRecord` over all attempts of the call;
+- keeps the outcome of its call as an `ActionRecord` (reason code, message, result),
+  handed to an optional callback so a task can announce why it failed;
+- reads goal fields from userdata when they are `FromUserdata` (declared as its input
+  keys), and tags its events with the task's step (userdata key ``step``) when it runs in a plan.
 
 Subclasses (one per skill) build the goal in `make_goal` and write what they learnt into
 the world model in `on_success` / `on_failure`.
@@ -25,7 +30,7 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, TypeAlias, TypeVar, Union
+from typing import Any, Generic, TypeAlias, TypeVar, Union
 
 import smach_compat as smach
 from states.errors import GoalUnavailable
@@ -50,13 +55,42 @@ FAILURES = (ABORTED, CANCELLED, REJECTED, TIMEOUT, UNAVAILABLE)
 #: Reason codes (gpsr_interfaces/Reason) a retry cannot fix.
 NO_RETRY_REASONS = frozenset({Reason.INVALID_GOAL, Reason.NOT_HOLDING})
 
+#: The userdata key of the attempt number, set by the `AttemptBudget` around a state.
+ATTEMPT_KEY = "attempt"
+#: The userdata key of the task's step, set by the compiler on each task container.
+STEP_KEY = "step"
+
 T = TypeVar("T")
-Lazy: TypeAlias = Union[T, Callable[[], T]]  # noqa: UP007 - a generic alias
-"""A goal field given now, or computed from the beliefs when the state runs."""
 
 
-def resolve(value: Any) -> Any:
-    """The value of a `Lazy` field: call it if it is callable."""
+@dataclass(frozen=True)
+class FromUserdata(Generic[T]):
+    """A goal field read from the plan's userdata when the state runs: ``read(ud)`` over
+    ``keys``, which the state declares as its input keys (so introspection and remapping
+    see what it needs)."""
+
+    keys: tuple[str, ...]
+    read: Callable[[Any], T]
+
+
+def from_key(key: str, default: Any = "") -> FromUserdata[Any]:
+    """The value of one userdata key (``default`` when it holds None)."""
+    def read(ud: Any) -> Any:
+        value = ud[key]
+        return default if value is None else value
+    return FromUserdata((key,), read)
+
+
+Lazy: TypeAlias = Union[T, Callable[[], T], FromUserdata[T]]  # noqa: UP007 - a generic alias
+"""A goal field given now, computed from the beliefs when the state runs, or read from userdata."""
+
+
+def resolve(value: Any, ud: Any = None) -> Any:
+    """The value of a `Lazy` field: read it from ``ud``, call it, or take it as it is."""
+    if isinstance(value, FromUserdata):
+        if ud is None:
+            raise GoalUnavailable(Reason.INTERNAL, f"no userdata to read {', '.join(value.keys)} from")
+        return value.read(ud)
     return value() if callable(value) else value
 
 
@@ -80,8 +114,6 @@ class ActionRecord:
         return self.outcome == SUCCEEDED
 
 
-RetryHook = Callable[[int, ActionRecord], bool]
-"""Called before attempt ``n`` (2..) with the record so far; returns False to stop retrying."""
 RecordCallback = Callable[[ActionRecord], None]
 
 
@@ -89,28 +121,42 @@ class ActionState(smach.State):
     """One skill call as a SMACH leaf: see the module docstring.
 
     ``goal`` is a goal message, a callable returning one, or None to use `make_goal`.
-    ``attempts`` is the budget (1 = no retry; a callable is asked when the state runs). ``limits`` overrides the context's bounds.
+    ``limits`` overrides the context's bounds; ``on_record`` gets the record when the call
+    ends (its last attempt).
     """
 
     def __init__(self, ctx: SkillContextProtocol, skill: str, goal: Any = None, *, label: str = "",
-                 attempts: int | Callable[[], int] = 1, limits: SkillLimits | None = None,
-                 retry_hook: RetryHook | None = None, on_record: RecordCallback | None = None,
+                 limits: SkillLimits | None = None, on_record: RecordCallback | None = None,
                  input_keys: tuple[str, ...] = (), output_keys: tuple[str, ...] = ()) -> None:
-        smach.State.__init__(self, outcomes=list(OUTCOMES), input_keys=list(input_keys),
+        smach.State.__init__(self, outcomes=list(OUTCOMES), input_keys=[STEP_KEY, *input_keys],
                              output_keys=list(output_keys))
         self.ctx = ctx
         self.skill = skill
         self.action = ctx.action_type(skill)
         self.label = label or skill.upper()
-        self.attempts = attempts
         self.limits = limits or ctx.config.limits_for(skill)
-        self.retry_hook = retry_hook
         self.on_record = on_record
-        self._goal = goal
+        self._goal = self.reads(goal)
         self._wake = threading.Event()
         self._ud: Any = None
-        self._helper: smach.State | None = None
+        self._step = 0
+        self._started = 0.0
         self.record = ActionRecord(skill, self.label)
+
+    def reads(self, value: T) -> T:
+        """Declare the userdata keys a `FromUserdata` field reads; returns the field."""
+        if isinstance(value, FromUserdata):
+            self.register_input_keys(value.keys)
+        return value
+
+    def resolve(self, value: Any) -> Any:
+        """The value of a `Lazy` field now, read from this state's userdata when it is one."""
+        return resolve(value, self._ud)
+
+    def write(self, key: str, value: Any) -> None:
+        """Set an output key of the running state (only one it declares; else nothing)."""
+        if self._ud is not None and key in self.get_registered_output_keys():
+            self._ud[key] = value
 
     # ------------------------------------------------------------------ for subclasses
 
@@ -118,7 +164,7 @@ class ActionState(smach.State):
         """The goal message of this call; raise `GoalUnavailable` when it cannot be built."""
         if self._goal is None:
             return self.action.Goal()
-        return resolve(self._goal)
+        return self.resolve(self._goal)
 
     def skip(self) -> str | None:
         """Return a message to succeed without calling the skill (e.g. already there), or None."""
@@ -145,59 +191,56 @@ class ActionState(smach.State):
     def request_preempt(self) -> None:
         smach.State.request_preempt(self)
         self._wake.set()
-        helper = self._helper
-        if helper is not None:
-            helper.request_preempt()
-
-    def run_helper(self, state: smach.State) -> str:
-        """Run another state inside this one (a viewpoint change before a retry); a preempt of
-        this state is forwarded to it."""
-        if self.preempt_requested():
-            return PREEMPTED
-        self._helper = state
-        try:
-            return str(state.execute(smach.UserData()))
-        finally:
-            self._helper = None
 
     def execute(self, ud: Any) -> str:
+        attempt = _read(ud, ATTEMPT_KEY) if ATTEMPT_KEY in self.get_registered_input_keys() else None
         self._ud = ud
-        started = time.monotonic()
-        record = ActionRecord(self.skill, self.label)
-        self.record = record
+        step = _read(ud, STEP_KEY)
+        self._step = int(step) if isinstance(step, int) else 0
+        record = self.record
         try:
-            message = self.skip()
-            if message is not None:
-                record.outcome, record.reason, record.message, record.skipped = SUCCEEDED, Reason.OK, message, True
-                return SUCCEEDED
-            budget = max(1, int(resolve(self.attempts)))
-            for attempt in range(1, budget + 1):
-                if attempt > 1:
-                    if not self.should_retry(record):
-                        break
-                    if self.retry_hook is not None and not self.retry_hook(attempt, record):
-                        break
-                if self.preempt_requested():
-                    self.service_preempt()
-                    record.outcome, record.reason, record.message = PREEMPTED, Reason.CANCELLED, "stopped"
-                    return PREEMPTED
-                record.attempts = attempt
-                self._attempt(record)
-                record.history.append((record.outcome, record.reason))
-                if record.outcome in (SUCCEEDED, PREEMPTED, UNAVAILABLE):
-                    break
+            if not isinstance(attempt, int) or attempt <= 1:  # a new call
+                self._started = time.monotonic()
+                record = ActionRecord(self.skill, self.label)
+                self.record = record
+                message = self.skip()
+                if message is not None:
+                    record.outcome, record.reason, record.message, record.skipped = SUCCEEDED, Reason.OK, message, True
+                    self.finish()
+                    return SUCCEEDED
+            if self.preempt_requested():
+                return self.stop()
+            record.attempts = attempt if isinstance(attempt, int) else 1
+            self._attempt(record)
+            record.history.append((record.outcome, record.reason))
             if record.outcome == PREEMPTED:
                 self.service_preempt()
-            elif record.outcome == SUCCEEDED:
-                self.on_success(record.result)
-            else:
-                self.on_failure(record)
+            # alone (no budget around it) every call is the last; in a budget the call ends
+            # here when a retry cannot follow, else the budget's RETRY state ends it
+            if attempt is None or record.outcome in (SUCCEEDED, PREEMPTED, UNAVAILABLE):
+                self.finish()
             return record.outcome
         finally:
-            record.wall_seconds = time.monotonic() - started
             self._ud = None
-            if self.on_record is not None:
-                self.on_record(record)
+
+    def stop(self) -> str:
+        """End the call as preempted (between attempts, or before the first)."""
+        self.service_preempt()
+        record = self.record
+        record.outcome, record.reason, record.message = PREEMPTED, Reason.CANCELLED, "stopped"
+        self.finish()
+        return PREEMPTED
+
+    def finish(self) -> None:
+        """The call is over: write what it learnt into the beliefs and hand on its record."""
+        record = self.record
+        record.wall_seconds = time.monotonic() - self._started
+        if record.outcome == SUCCEEDED and not record.skipped:
+            self.on_success(record.result)
+        elif record.outcome not in (SUCCEEDED, PREEMPTED):
+            self.on_failure(record)
+        if self.on_record is not None:
+            self.on_record(record)
 
     # ------------------------------------------------------------------ one attempt
 
@@ -218,7 +261,8 @@ class ActionState(smach.State):
             record.outcome, record.reason = UNAVAILABLE, Reason.INTERNAL
             record.message = f"the {self.skill.replace('_', ' ')} skill is not available"
             return
-        self.ctx.emit("goal", self.skill, self.label, {"goal": _fields(goal), "attempt": record.attempts})
+        self.ctx.emit("goal", self.skill, self.label, {"goal": _fields(goal), "attempt": record.attempts,
+                                                       "step": self._step})
         wake = self._wake
         wake.clear()
         wall_deadline = time.monotonic() + limits.wall_timeout
@@ -336,13 +380,23 @@ class ActionState(smach.State):
         if self.ctx.observers:
             self.ctx.emit("result", self.skill, self.label, {
                 "outcome": record.outcome, "reason": record.reason, "message": record.message,
-                "attempt": record.attempts,
+                "attempt": record.attempts, "step": self._step,
                 "result": _fields(record.result) if record.result is not None else None})
 
     def _on_feedback(self, feedback_msg: Any) -> None:
         if self.ctx.observers:
             self.ctx.emit("feedback", self.skill, self.label,
-                          {"feedback": _fields(getattr(feedback_msg, "feedback", feedback_msg))})
+                          {"feedback": _fields(getattr(feedback_msg, "feedback", feedback_msg)), "step": self._step})
+
+
+def _read(ud: Any, key: str) -> Any:
+    """``ud[key]``, or None when the userdata lacks it (a state run alone, outside a plan)."""
+    if ud is None:
+        return None
+    try:
+        return ud[key]
+    except (KeyError, AttributeError, smach.InvalidUserCodeError):
+        return None
 
 
 def _cancel_late_goal(future: Any) -> None:

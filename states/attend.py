@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.errors import GoalUnavailable
 from states.skill_context import SkillContextProtocol
 from world_model.reasons import Reason
@@ -15,10 +15,10 @@ class AttendState(ActionState):
 
     def __init__(self, ctx: SkillContextProtocol, location: Lazy[str], **kwargs: Any) -> None:
         super().__init__(ctx, "attend", **kwargs)
-        self.location = location
+        self.location = self.reads(location)
 
     def make_goal(self) -> Any:
-        location = resolve(self.location)
+        location = self.resolve(self.location)
         if not location:
             raise GoalUnavailable(Reason.NOT_FOUND, "I do not know which furniture to align with")
         return self.action.Goal(location=str(location))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionRecord, ActionState, Lazy, resolve
+from states.action_state import ActionRecord, ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
@@ -22,14 +22,14 @@ class FindObjectsState(ActionState):
     def __init__(self, ctx: SkillContextProtocol, names: Lazy[list[str]] = (), category: str = "",  # type: ignore[assignment]
                  location: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "find_objects", **kwargs)
-        self.names = names
+        self.names = self.reads(names)
         self.category = category
-        self.location = location
+        self.location = self.reads(location)
         self._asked: tuple[list[str], str] = ([], "")
 
     def make_goal(self) -> Any:
-        names = [str(n) for n in (resolve(self.names) or [])]
-        location = str(resolve(self.location) or "")
+        names = [str(n) for n in (self.resolve(self.names) or [])]
+        location = str(self.resolve(self.location) or "")
         self._asked = (names, location)
         return self.action.Goal(names=names, category=self.category, location=location)
 

@@ -2,40 +2,41 @@
 
 People seen go into the beliefs with their pose (`WorldModel.person_seen`); the person the
 search was for is kept as `found` (a name, or a track id for someone not recognised) and
-handed to ``on_found`` so later states (approach, hand over) know whom to deal with.
+written to the output keys ``person`` / ``person_found`` when the state declares them, so
+later states of the plan (approach, hand over) know whom to deal with.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
+
+#: Output keys: the person found (a name or a track id), and that one was.
+PERSON_KEY, PERSON_FOUND_KEY = "person", "person_found"
 
 
 class FindPeopleState(ActionState):
     """Look for ``name`` ("" for anyone) making ``gesture`` ("" for any) in ``room``."""
 
     def __init__(self, ctx: SkillContextProtocol, name: Lazy[str] = "", gesture: str = "",
-                 room: Lazy[str] = "", on_found: Callable[[str], None] | None = None,
-                 **kwargs: Any) -> None:
+                 room: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "find_people", **kwargs)
-        self.name, self.gesture, self.room = name, gesture, room
-        self.on_found = on_found
+        self.name, self.gesture, self.room = self.reads(name), gesture, self.reads(room)
         self.found: str | None = None
         self._count = 0
         self._room = ""
 
     def make_goal(self) -> Any:
-        self._room = str(resolve(self.room) or "")
-        return self.action.Goal(name=str(resolve(self.name) or ""), gesture=self.gesture, room=self._room)
+        self._room = str(self.resolve(self.room) or "")
+        return self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture, room=self._room)
 
     def _wanted(self, det: Any) -> bool:
-        wanted = str(resolve(self.name) or "")
+        wanted = str(self.resolve(self.name) or "")
         return (not wanted or det.name == wanted) and \
             (not self.gesture or det.gesture.replace(" ", "_") == self.gesture.replace(" ", "_")) and \
             (not self._room or not det.room or det.room == self._room)
@@ -70,5 +71,6 @@ class FindPeopleState(ActionState):
                 continue
             if self.found is None and self._wanted(det):
                 self.found = who
-        if self.found is not None and self.on_found is not None:
-            self.on_found(self.found)
+        if self.found is not None:
+            self.write(PERSON_KEY, self.found)
+            self.write(PERSON_FOUND_KEY, True)

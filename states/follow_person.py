@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionRecord, ActionState, Lazy, resolve
+from states.action_state import ActionRecord, ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
@@ -19,11 +19,11 @@ class FollowPersonState(ActionState):
     def __init__(self, ctx: SkillContextProtocol, person: Lazy[str] = "", until_room: str = "",
                  **kwargs: Any) -> None:
         super().__init__(ctx, "follow_person", **kwargs)
-        self.person, self.until_room = person, until_room
+        self.person, self.until_room = self.reads(person), until_room
         self._who = ""
 
     def make_goal(self) -> Any:
-        self._who = str(resolve(self.person) or "")
+        self._who = str(self.resolve(self.person) or "")
         return self.action.Goal(person=self._who if self.ctx.world.arena.resolve(self._who) else "",
                                  until_room=self.until_room)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
 
@@ -14,11 +14,11 @@ class GuidePersonState(ActionState):
 
     def __init__(self, ctx: SkillContextProtocol, place: str, person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "guide_person", **kwargs)
-        self.place, self.person = place, person
+        self.place, self.person = place, self.reads(person)
         self._who = ""
 
     def make_goal(self) -> Any:
-        self._who = str(resolve(self.person) or "")
+        self._who = str(self.resolve(self.person) or "")
         return self.action.Goal(person=self._who, place=self.place)
 
     def on_success(self, result: Any) -> None:

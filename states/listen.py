@@ -1,4 +1,5 @@
-"""Listen: hear what is said to the robot next; the text is kept as `heard`."""
+"""Listen: hear what is said to the robot next; the text is kept as `heard` (and written to the
+output key ``heard`` when the state declares it)."""
 
 from __future__ import annotations
 
@@ -9,17 +10,18 @@ from states.action_state import ActionState
 from states.skill_context import SkillContextProtocol
 from world_model.reasons import Reason
 
+#: Output key: the words heard.
+HEARD_KEY = "heard"
+
 
 class ListenState(ActionState):
     """Listen for up to ``timeout`` sim seconds (0: the server's default), with ``expected``
-    phrases as hints; the text heard is `heard` and goes to ``on_heard``."""
+    phrases as hints; the text heard is `heard`, and the output key ``heard`` when declared."""
 
     def __init__(self, ctx: SkillContextProtocol, timeout: float = 0.0, expected: tuple[str, ...] = (),
-                 on_heard: Callable[[str, str], None] | None = None,
                  understood: Callable[[str], bool] | None = None, **kwargs: Any) -> None:
         super().__init__(ctx, "listen", **kwargs)
         self.timeout, self.expected = timeout, expected
-        self.on_heard = on_heard
         self.understood = understood
         self.heard = ""
 
@@ -39,5 +41,4 @@ class ListenState(ActionState):
         self.heard = str(getattr(result, "text", "") or "")
         speaker = str(getattr(result, "speaker", "") or "")
         self.ctx.emit("speech", "listen", self.label, {"speaker": speaker or "operator", "text": self.heard})
-        if self.on_heard is not None:
-            self.on_heard(self.heard, speaker)
+        self.write(HEARD_KEY, self.heard)

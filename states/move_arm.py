@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 
 
@@ -15,9 +15,11 @@ class MoveArmState(ActionState):
     def __init__(self, ctx: SkillContextProtocol, pose: str, object_name: Lazy[str] = "",
                  location: Lazy[str] = "", person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "move_arm", **kwargs)
-        self.pose, self.object_name, self.location, self.person = pose, object_name, location, person
+        self.pose = pose
+        self.object_name, self.location = self.reads(object_name), self.reads(location)
+        self.person = self.reads(person)
 
     def make_goal(self) -> Any:
-        return self.action.Goal(pose=self.pose, object_name=str(resolve(self.object_name) or ""),
-                            location=str(resolve(self.location) or ""),
-                            person=str(resolve(self.person) or ""))
+        return self.action.Goal(pose=self.pose, object_name=str(self.resolve(self.object_name) or ""),
+                            location=str(self.resolve(self.location) or ""),
+                            person=str(self.resolve(self.person) or ""))

@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.errors import GoalUnavailable
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
@@ -42,13 +42,13 @@ class NavigateState(ActionState):
                  already_there: Callable[[NavTarget], bool] | None = None,
                  tolerance: float = 0.0, **kwargs: Any) -> None:
         super().__init__(ctx, "navigate", **kwargs)
-        self.target = target
+        self.target = self.reads(target)
         self.already_there = already_there
         self.tolerance = tolerance
         self._resolved: NavTarget | None = None
 
     def _target(self) -> NavTarget:
-        target = resolve(self.target)
+        target = self.resolve(self.target)
         if target is None:
             raise GoalUnavailable(Reason.NOT_FOUND, "I do not know where to go")
         self._resolved = target

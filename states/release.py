@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
 
@@ -16,11 +16,11 @@ class ReleaseState(ActionState):
     def __init__(self, ctx: SkillContextProtocol, object_name: str, location: Lazy[str] = "",
                  person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "release", **kwargs)
-        self.object_name, self.location, self.person = object_name, location, person
+        self.object_name, self.location, self.person = object_name, self.reads(location), self.reads(person)
         self._target: tuple[str, str] = ("", "")
 
     def make_goal(self) -> Any:
-        location, person = str(resolve(self.location) or ""), str(resolve(self.person) or "")
+        location, person = str(self.resolve(self.location) or ""), str(self.resolve(self.person) or "")
         self._target = (location, person)
         return self.action.Goal(object_name=self.object_name, location=location, person=person)
 

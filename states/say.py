@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from states.action_state import ActionState, Lazy, resolve
+from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 
 
@@ -12,11 +12,10 @@ class SayState(ActionState):
     """Say ``text`` (a callable is evaluated when the state runs); a "speech" event is emitted."""
 
     def __init__(self, ctx: SkillContextProtocol, text: Lazy[str], **kwargs: Any) -> None:
-        kwargs.setdefault("attempts", 1)
         super().__init__(ctx, "say", **kwargs)
-        self.text = text
+        self.text = self.reads(text)
 
     def make_goal(self) -> Any:
-        text = str(resolve(self.text) or "")
+        text = str(self.resolve(self.text) or "")
         self.ctx.emit("speech", "say", self.label, {"speaker": "robot", "text": text})
         return self.action.Goal(text=text)

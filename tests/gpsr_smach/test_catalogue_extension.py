@@ -49,7 +49,7 @@ def test_the_new_action_type_compiles_and_explains(extended: tuple[Catalogue, Pa
     plan = compiler.compile(tasks)
     assert plan.labels == ["STEP_1_INSPECT_PLACEMENT"]
     task = plan.machine.get_children()["STEP_1_INSPECT_PLACEMENT"]
-    assert list(task.get_children()) == ["CHECK_PRECONDITIONS", "GO_TO_PLACEMENT", "ATTEND",
+    assert list(task.get_children()) == ["CHECK_PRECONDITIONS", "GO_TO_PLACEMENT_ATTEMPTS", "ATTEND_ATTEMPTS",
                                          "ANNOUNCE_FAILURE", "ANNOUNCE_SKIP"]
     assert plan.explanation == "I will go to the kitchen table."
     assert plan.context.runs[1].phrases["ATTEND"] == "get close to the kitchen table"

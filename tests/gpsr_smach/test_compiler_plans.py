@@ -59,16 +59,17 @@ def test_one_container_per_task_labelled_by_step(compiler: PlanCompiler) -> None
         "STEP_1_UPDATE_OBJECT_LOCATION", "STEP_2_GET_OBJECT", "STEP_3_FIND_PERSON_IN_ROOM",
         "STEP_4_HANDOVER_OBJECT", "FINISH"]
     get = plan.machine.get_children()["STEP_2_GET_OBJECT"]
-    assert list(get.get_children()) == ["CHECK_PRECONDITIONS", "ASK_FOR", "GO_TO", "ATTEND", "FIND_OBJECT",
-                                        "MOVE_ARM", "GRASP", "ANNOUNCE_FAILURE", "ANNOUNCE_SKIP"]
+    assert list(get.get_children()) == ["CHECK_PRECONDITIONS", "ASK_FOR", "GO_TO_ATTEMPTS", "ATTEND_ATTEMPTS",
+                                        "FIND_OBJECT_ATTEMPTS", "MOVE_ARM_ATTEMPTS", "GRASP_ATTEMPTS",
+                                        "ANNOUNCE_FAILURE", "ANNOUNCE_SKIP"]
 
 
 def test_named_receiver_is_approached(compiler: PlanCompiler) -> None:
     plan = compiler.compile(DELIVERY)
     find = plan.machine.get_children()["STEP_3_FIND_PERSON_IN_ROOM"]
-    assert "GO_TO_PERSON" in find.get_children()
+    assert "GO_TO_PERSON_ATTEMPTS" in find.get_children()
     alone = compiler.compile(tasks(("find_person_in_room", ["anna", "kitchen"])))
-    assert "GO_TO_PERSON" not in alone.machine.get_children()["STEP_1_FIND_PERSON_IN_ROOM"].get_children()
+    assert "GO_TO_PERSON_ATTEMPTS" not in alone.machine.get_children()["STEP_1_FIND_PERSON_IN_ROOM"].get_children()
 
 
 def test_get_object_of_a_person_is_find_and_follow(compiler: PlanCompiler) -> None:
@@ -76,7 +77,7 @@ def test_get_object_of_a_person_is_find_and_follow(compiler: PlanCompiler) -> No
     get = plan.machine.get_children()["STEP_2_GET_OBJECT"]
     assert "FIND_AND_FOLLOW" in get.get_children()
     inner = get.get_children()["FIND_AND_FOLLOW"]
-    assert list(inner.get_children()) == ["FIND_PERSON", "GO_TO_PERSON", "FOLLOW_PERSON"]
+    assert list(inner.get_children()) == ["FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS", "FOLLOW_PERSON"]
     first = plan.machine.get_children()["STEP_1_UPDATE_OBJECT_LOCATION"]
     assert "UPDATE_BELIEF" not in first.get_children()
 

@@ -7,8 +7,14 @@ import time
 
 
 def test_navigate_door_then_waiting_pose(sim):
+    # The arena's entrance opens 2 sim seconds after the reset, which a loaded machine may
+    # spend before the first goal arrives: keep it shut, then let it open soon.
+    ok, msg = sim.stage(faults_yaml="door_opens_at: {entrance: 100000}")
+    assert ok, msg
     r = sim.call("navigate", place="waiting_pose")
     assert not r.success and r.reason == "UNREACHABLE"
+    ok, msg = sim.stage(faults_yaml="door_opens_at: {entrance: 1.0}")
+    assert ok, msg
     r = sim.call("wait_for_door")
     assert r.success and r.reason == "OK"
     r = sim.call("navigate", place="waiting_pose")

@@ -1,5 +1,6 @@
 """The generic action state against fake in-process servers: every outcome, bounded waits,
-cancel on preempt, attempts with a retry hook, and a server that vanishes mid-goal."""
+cancel on preempt, a budget of attempts with a recovery step between them (each a state),
+and a server that vanishes mid-goal."""
 
 from __future__ import annotations
 
@@ -12,8 +13,10 @@ pytest.importorskip("rclpy")
 import smach_compat as smach  # noqa: E402
 from states import action_state as A  # noqa: E402
 from states.action_state import ActionState  # noqa: E402
+from states.attempts import AttemptBudget, RecoveryStep  # noqa: E402
 from states.errors import GoalUnavailable  # noqa: E402
 from states.interfaces import Navigate, Say  # noqa: E402
+from states.look import LookState  # noqa: E402
 from states.skill_context import SkillContext, SkillLimits  # noqa: E402
 
 from .conftest import Rig, abort, fail_softly, slow, succeed  # noqa: E402
@@ -107,35 +110,81 @@ def test_preempt_inside_a_machine(rig: Rig) -> None:
     assert sm.execute() == "preempted"
 
 
-def test_attempts_and_retry_hook(rig: Rig) -> None:
-    rig.fake.script["find_objects"] = [abort(), abort(), abort(), succeed()]
-    calls: list[int] = []
+class TurnHeadFirst:
+    """A recovery of one step: turn the head before every retry."""
 
-    def hook(attempt: int, record: A.ActionRecord) -> bool:
-        calls.append(attempt)
-        return True
-    state = ActionState(rig.ctx, "find_objects", attempts=4, retry_hook=hook)
-    assert run(state) == A.SUCCEEDED
-    assert calls == [2, 3, 4] and state.record.attempts == 4
-    assert [o for o, _ in state.record.history] == ["aborted"] * 3 + ["succeeded"]
+    keys: tuple[str, ...] = ()
+
+    def __init__(self, rig: Rig) -> None:
+        self.step = LookState(rig.ctx, pan=0.5, label="TURN_HEAD")
+        self.chosen: list[int] = []
+
+    def steps(self) -> list[RecoveryStep]:
+        return [RecoveryStep("TURN_HEAD", self.step)]
+
+    def reset(self) -> None:
+        self.chosen.clear()
+
+    def choose(self, attempt: int, record: A.ActionRecord, ud: object) -> str | None:
+        self.chosen.append(attempt)
+        return "TURN_HEAD"
+
+
+def visited(budget: AttemptBudget) -> list[str]:
+    """Runs the budget and lists the states it went through, as its transitions show them."""
+    seen: list[str] = [budget.get_initial_states()[0]]
+    budget.register_transition_cb(lambda _ud, active: seen.extend(active))
+    budget.execute(smach.UserData())
+    return seen
+
+
+def test_every_attempt_and_recovery_step_is_a_state(rig: Rig) -> None:
+    rig.fake.script["find_objects"] = [abort(), abort(), abort(), succeed()]
+    recovery = TurnHeadFirst(rig)
+    leaf = ActionState(rig.ctx, "find_objects", label="FIND")
+    budget = AttemptBudget(leaf, 4, recovery)
+    assert budget.label == "FIND_ATTEMPTS"
+    assert visited(budget) == ["FIND", "RETRY", "CHOOSE_RECOVERY", "TURN_HEAD"] * 3 + ["FIND"]
+    assert recovery.chosen == [2, 3, 4] and leaf.record.attempts == 4
+    assert [o for o, _ in leaf.record.history] == ["aborted"] * 3 + ["succeeded"]
+    assert len(rig.fake.goals["look"]) == 3
+    # a second call starts again from attempt 1, with a record of its own
+    rig.fake.script["find_objects"] = [succeed()]
+    assert budget.execute(smach.UserData()) == A.SUCCEEDED and leaf.record.attempts == 1
 
 
 def test_budget_exhausted(rig: Rig) -> None:
     rig.fake.script["find_objects"] = [abort()]
-    state = ActionState(rig.ctx, "find_objects", attempts=3)
-    assert run(state) == A.ABORTED and state.record.attempts == 3
+    records: list[A.ActionRecord] = []
+    leaf = ActionState(rig.ctx, "find_objects", on_record=records.append)
+    assert AttemptBudget(leaf, 3).execute(smach.UserData()) == A.ABORTED
+    assert leaf.record.attempts == 3
+    assert records == [leaf.record]  # one record per call, handed on when it ended
 
 
 def test_no_retry_for_reasons_a_retry_cannot_fix(rig: Rig) -> None:
     rig.fake.script["release"] = [abort("NOT_HOLDING", "empty gripper")]
-    state = ActionState(rig.ctx, "release", attempts=4)
-    assert run(state) == A.ABORTED and state.record.attempts == 1
+    leaf = ActionState(rig.ctx, "release")
+    assert AttemptBudget(leaf, 4).execute(smach.UserData()) == A.ABORTED and leaf.record.attempts == 1
+
+
+def test_a_preempt_between_attempts_stops_the_call(rig: Rig) -> None:
+    rig.fake.script["find_objects"] = [abort()]
+    leaf = ActionState(rig.ctx, "find_objects", label="FIND")
+    budget = AttemptBudget(leaf, 4)
+
+    def preempt_on_retry(_ud: object, active: list[str]) -> None:
+        if active == ["RETRY"]:
+            budget.request_preempt()
+    budget.register_transition_cb(preempt_on_retry)
+    assert budget.execute(smach.UserData()) == A.PREEMPTED
+    assert leaf.record.outcome == A.PREEMPTED and leaf.record.attempts == 1
 
 
 def test_goal_unavailable_fails_without_a_call(rig: Rig) -> None:
     def goal() -> None:
         raise GoalUnavailable("NOT_FOUND", "I do not know where the soup is")
-    state = ActionState(rig.ctx, "navigate", goal, attempts=1)
+    state = ActionState(rig.ctx, "navigate", goal)
     assert run(state) == A.ABORTED
     assert state.record.message == "I do not know where the soup is"
     assert "navigate" not in rig.fake.goals

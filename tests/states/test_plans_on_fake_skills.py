@@ -24,7 +24,7 @@ pytestmark = pytest.mark.timeout(120)
 
 def run(compiler: PlanCompiler, tasks: TaskList) -> tuple[str, list[dict[str, Any]]]:
     plan = compiler.compile(tasks)
-    return str(plan.machine.execute()), plan.outcomes()
+    return plan.execute(compiler.ctx.world.robot.command_pose), plan.outcomes()
 
 
 def said(rig: Rig) -> list[str]:

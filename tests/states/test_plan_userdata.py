@@ -1,0 +1,96 @@
+"""Plan data travels in userdata: the person one task found is the key ``person`` of the plan
+machine, the next task reads it, and the introspection server publishes it (a running
+plan's status carries non-empty ``local_data``)."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from typing import Any
+
+import pytest
+
+pytest.importorskip("rclpy")
+
+from gpsr_interfaces.msg import Detection, SmachContainerStatus  # noqa: E402
+from gpsr_smach.compiler import PlanCompiler  # noqa: E402
+from gpsr_smach.introspection.server import IntrospectionServer  # noqa: E402
+from gpsr_smach.subtasks import PlanKey  # noqa: E402
+from interpretation.actions import Role, action_for  # noqa: E402
+from interpretation.tasks import Task, TaskList  # noqa: E402
+from world_model.arena import Pose2D  # noqa: E402
+
+from .conftest import STOP_WORK, Rig, slow, succeed  # noqa: E402
+
+pytestmark = pytest.mark.timeout(120)
+WAIT_S = 30.0
+
+
+def anna_seen() -> Any:
+    return succeed(detections=[Detection(name="anna", kind="person", x=1.0, y=1.0, room="kitchen",
+                                         face_visible=True, confidence=1.0)])
+
+
+def test_the_person_found_is_plan_userdata_and_introspection_shows_it(rig: Rig) -> None:
+    rig.world.set_robot_pose(Pose2D(1.0, 1.0, 0.0), 1.0)
+    rig.fake.script["find_people"] = [anna_seen()]
+    # the second task's drive is slow: the plan is still running when the status is read
+    rig.fake.script["navigate"] = [succeed(), slow(20.0, succeed())]
+    tasks = TaskList([Task(action_for(Role.FIND_PERSON), ("anna", "kitchen"), 1),
+                      Task(action_for(Role.GO_TO_PLACE), ("bedroom",), 2)])
+    plan = PlanCompiler(rig.ctx).compile(tasks)
+    node = rig.ctx.node
+    statuses: list[Any] = []
+    lock = threading.Lock()
+
+    def keep(msg: Any) -> None:
+        with lock:
+            statuses.append(msg)
+    sub = node.create_subscription(SmachContainerStatus, "/plan_userdata_test/smach/container_status", keep, 100)
+    server = IntrospectionServer(node, plan.machine, root_path="PLAN", prefix="/plan_userdata_test", period_s=0.2)
+    server.start()
+    outcome: list[str] = []
+    runner = threading.Thread(target=lambda: outcome.append(plan.execute(None)), daemon=True)
+    runner.start()
+
+    def person_in_plan_status() -> dict[str, Any] | None:
+        with lock:
+            for msg in statuses:
+                if msg.path == "PLAN" and msg.local_data:
+                    data = json.loads(msg.local_data)
+                    if data.get(PlanKey.PERSON) == "anna":
+                        return dict(data)
+        return None
+    try:
+        deadline = time.monotonic() + WAIT_S
+        found = None
+        while found is None and time.monotonic() < deadline:
+            found = person_in_plan_status()
+            time.sleep(0.05)
+        assert found is not None, "no status of the running plan carried the person found"
+        assert found[PlanKey.PERSON_FOUND] is True
+        with lock:  # a task container's own keys: its step
+            steps = {json.loads(m.local_data).get("step") for m in statuses
+                     if m.path.startswith("PLAN/STEP_") and m.path.count("/") == 1 and m.local_data}
+        assert steps & {1, 2}
+    finally:
+        STOP_WORK.set()
+        plan.machine.request_preempt()
+        runner.join(WAIT_S)
+        server.stop()
+        node.destroy_subscription(sub)
+    assert not runner.is_alive()
+    assert plan.userdata[PlanKey.PERSON] == "anna"  # and the plan machine keeps it
+
+
+def test_the_next_task_reads_the_person_found(rig: Rig) -> None:
+    """A handover to "the person" goes to whom the find of the task before put in userdata."""
+    rig.world.set_robot_pose(Pose2D(1.0, 1.0, 0.0), 1.0)
+    rig.world.taken("coke", 2.0)
+    rig.fake.script["find_people"] = [anna_seen()]
+    tasks = TaskList([Task(action_for(Role.FIND_PERSON), ("person", "kitchen"), 1),
+                      Task(action_for(Role.HAND_OVER), ("coke",), 2)])
+    plan = PlanCompiler(rig.ctx).compile(tasks)
+    assert plan.execute(None) == "succeeded", plan.outcomes()
+    assert rig.fake.goals["release"][0].person == "anna"
