@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import pybullet as pb
 
-from sim_bridge.scene import quat_yaw, yaw_of
+from sim_bridge.scene import quat_yaw
 from world_model.geometry import Point
 
 BASE_RADIUS = 0.25
@@ -278,7 +278,3 @@ class Robot:
 
     def yaw(self) -> float:
         return self._pose[2]
-
-    @staticmethod
-    def yaw_from_quat(q: tuple[float, ...]) -> float:
-        return yaw_of(q)

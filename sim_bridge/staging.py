@@ -1,0 +1,178 @@
+"""Staging: the scene back to the arena's start (`reset`), or objects, people, faults,
+scripts and the robot put where a scenario or a demo command needs them (`stage`).
+
+Plain functions of the whole simulation, since a staging touches every part of it (robot,
+scene, faults, belief, walkers, speech); each bad entry is reported and skipped, the others
+still apply, so one typo in a scenario does not leave the world half-built.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+import pybullet as pb
+
+from sim_bridge.robot import ARM_EXTEND, ARM_LIFT, HEAD_PAN, HEAD_TILT, NAMED_ARM_POSES
+from sim_bridge.scenario import Staging
+from sim_bridge.scene import PERSON_RADIUS
+from world_model.arena import Pose2D
+
+if TYPE_CHECKING:  # the simulation composes this module; only its type is needed here
+    from sim_bridge.simulation import Simulation
+
+
+def reset(sim: Simulation) -> None:
+    """Back to the arena's start: robot, objects, people, doors; faults' effects re-applied."""
+    with sim.lock:
+        sim.epoch = sim.now
+        sim.robot.motion = None
+        sim.robot.head_motion = None
+        if sim.robot.held is not None:
+            sim.robot.detach()
+        s = sim.arena.robot_start
+        sim.robot.set_base_pose(s.x, s.y, s.yaw)
+        sim.robot.set_joint(ARM_LIFT, NAMED_ARM_POSES["home"][0])
+        sim.robot.set_joint(ARM_EXTEND, 0.0)
+        sim.robot.set_joint(HEAD_PAN, 0.0)
+        sim.robot.set_joint(HEAD_TILT, 0.0)
+        sim.localisation.clear()
+        sim.known_obstacles.clear()
+        sim.walkers.clear()
+        for name in sim.scene.objects:
+            sim.scene.remove_object(name)
+        for name, spec in sim.arena.objects.items():
+            if spec.start is not None and spec.start in sim.arena.locations:
+                sim.scene.place_object(name, spec.start)
+        for name, st in sim.scene.people.items():
+            st.absent = not st.spec.present
+            st.present_from = None if st.spec.arrives_at is None else sim.epoch + st.spec.arrives_at
+            st.route = st.spec.route
+            sim.scene.pose_person(name, st.spec.pose)
+        sim.scene.update_people(sim.now)
+        for name, door in sim.scene.doors.items():
+            door_spec = sim.arena.doors[name]
+            door.opened_at = None
+            door.opens_at = None if door_spec.opens_at is None else sim.epoch + door_spec.opens_at
+            if door.body is not None and door_spec.opens_at is None:
+                door.opens_at = sim.epoch  # a panel of a door without opening time stands open
+        sim.scene.clear_obstacles()
+        sim.conversation.forget()
+        sim.set_scripts(sim.scripts_raw)
+        sim.apply_faults()
+        sim.scene.update_doors(sim.now)
+        _settle(sim)
+
+
+def stage(sim: Simulation, staging: Staging, faults: dict[str, Any] | None = None,
+          clear_faults: bool = False, scripts: dict[str, Any] | None = None) -> list[str]:
+    """Apply a staging: reset, clear faults, objects, people, faults, scripts, robot place.
+    Returns the problems (nothing changes for a bad entry; the others still apply)."""
+    problems: list[str] = []
+    with sim.lock:
+        if clear_faults:
+            sim.clear_faults()
+        if scripts is not None:
+            sim.scripts_raw = scripts
+        if staging.reset:
+            sim.reset()
+        for obj, where in staging.objects.items():
+            problems += _stage_object(sim, obj, where)
+        for person, where in staging.people.items():
+            problems += _stage_person(sim, person, where)
+        if faults:
+            sim.faults.apply(faults)
+            sim.apply_faults()
+        if scripts is not None and not staging.reset:
+            sim.set_scripts(scripts)
+        if staging.robot:
+            pose = sim.place_pose(staging.robot)
+            if pose is None:
+                problems.append(f"robot: unknown place {staging.robot!r}")
+            else:
+                sim.robot.set_base_pose(pose.x, pose.y, pose.yaw)
+                sim.localisation.clear()
+        _settle(sim)
+    return problems
+
+
+def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
+    """Where a person stands when staged at a place: their own spot if it is in that room;
+    else in front of the robot's stand pose of the place (so the robot, arriving there,
+    sees them), moved to free space."""
+    spec = sim.scene.people[person].spec
+    canon = sim.arena.resolve(where) or where
+    if canon in sim.arena.rooms and spec.room == canon:
+        return spec.pose
+    pose = sim.place_pose(where)
+    if pose is None:
+        return None
+    if canon in sim.arena.locations or canon in sim.arena.rooms:
+        sp = pose
+        ahead = 1.2 if canon in sim.arena.rooms else 0.9
+        side = 0.0 if canon in sim.arena.rooms else 0.7
+        px = sp.x + ahead * math.cos(sp.yaw) - side * math.sin(sp.yaw)
+        py = sp.y + ahead * math.sin(sp.yaw) + side * math.cos(sp.yaw)
+        grid = sim.static_grid.with_obstacles(sim.scene.door_obstacles(sim.now))
+        spot = grid.nearest_free((px, py), PERSON_RADIUS + 0.05, 1.5) or (px, py)
+        return Pose2D(spot[0], spot[1], math.atan2(sp.y - spot[1], sp.x - spot[0]))
+    return pose
+
+
+def _settle(sim: Simulation) -> None:
+    for _ in range(30):
+        pb.stepSimulation(physicsClientId=sim.client)
+
+
+def _stage_object(sim: Simulation, obj: str, where: str) -> list[str]:
+    name = sim.arena.resolve(obj)
+    if name is None or name not in sim.scene.objects:
+        return [f"objects: unknown object {obj!r}"]
+    if sim.robot.held == name:
+        sim.robot.detach()
+    if where == "absent":
+        sim.scene.remove_object(name)
+        return []
+    if where == "robot":
+        if sim.robot.held is not None:
+            sim.robot.detach()
+        sim.robot.set_joint(ARM_LIFT, NAMED_ARM_POSES["carry"][0])
+        sim.robot.set_joint(ARM_EXTEND, NAMED_ARM_POSES["carry"][1])
+        gx, gy, gz = sim.robot.gripper_point()
+        sim.scene.release_from_person(name)
+        pb.changeDynamics(sim.scene.objects[name], -1, mass=sim.arena.objects[name].mass,
+                          physicsClientId=sim.client)
+        pb.resetBasePositionAndOrientation(sim.scene.objects[name], (gx, gy, gz), (0, 0, 0, 1),
+                                           physicsClientId=sim.client)
+        sim.robot.attach(name, sim.scene.objects[name])
+        sim.held_since = sim.now
+        return []
+    if where in sim.scene.people:
+        sim.scene.give_to_person(name, where)
+        return []
+    place = sim.arena.resolve(where)
+    if place is None or place not in sim.arena.locations:
+        return [f"objects.{obj}: unknown placement {where!r}"]
+    if not sim.scene.place_object(name, place):
+        return [f"objects.{obj}: no room left on {where}"]
+    return []
+
+
+def _stage_person(sim: Simulation, person: str, where: str) -> list[str]:
+    name = sim.arena.resolve(person)
+    if name is None or name not in sim.scene.people:
+        return [f"people: unknown person {person!r}"]
+    st = sim.scene.people[name]
+    sim.walkers.pop(name, None)
+    if where == "absent":
+        st.absent = True
+        sim.scene.update_people(sim.now)
+        return []
+    pose = sim.person_spot(name, where)
+    if pose is None:
+        return [f"people.{person}: unknown place {where!r}"]
+    st.absent = False
+    st.present_from = None
+    sim.scene.pose_person(name, pose)
+    sim.scene.update_people(sim.now)
+    return []

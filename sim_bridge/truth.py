@@ -1,0 +1,39 @@
+"""The simulation's truth: where every object, person and the robot really is, for the
+simulator's truth service (tests and evaluation read it; the executor never does).
+
+One plain function over the scene and the robot, so what counts as truth (an object in a
+hand has no placement, an absent person is not listed) is stated in one place.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from sim_bridge.operator import OPERATOR
+from sim_bridge.robot import Robot
+from sim_bridge.scene import Scene
+from world_model.geometry import Point
+
+
+def ground_truth(scene: Scene, robot: Robot, now: float, room_at: Callable[[Point], str]) -> list[dict[str, Any]]:
+    """Where everything really is: one record per object in the scene, present person and
+    the robot (name, kind, x, y, z, yaw, room, location, held_by)."""
+    out: list[dict[str, Any]] = []
+    for name in scene.objects:
+        if not scene.object_in_scene(name):
+            continue
+        (x, y, z), yaw = scene.object_pose(name)
+        held = "robot" if robot.held == name else scene.held_by_person.get(name, ("", 0))[0]
+        out.append(dict(name=name, kind="object", x=x, y=y, z=z, yaw=yaw, room=room_at((x, y)),
+                        location="" if held else (scene.location_of(name) or ""), held_by=held))
+    for name, st in scene.people.items():
+        if not st.present(now):
+            continue
+        out.append(dict(name=name, kind="operator" if name == OPERATOR else "person", x=st.pose.x,
+                        y=st.pose.y, z=0.0, yaw=st.pose.yaw, room=room_at(st.pose.point), location="",
+                        held_by=""))
+    x, y, yaw = robot.base_pose()
+    out.append(dict(name="robot", kind="robot", x=x, y=y, z=0.0, yaw=yaw, room=room_at((x, y)),
+                    location="", held_by=""))
+    return out

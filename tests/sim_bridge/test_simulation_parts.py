@@ -1,0 +1,114 @@
+"""The parts the simulation is composed of, each used on its own: the clock without physics,
+the localisation belief without a robot, the conversation without a scene, places on the
+arena alone; and the simulation's old attributes forwarded to the part that owns them."""
+
+from __future__ import annotations
+
+import math
+import re
+from types import SimpleNamespace
+
+import pytest
+
+from sim_bridge.clock import SimClock
+from sim_bridge.conversation import Conversation
+from sim_bridge.faults import Drift
+from sim_bridge.localisation import Localisation
+from sim_bridge.operator import OPERATOR, Rule, Script
+from sim_bridge.places import place_pose, resolve_place
+from sim_bridge.simulation import Simulation
+from sim_bridge.skill_io import SkillContext
+from world_model.arena import Arena, Pose2D, load_arena
+
+
+@pytest.fixture(scope="module")
+def arena() -> Arena:
+    return load_arena("leipzig_2016")
+
+
+def test_clock_steps_its_owner_and_bounds_every_wait() -> None:
+    ticks: list[float] = []
+    clock = SimClock(0.01, lambda: ticks.append(clock.now))
+    clock.step(0.5)
+    assert len(ticks) == 50 and clock.now == pytest.approx(0.5)
+    # without a sim thread the waiter steps the clock itself
+    assert clock.wait_until(lambda: clock.now >= 1.0, 5.0, SkillContext()) == "ok"
+    assert clock.now == pytest.approx(1.0, abs=0.1)
+    assert clock.wait_until(lambda: False, 0.2, SkillContext()) == "timeout"
+    assert clock.wait_until(lambda: False, 5.0, SkillContext(cancelled=lambda: True)) == "cancelled"
+    clock.close()
+    before = clock.now
+    assert clock.wait_until(lambda: False, 5.0, SkillContext()) == "wall_timeout"
+    assert clock.now == before
+
+
+def test_clock_thread_runs_time_on_while_someone_waits() -> None:
+    clock = SimClock(0.01, lambda: None, idle_factor=0.0)
+    clock.start()
+    try:
+        assert clock.sleep(2.0, SkillContext(wall_cap=30.0)) == "timeout"
+        assert clock.now >= 2.0
+    finally:
+        clock.stop()
+
+
+def test_localisation_drifts_once_in_the_faults_room(arena: Arena) -> None:
+    belief = Localisation()
+    kitchen = arena.rooms["kitchen"].stand_pose.point
+    bedroom = arena.rooms["bedroom"].stand_pose.point
+    drift = Drift(in_room="kitchen", offset=(0.5, -0.25))
+    belief.update(drift, arena, bedroom)
+    assert not belief.drift_active and belief.believed_pose((1.0, 2.0, 0.3)) == Pose2D(1.0, 2.0, 0.3)
+    belief.update(drift, arena, kitchen)
+    assert belief.drift_active and belief.believed_pose((1.0, 2.0, 0.3)) == Pose2D(1.5, 1.75, 0.3)
+    belief.clear()
+    belief.update(Drift(believes_room="bedroom"), arena, kitchen)
+    assert belief.believed_pose((*kitchen, 0.0)) == Pose2D(*bedroom, 0.0)
+
+
+def test_conversation_nearest_listener_replies_after_the_robot() -> None:
+    talk = Conversation()
+    heard: list[str] = []
+    talk.on_speech.append(lambda u: heard.append(f"{u.speaker}: {u.text}"))
+    rule = [Rule(re.compile("hello"), "hello robot")]
+    talk.scripts = {OPERATOR: Script(OPERATOR, rules=list(rule), use_defaults=False),
+                    "anna": Script("anna", rules=list(rule), use_defaults=False, reply_delay=0.5)}
+    people = {OPERATOR: SimpleNamespace(pose=Pose2D(5.0, 0.0), present=lambda now: True),
+              "anna": SimpleNamespace(pose=Pose2D(1.0, 0.0), present=lambda now: True)}
+    talk.robot_says("hello there", now=10.0, end_time=11.0, robot_at=(0.0, 0.0), people=people)  # type: ignore[arg-type]
+    assert talk.pending_speech == [(11.5, "anna", "hello robot")]
+    talk.say_due(11.4)
+    assert heard == ["robot: hello there"]
+    talk.say_due(11.5)
+    assert heard[-1] == "anna: hello robot"
+    assert talk.next_heard(since=0.0) is talk.speech[-1]
+    talk.queue(20.0, OPERATOR, "later")
+    talk.forget()
+    assert not talk.pending_speech and talk.next_heard(since=0.0) is None
+
+
+def test_places_come_from_the_arena_alone(arena: Arena) -> None:
+    assert resolve_place(arena, "garage") == (None, "NOT_FOUND")
+    assert resolve_place(arena, "coke")[1] == "INVALID_GOAL"
+    assert resolve_place(arena, "waiting_pose") == (arena.waiting_pose, "")
+    door = next(iter(arena.doors.values()))
+    pose, _ = resolve_place(arena, door.name)
+    assert pose is not None and math.isnan(pose.yaw)
+    assert place_pose(arena, door.name) == Pose2D(door.center[0], door.center[1], 0.0)
+    assert place_pose(arena, "1.5,2") == Pose2D(1.5, 2.0, 0.0)
+
+
+def test_simulation_attributes_live_in_their_parts(arena: Arena) -> None:
+    sim = Simulation(arena, seed=1)
+    try:
+        sim.step(0.25)
+        assert sim.now == sim.clock.now and sim.dt == sim.clock.dt
+        sim.drift_active = True
+        assert sim.localisation.drift_active
+        assert sim.speech is sim.conversation.speech
+        assert sim.walkers is sim.people_motion.walkers
+        assert sim.lock is sim.clock.lock and sim.cond is sim.clock.cond
+        sim.reset()
+        assert not sim.drift_active and sim.epoch == sim.now
+    finally:
+        sim.close()
