@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import smach_compat as smach
+from gpsr_smach import phrases
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import Decomposition, Subtask, Variant
 from gpsr_smach.errors import CompileError
@@ -190,21 +191,25 @@ class PlanCompiler:
         if len(set(labels)) != len(labels):
             raise CompileError("two tasks have the same step")
         machine = smach.StateMachine(outcomes=PLAN_OUTCOMES, input_keys=[PlanKey.COMMAND_POSE])
-        machine.userdata.update(initial_userdata())
+        for key, value in initial_userdata().items():  # upstream's update() takes UserData only
+            machine.userdata[key] = value
         sentences: list[str] = []
+        # Every task container is built before the plan machine is opened: a build error
+        # inside ``with machine:`` would leave upstream smach's construction lock taken.
+        containers = []
+        for task, label in zip(task_list, labels, strict=True):
+            subtasks, requires = decomposed[label]
+            run = TaskRun(task, label)
+            plan.runs[int(task.step)] = run
+            containers.append(self._task_machine(task, subtasks, requires, plan, run, task_list))
+            sentences.extend(self._phrases(task, subtasks))
         with machine:
-            for i, task in enumerate(task_list):
-                label = labels[i]
-                subtasks, requires = decomposed[label]
-                run = TaskRun(task, label)
-                plan.runs[int(task.step)] = run
-                container = self._task_machine(task, subtasks, requires, plan, run, task_list)
+            for i, (label, container) in enumerate(zip(labels, containers, strict=True)):
                 nxt = labels[i + 1] if i + 1 < len(labels) else "FINISH"
                 smach.StateMachine.add(label, container, transitions={
                     "succeeded": nxt, "skipped": nxt,
                     "failed": nxt if self.behaviours.go_on else "failed",
                     "preempted": "preempted"})
-                sentences.extend(self._phrases(task, subtasks))
 
             @smach.cb_interface(outcomes=["succeeded", "failed"])
             def finish(_ud: Any) -> str:
@@ -271,13 +276,13 @@ class PlanCompiler:
         def failure_text() -> str:
             failure = run.failure
             if failure is None:
-                return "I could not do it. I will go on with the next task."
+                return phrases.COULD_NOT
             what = run.phrases.get(failure.label, "do it")
             return failure_sentence(what, failure.reason)
 
         def skip_text() -> str:
             failure = run.failure
-            return (failure.message if failure else "I cannot do this task") + ". I will skip it."
+            return phrases.skipped(failure.message if failure else "I cannot do this task")
 
         first = labels[0] if labels else "succeeded"
         with sm:

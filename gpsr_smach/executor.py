@@ -1,7 +1,7 @@
 """The executor core: interpret a command, compile its task list, run the plan, summarise.
 
 A plain class (no ROS node of its own: it uses the `SkillContext`'s), so the ROS node
-(`executor_node`), the dialogue session and tests wrap the same thing:
+(`gpsr_smach.node.executor_node`), the dialogue session and tests wrap the same thing:
 
     executor = Executor(ctx, interpreter, behaviours)
     executor.observers.append(print)            # every ExecutorEvent
@@ -43,6 +43,13 @@ from world_model.world import WorldModelError
 POSE_BELIEF_WAIT_S = 3.0
 #: The default bound of one whole command (wall seconds): it is cancelled after that.
 COMMAND_TIMEOUT_S = 1800.0
+#: The nap while waiting for that first pose (wall s): nothing announces it to this thread,
+#: and a command should not start much later than the pose arrived.
+POSE_POLL_S = 0.02
+#: How many containers deep the active path is followed: a compiled plan nests only a few
+#: (plan, task, attempts, subtask machine), so this is never reached; it keeps the walk, run on
+#: every transition, bounded whatever the active-state table holds.
+MAX_ACTIVE_DEPTH = 32
 
 if TYPE_CHECKING:  # the interpreter's results bring in spaCy: the core does not need it
     from interpretation.results import InterpretationResult
@@ -220,8 +227,8 @@ class Executor:
         self._await_pose_belief()
         try:
             self.world.remember_command_position(self.ctx.belief_time())
-        except WorldModelError:
-            pass
+        except WorldModelError as exc:
+            log.warning("belief update remember_command_position refused: %s", exc)
         cleanups = [hook(plan) for hook in self.plan_hooks]
         inst = instrument(plan.machine, lambda ev: self._on_machine(ev, on_feedback), root_path=PLAN_LABEL)
         timer = threading.Timer(self.command_timeout, self._time_out)
@@ -276,7 +283,7 @@ class Executor:
         """
         deadline = time.monotonic() + POSE_BELIEF_WAIT_S
         while self.world.robot.time is None and time.monotonic() < deadline:
-            time.sleep(0.02)
+            time.sleep(POSE_POLL_S)
         if self.world.robot.time is None:
             log.warning("no robot pose heard within %.0f s: the command position is a guess",
                         POSE_BELIEF_WAIT_S)
@@ -330,7 +337,7 @@ class Executor:
     def _deepest(self) -> str:
         path = PLAN_LABEL
         seen = 0
-        while path in self._active and seen < 32:
+        while path in self._active and seen < MAX_ACTIVE_DEPTH:
             path = f"{path}/{self._active[path]}"
             seen += 1
         return path

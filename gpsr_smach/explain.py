@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from gpsr_smach import phrases
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from interpretation.actions import WordStyle
 from world_model.arena import Arena
@@ -164,4 +165,4 @@ def failure_phrase(arena: Arena, sub: Subtask, where: str | None = None) -> str:
 
 def failure_sentence(what: str, reason: str) -> str:
     because = BECAUSE.get(reason, "")
-    return f"I could not {what}{' ' + because if because else ''}. I will go on with the next task."
+    return f"I could not {what}{' ' + because if because else ''}. {phrases.GO_ON}"

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from gpsr_smach import phrases
 from states.action_state import ActionRecord, FromUserdata
 from states.attempts import RecoveryStep
 from states.attend import AttendState
@@ -24,7 +25,6 @@ from states.say import SayState
 from states.skill_context import SkillContextProtocol
 from world_model import geometry
 from world_model.arena import Arena, Location, Pose2D
-from world_model.reasons import Reason
 
 LATERAL_STEP = 0.4     # metres sideways, for objects
 HEAD_TURN = 0.35       # radians, for objects on furniture
@@ -245,13 +245,8 @@ class AskAgain:
         self._sorry = ""
 
     def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
-        self._sorry = sorry_phrase(record.reason)
+        self._sorry = phrases.sorry_phrase(record.reason)
         return "ASK_AGAIN"
-
-
-def sorry_phrase(reason: str) -> str:
-    """What the robot says before asking again."""
-    return "Sorry, I did not understand." if reason == Reason.NOT_UNDERSTOOD else "Sorry, I did not hear you."
 
 
 def search_of(read: Any) -> FromUserdata[Any]:

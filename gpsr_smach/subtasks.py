@@ -12,12 +12,14 @@ search, the command position) from the plan's userdata, through declared keys
 from __future__ import annotations
 
 import datetime as _dt
+import logging
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import smach_compat as smach
+from gpsr_smach import phrases
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from gpsr_smach.errors import CompileError
@@ -50,10 +52,11 @@ from world_model.beliefs import OBJECT, STATUS_HELD
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
+log = logging.getLogger(__name__)
+
 #: Outcomes of the composite subtasks (small machines and checks).
 SUB_OUTCOMES = ["succeeded", "failed", "preempted"]
 ARRIVED = 0.35  # metres: the robot counts as already at a pose
-NO_ANSWER = "I am sorry, I do not know the answer to that question."
 
 
 class PlanKey:
@@ -417,24 +420,9 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 def instruction_reply(arena: Arena, instruction: str, now: _dt.datetime | None = None) -> str:
     """What the robot says for a wait_for_user_instruction that is not a question."""
-    now = now or _dt.datetime.now()
-    facts = arena.robot_facts
-    name, team = facts.get("name", "a robot"), facts.get("team", "my team")
-    replies = {
-        "your_name": f"My name is {name}.",
-        "the_name_of_your_team": f"My team is {team}.", "your_teams_name": f"My team is {team}.",
-        "your_teams_country": f"My team is from {facts.get('country', 'far away')}.",
-        "your_teams_affiliation": f"My team belongs to the {facts.get('lab', 'university')}.",
-        "the_time": f"It is {now:%H:%M}.", "what_time_is_it": f"It is {now:%H:%M}.",
-        "the_date": f"Today is {now:%B} {now.day}, {now.year}.",
-        "what_day_is_today": f"Today is {now:%A}.",
-        "the_day_of_the_week": f"Today is {now:%A}.",
-        "what_day_is_tomorrow": f"Tomorrow is {(now + _dt.timedelta(days=1)):%A}.",
-        "the_day_of_the_month": f"Today is the {now.day} of {now:%B}.",
-        "something_about_yourself": f"I am {name}, a service robot of team {team}.",
-        "a_joke": "Why did the robot go on holiday? It needed to recharge its batteries.",
-    }
-    return replies.get(instruction, "I am ready.")
+    if not instruction:
+        return phrases.INSTRUCTION_READY
+    return phrases.robot_fact(arena.robot_facts, instruction, now or _dt.datetime.now())
 
 
 def answer_question(arena: Arena, text: str) -> str | None:
@@ -460,14 +448,14 @@ def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.Sta
 
     @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD], output_keys=[PlanKey.ANSWER])
     def think(ud: Any) -> str:
-        ud[PlanKey.ANSWER] = answer_question(env.arena, str(ud[PlanKey.HEARD])) or NO_ANSWER
+        ud[PlanKey.ANSWER] = answer_question(env.arena, str(ud[PlanKey.HEARD])) or phrases.NO_ANSWER
         return "succeeded"
 
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    ready = SayState(env.ctx, "I am ready for your question.", on_record=run.note, label="SAY_READY")
+    ready = SayState(env.ctx, phrases.QUESTION_READY, on_record=run.note, label="SAY_READY")
     # like the thesis's grammar-bound recogniser, the robot takes a question it knows: other
     # words were misheard, and it asks again
-    again = AskAgain(env.ctx, "Please ask your question again.")
+    again = AskAgain(env.ctx, phrases.QUESTION_AGAIN)
     listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
                                        understood=lambda text: answer_question(env.arena, text) is not None),
                       again)
@@ -491,8 +479,8 @@ def build_update_belief(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
             return "succeeded"
         try:
             world.told_by_operator(obj, place, env.ctx.belief_time(), by="command")
-        except WorldModelError:
-            pass
+        except WorldModelError as exc:
+            log.warning("belief update told_by_operator(%s, %s) refused: %s", obj, place, exc)
         return "succeeded"
     return smach.CBState(update)
 

@@ -1,5 +1,5 @@
 # Sourced by the project's scripts: a ROS 2 environment that stays on this
-# machine (the same defaults as gpsr_smach/ros_env.py). DDS discovery on
+# machine (the same defaults as gpsr_smach/node/ros_env.py). DDS discovery on
 # loopback only, DDS sockets bound to loopback only (the Fast DDS profile
 # gpsr_smach/data/fastdds_loopback.xml), and a ROS domain of our own so that
 # parallel runs do not see each other. A variable set beforehand wins: on a

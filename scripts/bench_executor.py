@@ -27,7 +27,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
-from gpsr_smach.ros_env import use_local_ros_env  # noqa: E402
+from gpsr_smach.node.ros_env import use_local_ros_env  # noqa: E402
 from world_model.reasons import Reason  # noqa: E402
 
 use_local_ros_env()
@@ -132,7 +132,7 @@ def delivery_wall() -> float:
 
     scenario = ROOT / "tests" / "scenarios" / "exec_cancel.yaml"  # robot at the waiting pose, coke on the table
     with running(("sim_bridge.simulator_node", {"scenario": str(scenario)}),
-                 ("gpsr_smach.executor_node", {"use_sim_time": True, "introspection": False})):
+                 ("gpsr_smach.node.executor_node", {"use_sim_time": True, "introspection": False})):
         client = ExecutorClient("bench_client")
         try:
             if not client.wait_ready(60.0):

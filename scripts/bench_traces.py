@@ -36,7 +36,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
-from gpsr_smach.ros_env import use_local_ros_env  # noqa: E402
+from gpsr_smach.node.ros_env import use_local_ros_env  # noqa: E402
 
 use_local_ros_env()
 
@@ -61,7 +61,7 @@ def run_executor(client: Any, params: dict[str, Any], commands: int) -> dict[str
     from scenarios.nodes import Node
 
     started = time.perf_counter()
-    node = Node("gpsr_smach.executor_node", params)
+    node = Node("gpsr_smach.node.executor_node", params)
     try:
         if not client.wait_ready(60.0, new_goal_server=True):
             raise SystemExit("bench_traces: the executor did not come up:\n" + node.output()[-3000:])

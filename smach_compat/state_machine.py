@@ -95,7 +95,8 @@ class StateMachine(Container):
         registered = state.get_registered_outcomes()
         missing = [o for o in connector_outcomes if o not in registered]
         if missing:
-            raise InvalidTransitionError(
+            # InvalidStateError, as upstream raises here
+            raise InvalidStateError(
                 f"Cannot auto-connect state '{label}' by outcomes {missing}: it only has "
                 f"outcomes {list(registered)}"
             )

@@ -60,6 +60,21 @@ ATTEMPT_KEY = "attempt"
 #: The userdata key of the task's step, set by the compiler on each task container.
 STEP_KEY = "step"
 
+# The waits below are woken early by the futures' done callbacks; the periods only bound how
+# late the state notices what no callback reports.
+#: Wall seconds between checks that the action server is still there while a goal runs: asking
+#: the graph is not free, and a dead server only has to be noticed within a few seconds.
+SERVER_CHECK_PERIOD_S = 0.5
+#: Wall seconds a server may be missing before it counts as gone: discovery drops a live
+#: server for a moment under load, which must not end the goal.
+SERVER_GONE_GRACE_S = 2.0
+#: The longest nap of a goal wait (wall s): how late it sees a preempt or the sim-time bound,
+#: which no callback announces.
+WAIT_NAP_S = 0.1
+#: The nap while waiting for a server to appear or a cancelled goal to end (wall s): a server
+#: appearing calls nothing back, and both waits are short, so they poll finely.
+POLL_S = 0.02
+
 T = TypeVar("T")
 
 
@@ -141,6 +156,7 @@ class ActionState(smach.State):
         self._ud: Any = None
         self._step = 0
         self._started = 0.0
+        self.finished = True  # the last call ended and its record was handed on
         self.record = ActionRecord(skill, self.label)
 
     def reads(self, value: T) -> T:
@@ -201,6 +217,7 @@ class ActionState(smach.State):
         try:
             if not isinstance(attempt, int) or attempt <= 1:  # a new call
                 self._started = time.monotonic()
+                self.finished = False
                 record = ActionRecord(self.skill, self.label)
                 self.record = record
                 message = self.skip()
@@ -233,6 +250,7 @@ class ActionState(smach.State):
 
     def finish(self) -> None:
         """The call is over: write what it learnt into the beliefs and hand on its record."""
+        self.finished = True
         record = self.record
         record.wall_seconds = time.monotonic() - self._started
         if record.outcome == SUCCEEDED and not record.skipped:
@@ -323,7 +341,7 @@ class ActionState(smach.State):
                 return True
             if self.preempt_requested():
                 return False
-            self._wake.wait(0.02)
+            self._wake.wait(POLL_S)
         return client.server_is_ready()
 
     def _wait(self, future: Any, wall_deadline: float, sim_deadline: float | None,
@@ -331,7 +349,7 @@ class ActionState(smach.State):
         """Wait for a future: "done", "preempt", "timeout" or "gone" (the server vanished)."""
         wake = self._wake
         gone_since: float | None = None
-        next_check = time.monotonic() + 0.5
+        next_check = time.monotonic() + SERVER_CHECK_PERIOD_S
         while not future.done():
             if self.preempt_requested():
                 return "preempt"
@@ -341,14 +359,14 @@ class ActionState(smach.State):
             if sim_deadline is not None and self.ctx.sim_now() >= sim_deadline:
                 return "timeout"
             if now >= next_check:
-                next_check = now + 0.5
+                next_check = now + SERVER_CHECK_PERIOD_S
                 if client.server_is_ready():
                     gone_since = None
                 elif gone_since is None:
                     gone_since = now
-                elif now - gone_since > 2.0:
+                elif now - gone_since > SERVER_GONE_GRACE_S:
                     return "gone"
-            wake.wait(min(0.1, max(0.0, wall_deadline - now)))
+            wake.wait(min(WAIT_NAP_S, max(0.0, wall_deadline - now)))
             wake.clear()
         return "done"
 
@@ -361,7 +379,7 @@ class ActionState(smach.State):
             return
         deadline = time.monotonic() + self.limits.cancel_wait
         while time.monotonic() < deadline and not result_future.done():
-            self._wake.wait(0.02)
+            self._wake.wait(POLL_S)
         del cancel_future
 
     def _end_without_result(self, record: ActionRecord, waited: str) -> None:

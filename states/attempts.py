@@ -136,6 +136,12 @@ def _first_attempt(ud: Any, _initial: Any, recovery: Recovery | None) -> None:
         recovery.reset()
 
 
+def _end_of_call(_ud: Any, _terminal: Any, outcome: Any, leaf: ActionState) -> None:
+    """A call preempted during a recovery step ends there: the leaf's record says so."""
+    if not leaf.finished:
+        leaf.stop()
+
+
 class AttemptBudget(smach.StateMachine):
     """``leaf`` tried up to ``budget`` times (a callable is asked when it runs), with the
     ``recovery``'s steps between attempts; outcomes are the leaf's (see the module docstring)."""
@@ -168,6 +174,7 @@ class AttemptBudget(smach.StateMachine):
                 if any(s.needed for s in steps):
                     smach.StateMachine.add(GIVE_UP_LABEL, RetryDecision(leaf, budget, give_up=True), transitions=ends)
         self.register_start_cb(_first_attempt, [recovery])
+        self.register_termination_cb(_end_of_call, [leaf])
         expose_keys(self, own=(ATTEMPT_KEY,))
 
 

@@ -7,6 +7,7 @@ gives up the belief that it is there.
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from states.action_state import ActionRecord, ActionState, Lazy
@@ -14,6 +15,8 @@ from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
+
+log = logging.getLogger(__name__)
 
 
 class FindObjectsState(ActionState):
@@ -45,8 +48,8 @@ class FindObjectsState(ActionState):
             try:
                 world.seen_at(det.name, place, now, pose=Pose2D(det.x, det.y))
                 seen.add(det.name)
-            except WorldModelError:
-                continue
+            except WorldModelError as exc:
+                log.warning("belief update seen_at(%s, %s) refused: %s", det.name, place, exc)
         return seen
 
     def on_success(self, result: Any) -> None:
@@ -61,5 +64,5 @@ class FindObjectsState(ActionState):
             if name not in seen:
                 try:
                     self.ctx.world.not_found_at(name, location, self.ctx.belief_time())
-                except WorldModelError:
-                    continue
+                except WorldModelError as exc:
+                    log.warning("belief update not_found_at(%s, %s) refused: %s", name, location, exc)

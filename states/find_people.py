@@ -8,6 +8,7 @@ later states of the plan (approach, hand over) know whom to deal with.
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from states.action_state import ActionState, Lazy
@@ -15,6 +16,8 @@ from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
+
+log = logging.getLogger(__name__)
 
 #: Output keys: the person found (a name or a track id), and that one was.
 PERSON_KEY, PERSON_FOUND_KEY = "person", "person_found"
@@ -67,7 +70,8 @@ class FindPeopleState(ActionState):
             try:
                 world.person_seen(who, Pose2D(det.x, det.y, yaw), now, room=det.room or None,
                                   attributes=attributes)
-            except WorldModelError:
+            except WorldModelError as exc:
+                log.warning("belief update person_seen(%s) refused: %s", who, exc)
                 continue
             if self.found is None and self._wanted(det):
                 self.found = who

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from states.action_state import ActionRecord, ActionState, Lazy
@@ -9,6 +10,8 @@ from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
+
+log = logging.getLogger(__name__)
 
 
 class FollowPersonState(ActionState):
@@ -34,12 +37,12 @@ class FollowPersonState(ActionState):
             self.ctx.world.person_seen(self._who, Pose2D(result.person_x, result.person_y),
                                        self.ctx.belief_time(), room=result.final_room or None,
                                        by_skill="follow_person")
-        except WorldModelError:
-            pass
+        except WorldModelError as exc:
+            log.warning("belief update person_seen(%s) refused: %s", self._who, exc)
 
     def on_failure(self, record: ActionRecord) -> None:
         if self._who and record.reason in (Reason.NOT_FOUND, Reason.TIMEOUT):
             try:
                 self.ctx.world.person_lost(self._who, self.ctx.belief_time())
-            except WorldModelError:
-                pass
+            except WorldModelError as exc:
+                log.warning("belief update person_lost(%s) refused: %s", self._who, exc)

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from states.action_state import ActionState
 from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
+
+log = logging.getLogger(__name__)
 
 
 class GraspState(ActionState):
@@ -23,5 +26,5 @@ class GraspState(ActionState):
         held = getattr(result, "held_object", "") or self.object_name
         try:
             self.ctx.world.taken(held, self.ctx.belief_time())
-        except WorldModelError:
-            pass
+        except WorldModelError as exc:
+            log.warning("belief update taken(%s) refused: %s", held, exc)

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
+
+log = logging.getLogger(__name__)
 
 
 class GuidePersonState(ActionState):
@@ -27,5 +30,5 @@ class GuidePersonState(ActionState):
             try:
                 world.person_seen(self._who, None, self.ctx.belief_time(),
                                   room=world.arena.room_of(self.place), by_skill="guide_person")
-            except WorldModelError:
-                pass
+            except WorldModelError as exc:
+                log.warning("belief update person_seen(%s, %s) refused: %s", self._who, self.place, exc)

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.world import WorldModelError
+
+log = logging.getLogger(__name__)
 
 
 class ReleaseState(ActionState):
@@ -28,11 +31,14 @@ class ReleaseState(ActionState):
         world, now = self.ctx.world, self.ctx.belief_time()
         location, person = self._target
         landed = str(getattr(result, "landed_on", "") or "")
+        update, where = "", ""
         try:
             if location:
                 if landed and landed != "floor":
+                    update, where = "placed_on", landed
                     world.placed_on(self.object_name, landed, now)
             else:
-                world.handed_to(self.object_name, landed or person or "operator", now)
-        except WorldModelError:
-            pass
+                update, where = "handed_to", landed or person or "operator"
+                world.handed_to(self.object_name, where, now)
+        except WorldModelError as exc:
+            log.warning("belief update %s(%s, %s) refused: %s", update, self.object_name, where, exc)

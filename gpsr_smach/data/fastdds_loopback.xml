@@ -3,7 +3,7 @@
   Fast DDS profile: every participant on this machine's loopback interface only.
 
   The project's scripts and test harnesses point FASTRTPS_DEFAULT_PROFILES_FILE here
-  (gpsr_smach/ros_env.py, scripts/_ros_env.sh). On a robot network, point it at a profile
+  (gpsr_smach/node/ros_env.py, scripts/_ros_env.sh). On a robot network, point it at a profile
   of your own that names the robot's interfaces, or set it empty to use Fast DDS's defaults
   (see the README, "DDS on loopback").
 

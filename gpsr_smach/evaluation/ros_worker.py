@@ -23,11 +23,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..ros_env import use_local_ros_env
+from ..node.processes import NodeProcess, console_script
+from ..node.ros_env import use_local_ros_env
 from .config import EvaluationConfig
 from .domains import DomainLease, claim_domain, preferred_domain
 from .jobs import CommandJob
-from .processes import NodeProcess, console_script
 from .records import CommandRecord, broken_record, parse_summary_json, record_from_summary
 from .staging import StagingRequest, crowding_objects, staging_for
 

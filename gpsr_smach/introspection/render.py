@@ -4,23 +4,24 @@ Built only on smach's public API (``get_children``, ``get_internal_edges``,
 ``get_registered_outcomes``, ``get_initial_states``, ``get_active_states``),
 so it renders machines of the built-in core and of upstream smach alike.
 Active states are marked, in a running machine as seen at the time of the
-call.
+call. Outcomes and transitions come in declaration order on the core, sorted
+on upstream (whose sets have no stable order: `tree.SET_ORDERED`), so the
+same machine renders the same text every time.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from .tree import child_path, container_kind, is_container
+from .tree import child_path, container_kind, edges_of, is_container, outcomes_of
 
 __all__ = ["to_text", "to_dot"]
 
 
 def _edges_by_source(container: Any) -> dict[str, list[tuple[str, str | None]]]:
     edges: dict[str, list[tuple[str, str | None]]] = {}
-    for outcome, source, target in container.get_internal_edges():
-        edges.setdefault(str(source), []).append((str(outcome), None if target is None
-                                                  else str(target)))
+    for outcome, source, target in edges_of(container):
+        edges.setdefault(source, []).append((outcome, target))
     return edges
 
 
@@ -50,7 +51,7 @@ def to_text(machine: Any, name: str = "SM_ROOT") -> str:
     def header(label: str, state: Any) -> str:
         text = f"{label} <{type(state).__name__}>"
         if is_container(state):
-            text += " outcomes: " + ", ".join(map(str, state.get_registered_outcomes()))
+            text += " outcomes: " + ", ".join(outcomes_of(state))
         return text
 
     def render(container: Any, indent: str) -> None:
@@ -115,9 +116,9 @@ def to_dot(machine: Any, name: str = "SM_ROOT") -> str:
         initial = set(container.get_initial_states())
         if not children:
             out.append(f"{indent}  {_q(path + '/:entry')} [shape=point];")
-        for outcome in container.get_registered_outcomes():
-            out.append(f"{indent}  {_q(outcome_node(path, str(outcome)))} "
-                       f"[label={_q(str(outcome))}, shape=ellipse, style=filled, "
+        for outcome in outcomes_of(container):
+            out.append(f"{indent}  {_q(outcome_node(path, outcome))} "
+                       f"[label={_q(outcome)}, shape=ellipse, style=filled, "
                        "fillcolor=lightgrey];")
         for label, child in children.items():
             cpath = child_path(path, label)
@@ -131,8 +132,7 @@ def to_dot(machine: Any, name: str = "SM_ROOT") -> str:
                 attrs.append("penwidth=2")
             out.append(f"{indent}  {_q(cpath)} [{', '.join(attrs)}];")
         outcomes = set(map(str, container.get_registered_outcomes()))
-        for outcome, source, target in container.get_internal_edges():
-            source, outcome = str(source), str(outcome)
+        for outcome, source, target in edges_of(container):
             if source not in children:
                 continue
             child = children[source]
@@ -144,10 +144,10 @@ def to_dot(machine: Any, name: str = "SM_ROOT") -> str:
                     continue  # unmapped and no outcome to fall to: nothing to draw
                 head, lhead = outcome_node(path, outcome), None
                 attrs.append("style=dashed")
-            elif str(target) in children:
-                head, lhead = entry(child_path(path, str(target)), children[str(target)])
+            elif target in children:
+                head, lhead = entry(child_path(path, target), children[target])
             else:
-                head, lhead = outcome_node(path, str(target)), None
+                head, lhead = outcome_node(path, target), None
             if lhead:
                 attrs.append(f"lhead={_q(lhead)}")
             edges.append(f"  {_q(tail)} -> {_q(head)} [{', '.join(attrs)}];")

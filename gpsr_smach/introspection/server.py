@@ -40,7 +40,7 @@ from gpsr_interfaces.msg import (  # type: ignore[attr-defined]
 )
 from gpsr_interfaces.srv import SetInitialState  # type: ignore[attr-defined]
 
-from .tree import walk
+from .tree import edges_of, outcomes_of, walk
 
 __all__ = ["IntrospectionServer", "userdata_to_json", "to_jsonable"]
 
@@ -180,6 +180,10 @@ class IntrospectionServer:
             SetInitialState, _join(self._prefix, SET_INITIAL_STATE_SERVICE),
             self._set_initial_state)
         self._timer = self._node.create_timer(self._period_s, self.publish_all)
+        # which smach the node's machines run on (GPSR_SMACH_BACKEND): a log line to check
+        self._node.get_logger().info(
+            f"SMACH introspection on {structure_topic} and {status_topic}; "
+            f"smach backend: {smach.describe_backend()}")
         if self._machine is not None:
             self.attach(self._machine)
         self.publish_all()
@@ -242,11 +246,11 @@ class IntrospectionServer:
         msg.header.stamp = self._node.get_clock().now().to_msg()
         msg.path = path
         msg.children = [str(label) for label in container.get_children()]
-        for outcome, source, target in container.get_internal_edges():
-            msg.internal_outcomes.append(str(outcome))
-            msg.outcomes_from.append(str(source))
+        for outcome, source, target in edges_of(container):  # a stable order on either backend
+            msg.internal_outcomes.append(outcome)
+            msg.outcomes_from.append(source)
             msg.outcomes_to.append(str(target))  # 'None' for unmapped, as smach_ros
-        msg.container_outcomes = [str(o) for o in container.get_registered_outcomes()]
+        msg.container_outcomes = outcomes_of(container)
         return msg
 
     def status_message(self, path: str, info: str = "") -> SmachContainerStatus:

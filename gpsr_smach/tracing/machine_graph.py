@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from gpsr_smach.introspection.tree import child_path, is_container, walk
+from gpsr_smach.introspection.tree import child_path, edges_of, is_container, walk
 
 STATE_NODE = "state"
 CONTAINER_NODE = "container"
@@ -104,17 +104,16 @@ def _add_container(path: str, container: Any, nodes: list[GraphNode],
         if label in children:
             edges.append(GraphEdge(path, child_path(path, label), "start"))
     known = set(outcomes)
-    for outcome, source, target in container.get_internal_edges():
-        source = str(source)
+    for outcome, source, target in edges_of(container):  # a stable order on upstream too
         if source not in children:
             continue
-        if target is not None and str(target) in children:
-            target_id = child_path(path, str(target))
+        if target is not None and target in children:
+            target_id = child_path(path, target)
         else:
             # None (or a container outcome) ends the container with that outcome.
-            name = str(target if target is not None else outcome)
+            name = target if target is not None else outcome
             if name not in known:
                 known.add(name)
                 nodes.append(GraphNode(outcome_node_id(path, name), name, OUTCOME_NODE, path))
             target_id = outcome_node_id(path, name)
-        edges.append(GraphEdge(child_path(path, source), target_id, str(outcome)))
+        edges.append(GraphEdge(child_path(path, source), target_id, outcome))

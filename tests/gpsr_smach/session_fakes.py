@@ -9,8 +9,8 @@ from typing import Any
 
 import yaml
 
-from gpsr_smach.open_challenge import BeliefCheck, Sighting
-from gpsr_smach.session import Heard
+from gpsr_smach.dialogue.open_challenge import BeliefCheck, Sighting
+from gpsr_smach.dialogue.session import Heard
 from interpretation.results import InterpretationResult
 from sim_bridge.operator import Script
 from sim_bridge.scenario import parse_scripts

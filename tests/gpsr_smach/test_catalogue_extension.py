@@ -10,9 +10,9 @@ import pytest
 
 from gpsr_smach.compiler import PlanCompiler
 from gpsr_smach.decomposition import Decomposition
+from gpsr_smach.dialogue.open_challenge import explain_plan
 from gpsr_smach.evaluation.fake import FakeRunner
 from gpsr_smach.evaluation.jobs import CommandJob
-from gpsr_smach.open_challenge import explain_plan
 from interpretation.actions import Catalogue
 from interpretation.generate.truth import staging_of
 from interpretation.interpreter import Interpreter

@@ -15,7 +15,7 @@ from gpsr_smach.evaluation.cli import main
 from gpsr_smach.evaluation.metrics import SKILL_TO_ROW
 from gpsr_smach.tracing.reader import read_trace
 
-NODES = ("sim_bridge.simulator_node", "gpsr_smach.executor_node")
+NODES = ("sim_bridge.simulator_node", "gpsr_smach.node.executor_node")
 missing = [m for m in NODES if importlib.util.find_spec(m) is None]
 pytestmark = [
     pytest.mark.skipif(bool(missing), reason=f"nodes not built yet: {', '.join(missing)}"),

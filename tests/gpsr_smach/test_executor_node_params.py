@@ -9,7 +9,7 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from gpsr_smach.executor_node import ExecutorNode  # noqa: E402
+from gpsr_smach.node.executor_node import ExecutorNode  # noqa: E402
 from world_model.journal import JournalError  # noqa: E402
 
 

@@ -6,6 +6,8 @@ import pickle
 import threading
 from typing import Any
 
+import pytest
+
 import smach_compat as smach
 from gpsr_smach.introspection import (
     EventBus,
@@ -50,6 +52,14 @@ def nested() -> smach.StateMachine:
     return sm
 
 
+UPSTREAM = smach.BACKEND == "upstream"
+
+
+def builtin_only(reason: str) -> pytest.MarkDecorator:
+    """Skipped on upstream smach (GPSR_SMACH_BACKEND=upstream), saying why."""
+    return pytest.mark.skipif(UPSTREAM, reason=f"built-in core only: {reason}")
+
+
 def test_transitions_carry_outcome_and_target_in_order() -> None:
     sm, rec = nested(), EventRecorder()
     instrument(sm, rec, root_path="ROOT", clock=Clock())
@@ -79,6 +89,7 @@ def test_start_and_termination_events_frame_each_container() -> None:
     assert end.terminal_states == ("SUB",)
 
 
+@builtin_only("standalone-smach's Concurrence cannot run on Python >= 3.9 (Thread.isAlive)")
 def test_concurrence_children_report_from_their_threads() -> None:
     cc = smach.Concurrence(["done"], "done")
     with cc:
@@ -97,7 +108,7 @@ def test_iterator_loops_are_transitions_to_itself() -> None:
         smach.Iterator.set_contained_state("TRY", Returns("again"), loop_outcomes=["again"])
     rec = EventRecorder()
     instrument(it, rec, root_path="IT")
-    assert it.execute() == "done"
+    assert it.execute(smach.UserData()) == "done"  # upstream's Iterator needs the userdata
     assert [(e.from_state, e.outcome, e.to_state) for e in rec.transitions()] == [
         ("TRY", "again", "TRY"), ("TRY", "again", None)]
 
@@ -120,6 +131,7 @@ def test_bus_delivers_to_subscribers_and_survives_a_failing_one() -> None:
     assert len(got) == count  # unsubscribed
 
 
+@builtin_only("upstream's containers hold threading locks: they never pickle")
 def test_remove_restores_states_so_the_machine_pickles_again() -> None:
     sm, rec = nested(), EventRecorder()
     with instrumented(sm, rec):
@@ -130,7 +142,10 @@ def test_remove_restores_states_so_the_machine_pickles_again() -> None:
     assert pickle.loads(pickle.dumps(sm)).execute() == "succeeded"
 
 
-def test_preempted_run_reports_the_unserviced_outcome_and_no_next_state() -> None:
+def test_preempted_run_reports_what_the_backend_did_after_an_unserviced_preempt() -> None:
+    """The events say what ran. The core stops after a state that leaves a preempt
+    unserviced; upstream passes the preempt on to the next state and runs it, and a next
+    state that ignores the flag (as NEXT here) ends the machine as if nothing happened."""
     started = threading.Event()
 
     class Wait(smach.State):
@@ -156,7 +171,12 @@ def test_preempted_run_reports_the_unserviced_outcome_and_no_next_state() -> Non
     assert started.wait(5)
     sm.request_preempt()
     thread.join(5)
-    assert [(e.from_state, e.outcome, e.to_state) for e in rec.transitions()] == [
-        ("WAIT", "done", None)]
+    transitions = [(e.from_state, e.outcome, e.to_state) for e in rec.transitions()]
     end = rec.events[-1]
-    assert isinstance(end, TerminationEvent) and end.outcome == "preempted"
+    assert isinstance(end, TerminationEvent)
+    if UPSTREAM:
+        assert transitions == [("WAIT", "done", "NEXT"), ("NEXT", "done", None)]
+        assert end.outcome == "done"
+    else:
+        assert transitions == [("WAIT", "done", None)]
+        assert end.outcome == "preempted"

@@ -2,11 +2,18 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import threading
+from pathlib import Path
 from typing import Any
 
 import smach_compat as smach
 from gpsr_smach.introspection import to_dot, to_text
+
+#: Upstream keeps outcomes in sets, so renders sort them there (declaration order on the core).
+UPSTREAM = smach.BACKEND == "upstream"
 
 
 class Returns(smach.State):
@@ -42,7 +49,8 @@ def sample_machine() -> smach.StateMachine:
 def test_text_lists_nested_containers_states_and_labelled_transitions() -> None:
     text = to_text(sample_machine(), name="ROOT")
     lines = text.splitlines()
-    assert lines[0] == "ROOT <StateMachine> outcomes: succeeded, aborted"
+    outcomes = "aborted, succeeded" if UPSTREAM else "succeeded, aborted"
+    assert lines[0] == f"ROOT <StateMachine> outcomes: {outcomes}"
     assert "  - NAVIGATE <Returns> (initial)" in lines
     assert "      succeeded -> PICK" in lines
     assert "      aborted -> [aborted]" in lines  # unmapped: falls to the same-named outcome
@@ -118,3 +126,19 @@ def test_quotes_in_labels_are_escaped() -> None:
     with sm:
         smach.StateMachine.add('SAY "hi"', Returns("done"))
     assert '"SM_ROOT/SAY \\"hi\\""' in to_dot(sm)
+
+
+def test_a_machine_renders_the_same_in_every_process() -> None:
+    """Even on upstream, whose outcome sets change order with the process's hash seed."""
+    code = ("import sys; sys.path.insert(0, 'tests/gpsr_smach');"
+            "import test_introspection_render as t; from gpsr_smach.introspection import *;"
+            "m = t.sample_machine(); print(to_text(m, 'ROOT') + to_dot(m, 'ROOT'))")
+    root = Path(__file__).resolve().parents[2]
+    renders = set()
+    for seed in ("1", "2", "3"):
+        env = {**os.environ, "PYTHONHASHSEED": seed, "PYTHONPATH": str(root)}
+        done = subprocess.run([sys.executable, "-c", code], cwd=root, env=env,
+                              capture_output=True, text=True, timeout=60)
+        assert done.returncode == 0, done.stderr
+        renders.add(done.stdout)
+    assert len(renders) == 1

@@ -12,7 +12,7 @@ import pytest
 rclpy = pytest.importorskip("rclpy")
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 
-from gpsr_smach.executor_node import spin as executor_spin  # noqa: E402
+from gpsr_smach.node.executor_node import spin as executor_spin  # noqa: E402
 from sim_bridge.simulator_node import spin as simulator_spin  # noqa: E402
 
 SPINS: dict[str, Callable[[MultiThreadedExecutor, Any], None]] = {

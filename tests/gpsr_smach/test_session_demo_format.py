@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from rich.console import Console
 
-from gpsr_smach.demo import load_steps, outcome_table, plan_table, speech_line
+from gpsr_smach.demo.printing import outcome_table, plan_table, speech_line
+from gpsr_smach.demo.steps import load_steps
 from interpretation.interpreter import Interpreter
 from interpretation.requests import RequestInterpreter
 from world_model.arena import load_arena
@@ -58,7 +59,7 @@ def test_demo_forgets_after_staging_but_not_before_the_belief_check():
 
 
 def test_printer_orders_lines_by_sim_time_across_topics():
-    from gpsr_smach.demo import Printer
+    from gpsr_smach.demo.printing import Printer
 
     console = Console(width=100, record=True, color_system=None)
     printer = Printer(console)

@@ -6,8 +6,10 @@ import datetime as dt
 
 import pytest
 
-from gpsr_smach.open_challenge import Sighting
-from gpsr_smach.session import READY, Session, SessionConfig
+from gpsr_smach.dialogue.open_challenge import Sighting
+from gpsr_smach.dialogue.session import Session
+from gpsr_smach.dialogue.session_config import SessionConfig
+from gpsr_smach.phrases import READY
 from interpretation.interpreter import Interpreter
 from interpretation.requests import RequestInterpreter
 from tests.gpsr_smach.session_fakes import FakeRobot, FakeRunner

@@ -6,9 +6,9 @@ from __future__ import annotations
 import pytest
 
 from gpsr_smach.behaviours import Behaviours
+from gpsr_smach.dialogue.session_config import SessionConfig, SessionModeConfig
 from gpsr_smach.evaluation.config import EvaluationConfig, parse_config
 from gpsr_smach.executor import COMMAND_TIMEOUT_S, Executor
-from gpsr_smach.session_config import SessionConfig, SessionModeConfig
 from states.skill_context import LONG_SKILL_TIMEOUT, SkillConfig, SkillLimits
 from world_model.skills import DEFAULT_ATTEMPTS
 
@@ -21,7 +21,7 @@ def test_the_attempt_budget_has_one_default() -> None:
 
 def test_the_executor_nodes_defaults_come_from_the_dataclasses() -> None:
     pytest.importorskip("rclpy")
-    from gpsr_smach.executor_node import BEHAVIOUR_NAMES, PARAMETERS
+    from gpsr_smach.node.executor_node import BEHAVIOUR_NAMES, PARAMETERS
 
     behaviours, limits, mode = Behaviours(), SkillLimits(), SessionModeConfig()
     assert {n: PARAMETERS[n] for n in BEHAVIOUR_NAMES} == {n: getattr(behaviours, n) for n in BEHAVIOUR_NAMES}

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from gpsr_smach.open_challenge import explain_plan
+from gpsr_smach.dialogue.open_challenge import explain_plan
 from interpretation.actions import (
     ACTIONS_DIR,
     CatalogueError,

@@ -15,7 +15,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from gpsr_smach.ros_env import local_ros_env
+from gpsr_smach.node.ros_env import local_ros_env
 from gpsr_smach.tracing.executor_bridge import last_pose_belief, pose_beliefs
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -48,11 +48,11 @@ class Node:
         # trace or events file keeps it)
         self._made = [self.log.name]
         base = Path(self.log.name)
-        if module == "gpsr_smach.executor_node" and not {"trace", "trace_enabled"} & set(params):
+        if module == "gpsr_smach.node.executor_node" and not {"trace", "trace_enabled"} & set(params):
             # tracing is on by default: the trace goes beside the log, not into the checkout
             params = {**params, "trace": str(base.with_suffix(".rrd"))}
             self._made.append(params["trace"])
-        if module == "gpsr_smach.executor_node" and not params.get("events_log"):
+        if module == "gpsr_smach.node.executor_node" and not params.get("events_log"):
             # the executor's events (JSON lines) beside the log: the runner reads its pose beliefs
             params = {**params, "events_log": str(base.with_suffix(".events.jsonl"))}
             self._made.append(params["events_log"])

@@ -51,7 +51,7 @@ class DialogueClient(ExecutorClient):
         super().__init__("dialogue_client")
         from std_msgs.msg import String
 
-        from gpsr_smach.session_ros import session_qos
+        from gpsr_smach.node.session_ros import session_qos
 
         self.speech: list[tuple[str, str]] = []   # (speaker, text), in arrival order
         self.events: list[dict[str, Any]] = []
@@ -111,7 +111,7 @@ def test_dialogue(path: Path) -> None:
             while not (client.stage_srv.service_is_ready() and client.truth.service_is_ready()):
                 assert time.monotonic() < deadline, "simulator not ready:\n" + sims[0].output()[-3000:]
                 time.sleep(0.1)
-            with running(("gpsr_smach.executor_node", exe_params)) as exes:
+            with running(("gpsr_smach.node.executor_node", exe_params)) as exes:
                 problems = run_session(client, scenario, expect, exes[0])
                 log = exes[0].output()
             problems += check_expectations(client, expect)

@@ -23,7 +23,7 @@ TAKE = "take the coke from the kitchen table"
 def test_forget_after_staging() -> None:
     sim = {"scenario": str(HERE / "sim_fetch_coke.yaml"), "use_sim_time": False}
     exe = {"use_sim_time": True, "introspection": False}
-    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.executor_node", exe)) as nodes:
+    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.node.executor_node", exe)) as nodes:
         client = ExecutorClient("forget_client")
         try:
             assert client.wait_ready(60.0), nodes[1].output()[-3000:]

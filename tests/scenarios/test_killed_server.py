@@ -64,7 +64,7 @@ def test_server_killed_mid_goal() -> None:
               "long_skill_timeout": 60.0}
     try:
         assert next_line(fake, 60.0) == "ready"
-        with running(("gpsr_smach.executor_node", params)) as nodes:
+        with running(("gpsr_smach.node.executor_node", params)) as nodes:
             client = ExecutorClient("killed_server_client")
             try:
                 deadline = time.monotonic() + 60

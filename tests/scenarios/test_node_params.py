@@ -18,7 +18,7 @@ from .nodes import ROOT, ros_env  # noqa: E402
 
 def behaviours_of(*ros_args: str) -> str:
     """The executor's "executor ready" line, for the ROS arguments given (bounded wait)."""
-    proc = subprocess.Popen([sys.executable, "-m", "gpsr_smach.executor_node", "--ros-args", *ros_args],
+    proc = subprocess.Popen([sys.executable, "-m", "gpsr_smach.node.executor_node", "--ros-args", *ros_args],
                             cwd=ROOT, env=ros_env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
         assert proc.stdout is not None

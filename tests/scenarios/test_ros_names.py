@@ -42,7 +42,7 @@ def test_the_graph_offers_every_documented_name() -> None:
     wanted = [r for r in documented() if "session mode" not in r[3]]
     sim = {"arena": "leipzig_2016", "use_sim_time": False}
     exe = {"arena": "leipzig_2016", "use_sim_time": True, "trace_enabled": False}
-    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.executor_node", exe)) as nodes:
+    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.node.executor_node", exe)) as nodes:
         context = rclpy.Context()
         rclpy.init(context=context)
         node = rclpy.create_node("ros_names_test", context=context)

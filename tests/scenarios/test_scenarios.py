@@ -108,7 +108,7 @@ def test_scenario(path: Path) -> None:
     sim_params = {"scenario": str(path), "use_sim_time": False}
     exe_params = {"use_sim_time": True, "arena": scenario.get("arena", "leipzig_2016"),
                   **(scenario.get("executor") or {})}
-    with running(("sim_bridge.simulator_node", sim_params), ("gpsr_smach.executor_node", exe_params)) as nodes:
+    with running(("sim_bridge.simulator_node", sim_params), ("gpsr_smach.node.executor_node", exe_params)) as nodes:
         client = ExecutorClient()
         try:
             failures = run_scenario(client, nodes, scenario)

@@ -25,7 +25,7 @@ import pytest
 pytest.importorskip("rclpy")
 pytest.importorskip("pybullet")
 
-from gpsr_smach.ros_env import LOOPBACK_PROFILE  # noqa: E402
+from gpsr_smach.node.ros_env import LOOPBACK_PROFILE  # noqa: E402
 
 from .nodes import running  # noqa: E402
 from .rosclient import ExecutorClient  # noqa: E402
@@ -97,7 +97,7 @@ def test_nodes_listen_on_loopback_only() -> None:
         "the test session runs without the project's loopback profile"
     sim = {"scenario": str(HERE / "sim_fetch_coke.yaml"), "use_sim_time": False}
     exe = {"use_sim_time": True, "introspection": True}
-    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.executor_node", exe)) as nodes:
+    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.node.executor_node", exe)) as nodes:
         client = ExecutorClient("sockets_client")
         try:
             # both nodes up and talking to each other and to this process

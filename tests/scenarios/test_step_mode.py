@@ -41,7 +41,7 @@ def test_pause_step_and_run() -> None:
 
     sim = {"scenario": str(HERE / "sim_fetch_coke.yaml"), "use_sim_time": False}
     exe = {"use_sim_time": True, "step_mode": True, "introspection": False}
-    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.executor_node", exe)) as nodes:
+    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.node.executor_node", exe)) as nodes:
         client = ExecutorClient("step_client")
         try:
             srv = client.node.create_client(StepControl, "/gpsr/executor/step")

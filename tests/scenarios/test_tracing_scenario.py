@@ -66,7 +66,7 @@ def run_traced(tmp_path: Path) -> tuple[Path, Path, list[CommandRun], list[str],
     sim = {"scenario": str(SCENARIO), "use_sim_time": False}
     exe = {"use_sim_time": True, "arena": "leipzig_2016", "trace": str(trace_path),
            "events_log": str(events_path)}
-    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.executor_node", exe)) as nodes:
+    with running(("sim_bridge.simulator_node", sim), ("gpsr_smach.node.executor_node", exe)) as nodes:
         client = ExecutorClient("tracing_scenario_client")
         try:
             assert client.wait_ready(60.0), "\n".join(n.output()[-2000:] for n in nodes)

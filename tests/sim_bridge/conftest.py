@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import os
 
-from gpsr_smach.ros_env import use_local_ros_env
+from gpsr_smach.node.ros_env import use_local_ros_env
 
 use_local_ros_env()
 os.environ.setdefault("ROS_DOMAIN_ID", str(60 + os.getpid() % 10))

@@ -9,7 +9,12 @@ import pytest
 
 import smach_compat as smach
 
-from .conftest import Returns, WaitsForPreempt
+from .conftest import UPSTREAM, Returns, WaitsForPreempt, builtin_only
+
+#: standalone-smach's Concurrence.execute calls Thread.isAlive (gone since Python 3.9): every
+#: run raises AttributeError there. (The project builds no Concurrence.)
+CANNOT_RUN = builtin_only("standalone-smach's Concurrence cannot run on Python >= 3.9 "
+                          "(it calls Thread.isAlive)")
 
 
 def concurrence(children: dict[str, smach.State], **kwargs: Any) -> smach.Concurrence:
@@ -29,6 +34,7 @@ def run_in_thread(state: smach.State) -> tuple[threading.Thread, list[Any]]:
     return thread, result
 
 
+@CANNOT_RUN
 def test_each_child_runs_in_its_own_thread() -> None:
     names: set[str] = set()
     barrier = threading.Barrier(2, timeout=5)
@@ -48,12 +54,14 @@ def test_each_child_runs_in_its_own_thread() -> None:
     assert len(names) == 2
 
 
+@CANNOT_RUN
 def test_outcome_map_needs_every_condition() -> None:
     cc = concurrence({"A": Returns("done", ["done", "fail"]), "B": Returns("fail", ["done", "fail"])},
                      outcome_map={"succeeded": {"A": "done", "B": "done"}})
     assert cc.execute() == "aborted"  # default outcome
 
 
+@CANNOT_RUN
 def test_most_specific_outcome_map_entry_wins() -> None:
     cc = concurrence({"A": Returns("done"), "B": Returns("done")},
                      outcome_map={"aborted": {"A": "done"},
@@ -61,6 +69,7 @@ def test_most_specific_outcome_map_entry_wins() -> None:
     assert cc.execute() == "succeeded"
 
 
+@CANNOT_RUN
 def test_outcome_cb_overrides_outcome_map() -> None:
     seen: list[dict[str, Any]] = []
 
@@ -73,6 +82,7 @@ def test_outcome_cb_overrides_outcome_map() -> None:
     assert cc.execute() == "preempted" and seen == [{"A": "done"}]
 
 
+@CANNOT_RUN
 def test_child_termination_cb_truthy_preempts_the_rest() -> None:
     waiter = WaitsForPreempt()
     calls: list[dict[str, Any]] = []
@@ -88,6 +98,7 @@ def test_child_termination_cb_truthy_preempts_the_rest() -> None:
     assert calls[0] == {"FAST": "done", "SLOW": None} and len(calls) == 2
 
 
+@CANNOT_RUN
 def test_preempting_the_concurrence_returns_preempted() -> None:
     a, b = WaitsForPreempt(), WaitsForPreempt()
     cc = concurrence({"A": a, "B": b}, outcome_map={"succeeded": {"A": "preempted"}})
@@ -98,6 +109,7 @@ def test_preempting_the_concurrence_returns_preempted() -> None:
     assert result == ["preempted"] and not cc.preempt_requested()
 
 
+@CANNOT_RUN
 def test_exception_in_a_child_raises_invalid_state() -> None:
     class Boom(smach.State):
         def __init__(self) -> None:
@@ -112,6 +124,7 @@ def test_exception_in_a_child_raises_invalid_state() -> None:
     assert not cc.is_running()
 
 
+@builtin_only("fix: an empty upstream Concurrence is accepted (and would hang)")
 def test_empty_concurrence_raises_at_close() -> None:
     # fix: upstream hangs on execute
     cc = smach.Concurrence(outcomes=["done"], default_outcome="done")
@@ -124,6 +137,7 @@ def test_default_outcome_must_be_an_outcome() -> None:
         smach.Concurrence(outcomes=["done"], default_outcome="nope")
 
 
+@builtin_only("upstream's check raises a bare KeyError for the unknown child")
 def test_outcome_map_naming_an_unknown_child_fails_at_close() -> None:
     cc = smach.Concurrence(outcomes=["done"], default_outcome="done",
                            outcome_map={"done": {"GHOST": "done"}})
@@ -131,6 +145,7 @@ def test_outcome_map_naming_an_unknown_child_fails_at_close() -> None:
         smach.Concurrence.add("A", Returns())
 
 
+@CANNOT_RUN
 def test_children_share_userdata_through_remappers() -> None:
     class Put(smach.State):
         def __init__(self, key: str) -> None:
@@ -155,12 +170,14 @@ def test_children_share_userdata_through_remappers() -> None:
 def test_concurrence_structure_queries() -> None:
     cc = concurrence({"A": Returns(), "B": Returns()},
                      outcome_map={"succeeded": {"A": "done", "B": "done"}})
-    assert cc.get_initial_states() == ["A", "B"]
-    assert cc.get_active_states() == ["None"]
+    assert sorted(cc.get_initial_states()) == ["A", "B"]
+    if not UPSTREAM:  # an idle upstream Concurrence answers []
+        assert cc.get_active_states() == ["None"]
     assert set(cc.get_internal_edges()) == {("done", "A", "succeeded"), ("done", "B", "succeeded")}
     assert set(cc.get_children()) == {"A", "B"}
 
 
+@CANNOT_RUN
 def test_transition_cb_fires_as_each_child_starts_and_ends_and_termination_once() -> None:
     events: list[Any] = []
     cc = concurrence({"A": Returns(), "B": Returns()})
@@ -173,6 +190,7 @@ def test_transition_cb_fires_as_each_child_starts_and_ends_and_termination_once(
     assert len(transitions) == 4 and transitions[-1] == 0 and max(transitions) <= 2
 
 
+@CANNOT_RUN
 def test_concurrence_deepcopies_and_runs() -> None:
     import copy
 

@@ -17,7 +17,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import smach_compat as smach
-from smach_compat import log as smach_log
+
+from .conftest import builtin_only, current_loggers
+
+# The generated trees hold Concurrences, which standalone-smach cannot run, and the checks
+# are the core's (its preemption, its 'None' active states).
+pytestmark = builtin_only("random trees hold Concurrences (standalone-smach cannot run them) "
+                          "and are checked against the core's semantics")
 
 OUTCOMES = ["a", "b", "preempted"]
 KEYS = ["k0", "k1", "k2"]
@@ -289,8 +295,7 @@ def check_execution(kind: str, container: Any, ev: list[tuple[Any, ...]], run: R
 
 def execute(spec: MachineSpec, trigger: tuple[int, int, bool] | None = None) -> tuple[Run, Any]:
     run = Run()
-    hooks = smach_log._hooks
-    saved = (hooks.info, hooks.warn, hooks.debug, hooks.error)
+    saved = current_loggers()
     quiet = lambda msg: None  # noqa: E731
     smach.set_loggers(quiet, quiet, quiet, quiet)
     try:

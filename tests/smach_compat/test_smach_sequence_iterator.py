@@ -8,7 +8,10 @@ import pytest
 
 import smach_compat as smach
 
-from .conftest import Returns
+from .conftest import Returns, builtin_only
+
+CHECK_RAISES = ("fix: the core raises at close(); upstream logs the failed consistency check "
+                "(a Sequence) or checks nothing (an Iterator)")
 
 
 def test_sequence_chains_states_by_connector_outcome() -> None:
@@ -37,6 +40,7 @@ def test_sequence_last_connector_ends_with_that_outcome() -> None:
     assert seq.execute() == "next"
 
 
+@builtin_only(CHECK_RAISES)
 def test_sequence_last_connector_without_container_outcome_fails_at_close() -> None:
     seq = smach.Sequence(outcomes=["succeeded", "aborted"], connector_outcome="next")
     with pytest.raises(smach.InvalidTransitionError, match="next"), seq:
@@ -108,6 +112,7 @@ def test_iterator_without_loop_outcomes_loops_on_all_but_break() -> None:
     assert run(itr) == ("found", [1, 2, 3])
 
 
+@builtin_only("fix: upstream appends exhausted_outcome to the caller's list")
 def test_iterator_does_not_mutate_the_callers_outcomes() -> None:
     # fix: upstream appends exhausted_outcome to the caller's list
     outcomes = ["found"]
@@ -117,6 +122,7 @@ def test_iterator_does_not_mutate_the_callers_outcomes() -> None:
     assert set(itr.get_registered_outcomes()) == {"found", "exhausted"}
 
 
+@builtin_only("fix: upstream passes the Iterator's whole userdata to the child")
 def test_iterator_child_sees_only_its_declared_keys() -> None:
     # fix: upstream passes the Iterator's whole userdata
     class Snoop(smach.State):
@@ -135,17 +141,28 @@ def test_iterator_child_sees_only_its_declared_keys() -> None:
 def test_iterator_structure_queries() -> None:
     itr = iterator([1], Collect(), loop_outcomes=["continue"],
                    final_outcome_map={"stop": "found"})
-    assert itr.get_initial_states() == ["COLLECT"] and itr.get_active_states() == ["None"]
-    assert set(itr.get_internal_edges()) == {("continue", "COLLECT", "COLLECT"),
+    assert itr.get_initial_states() == ["COLLECT"]
+    assert set(map(tuple, itr.get_internal_edges())) == {("continue", "COLLECT", "COLLECT"),
                                              ("stop", "COLLECT", "found")}
 
 
+@builtin_only("an idle upstream Iterator (and Concurrence) answers [] where its StateMachine, "
+              "and every container of the core, answers ['None']")
+def test_idle_iterator_has_the_none_active_state() -> None:
+    itr = iterator([1], Collect(), loop_outcomes=["continue"],
+                   final_outcome_map={"stop": "found"})
+    assert itr.get_active_states() == ["None"]
+
+
+@builtin_only(CHECK_RAISES)
 def test_iterator_with_unmapped_break_outcome_fails_at_close() -> None:
     itr = smach.Iterator(outcomes=["done"], input_keys=[], output_keys=[], it=[])
     with pytest.raises(smach.InvalidTransitionError, match="stop"), itr:
         smach.Iterator.set_contained_state("C", Collect(), loop_outcomes=["continue"])
 
 
+@builtin_only("upstream's Iterator, preempted between items, stops but returns the child's "
+              "last outcome through final_outcome_map (here 'continue'), not 'preempted'")
 def test_iterator_preempted_between_items_runs_nothing_further() -> None:
     seen: list[Any] = []
     itr: smach.Iterator
@@ -163,5 +180,6 @@ def test_iterator_preempted_between_items_runs_nothing_further() -> None:
                          it=[1, 2, 3], it_label="item")
     with itr:
         smach.Iterator.set_contained_state("P", PreemptAfterFirst(), loop_outcomes=["continue"])
-    assert itr.execute() == "preempted" and seen == [1]
+    # upstream's Iterator.execute needs the userdata argument (its StateMachine's does not)
+    assert itr.execute(smach.UserData()) == "preempted" and seen == [1]
     assert not itr.preempt_requested()

@@ -11,7 +11,12 @@ import pytest
 
 import smach_compat as smach
 
-from .conftest import Logs, Returns, WaitsForPreempt
+from .conftest import UPSTREAM, Logs, Returns, WaitsForPreempt, builtin_only
+
+#: Upstream checks consistency too, but only logs a failure at close and returns None from
+#: execute; the core raises, naming the bad edge (a fix of the core).
+CHECK_RAISES = ("fix: the core raises at close() and execute(); upstream logs the failed "
+                "consistency check, and execute() returns None")
 
 
 def chain(*labels: str, outcome: str = "done") -> smach.StateMachine:
@@ -80,7 +85,7 @@ def test_add_auto_connects_to_the_next_state() -> None:
 
 def test_add_auto_with_unknown_connector_raises() -> None:
     sm = smach.StateMachine(outcomes=["done"])
-    with pytest.raises(smach.InvalidTransitionError), sm:
+    with pytest.raises(smach.InvalidStateError), sm:
         smach.StateMachine.add_auto("A", Returns(), ["nope"])
 
 
@@ -108,6 +113,7 @@ def test_none_transition_falls_through_to_same_named_outcome() -> None:
     assert sm.execute() == "done"
 
 
+@builtin_only(CHECK_RAISES)
 def test_none_transition_without_same_named_outcome_fails_at_close() -> None:
     # fix: checked at close (upstream logs and returns None at execute)
     sm = smach.StateMachine(outcomes=["other"])
@@ -115,6 +121,7 @@ def test_none_transition_without_same_named_outcome_fails_at_close() -> None:
         smach.StateMachine.add("A", Returns("done"))
 
 
+@builtin_only(CHECK_RAISES)
 def test_transition_to_unknown_target_fails_at_close_naming_the_edge() -> None:
     sm = smach.StateMachine(outcomes=["done"])
     with pytest.raises(smach.InvalidTransitionError, match="'A':'done' -> 'GHOST'"), sm:
@@ -128,6 +135,24 @@ def test_error_inside_with_block_is_the_one_seen() -> None:
         _ = 1 / 0
 
 
+def test_after_an_error_inside_with_upstreams_container_stays_open() -> None:
+    # Pins a difference: the core closes the container when its block raises; upstream
+    # leaves it open (add() outside any block still reaches it) and keeps the construction
+    # lock it shares between threads held, so another thread that builds a machine waits
+    # forever. Raise before 'with', as the plan compiler does.
+    sm = smach.StateMachine(outcomes=["done"])
+    with pytest.raises(ZeroDivisionError), sm:
+        smach.StateMachine.add("A", Returns())
+        _ = 1 / 0
+    if UPSTREAM:
+        smach.StateMachine.add("LATE", Returns())
+        assert "LATE" in sm.get_children()
+    else:
+        with pytest.raises(smach.InvalidStateError):
+            smach.StateMachine.add("LATE", Returns())
+
+
+@builtin_only(CHECK_RAISES)
 def test_consistency_is_checked_again_at_execute() -> None:
     sm = smach.StateMachine(outcomes=["done"])
     sm.open()
@@ -139,6 +164,8 @@ def test_consistency_is_checked_again_at_execute() -> None:
         sm.execute()
 
 
+@builtin_only("fix: upstream logs that an empty machine has no initial state, and "
+              "execute() returns None")
 def test_empty_machine_is_rejected() -> None:
     with pytest.raises(smach.InvalidStateError), smach.StateMachine(outcomes=["done"]):
         pass
@@ -172,9 +199,13 @@ def test_exception_in_child_becomes_invalid_user_code_with_traceback() -> None:
         smach.StateMachine.add("BOOM", Boom())
     with pytest.raises(smach.InvalidUserCodeError) as info:
         sm.execute()
-    assert "kaboom" in str(info.value) and "Traceback" in (info.value.traceback or "")
-    assert isinstance(info.value.__cause__, ValueError)
-    assert not sm.is_running() and sm.get_active_states() == ["None"]
+    assert "kaboom" in str(info.value) and "Traceback" in str(info.value)
+    # upstream raises it inside the except clause (implicit chaining), the core from it
+    assert isinstance(info.value.__cause__ or info.value.__context__, ValueError)
+    if not UPSTREAM:  # the core's extras: the traceback alone, and explicit chaining
+        assert "Traceback" in (info.value.traceback or "")
+        assert isinstance(info.value.__cause__, ValueError)
+        assert not sm.is_running() and sm.get_active_states() == ["None"]
 
 
 def test_callbacks_get_userdata_states_outcome_and_args() -> None:
@@ -232,8 +263,17 @@ def test_set_initial_state_and_userdata() -> None:
     assert sm.get_initial_states() == ["B"] and sm.userdata.x == 1
     sm.execute()
     assert runs == ["B"]
+
+
+@builtin_only("upstream logs a warning and takes the first of several initial states, and "
+              "takes an unknown one (execute() then fails its consistency check)")
+def test_set_initial_state_rejects_several_or_unknown_states() -> None:
+    sm = chain("A", "B")
     with pytest.raises(smach.InvalidStateError):
         sm.set_initial_state(["A", "B"])
+    with pytest.raises(smach.InvalidStateError):
+        sm.set_initial_state(["GHOST"])
+    assert sm.get_initial_states() == ["A"]
 
 
 def test_internal_edges_list_every_transition() -> None:
@@ -262,6 +302,8 @@ def test_preempt_serviced_by_child_follows_its_transition() -> None:
     assert not sm.preempt_requested() and not waiter.preempt_requested()
 
 
+@builtin_only("upstream (noetic and standalone-smach) runs the next state, with the preempt "
+              "passed on to it: see test_preempt_not_serviced_is_passed_on_to_the_next_state")
 def test_preempt_not_serviced_stops_before_the_next_state() -> None:
     waiter = WaitsForPreempt(service=False, outcome_if_not="done")
     runs: list[str] = []
@@ -277,6 +319,62 @@ def test_preempt_not_serviced_stops_before_the_next_state() -> None:
     thread.join(5)
     assert result == ["preempted"] and runs == []
     assert not waiter.preempt_requested()  # withdrawn, so the next run starts clean
+
+
+class DoesWorkUnlessPreempted(smach.State):
+    """What every project state does first: a preempt requested before it runs ends it."""
+
+    def __init__(self, work: list[str]) -> None:
+        smach.State.__init__(self, outcomes=["done", "preempted"])
+        self.work = work
+
+    def execute(self, ud: Any) -> str:
+        if self.preempt_requested():
+            self.service_preempt()
+            return "preempted"
+        self.work.append("worked")
+        return "done"
+
+
+def test_preempt_not_serviced_is_passed_on_to_the_next_state() -> None:
+    # Both backends: a state that checks the flag before acting ends the machine preempted
+    # without acting (the core does not run it at all; upstream runs it preempted).
+    waiter = WaitsForPreempt(service=False, outcome_if_not="done")
+    work: list[str] = []
+    after = DoesWorkUnlessPreempted(work)
+    sm = smach.StateMachine(outcomes=["done", "preempted"])
+    with sm:
+        smach.StateMachine.add("WAIT", waiter, {"done": "AFTER", "preempted": "preempted"})
+        smach.StateMachine.add("AFTER", after)
+    result: list[Any] = []
+    thread = threading.Thread(target=lambda: result.append(sm.execute()))
+    thread.start()
+    assert waiter.started.wait(5)
+    sm.request_preempt()
+    thread.join(5)
+    assert result == ["preempted"] and work == []
+    assert not waiter.preempt_requested() and not after.preempt_requested()
+    assert not sm.preempt_requested()
+
+
+def test_a_preempt_no_state_services() -> None:
+    # Pins the difference: the core ends preempted and clears the flag; upstream runs on to
+    # the end, and the flag stays set on the machine (its next run starts preempted).
+    waiter = WaitsForPreempt(service=False, outcome_if_not="done")
+    sm = smach.StateMachine(outcomes=["done", "preempted"])
+    with sm:
+        smach.StateMachine.add("WAIT", waiter, {"done": "AFTER", "preempted": "preempted"})
+        smach.StateMachine.add("AFTER", Returns())
+    result: list[Any] = []
+    thread = threading.Thread(target=lambda: result.append(sm.execute()))
+    thread.start()
+    assert waiter.started.wait(5)
+    sm.request_preempt()
+    thread.join(5)
+    if UPSTREAM:
+        assert result == ["done"] and sm.preempt_requested()
+    else:
+        assert result == ["preempted"] and not sm.preempt_requested()
 
 
 def test_preempt_reaches_nested_active_child() -> None:
@@ -296,6 +394,7 @@ def test_preempt_reaches_nested_active_child() -> None:
     assert result == ["preempted"]
 
 
+@builtin_only("upstream's containers hold threading locks: they neither pickle nor deepcopy")
 def test_machine_of_module_level_states_pickles_and_deepcopies() -> None:
     sm = chain("A", "B")
     sm.execute()
@@ -305,6 +404,24 @@ def test_machine_of_module_level_states_pickles_and_deepcopies() -> None:
 
 
 def test_shutdown_check_stops_the_run_loop() -> None:
+    runs: list[str] = []
+
+    class ShutsDown(Returns):
+        def execute(self, ud: Any) -> str:
+            smach.set_shutdown_check(lambda: True)  # the process starts shutting down
+            return super().execute(ud)
+
+    sm = smach.StateMachine(outcomes=["done"])
+    with sm:
+        smach.StateMachine.add("A", ShutsDown("next", runs=runs, name="A"), {"next": "B"})
+        smach.StateMachine.add("B", Returns(runs=runs, name="B"))
+    assert sm.execute() is None and runs == ["A"]
+    assert smach.is_shutdown()
+
+
+@builtin_only("the core runs the first state before it polls the shutdown check; upstream "
+              "polls before every state, so it runs none")
+def test_shutdown_check_is_polled_after_each_state() -> None:
     runs: list[str] = []
     sm = smach.StateMachine(outcomes=["done"])
     with sm:

@@ -11,7 +11,7 @@ import pytest
 
 import smach_compat as smach
 
-from .conftest import Returns
+from .conftest import UPSTREAM, Returns, builtin_only
 
 
 @dataclass
@@ -27,15 +27,44 @@ def test_userdata_is_an_attribute_bag() -> None:
     assert sorted(ud.keys()) == ["x", "y"]
     with pytest.raises(KeyError):
         _ = ud.z
-    assert getattr(ud, "z", None) is None
+    with pytest.raises(KeyError):
+        _ = ud["z"]
 
 
-def test_userdata_update_and_copy() -> None:
+@builtin_only("upstream raises a bare KeyError for a missing attribute, so getattr() with a "
+              "default and hasattr() raise too (test with 'key in ud')")
+def test_missing_userdata_attributes_work_with_getattr_defaults() -> None:
+    ud = smach.UserData()
+    assert getattr(ud, "z", None) is None and not hasattr(ud, "z")
+
+
+def test_userdata_update() -> None:
     a = smach.UserData()
     a.x = [1]
     b = smach.UserData()
     b.update(a)
     assert b.x == [1]
+
+
+def test_userdata_is_seeded_key_by_key() -> None:
+    # Both backends. Upstream's update() takes only another UserData (it reads its _data):
+    # not a dict, not a Remapper; setting each key works everywhere.
+    ud = smach.UserData()
+    for key, value in {"a": 1, "b": [2]}.items():
+        ud[key] = value
+    assert (ud.a, ud.b) == (1, [2])
+    if UPSTREAM:
+        with pytest.raises(AttributeError):
+            ud.update({"c": 3})
+    else:
+        ud.update({"c": 3})  # the core takes any mapping
+        assert ud.c == 3
+
+
+@builtin_only("upstream's UserData holds threading locks: it neither pickles nor deepcopies")
+def test_userdata_copies() -> None:
+    a = smach.UserData()
+    a.x = [1]
     c = copy.deepcopy(a)
     assert c.x == [1] and c.x is not a.x
     assert pickle.loads(pickle.dumps(a)).x == [1]
@@ -66,8 +95,30 @@ def test_reading_a_declared_absent_key_raises_key_error() -> None:
         _ = view.a
 
 
+class Sneaky(smach.State):
+    def __init__(self) -> None:
+        smach.State.__init__(self, outcomes=["done"], output_keys=["ok"])
+
+    def execute(self, ud: Any) -> str:
+        ud.sneaky = 1
+        ud.ok = 2
+        return "done"
+
+
+def test_a_write_to_an_undeclared_key_never_reaches_the_parent() -> None:
+    # Both backends; the core raises (below), upstream logs an error and drops the value.
+    sm = smach.StateMachine(outcomes=["done"])
+    with sm:
+        smach.StateMachine.add("WRITER", Sneaky())
+    try:
+        sm.execute()
+    except smach.InvalidUserCodeError:
+        pass
+    assert "sneaky" not in sm.userdata
+
+
+@builtin_only("fix: upstream logs an error and drops the value")
 def test_writing_an_undeclared_key_raises_naming_key_and_state() -> None:
-    # fix: upstream logs and drops the value
     class Writer(smach.State):
         def __init__(self) -> None:
             smach.State.__init__(self, outcomes=["done"], output_keys=["ok"])
@@ -84,8 +135,72 @@ def test_writing_an_undeclared_key_raises_naming_key_and_state() -> None:
     assert "sneaky" not in sm.userdata
 
 
+def test_input_only_object_attributes_read_alike() -> None:
+    # Both backends; upstream hands the object out wrapped in its Const (see below).
+    seen: list[Any] = []
+
+    class Reader(smach.State):
+        def __init__(self) -> None:
+            smach.State.__init__(self, outcomes=["done"], input_keys=["pose"])
+
+        def execute(self, ud: Any) -> str:
+            seen.append(ud.pose.x)
+            return "done"
+
+    sm = smach.StateMachine(outcomes=["done"])
+    sm.userdata.pose = Pose(1.5)
+    with sm:
+        smach.StateMachine.add("READER", Reader())
+    assert sm.execute() == "done" and seen == [1.5]
+
+
+class Search:
+    """An object a state works with through its methods."""
+
+    def __init__(self) -> None:
+        self.looked: list[str] = []
+
+    def look(self, where: str) -> int:
+        self.looked.append(where)
+        return len(self.looked)
+
+
+def test_methods_of_an_io_key_object_work_and_change_the_parents() -> None:
+    # Both backends: call methods on (and check the type of) objects of io or output keys.
+    class Looks(smach.State):
+        def __init__(self, keys: dict[str, list[str]]) -> None:
+            smach.State.__init__(self, outcomes=["done"], **keys)
+
+        def execute(self, ud: Any) -> str:
+            assert isinstance(ud.search, Search)
+            ud.search.look("kitchen")
+            return "done"
+
+    sm = smach.StateMachine(outcomes=["done"])
+    sm.userdata.search = Search()
+    with sm:
+        smach.StateMachine.add("LOOKS", Looks({"io_keys": ["search"]}))
+    assert sm.execute() == "done" and sm.userdata.search.looked == ["kitchen"]
+
+
+def test_methods_of_an_input_only_object_fail_on_upstream() -> None:
+    # Pins the difference: upstream wraps an input-only object in its Const, whose
+    # attributes are wrapped too, so a method comes back as an uncallable Const.
+    ud = smach.UserData()
+    ud.search = Search()
+    view = smach.Remapper(ud, ["search"], [], {})
+    if UPSTREAM:
+        assert not isinstance(view.search, Search) and view.search != ud.search
+        with pytest.raises(TypeError, match="not callable"):
+            view.search.look("kitchen")
+    else:  # the core's read-only view passes isinstance, ==, and calls
+        assert isinstance(view.search, Search) and view.search == ud.search
+        assert view.search.look("kitchen") == 1
+
+
+@builtin_only("fix: upstream's Const guard silently loses the write; and upstream hands an "
+              "input-only object out wrapped in Const, so isinstance() and == on it fail")
 def test_input_only_object_attributes_are_read_only() -> None:
-    # fix: upstream's Const guard silently loses the write
     ud = smach.UserData()
     ud.pose = Pose(1.0)
     view = smach.Remapper(ud, ["pose"], [], {}, "READER")
@@ -157,6 +272,7 @@ def test_remapping_renames_between_parent_and_child() -> None:
 
 
 def test_exception_reading_absent_key_is_wrapped_in_run() -> None:
+    # upstream raises it inside the except clause (implicit chaining), the core from it
     class Reader(smach.State):
         def __init__(self) -> None:
             smach.State.__init__(self, outcomes=["done"], input_keys=["missing"])
@@ -169,7 +285,7 @@ def test_exception_reading_absent_key_is_wrapped_in_run() -> None:
         smach.StateMachine.add("R", Reader())
     with pytest.raises(smach.InvalidUserCodeError) as info:
         sm.execute()
-    assert isinstance(info.value.__cause__, KeyError)
+    assert isinstance(info.value.__cause__ or info.value.__context__, KeyError)
 
 
 def test_returns_helper_is_usable() -> None:

@@ -20,7 +20,7 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse  # noqa: E40
 from rclpy.callback_groups import ReentrantCallbackGroup  # noqa: E402
 from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 
-from gpsr_smach.executor_node import spin  # noqa: E402
+from gpsr_smach.node.executor_node import spin  # noqa: E402
 from states.skill_context import SKILLS, SkillConfig, SkillContext, SkillLimits, skill_server_name  # noqa: E402
 from world_model.arena import load_arena  # noqa: E402
 from world_model.world import WorldModel  # noqa: E402

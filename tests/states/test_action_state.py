@@ -5,6 +5,7 @@ and a server that vanishes mid-goal."""
 from __future__ import annotations
 
 import threading
+import time
 
 import pytest
 
@@ -168,17 +169,54 @@ def test_no_retry_for_reasons_a_retry_cannot_fix(rig: Rig) -> None:
     assert AttemptBudget(leaf, 4).execute(smach.UserData()) == A.ABORTED and leaf.record.attempts == 1
 
 
-def test_a_preempt_between_attempts_stops_the_call(rig: Rig) -> None:
-    rig.fake.script["find_objects"] = [abort()]
-    leaf = ActionState(rig.ctx, "find_objects", label="FIND")
-    budget = AttemptBudget(leaf, 4)
+class WaitForPreempt(smach.State):
+    """A recovery step that runs until it is preempted (bounded)."""
 
-    def preempt_on_retry(_ud: object, active: list[str]) -> None:
-        if active == ["RETRY"]:
+    def __init__(self) -> None:
+        smach.State.__init__(self, outcomes=["succeeded", "preempted"])
+        self.entered = threading.Event()
+
+    def execute(self, ud: object) -> str:
+        self.entered.set()
+        deadline = time.monotonic() + 30.0
+        while not self.preempt_requested() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        self.service_preempt()
+        return "preempted"
+
+
+class OneStep:
+    keys: tuple[str, ...] = ()
+
+    def __init__(self, state: smach.State) -> None:
+        self.state = state
+
+    def steps(self) -> list[RecoveryStep]:
+        return [RecoveryStep("WAIT", self.state)]
+
+    def reset(self) -> None:
+        pass
+
+    def choose(self, attempt: int, record: A.ActionRecord, ud: object) -> str | None:
+        return "WAIT"
+
+
+def test_a_preempt_during_a_recovery_step_ends_the_call(rig: Rig) -> None:
+    rig.fake.script["find_objects"] = [abort()]
+    records: list[A.ActionRecord] = []
+    leaf = ActionState(rig.ctx, "find_objects", label="FIND", on_record=records.append)
+    step = WaitForPreempt()
+    budget = AttemptBudget(leaf, 4, OneStep(step))
+
+    def preempt() -> None:
+        if step.entered.wait(30.0):
             budget.request_preempt()
-    budget.register_transition_cb(preempt_on_retry)
+    stopper = threading.Thread(target=preempt)
+    stopper.start()
     assert budget.execute(smach.UserData()) == A.PREEMPTED
+    stopper.join(30.0)
     assert leaf.record.outcome == A.PREEMPTED and leaf.record.attempts == 1
+    assert records == [leaf.record]
 
 
 def test_goal_unavailable_fails_without_a_call(rig: Rig) -> None:

@@ -15,6 +15,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from gpsr_smach import phrases
 from interpretation.actions import Catalogue, default_catalogue, first_phrase
 from interpretation.requests import Request
 from interpretation.tasks import Task, TaskList
@@ -36,48 +37,6 @@ class Answer:
     kind: str
     sentence: str
     data: object = None
-
-
-# --------------------------------------------------------------------------- robot facts
-
-
-def robot_fact(arena: Arena, fact: str, now: dt.datetime) -> str:
-    """The robot's own facts (arena.robot_facts) and the clock, as a sentence."""
-    facts = arena.robot_facts
-    name = facts.get("name", "a service robot")
-    team = facts.get("team", "my team")
-    if fact in ("the_time", "what_time_is_it"):
-        return f"It is {now.strftime('%H:%M')}."
-    if fact in ("the_date", "what_day_is_today"):
-        return f"Today is {now.strftime('%A, %B')} {now.day}, {now.year}."
-    if fact == "what_day_is_tomorrow":
-        tomorrow = now + dt.timedelta(days=1)
-        return f"Tomorrow is {tomorrow.strftime('%A, %B')} {tomorrow.day}."
-    if fact == "the_day_of_the_month":
-        return f"Today is the {_ordinal(now.day)} of {now.strftime('%B')}."
-    if fact == "the_day_of_the_week":
-        return f"Today is {now.strftime('%A')}."
-    if fact == "your_name":
-        return f"My name is {name}."
-    if fact in ("the_name_of_your_team", "your_teams_name"):
-        return f"My team is called {team}."
-    if fact == "your_teams_country":
-        country = facts.get("country")
-        return f"My team is from {country}." if country else "I don't know which country my team is from."
-    if fact == "your_teams_affiliation":
-        lab = facts.get("lab")
-        return f"My team belongs to the {lab}." if lab else "I don't know my team's affiliation."
-    if fact == "something_about_yourself":
-        where = facts.get("lab")
-        return f"I am {name}, a service robot of team {team}" + (f" of the {where}." if where else ".")
-    if fact == "a_joke":
-        return "Why did the robot go on holiday? It needed to recharge its batteries."
-    return f"I don't know how to tell you {fact.replace('_', ' ')}."
-
-
-def _ordinal(n: int) -> str:
-    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
-    return f"{n}{suffix}"
 
 
 # --------------------------------------------------------------------------- questions
@@ -103,14 +62,14 @@ def answer(model: WorldModel, request: Request, now: dt.datetime | None = None) 
         elif kind == "uncertain":
             a = queries.uncertain(model)
         elif kind == "robot_fact":
-            return Answer(kind, robot_fact(arena, params[0], now or dt.datetime.now()))
+            return Answer(kind, phrases.robot_fact(arena.robot_facts, params[0], now or dt.datetime.now()))
         elif kind == "arena_question":
             q = arena.questions[int(params[0])]
             return Answer(kind, q.answer if q.answer.endswith(".") else q.answer + ".", q)
         else:
-            return Answer(kind, "I cannot answer that.")
+            return Answer(kind, phrases.CANNOT_ANSWER)
     except (IndexError, ValueError, WorldModelError) as exc:
-        return Answer(kind, f"I cannot answer that ({exc}).")
+        return Answer(kind, phrases.cannot_answer(exc))
     return Answer(kind, str(getattr(a, "sentence", "")), a)
 
 

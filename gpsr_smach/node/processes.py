@@ -1,8 +1,9 @@
-"""The child processes of a worker: the simulator and the executor nodes.
+"""Node processes that a harness starts: the simulator and the executor, for the demo and for
+each evaluation worker.
 
-Each runs in a session of its own (so it and anything it spawns can be ended
-together, and a Ctrl-C of the evaluation reaches them only through us), with
-the worker's ROS domain and discovery on loopback, its output in a log file.
+Each runs in a session of its own (so it and anything it spawns can be ended together, and a
+Ctrl-C of the harness reaches them only through it), with the harness's ROS domain and
+discovery on loopback, its output in a log file.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..ros_env import local_ros_env
+from gpsr_smach.node.ros_env import local_ros_env
 
 
 def console_script(name: str) -> str:
@@ -61,6 +62,16 @@ class NodeProcess:
     def pid(self) -> int | None:
         return self.proc.pid if self.proc is not None else None
 
+    def wait(self, timeout_s: float) -> bool:
+        """Until it exits on its own (True) or ``timeout_s`` wall seconds pass (False)."""
+        if self.proc is None:
+            return True
+        try:
+            self.proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            return False
+        return True
+
     def stop(self, grace_s: float = 5.0) -> None:
         """SIGINT (a clean ROS shutdown), then SIGTERM, then SIGKILL, to its session only."""
         proc, self.proc = self.proc, None
@@ -82,3 +93,12 @@ class NodeProcess:
             os.killpg(proc.pid, signal.SIGKILL)
         except (ProcessLookupError, PermissionError):
             pass
+
+
+def clean_shared_memory() -> None:
+    """Remove the Fast DDS shared-memory files that nodes killed hard leave in /dev/shm."""
+    try:
+        subprocess.run([console_script("fastdds"), "shm", "clean"], stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL, check=False, timeout=30)
+    except (FileNotFoundError, subprocess.TimeoutExpired):
+        pass  # nothing to clean with, or nothing answered: the files stay, nothing else breaks

@@ -21,7 +21,8 @@ from pathlib import Path
 __all__ = ["LOOPBACK_PROFILE", "local_ros_env", "use_local_ros_env"]
 
 #: Fast DDS participant profile: UDP on 127.0.0.1 and shared memory, no multicast.
-LOOPBACK_PROFILE = Path(__file__).resolve().parent / "data" / "fastdds_loopback.xml"
+# gpsr_smach/data, where scripts/_ros_env.sh finds it too
+LOOPBACK_PROFILE = Path(__file__).resolve().parents[1] / "data" / "fastdds_loopback.xml"
 
 _DEFAULTS = {
     "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",

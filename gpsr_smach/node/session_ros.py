@@ -5,7 +5,7 @@ clients the plans use), run one at a time. `ExecutorCommandRunner` runs each con
 on the node's own `Executor` core — no second node, no round trip through the node's own
 action — and shares the node's one-command-at-a-time reservation, so `/gpsr/execute_command`
 rejects goals while a spoken command runs and the session waits (bounded) while a goal runs.
-`SessionMode` runs the session machine (`gpsr_smach.session`) in a thread of the node, with
+`SessionMode` runs the session machine (`gpsr_smach.dialogue.session`) in a thread of the node, with
 bounded waits for the skill servers and the first ``/clock``, and stops it on shutdown.
 
 Session events are published as JSON on `SESSION_TOPIC` so tools (the demo, the dialogue
@@ -27,18 +27,17 @@ from typing import Any, Protocol
 import smach_compat as smach
 from gpsr_smach.behaviours import Behaviours
 from gpsr_smach.decomposition import Subtask
-from gpsr_smach.open_challenge import WITH_PERSON_RADIUS, BeliefCheck, Sighting
-from gpsr_smach.outcomes import CommandOutcome
-from gpsr_smach.plan_context import PlanContext, TaskRun
-from gpsr_smach.session import (
+from gpsr_smach.dialogue.open_challenge import WITH_PERSON_RADIUS, BeliefCheck, Sighting
+from gpsr_smach.dialogue.session import (
     CommandInterpreter,
     Heard,
     Session,
-    SessionConfig,
     SessionEvent,
     SessionReport,
 )
-from gpsr_smach.session_config import SessionModeConfig
+from gpsr_smach.dialogue.session_config import SessionConfig, SessionModeConfig
+from gpsr_smach.outcomes import CommandOutcome
+from gpsr_smach.plan_context import PlanContext, TaskRun
 from gpsr_smach.subtasks import BuildEnv, PlanKey, build, initial_userdata
 from interpretation.actions import Role, action_for
 from interpretation.interpreter import Interpreter
@@ -206,7 +205,9 @@ class RosSessionRobot:
         env = BuildEnv(self.ctx, self._behaviours(), PlanContext([]), TaskRun(Task("verify_holder"), "CHECK"))
         _label, approach = build(env, Subtask("go_to_person", (person,)))
         found_ud = smach.UserData()
-        found_ud.update({**initial_userdata(), STEP_KEY: 0, PlanKey.PERSON: person, PlanKey.PERSON_FOUND: True})
+        for key, value in {**initial_userdata(), STEP_KEY: 0, PlanKey.PERSON: person,
+                           PlanKey.PERSON_FOUND: True}.items():
+            found_ud[key] = value
         self._run(approach, found_ud)
         pose = world.pose_of(person)
         if pose is not None:

@@ -31,24 +31,18 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 import smach_compat as smach
-from gpsr_smach import open_challenge
+from gpsr_smach import phrases
+from gpsr_smach.dialogue import open_challenge
+from gpsr_smach.dialogue.session_config import SessionConfig
 from gpsr_smach.outcomes import CommandOutcome, TaskOutcome
 from gpsr_smach.protocols import InterpreterProtocol
-from gpsr_smach.session_config import SessionConfig
 from interpretation.requests import VERIFY_KINDS, Request, RequestError, RequestInterpreter
 from interpretation.results import InterpretationError, InterpretationResult
 from world_model.reasons import Reason
 from world_model.world import WorldModel
 
+#: What a listen for a confirmation expects to hear.
 CONFIRM_HINTS = ("robot yes", "robot no", "explain the plan")
-
-# Phrases the scripted operator's default rules react to (sim_bridge/operator.py): the ready
-# announcement asks for a command, "please repeat" for the last sentence again, "is that right"
-# for a confirmation. Nothing else the session says may contain them.
-READY = "I am ready for your command."
-ASK_AGAIN = "Sorry. Please give me your command again."
-GIVE_UP = "I could not understand that command three times, so I will drop it."
-CONFIRM_ASK = "Please say robot yes or robot no."
 
 
 @dataclass(frozen=True)
@@ -215,7 +209,7 @@ class GoToWaitingPose(_DialogueState):
         config = self.d.config
         wanted = config.return_to_operator if self.returning else config.go_to_waiting_pose
         if wanted and not self.d.stopped and not self.d.robot.go_to_waiting_pose():
-            self.d.say("I could not reach the waiting position; I will wait for commands here.")
+            self.d.say(phrases.NOT_AT_WAITING_POSE)
         return "arrived"
 
 
@@ -228,7 +222,7 @@ class Announce(_DialogueState):
     def execute(self, ud: Any) -> str:
         self.d.attempts = 0
         self.d.pending = None
-        self.d.say(READY)
+        self.d.say(phrases.READY)
         return "announced"
 
 
@@ -270,19 +264,18 @@ class Understand(_DialogueState):
                 return "check"
             if request.is_question:
                 return "question"
-            d.say("I have no command to confirm or explain right now.")
+            d.say(phrases.NOTHING_TO_CONFIRM)
             return "stray"
         result = d.interpreter.interpret(text)
         if isinstance(result, InterpretationError):
             reason = request.reason if isinstance(request, RequestError) else result.reason
             d.attempts += 1
             d.emit("not_understood", text, reason=reason, attempt=d.attempts)
-            if d.attempts >= d.config.attempts:
+            attempts_left = d.attempts < d.config.attempts
+            if not attempts_left:
                 d.report.commands.append(_not_understood(text, reason))
-                d.say(f"{reason} {GIVE_UP}")
-                return "give_up"
-            d.say(f"{reason} Please repeat the command.")
-            return "repeat"
+            d.say(phrases.not_understood(reason, attempts_left))
+            return "repeat" if attempts_left else "give_up"
         d.pending = result
         d.emit("plan", result.text, paraphrase=result.paraphrase, tasks=result.tasks.to_list(),
                sexpr=result.tasks.to_sexpr(),
@@ -313,27 +306,27 @@ class Confirm(_DialogueState):
                     d.emit("confirmed", d.pending.text)
                     return "yes"
                 d.emit("rejected", d.pending.text)
-                d.say(ASK_AGAIN)
+                d.say(phrases.ASK_AGAIN)
                 d.attempts = 0
                 return "no"
             if isinstance(reply, Request) and reply.kind == "explain_plan":
                 explanation = open_challenge.explain_plan(d.pending.tasks)
                 d.emit("explain", explanation)
-                d.say(f"{explanation} Shall I do it? Is that right?")
+                d.say(phrases.explained(explanation))
                 continue
             if isinstance(reply, Request) and reply.is_question:
-                d.say(open_challenge.answer(d.world, reply, d.clock()).sentence + " Now, " + d.pending.paraphrase[0].lower()
-                      + d.pending.paraphrase[1:])
+                answer = open_challenge.answer(d.world, reply, d.clock()).sentence
+                d.say(phrases.answered_then_confirm(answer, d.pending.paraphrase))
                 continue
             unclear += 1
             if not heard.ok and d.config.max_silences and d.silences >= d.config.max_silences:
                 d.report.ended_by = "silence"
                 return "end"
             if unclear >= d.config.confirm_tries:
-                d.say("I did not get a clear answer, so I will not do it.")
+                d.say(phrases.NOT_CONFIRMED)
                 d.report.commands.append(_dropped(d.pending))
                 return "dropped"
-            d.say(CONFIRM_ASK)
+            d.say(phrases.CONFIRM_ASK)
 
 
 class Execute(_DialogueState):
@@ -345,7 +338,7 @@ class Execute(_DialogueState):
     def execute(self, ud: Any) -> str:
         d = self.d
         assert d.pending is not None
-        d.say("OK, I will do it.")
+        d.say(phrases.WILL_DO)
         d.emit("executing", d.pending.text, tasks=d.pending.tasks.to_list())
         try:
             summary = d.runner.run(d.pending.text, d.pending)
@@ -367,7 +360,7 @@ class Report(_DialogueState):
     def execute(self, ud: Any) -> str:
         d = self.d
         summary = d.last_summary or {}
-        d.say(report_sentence(summary))
+        d.say(phrases.report_sentence(summary))
         return "reported"
 
 
@@ -396,12 +389,12 @@ class CheckBelief(_DialogueState):
         d = self.d
         assert d.request is not None
         check = open_challenge.plan_check(d.world, d.request)
-        d.say(f"{check.believed} Let me go and check.")
+        d.say(phrases.going_to_check(check.believed))
         sightings = d.robot.look_for(check)
         if d.stopped:
             return "checked"
         if sightings is None:
-            sentence = "I could not get there to check."
+            sentence = phrases.CHECK_UNREACHABLE
             confirmed = None
         else:
             outcome = open_challenge.conclude_check(d.world, check, sightings, d._now())
@@ -416,29 +409,8 @@ class Finish(_DialogueState):
         super().__init__(d, ["finished"])
 
     def execute(self, ud: Any) -> str:
-        self.d.say("Goodbye.")
+        self.d.say(phrases.GOODBYE)
         return "finished"
-
-
-def report_sentence(summary: dict[str, Any]) -> str:
-    """How a command went, task by task, in the robot's words."""
-    parts = []
-    for o in summary.get("outcomes", []):
-        what = str(o.get("action_type", "task")).replace("_", " ")
-        outcome = o.get("outcome")
-        if outcome == TaskOutcome.SUCCEEDED:
-            parts.append(f"step {o.get('step')}, {what}, done")
-        elif outcome == TaskOutcome.SKIPPED:
-            parts.append(f"step {o.get('step')}, {what}, skipped")
-        else:
-            why = o.get("message") or str(o.get("reason") or "").lower().replace("_", " ")
-            parts.append(f"step {o.get('step')}, {what}, {outcome}" + (f": {why}" if why else ""))
-    overall = summary.get("outcome", CommandOutcome.FAILED)
-    heads: dict[str, str] = {CommandOutcome.SUCCEEDED: "I finished the command.",
-                             CommandOutcome.FAILED: "I could not finish the command.",
-                             CommandOutcome.CANCELLED: "The command was cancelled."}
-    head = heads.get(str(overall), f"The command {overall}.")
-    return head + (" " + "; ".join(parts) + "." if parts else "")
 
 
 def _not_understood(text: str, reason: str) -> dict[str, Any]:
