@@ -21,6 +21,7 @@ thread-safe).
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import threading
@@ -56,6 +57,9 @@ def to_jsonable(value: Any, depth: int = 0) -> Any:
     if isinstance(value, float):
         return value if math.isfinite(value) else repr(value)
     if depth < 16:
+        if dataclasses.is_dataclass(value) and not isinstance(value, type):
+            # plan data (a pose, an object search) reads better as its fields than as a repr
+            return {f.name: to_jsonable(getattr(value, f.name), depth + 1) for f in dataclasses.fields(value)}
         if isinstance(value, Mapping):
             return {str(k): to_jsonable(v, depth + 1) for k, v in value.items()}
         if isinstance(value, list | tuple):

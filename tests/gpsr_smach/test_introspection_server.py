@@ -115,6 +115,11 @@ def test_jsonable_keeps_json_and_reprs_the_rest() -> None:
                                                                  "b": [1]}
     assert to_jsonable(Opaque()) == "<Opaque thing>"
     assert to_jsonable(float("nan")) == "nan"
+    # plan data: dataclasses by their fields
+    from gpsr_smach.recovery import ObjectSearch
+    from world_model.arena import Pose2D
+    assert to_jsonable(Pose2D(1.0, 2.0, 0.5)) == {"x": 1.0, "y": 2.0, "yaw": 0.5}
+    assert to_jsonable(ObjectSearch(["desk", "bed"], 1)) == {"candidates": ["desk", "bed"], "index": 1}
 
 
 def test_server_publishes_structure_and_status_and_sets_initial_state(ros: Any) -> None:
