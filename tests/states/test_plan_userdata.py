@@ -1,6 +1,6 @@
 """Plan data travels in userdata: the person one task found is the key ``person`` of the plan
 machine, the next task reads it, and the introspection server publishes it (a running
-plan's status carries non-empty ``local_data``)."""
+plan's status carries non-empty ``local_data``); every attempt is a transition event."""
 
 from __future__ import annotations
 
@@ -94,3 +94,29 @@ def test_the_next_task_reads_the_person_found(rig: Rig) -> None:
     plan = PlanCompiler(rig.ctx).compile(tasks)
     assert plan.execute(None) == "succeeded", plan.outcomes()
     assert rig.fake.goals["release"][0].person == "anna"
+
+
+def test_every_attempt_of_a_plan_is_a_transition_event(rig: Rig) -> None:
+    """What introspection and the trace get (`instrument`'s events): each attempt and each
+    viewpoint change inside the search's ATTEMPTS container."""
+    from gpsr_smach.introspection import TransitionEvent, instrument
+    from states.attempts import CHOOSE_LABEL, RETRY_LABEL
+    from tests.states.conftest import abort
+    rig.world.set_robot_pose(Pose2D(1.0, 1.0, 0.0), 1.0)
+    rig.fake.script["find_people"] = [abort(), abort(), anna_seen()]
+    plan = PlanCompiler(rig.ctx).compile(TaskList([Task(action_for(Role.FIND_PERSON), ("anna", "kitchen"), 1)]))
+    events: list[Any] = []
+    inst = instrument(plan.machine, events.append, root_path="PLAN")
+    try:
+        assert plan.execute(None) == "succeeded", plan.outcomes()
+    finally:
+        inst.remove()
+    inside = [(e.from_state, e.outcome, e.to_state) for e in events
+              if isinstance(e, TransitionEvent) and e.container_path.endswith("/FIND_PERSON_ATTEMPTS")]
+    assert inside == [
+        ("FIND_PERSON", "aborted", RETRY_LABEL), (RETRY_LABEL, "retry", CHOOSE_LABEL),
+        (CHOOSE_LABEL, "turn_head_left", "TURN_HEAD_LEFT"), ("TURN_HEAD_LEFT", "succeeded", "FIND_PERSON"),
+        ("FIND_PERSON", "aborted", RETRY_LABEL), (RETRY_LABEL, "retry", CHOOSE_LABEL),
+        (CHOOSE_LABEL, "turn_head_right", "TURN_HEAD_RIGHT"), ("TURN_HEAD_RIGHT", "succeeded", "FIND_PERSON"),
+        ("FIND_PERSON", "succeeded", None)]
+    assert len(rig.fake.goals["find_people"]) == 3 and len(rig.fake.goals["look"]) == 2
