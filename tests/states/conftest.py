@@ -135,8 +135,11 @@ def _rig_attempt() -> Iterator[Rig | list[str]]:
     executors[1].add_node(server_node)
     fake = FakeSkills(server_node)
     world = WorldModel(load_arena("leipzig_2016"))
-    config = SkillConfig(attempts=4, limits=SkillLimits(sim_timeout=5.0, wall_timeout=5.0,
-                                                        server_wait=2.0, cancel_wait=1.0))
+    # Bounds for calls that are meant to end by themselves: wide, so a loaded machine (a
+    # stress run kept a say goal of an announcement from its server for over 2 s) does not
+    # fail them. Tests of timeouts and of missing servers give their own, tight limits.
+    config = SkillConfig(attempts=4, limits=SkillLimits(sim_timeout=30.0, wall_timeout=30.0,
+                                                        server_wait=15.0, cancel_wait=1.0))
     ctx = SkillContext(client_node, world, config)
     # the executor node's own loop: a test that destroys a client while it spins must not end it
     STOP_WORK.clear()
