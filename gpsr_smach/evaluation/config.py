@@ -19,6 +19,9 @@ RUNNERS = ("ros", "fake")
 #: ROS domain ids workers may claim, unless --domains or GPSR_EVAL_DOMAINS says otherwise
 #: (the same range and lock files as scripts/_ros_env.sh).
 DEFAULT_DOMAINS = (10, 100)
+DEFAULT_ARENA = "leipzig_2016"
+#: ``--arena random:N``: the home ``python -m world_model.generate --seed N`` draws.
+RANDOM_ARENA = "random:"
 
 
 @dataclass(frozen=True)
@@ -27,7 +30,7 @@ class EvaluationConfig:
 
     commands: int = 100
     grammar: str = "thesis"
-    arena: str = "leipzig_2016"
+    arena: str = DEFAULT_ARENA
     profile: str = "thesis_sim"
     recovery: str = "both"
     seed: int = 0
@@ -45,6 +48,8 @@ class EvaluationConfig:
     #: Record each executor's run to ``out/traces/`` (rerun .rrd) — off: 100 commands' traces
     #: are not what an evaluation is for, but a check of the counts against them is.
     traces: bool = False
+    #: ``--arenas``: run the same command set in each of these arenas (empty: just ``arena``).
+    arenas: tuple[str, ...] = ()
 
     @property
     def recovery_modes(self) -> tuple[bool, ...]:
@@ -53,9 +58,10 @@ class EvaluationConfig:
 
     def command_line(self) -> str:
         """The ``scripts/evaluate`` command that repeats this run (output folder included)."""
+        where = f"--arenas {format_arena_list(self.arenas)}" if self.arenas else f"--arena {self.arena}"
         parts = [
             "scripts/evaluate", f"--commands {self.commands}", f"--grammar {self.grammar}",
-            f"--arena {self.arena}", f"--profile {self.profile}", f"--recovery {self.recovery}",
+            where, f"--profile {self.profile}", f"--recovery {self.recovery}",
             f"--seed {self.seed}", f"--workers {self.workers}", f"--out {self.out}",
         ]
         if self.runner != "ros":
@@ -97,6 +103,73 @@ def parse_domains(text: str) -> tuple[int, int]:
     return lo, hi
 
 
+def random_seed(arena: str) -> int | None:
+    """N of a ``random:N`` arena argument (None for a name or a file)."""
+    if not arena.startswith(RANDOM_ARENA):
+        return None
+    return int(arena[len(RANDOM_ARENA):])
+
+
+def parse_arena(text: str) -> str:
+    """An ``--arena`` value: a shipped arena's name, a file, or ``random:N`` (N a seed)."""
+    text = text.strip()
+    if not text:
+        raise argparse.ArgumentTypeError("expected an arena name, a file or random:N, got nothing")
+    if text.startswith(RANDOM_ARENA):
+        seed = text[len(RANDOM_ARENA):]
+        if not seed.isdigit():
+            raise argparse.ArgumentTypeError(
+                f"expected random:N with N a whole number (the generator's seed), got {text!r}")
+        return f"{RANDOM_ARENA}{int(seed)}"
+    return text
+
+
+def parse_arena_list(text: str) -> tuple[str, ...]:
+    """An ``--arenas`` value: names, files and ``random:N`` separated by commas, where
+    ``random:LO-HI`` stands for random:LO, ..., random:HI; none twice."""
+    out: list[str] = []
+    for item in text.split(","):
+        item = item.strip()
+        seeds = item[len(RANDOM_ARENA):] if item.startswith(RANDOM_ARENA) else ""
+        if "-" in seeds:
+            lo, _, hi = seeds.partition("-")
+            if not (lo.isdigit() and hi.isdigit()):
+                raise argparse.ArgumentTypeError(
+                    f"expected random:LO-HI with whole numbers (like random:1-10), got {item!r}")
+            if int(lo) > int(hi):
+                raise argparse.ArgumentTypeError(f"{item}: the range must run upwards (LO <= HI)")
+            out += [f"{RANDOM_ARENA}{n}" for n in range(int(lo), int(hi) + 1)]
+        else:
+            out.append(parse_arena(item))
+    twice = sorted({a for a in out if out.count(a) > 1})
+    if twice:
+        raise argparse.ArgumentTypeError(f"arena(s) listed twice: {', '.join(twice)}")
+    return tuple(out)
+
+
+def format_arena_list(arenas: tuple[str, ...]) -> str:
+    """``--arenas``'s text for a list: runs of consecutive random seeds as random:LO-HI."""
+    parts: list[str] = []
+    run: list[int] = []
+
+    def flush() -> None:
+        if run:
+            parts.append(f"{RANDOM_ARENA}{run[0]}" if len(run) == 1 else f"{RANDOM_ARENA}{run[0]}-{run[-1]}")
+            run.clear()
+    for arena in arenas:
+        seed = random_seed(arena)
+        if seed is not None and (not run or seed == run[-1] + 1):
+            run.append(seed)
+            continue
+        flush()
+        if seed is not None:
+            run.append(seed)
+        else:
+            parts.append(arena)
+    flush()
+    return ",".join(parts)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="scripts/evaluate",
@@ -107,8 +180,13 @@ def build_parser() -> argparse.ArgumentParser:
                         help="how many generated commands (default 100)")
     parser.add_argument("--grammar", choices=GRAMMARS, default="thesis",
                         help="the generator's grammar (default thesis)")
-    parser.add_argument("--arena", default="leipzig_2016", metavar="FILE",
-                        help="an arena file, or a shipped arena's name (default leipzig_2016)")
+    parser.add_argument("--arena", type=parse_arena, default=None, metavar="FILE",
+                        help="an arena file, a shipped arena's name, or random:N (the home "
+                             "python -m world_model.generate --seed N draws, kept in "
+                             "DIR/arenas/) (default leipzig_2016)")
+    parser.add_argument("--arenas", type=parse_arena_list, default=(), metavar="LIST",
+                        help="run the same commands in each of these arenas (comma-separated "
+                             "names, files, random:N, random:LO-HI) and report across them")
     parser.add_argument("--profile", choices=PROFILES, default="thesis_sim",
                         help="the simulator's fault profile (default thesis_sim)")
     parser.add_argument("--recovery", choices=RECOVERY_CHOICES, default="both",
@@ -149,11 +227,14 @@ def parse_config(argv: list[str] | None = None) -> EvaluationConfig:
             domains = parse_domains(env) if env else DEFAULT_DOMAINS
         except argparse.ArgumentTypeError as exc:
             parser.error(f"GPSR_EVAL_DOMAINS: {exc}")
+    if args.arena is not None and args.arenas:
+        parser.error("--arena and --arenas exclude each other (list the one arena in --arenas)")
     if domains[1] - domains[0] + 1 < args.workers and args.runner == "ros":
         parser.error(f"--workers {args.workers} needs as many ROS domain ids, "
                      f"--domains {domains[0]}-{domains[1]} has {domains[1] - domains[0] + 1}")
     return EvaluationConfig(
-        commands=args.commands, grammar=args.grammar, arena=args.arena, profile=args.profile,
+        commands=args.commands, grammar=args.grammar, arena=args.arena or DEFAULT_ARENA,
+        arenas=args.arenas, profile=args.profile,
         recovery=args.recovery, seed=args.seed, workers=args.workers, out=args.out,
         command_timeout_s=args.command_timeout_s, domains=domains, runner=args.runner,
         progress=args.progress, attempts=args.attempts, traces=args.traces,

@@ -3,7 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
+
+from .config import random_seed
+
+#: Where the generated arenas of a run are kept, under its output folder.
+ARENAS_FOLDER = "arenas"
 
 
 @dataclass(frozen=True)
@@ -33,3 +39,30 @@ def generate_jobs(grammar: str, arena_name: str, count: int, seed: int) -> list[
                    objects=dict(cmd.objects), people=dict(cmd.people))
         for cmd in generate(grammar, arena, count, seed)
     ]
+
+
+def arena_label(arena: str) -> str:
+    """A short name for an arena argument, fit for a folder: ``random:3`` -> ``random_3``,
+    a file -> its stem, a shipped arena -> its name."""
+    seed = random_seed(arena)
+    if seed is not None:
+        return f"random_{seed}"
+    return Path(arena).stem if arena.endswith((".yaml", ".yml")) else arena
+
+
+def arena_file(arena: str, folder: Path) -> str:
+    """What to load for an arena argument: for ``random:N`` the generated home of seed N,
+    written to ``folder/arenas/random_N.yaml`` (kept, so the run can be repeated from the
+    file; rewritten only if its text differs) and given as an absolute path; anything else
+    as it is."""
+    seed = random_seed(arena)
+    if seed is None:
+        return arena
+    from world_model.generate import generate
+
+    text = generate(seed).text
+    path = (folder / ARENAS_FOLDER / f"{arena_label(arena)}.yaml").resolve()
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+    return str(path)

@@ -1,9 +1,12 @@
-"""The markdown report of an evaluation: table 5-14 side by side, success rates, failure reasons."""
+"""The markdown report of an evaluation: table 5-14 side by side, success rates, failure reasons;
+and the report of a sweep across arenas (``--arenas``): a row per arena, the mean and the worst."""
 
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import dataclass, field
 
+from .config import EvaluationConfig, random_seed
 from .metrics import RunMetrics, Tally
 from .result import EvaluationResult
 from .thesis import SKILL_ROWS, ThesisRow
@@ -77,6 +80,10 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
         f"fault profile `{cfg.profile}`, seed {cfg.seed}, {cfg.workers} worker(s), "
         f"runner `{cfg.runner}`, attempts budget {cfg.attempts}.", "",
     ]
+    seed = random_seed(cfg.arena)
+    if seed is not None:
+        lines += [f"Arena `{cfg.arena}` is the home `python -m world_model.generate --seed {seed}` "
+                  f"draws, kept as `random_{seed}.yaml` in the run's `arenas/` folder.", ""]
     if cfg.runner == "fake":
         lines += ["**These figures come from the fake runner: drawn outcomes, not the robot.**", ""]
     lines += ["## Commands and tasks", ""] + command_table(result)
@@ -111,4 +118,112 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
         lines += [f"### Recovery {tag}: skill attempts", ""] + _reasons(r.attempt_failure_reasons)
     if charts:
         lines += ["## Charts", ""] + [f"![{c}]({c})" for c in charts] + [""]
+    return "\n".join(lines)
+
+
+@dataclass
+class ArenaRun:
+    """One arena of a sweep: its argument, its folder, the file loaded, its size, its result."""
+
+    arena: str
+    label: str
+    file: str
+    rooms: int
+    furniture: int
+    people: int
+    result: EvaluationResult | None = None
+
+    def metrics(self, recovery: bool) -> RunMetrics | None:
+        mode = self.result.mode(recovery) if self.result is not None else None
+        return mode.metrics if mode is not None else None
+
+
+@dataclass
+class SweepResult:
+    """A sweep: its settings and each arena's run, in the order given."""
+
+    config: EvaluationConfig
+    runs: list[ArenaRun] = field(default_factory=list)
+
+    def rates(self, recovery: bool, what: str = "command") -> list[tuple[ArenaRun, float]]:
+        """(arena, rate) of every arena with a figure: ``what`` is "command" or "task"."""
+        out = []
+        for run in self.runs:
+            m = run.metrics(recovery)
+            rate = None if m is None else (m.command_success_rate if what == "command" else m.task_success_rate)
+            if rate is not None:
+                out.append((run, rate))
+        return out
+
+    def mean(self, recovery: bool, what: str = "command") -> float | None:
+        rates = [r for _, r in self.rates(recovery, what)]
+        return sum(rates) / len(rates) if rates else None
+
+    def worst(self, recovery: bool, what: str = "command") -> tuple[ArenaRun, float] | None:
+        rates = self.rates(recovery, what)
+        return min(rates, key=lambda x: x[1]) if rates else None
+
+    def summary_lines(self) -> list[str]:
+        """One line per recovery mode: mean and worst command success across the arenas."""
+        lines = []
+        for recovery in self.config.recovery_modes:
+            mean, worst = self.mean(recovery), self.worst(recovery)
+            tail = f", worst {_pct(worst[1])} ({worst[0].arena})" if worst else ""
+            lines.append(f"recovery {'on' if recovery else 'off'} across {len(self.runs)} arenas: "
+                         f"command success mean {_pct(mean)}{tail}")
+        return lines
+
+
+def sweep_table(sweep: SweepResult) -> list[str]:
+    """A row per arena (command and task success per recovery mode), then the mean and the
+    worst arena."""
+    modes = sweep.config.recovery_modes
+    head = "| arena | rooms | furniture | people | " + " | ".join(
+        f"recovery {'on' if r else 'off'}: command success | task success" for r in modes) + " | report |"
+    lines = [head, "|---|---:|---:|---:|" + "---:|---:|" * len(modes) + "---|"]
+    for run in sweep.runs:
+        cells = []
+        for recovery in modes:
+            m = run.metrics(recovery)
+            cells += [_pct(m.command_success_rate if m else None), _pct(m.task_success_rate if m else None)]
+        lines.append(f"| `{run.arena}` | {run.rooms} | {run.furniture} | {run.people} | " + " | ".join(cells)
+                     + f" | [{run.label}/report.md]({run.label}/report.md) |")
+    for label, pick in (("mean", "mean"), ("worst", "worst")):
+        cells = []
+        for recovery in modes:
+            for what in ("command", "task"):
+                if pick == "mean":
+                    cells.append(_pct(sweep.mean(recovery, what)))
+                else:
+                    worst = sweep.worst(recovery, what)
+                    cells.append(f"{_pct(worst[1])} (`{worst[0].arena}`)" if worst else "–")
+        lines.append(f"| **{label}** | | | | " + " | ".join(cells) + " | |")
+    return lines + [""]
+
+
+def render_sweep_report(sweep: SweepResult) -> str:
+    """The sweep's report as markdown text."""
+    cfg = sweep.config
+    lines = [
+        "# GPSR evaluation across arenas", "",
+        f"Command: `{cfg.command_line()}`", "",
+        f"{cfg.commands} commands of the `{cfg.grammar}` grammar in each of {len(sweep.runs)} arenas "
+        f"(generated from seed {cfg.seed} with each arena's own words), fault profile "
+        f"`{cfg.profile}`, {cfg.workers} worker(s), runner `{cfg.runner}`, attempts budget "
+        f"{cfg.attempts}. Each arena's full report is in its folder; the generated homes "
+        "(`random:N`) are kept in `arenas/`.", "",
+    ]
+    if cfg.runner == "fake":
+        lines += ["**These figures come from the fake runner: drawn outcomes, not the robot.**", ""]
+    lines += ["## Success per arena", ""] + sweep_table(sweep)
+    lines += ["The mean is over arenas (each arena counts once); the worst is the arena with the "
+              "lowest rate.", ""]
+    lines += ["## Why commands failed, all arenas (first failed task's reason)", ""]
+    for recovery in cfg.recovery_modes:
+        counter: Counter[str] = Counter()
+        for run in sweep.runs:
+            m = run.metrics(recovery)
+            if m is not None:
+                counter.update(m.command_failure_reasons)
+        lines += [f"### Recovery {'on' if recovery else 'off'}", ""] + _reasons(counter)
     return "\n".join(lines)

@@ -1,0 +1,85 @@
+"""Draws a whole home from a seed and keeps the first draw that passes the project's checks:
+`parse_arena` (the loader and validator) and `reach.examine` (every place reachable from the
+start through the doors). A draw that fails is thrown away and the next one drawn from the
+same `random.Random(seed)`, a bounded number of times, so a seed always gives the same file;
+people whose standing spot alone would cut a way off are left out of the home instead.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+from world_model.arena import Arena, ArenaError, parse_arena
+from world_model.generate.emit import emit
+from world_model.generate.furniture import furnish
+from world_model.generate.population import populate, vocabulary
+from world_model.generate.reach import examine
+from world_model.generate.rooms import MAX_ROOMS, MIN_ROOMS, plan_floor
+
+#: Draws tried before a seed is given up on.
+MAX_DRAWS = 40
+
+
+class GenerationError(RuntimeError):
+    """No draw of a seed passed the checks (names the seed and the last problems)."""
+
+
+@dataclass(frozen=True)
+class GeneratedArena:
+    """A generated arena file's text, the arena it loads as, and how many draws it took."""
+
+    text: str
+    arena: Arena
+    draws: int
+
+
+def arena_name(seed: int, rooms: int | None = None) -> str:
+    """The name a generated arena goes by: `random_<seed>` (`random_<seed>_<K>rooms` with a
+    fixed room count)."""
+    return f"random_{seed}" if rooms is None else f"random_{seed}_{rooms}rooms"
+
+
+def generate(seed: int, rooms: int | None = None) -> GeneratedArena:
+    """The home of `seed` with `rooms` rooms (default: drawn, 3 to 7). Raises `ValueError` for
+    a room count out of range, `GenerationError` if no draw passes the checks."""
+    if rooms is not None and not MIN_ROOMS <= rooms <= MAX_ROOMS:
+        raise ValueError(f"--rooms must be {MIN_ROOMS} to {MAX_ROOMS}, got {rooms}")
+    rng = random.Random(seed)
+    drawn = rng.randint(MIN_ROOMS, MAX_ROOMS)
+    count = drawn if rooms is None else rooms
+    name = arena_name(seed, rooms)
+    command = f"python -m world_model.generate --seed {seed}" + ("" if rooms is None else f" --rooms {rooms}")
+    words = vocabulary()
+    last: list[str] = []
+    for draw in range(1, MAX_DRAWS + 1):
+        plan = plan_floor(rng, count)
+        if plan is None:
+            last = ["the floor plan did not work out"]
+            continue
+        layout = furnish(rng, plan)
+        if layout is None:
+            last = ["the furniture did not fit"]
+            continue
+        population = populate(rng, plan, layout, words)
+        if population is None:
+            last = ["no room left for the people"]
+            continue
+        text = emit(name, command, plan, layout, population)
+        try:
+            arena = parse_arena(text, f"{name}.yaml")
+        except ArenaError as exc:
+            last = exc.problems
+            continue
+        found = examine(arena)
+        if not found.missing and found.blocking:
+            # people whose spot would cut a way off stay out of this home: one try without them
+            population.people = [p for p in population.people if p.name not in found.blocking]
+            text = emit(name, command, plan, layout, population)
+            arena = parse_arena(text, f"{name}.yaml")
+            found = examine(arena)
+        last = found.problems
+        if not last:
+            return GeneratedArena(text, arena, draw)
+    raise GenerationError(f"seed {seed}: no home of {count} rooms passed the checks in {MAX_DRAWS} draws; "
+                          f"the last: {'; '.join(last[:5])}")

@@ -1,0 +1,205 @@
+"""Whether a robot can drive a generated arena: the arena tests' check (`world_model.floorplan`:
+every stand pose, room pose and the waiting pose reachable from the start through the doors on
+an occupancy grid, with the present people and the operator standing in the way; nothing inside
+reachable with the entrance closed), with a margin over the robot's radius like the
+simulator's planner keeps.
+
+`occupancy_grid` builds the same `floorplan.OccupancyGrid` as `OccupancyGrid.from_arena` (the
+same cells, the same blocking rule, cell by cell), visiting only the cells near each obstacle,
+so a candidate layout is checked in a fraction of a second.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+
+from world_model import geometry
+from world_model.arena import Arena, Pose2D
+from world_model.floorplan import WALL_HALF_THICKNESS, OccupancyGrid, wall_segments
+from world_model.geometry import Point
+
+#: Clearance over the robot's radius the generator asks for (the simulator plans with 0.03 m).
+PLAN_MARGIN = 0.05
+#: A person's radius in the arena checks (the validator's).
+PERSON_RADIUS = 0.25
+#: How near (m) the robot must get to a person's standing spot to meet them there.
+PERSON_REACH = 1.0
+
+
+def occupancy_grid(arena: Arena, resolution: float = 0.1, clearance: float | None = None,
+                   people: Iterable[Pose2D] = (), person_radius: float = 0.25,
+                   closed_doors: Iterable[str] = (), margin: float = 1.5) -> OccupancyGrid:
+    """`OccupancyGrid.from_arena` with the same arguments and the same result, faster."""
+    radius = arena.robot_radius if clearance is None else clearance
+    xs = [p[0] for r in arena.rooms.values() for p in r.outline]
+    ys = [p[1] for r in arena.rooms.values() for p in r.outline]
+    origin = (min(xs) - margin, min(ys) - margin)
+    width = int(math.ceil((max(xs) - min(xs) + 2 * margin) / resolution))
+    height = int(math.ceil((max(ys) - min(ys) + 2 * margin) / resolution))
+    blocked = [[False] * width for _ in range(height)]
+
+    def mark(xmin: float, ymin: float, xmax: float, ymax: float, hit: Callable[[Point], bool]) -> None:
+        i0 = max(0, int(math.floor((xmin - origin[0]) / resolution - 0.5)) - 1)
+        i1 = min(width - 1, int(math.ceil((xmax - origin[0]) / resolution - 0.5)) + 1)
+        j0 = max(0, int(math.floor((ymin - origin[1]) / resolution - 0.5)) - 1)
+        j1 = min(height - 1, int(math.ceil((ymax - origin[1]) / resolution - 0.5)) + 1)
+        for j in range(j0, j1 + 1):
+            y = origin[1] + (j + 0.5) * resolution
+            row = blocked[j]
+            for i in range(i0, i1 + 1):
+                if not row[i] and hit((origin[0] + (i + 0.5) * resolution, y)):
+                    row[i] = True
+
+    reach = radius + WALL_HALF_THICKNESS
+    for w in wall_segments(arena, closed_doors):
+        mark(min(w.start[0], w.end[0]) - reach, min(w.start[1], w.end[1]) - reach,
+             max(w.start[0], w.end[0]) + reach, max(w.start[1], w.end[1]) + reach,
+             _near_segment(w.start, w.end, reach))
+    for loc in arena.locations.values():
+        f = loc.footprint
+        mark(min(c[0] for c in f) - radius, min(c[1] for c in f) - radius,
+             max(c[0] for c in f) + radius, max(c[1] for c in f) + radius, _near_polygon(f, radius))
+    body = radius + person_radius
+    for person in people:
+        bx, by = person.point
+        mark(bx - body, by - body, bx + body, by + body, _near_point(person.point, body))
+    return OccupancyGrid(origin, resolution, width, height, blocked)
+
+
+# from_arena's blocking rule, one obstacle at a time (the same expressions, so the same cells)
+def _near_segment(a: Point, b: Point, reach: float) -> Callable[[Point], bool]:
+    return lambda p: geometry.segment_distance(p, a, b) < reach
+
+
+def _near_polygon(polygon: tuple[Point, ...], radius: float) -> Callable[[Point], bool]:
+    return lambda p: geometry.distance_to_polygon(polygon, p) < radius
+
+
+def _near_point(c: Point, radius: float) -> Callable[[Point], bool]:
+    return lambda p: math.hypot(p[0] - c[0], p[1] - c[1]) < radius
+
+
+def places(arena: Arena) -> dict[str, Pose2D]:
+    """Every place the robot is sent to: furniture and room stand poses, the waiting pose."""
+    out = {f"the stand pose of location '{n}'": loc.stand_pose for n, loc in arena.locations.items()}
+    out.update({f"the stand pose of room '{n}'": room.stand_pose for n, room in arena.rooms.items()})
+    out["the waiting pose"] = arena.waiting_pose
+    return out
+
+
+def obstacles_in_scene(arena: Arena) -> list[Pose2D]:
+    """Who stands in the robot's way: the present people and the operator."""
+    return [p.pose for p in arena.people.values() if p.present] + [arena.operator_pose]
+
+
+def _components(cells: set[tuple[int, int]]) -> dict[tuple[int, int], int]:
+    """Each cell's 8-connected component (numbered in no particular order)."""
+    label: dict[tuple[int, int], int] = {}
+    for first in sorted(cells):
+        if first in label:
+            continue
+        mark = len(label)
+        label[first] = mark
+        todo = [first]
+        while todo:
+            i, j = todo.pop()
+            for di in (-1, 0, 1):
+                for dj in (-1, 0, 1):
+                    n = (i + di, j + dj)
+                    if n in cells and n not in label:
+                        label[n] = mark
+                        todo.append(n)
+    return label
+
+
+def with_person(grid: OccupancyGrid, spot: Point, body: float) -> OccupancyGrid:
+    """A copy of `grid` with a person at `spot` (cells within `body` of it blocked)."""
+    blocked = [list(row) for row in grid.blocked]
+    ci, cj = grid.cell_of(spot)
+    span = int(math.ceil(body / grid.resolution)) + 1
+    for j in range(max(0, cj - span), min(grid.height, cj + span + 1)):
+        y = grid.origin[1] + (j + 0.5) * grid.resolution
+        for i in range(max(0, ci - span), min(grid.width, ci + span + 1)):
+            x = grid.origin[0] + (i + 0.5) * grid.resolution
+            if math.hypot(x - spot[0], y - spot[1]) < body:
+                blocked[j][i] = True
+    return OccupancyGrid(grid.origin, grid.resolution, grid.width, grid.height, blocked)
+
+
+def shuts_a_way(grid: OccupancyGrid, reached: set[tuple[int, int]], spot: Point, body: float,
+                window: float = 1.5) -> bool:
+    """Whether a person standing at `spot` (blocking the cells within `body` of it) cuts
+    reachable floor in two near them: some floor connected within `window` of their disc
+    without them falls apart with them. (A way cut nearby might join again further off, so
+    this errs on the side of refusing the spot.)"""
+    ci, cj = grid.cell_of(spot)
+    span = int(math.ceil((body + window) / grid.resolution))
+    near = {(i, j) for i in range(ci - span, ci + span + 1) for j in range(cj - span, cj + span + 1)
+            if (i, j) in reached}
+    disc = {c for c in near if math.dist((grid.origin[0] + (c[0] + 0.5) * grid.resolution,
+                                          grid.origin[1] + (c[1] + 0.5) * grid.resolution), spot) < body}
+    if not disc:
+        return False
+    before, after = _components(near), _components(near - disc)
+    parts: dict[int, set[int]] = {}
+    for cell, part in after.items():
+        parts.setdefault(before[cell], set()).add(part)
+    return any(len(p) > 1 for p in parts.values())
+
+
+@dataclass
+class Reachability:
+    """What a check of an arena found: places the robot cannot get to (or an entrance that
+    does not keep it out), and the people not in the scene whose spot would cut some off."""
+
+    missing: list[str] = field(default_factory=list)
+    #: person -> the first place they cut off when standing at their spot
+    blocking: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def problems(self) -> list[str]:
+        return self.missing + [f"{what}, with person '{name}' at their spot" for name, what in self.blocking.items()]
+
+
+def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
+    """Check that the robot can get from its start to every place (see `places`) with the
+    present people and the operator in the way, near every person's spot, and to every place
+    still with any one person not in the scene put at their spot (staging does that when it
+    names them in their own room); and that the closed entrance keeps it out."""
+    found = Reachability()
+    clearance = arena.robot_radius + margin
+    grid = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena))
+    reached = grid.reachable_from(arena.robot_start.point)
+    if not reached:
+        found.missing.append("the robot's start is not in free space")
+        return found
+    targets = places(arena)
+    found.missing += [what for what, pose in targets.items() if grid.cell_of(pose.point) not in reached]
+    cells = int(math.ceil(PERSON_REACH / grid.resolution))
+    for name, person in arena.people.items():
+        ci, cj = grid.cell_of(person.pose.point)
+        near = any((ci + di, cj + dj) in reached for di in range(-cells, cells + 1)
+                   for dj in range(-cells, cells + 1)
+                   if math.hypot(di, dj) * grid.resolution <= PERSON_REACH)
+        if not near:
+            found.missing.append(f"person '{name}' (no free spot within {PERSON_REACH} m)")
+    for name, person in arena.people.items():
+        if person.present or not shuts_a_way(grid, reached, person.pose.point, clearance + PERSON_RADIUS):
+            continue
+        there = with_person(grid, person.pose.point, clearance + PERSON_RADIUS)
+        still = there.reachable_from(arena.robot_start.point)
+        cut = [what for what, pose in targets.items() if there.cell_of(pose.point) not in still]
+        if cut:
+            found.blocking[name] = cut[0]
+    closed = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena),
+                            closed_doors=[arena.entrance_door])
+    if closed.cell_of(arena.waiting_pose.point) in closed.reachable_from(arena.robot_start.point):
+        found.missing.append("the waiting pose, with the entrance closed (another way in)")
+    return found
+
+
+def unreachable(arena: Arena, margin: float = PLAN_MARGIN) -> list[str]:
+    """Every problem `examine` finds (empty: the arena is driveable)."""
+    return examine(arena, margin).problems
