@@ -17,8 +17,9 @@ from world_model.generate.population import populate, vocabulary
 from world_model.generate.reach import examine
 from world_model.generate.rooms import MAX_ROOMS, MIN_ROOMS, plan_floor
 
-#: Draws tried before a seed is given up on.
+#: Draws tried before a seed is given up on; furniture drawn anew this often per floor plan.
 MAX_DRAWS = 40
+FURNISH_TRIES = 4
 
 
 class GenerationError(RuntimeError):
@@ -57,7 +58,7 @@ def generate(seed: int, rooms: int | None = None) -> GeneratedArena:
         if plan is None:
             last = ["the floor plan did not work out"]
             continue
-        layout = furnish(rng, plan)
+        layout = next((f for f in (furnish(rng, plan) for _ in range(FURNISH_TRIES)) if f is not None), None)
         if layout is None:
             last = ["the furniture did not fit"]
             continue

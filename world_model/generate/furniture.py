@@ -13,7 +13,7 @@ import math
 import random
 from dataclasses import dataclass
 
-from world_model.generate.rooms import MM, FloorPlan, Rect, RoomPlan
+from world_model.generate.rooms import MM, DoorPlan, FloorPlan, Rect, RoomPlan
 
 #: Gap between furniture and the wall's centre line (the validator wants 0.05 m).
 WALL_GAP = 60
@@ -166,18 +166,19 @@ class Layout:
                 for s in self.room_stands.values()]
 
 
+def door_zone(door: DoorPlan) -> Rect:
+    """A door's opening kept clear of furniture: the leaf's width and a margin along the wall,
+    `DOOR_DEPTH` deep on both sides (covers a leaf swinging either way)."""
+    half = door.width // 2 + DOOR_SIDE
+    cx, cy = door.center
+    if door.horizontal:
+        return Rect(cx - half, cy - DOOR_DEPTH, cx + half, cy + DOOR_DEPTH)
+    return Rect(cx - DOOR_DEPTH, cy - half, cx + DOOR_DEPTH, cy + half)
+
+
 def door_zones(plan: FloorPlan, room: RoomPlan) -> list[Rect]:
-    """The openings of the room's doors kept clear of furniture: the leaf's width and a margin
-    along the wall, `DOOR_DEPTH` deep on both sides (covers a leaf swinging either way)."""
-    zones = []
-    for door in plan.doors_of(room.name):
-        half = door.width // 2 + DOOR_SIDE
-        cx, cy = door.center
-        if door.horizontal:
-            zones.append(Rect(cx - half, cy - DOOR_DEPTH, cx + half, cy + DOOR_DEPTH))
-        else:
-            zones.append(Rect(cx - DOOR_DEPTH, cy - half, cx + DOOR_DEPTH, cy + half))
-    return zones
+    """The openings of the room's doors (see `door_zone`)."""
+    return [door_zone(door) for door in plan.doors_of(room.name)]
 
 
 def _size(rng: random.Random, span: tuple[int, int], step: int = 50) -> int:
@@ -334,10 +335,13 @@ ROOM_STAGING_AHEAD = 1200
 _STEP = {"east": (1, 0), "north": (0, 1), "west": (-1, 0), "south": (0, -1)}
 
 
-def _room_stand(room: RoomPlan, pieces: list[Piece], zones: list[Rect]) -> Pose | None:
+def _room_stand(room: RoomPlan, pieces: list[Piece], zones: list[Rect],
+                approach: DoorPlan | None = None) -> Pose | None:
     """The room's own stand pose ("go to the kitchen"): the free spot nearest the room's middle
     that looks into the room, at open floor where a person in the room stands (clear of the
-    furniture, its stand poses and, but in a corridor, the doorways)."""
+    furniture, its stand poses and the doorways). A corridor with doors all along may have
+    them stand by a door, but not by the one the robot comes in through (`approach`), and
+    always beyond the stand pose as seen from that door."""
     r = room.rect
     taken = [pc.stand.point for pc in pieces]
     points = sorted(((float(x), float(y)) for x in range(r.x0 + 100, r.x1, 100)
@@ -360,44 +364,66 @@ def _room_stand(room: RoomPlan, pieces: list[Piece], zones: list[Rect]) -> Pose 
                 and all(math.dist(q, t) >= 650 for t in taken) and not (doors and any(z.contains(q) for z in zones))
                 and (not doors or leaves_a_way(q, r, pieces)))
 
+    def away_from_approach(p: MM, heading: str, q: MM) -> bool:
+        if approach is None:
+            return True
+        dx, dy = _STEP[heading]
+        door = door_zone(approach)
+        return (p[0] - approach.center[0]) * dx + (p[1] - approach.center[1]) * dy > 0 and not door.contains(q)
+
     for doors in (True, False) if room.kind == "corridor" else (True,):
         for p in points:
             for heading in sorted(_STEP, key=lambda h: -open_ahead(p, h)):
                 dx, dy = _STEP[heading]
-                if person_fits((p[0] + dx * ROOM_STAGING_AHEAD, p[1] + dy * ROOM_STAGING_AHEAD), doors):
+                q = (p[0] + dx * ROOM_STAGING_AHEAD, p[1] + dy * ROOM_STAGING_AHEAD)
+                if person_fits(q, doors) and away_from_approach(p, heading, q):
                     return Pose(p[0], p[1], HEADING[heading])
     return None
 
 
 def _hall_stand(plan: FloorPlan, room: RoomPlan, pieces: list[Piece]) -> Pose | None:
-    """A corridor's stand pose when the entrance is at its end: in the middle of the corridor,
-    looking at the front door, so a person in the corridor stands by the front door, short of
-    every other door (not across the way to the rooms). None when that does not fit."""
-    entrance = plan.entrance
+    """A corridor's stand pose looking at one of its ends (the front door's first), so a
+    person in the corridor stands in that end, short of every door but one in the end wall it
+    faces (the front door): not across the way to the rooms. None when neither end has room."""
     r = room.rect
-    if room.name not in entrance.rooms or entrance.horizontal == (r.width >= r.depth):
-        return None   # the entrance is not on an end wall of this corridor
     along = 0 if r.width >= r.depth else 1
     lo, hi = (r.x0, r.x1) if along == 0 else (r.y0, r.y1)
-    at_low = abs(entrance.center[along] - lo) < abs(entrance.center[along] - hi)
-    sign = 1 if at_low else -1
-    end = lo if at_low else hi
-    person = end + sign * 700
-    stand = person + sign * ROOM_STAGING_AHEAD
-    for door in plan.doors_of(room.name):
-        if door is entrance:
-            continue
-        near_jamb = door.center[along] - sign * door.width / 2
-        if (near_jamb - person) * sign < 600:
-            return None
+    entrance = plan.entrance
+    ends = [(lo, 1), (hi, -1)]
+    if room.name in entrance.rooms and abs(entrance.center[along] - hi) < abs(entrance.center[along] - lo):
+        ends.reverse()
     middle = (r.y0 + r.y1) / 2 if along == 0 else (r.x0 + r.x1) / 2
-    point = (float(stand), middle) if along == 0 else (middle, float(stand))
-    spot = (float(person), middle) if along == 0 else (middle, float(person))
-    if any(pc.rect.distance(point) < 500 or pc.rect.distance(spot) < 400 or math.dist(spot, pc.stand.point) < 650
-           or math.dist(point, pc.stand.point) < 500 for pc in pieces):
+    for end, sign in ends:
+        person = end + sign * 700
+        stand = person + sign * ROOM_STAGING_AHEAD
+        clear = all((door.center[along] - sign * door.width / 2 - person) * sign >= 600
+                    for door in plan.doors_of(room.name) if door is not entrance)
+        point = (float(stand), middle) if along == 0 else (middle, float(stand))
+        spot = (float(person), middle) if along == 0 else (middle, float(person))
+        if not clear or not r.contains(point, STAND_WALL_CLEARANCE) or any(
+                pc.rect.distance(point) < 500 or pc.rect.distance(spot) < 400
+                or math.dist(spot, pc.stand.point) < 650 or math.dist(point, pc.stand.point) < 500 for pc in pieces):
+            continue
+        heading = {(0, -1): "west", (0, 1): "east", (1, -1): "south", (1, 1): "north"}[(along, -sign)]
+        return Pose(point[0], point[1], HEADING[heading])
+    return None
+
+
+def _way_in(plan: FloorPlan, room: RoomPlan) -> DoorPlan | None:
+    """The door a robot coming from the living room (its waiting pose) enters a corridor by,
+    on the fewest doors' way (None for other rooms)."""
+    if room.kind != "corridor":
         return None
-    heading = {(0, -1): "west", (0, 1): "east", (1, -1): "south", (1, 1): "north"}[(along, -sign)]
-    return Pose(point[0], point[1], HEADING[heading])
+    last: dict[str, DoorPlan | None] = {"living_room": None}
+    todo = ["living_room"]
+    while todo:
+        here = todo.pop(0)
+        for door in plan.doors_of(here):
+            there = door.rooms[1] if door.rooms[0] == here else door.rooms[0]
+            if there != "outside" and there not in last:
+                last[there] = door
+                todo.append(there)
+    return last.get(room.name) or plan.entrance
 
 
 def furnish(rng: random.Random, plan: FloorPlan) -> Layout | None:
@@ -424,15 +450,20 @@ def furnish(rng: random.Random, plan: FloorPlan) -> Layout | None:
             if placers[room.name].place(rng, KINDS[name], tries=25) is not None:
                 used.add(name)
                 placed += 1
-    pieces = [p for room in plan.rooms for p in placers[room.name].pieces]
     stands: dict[str, Pose] = {}
     for room in plan.rooms:
-        pieces_here = placers[room.name].pieces
-        stand = (_hall_stand(plan, room, pieces_here) if room.kind == "corridor" else None) \
-            or _room_stand(room, pieces_here, placers[room.name].zones)
+        here = placers[room.name].pieces
+        while True:
+            stand = (_hall_stand(plan, room, here) if room.kind == "corridor" else None) \
+                or _room_stand(room, here, placers[room.name].zones, _way_in(plan, room))
+            extras = [p for p in here if p.name not in REQUIRED[room.kind]]
+            if stand is not None or not extras:
+                break
+            here.remove(extras[-1])   # too cluttered for anyone to stand in: one piece less
         if stand is None:
             return None
         stands[room.name] = stand
+    pieces = [p for room in plan.rooms for p in placers[room.name].pieces]
     return Layout(pieces, stands)
 
 

@@ -45,6 +45,8 @@ ALIASES = (
 PERSON_CLEARANCE = 400
 PERSON_APART = 600
 STAND_CLEARANCE = 650
+#: Nobody stands nearer a room's stand pose than this: the robot looks at the room from there.
+OVERLOOK = 1200
 #: The operator stands this far in front of the robot's waiting pose.
 OPERATOR_DISTANCE = 1100
 
@@ -123,7 +125,8 @@ def _waiting_and_operator(rng: random.Random, plan: FloorPlan, layout: Layout) -
             op = (p[0] + dx * OPERATOR_DISTANCE, p[1] + dy * OPERATOR_DISTANCE)
             if _blocked(op, room.rect, pieces, zones, PERSON_CLEARANCE, PERSON_CLEARANCE):
                 continue
-            if any(math.dist(op, s) < STAND_CLEARANCE for s in stands + staged):
+            if any(math.dist(op, s) < STAND_CLEARANCE for s in stands) \
+                    or any(math.dist(op, s) < 1300 for s in staged):   # the robot passes between them
                 continue
             back = {"east": "west", "west": "east", "north": "south", "south": "north"}[heading]
             return Pose(p[0], p[1], HEADING[heading]), Pose(op[0], op[1], HEADING[back])
@@ -162,7 +165,10 @@ def _people(rng: random.Random, plan: FloorPlan, layout: Layout, words: Arena, w
     taken: list[MM] = layout.stand_points() + [waiting.point, operator.point]
     people_at: list[MM] = []
 
-    base = {room.name: _spots(plan, layout, room, taken) for room in rooms}
+    # the room's stand pose overlooks the room: nobody stands right in front of the robot there
+    overlook = [s.point for s in layout.room_stands.values()]
+    base = {room.name: [p for p in _spots(plan, layout, room, taken)
+                        if all(math.dist(p, q) >= OVERLOOK for q in overlook)] for room in rooms}
 
     def free_spots(room: RoomPlan) -> list[MM]:
         return [p for p in base[room.name] if all(math.dist(p, q) >= PERSON_APART for q in people_at)]

@@ -20,8 +20,9 @@ from world_model.arena import Arena, Pose2D
 from world_model.floorplan import WALL_HALF_THICKNESS, OccupancyGrid, wall_segments
 from world_model.geometry import Point
 
-#: Clearance over the robot's radius the generator asks for (the simulator plans with 0.03 m).
-PLAN_MARGIN = 0.05
+#: Clearance over the robot's radius the generator asks for: the simulator plans with 0.03 m,
+#: on a grid whose cells lie half a cell off these, so a passage a little wider is needed.
+PLAN_MARGIN = 0.08
 #: A person's radius in the arena checks (the validator's).
 PERSON_RADIUS = 0.25
 #: How near (m) the robot must get to a person's standing spot to meet them there.
