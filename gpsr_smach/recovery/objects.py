@@ -1,12 +1,6 @@
-"""What the robot does between two attempts of a perception or a listen, as states: the
-recoveries (`states.attempts.Recovery`) of the compiled plan's `AttemptBudget` containers.
-
-For an object on a piece of furniture: turn the head, step sideways, go to the other side
-of the furniture, step the other way; when the object is only believed to be in a room, the
-retries first visit the room's other placements (and align with each). For a person in a
-room: turn the head one way, the other, then walk further into the room and look ahead.
-For a listen not heard or not understood: say so and ask again. Each step is a state of the
-budget's container, so introspection and the trace show every viewpoint the robot tried.
+"""Recovery of an object search, as states: turn the head, step sideways, go to the other
+side of the furniture, step the other way; when the object is only believed to be in a
+room, the retries first visit the room's other placements (and align with each).
 """
 
 from __future__ import annotations
@@ -15,13 +9,11 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from gpsr_smach import phrases
 from states.action_state import ActionRecord, FromUserdata
 from states.attempts import RecoveryStep
 from states.attend import AttendState
 from states.look import LookState
 from states.navigate import NavigateState, NavTarget
-from states.say import SayState
 from states.skill_context import SkillContextProtocol
 from world_model import geometry
 from world_model.arena import Arena, Location, Pose2D
@@ -29,8 +21,6 @@ from world_model.arena import Arena, Location, Pose2D
 LATERAL_STEP = 0.4     # metres sideways, for objects
 HEAD_TURN = 0.35       # radians, for objects on furniture
 OBJECT_TILT = 0.5      # radians down, at a furniture top
-PERSON_HEAD_SIDES = (1.6, -1.6)  # radians: one look scans three pans around where the head points
-PERSON_TILT = 0.15     # radians down, at people
 #: The userdata key of a task's object search (`ObjectSearch`).
 SEARCH_KEY = "search"
 
@@ -175,78 +165,6 @@ class ObjectViewpoints:
             return "OTHER_SIDE"
         self._target = steps[1]
         return "STEP_OTHER_WAY"
-
-
-class PersonViewpoints:
-    """Recovery of a people search: turn the head to one side, to the other, then walk
-    further into the room (when the robot knows where it is) and look ahead; then the same
-    from there."""
-
-    keys: tuple[str, ...] = ()
-
-    def __init__(self, ctx: SkillContextProtocol, use_viewpoints: bool) -> None:
-        self.ctx, self.use_viewpoints = ctx, use_viewpoints
-        self._changes = 0
-        self._target: Pose2D | None = None
-
-    def steps(self) -> list[RecoveryStep]:
-        ctx = self.ctx
-        def walk_in() -> NavTarget:
-            assert self._target is not None
-            return NavTarget(pose=self._target, use_yaw=True)
-        left, right = PERSON_HEAD_SIDES
-        return [
-            RecoveryStep("TURN_HEAD_LEFT", LookState(ctx, pan=left, tilt=PERSON_TILT, label="TURN_HEAD_LEFT")),
-            RecoveryStep("TURN_HEAD_RIGHT", LookState(ctx, pan=right, tilt=PERSON_TILT, label="TURN_HEAD_RIGHT")),
-            RecoveryStep("WALK_IN", NavigateState(ctx, walk_in, label="WALK_IN"), then="LOOK_AHEAD"),
-            RecoveryStep("LOOK_AHEAD", LookState(ctx, pan=0.0, tilt=PERSON_TILT, label="LOOK_AHEAD")),
-        ]
-
-    def reset(self) -> None:
-        self._changes = 0
-
-    def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
-        if not self.use_viewpoints:
-            return None
-        change = self._changes % 3
-        self._changes += 1
-        if change == 0:
-            return "TURN_HEAD_LEFT"
-        if change == 1:
-            return "TURN_HEAD_RIGHT"
-        world = self.ctx.world
-        pose, room = world.robot.pose, world.robot.room
-        arena = world.arena
-        if pose is None or room not in arena.rooms:
-            return "LOOK_AHEAD"
-        outline = arena.rooms[room].outline
-        cx = sum(p[0] for p in outline) / len(outline)
-        cy = sum(p[1] for p in outline) / len(outline)
-        self._target = Pose2D((pose.x + cx) / 2, (pose.y + cy) / 2, math.atan2(cy - pose.y, cx - pose.x))
-        return "WALK_IN"
-
-
-class AskAgain:
-    """Recovery of a listen whose answer was not heard or not understood: say so and ask
-    again, so that the person answers anew (listening again in silence would hear nothing).
-    When the robot cannot even say it, the call gives up."""
-
-    keys: tuple[str, ...] = ()
-
-    def __init__(self, ctx: SkillContextProtocol, question: str) -> None:
-        self.ctx, self.question = ctx, question
-        self._sorry = ""
-
-    def steps(self) -> list[RecoveryStep]:
-        say = SayState(self.ctx, lambda: f"{self._sorry} {self.question}", label="ASK_AGAIN")
-        return [RecoveryStep("ASK_AGAIN", say, needed=True)]
-
-    def reset(self) -> None:
-        self._sorry = ""
-
-    def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
-        self._sorry = phrases.sorry_phrase(record.reason)
-        return "ASK_AGAIN"
 
 
 def search_of(read: Any) -> FromUserdata[Any]:
