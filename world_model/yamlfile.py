@@ -12,8 +12,12 @@ from typing import Any, TextIO
 
 import yaml
 
+#: libyaml's parser when PyYAML was built with it (ten times faster on an arena file), else
+#: PyYAML's own; both report the line and column of a syntax error.
+_Base: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
-class _Loader(yaml.SafeLoader):
+
+class _Loader(_Base):  # type: ignore[valid-type, misc]
     """SafeLoader whose booleans are YAML 1.2's: true and false only."""
 
 
