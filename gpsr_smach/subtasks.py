@@ -406,7 +406,7 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     ask = SayState(env.ctx, question, on_record=run.note, label="ASK")
     listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
                                        understood=lambda text: _heard_place(env.arena, text) is not None),
-                      AskAgain(env.ctx, question))
+                      AskAgain(env.ctx, question, phrases.sorry_phrase))
     with sm:
         smach.StateMachine.add("CHECK_KNOWN", smach.CBState(check),
                                transitions={"known": "succeeded", "unknown": "ASK", "failed": "failed"})
@@ -455,7 +455,7 @@ def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.Sta
     ready = SayState(env.ctx, phrases.QUESTION_READY, on_record=run.note, label="SAY_READY")
     # like the thesis's grammar-bound recogniser, the robot takes a question it knows: other
     # words were misheard, and it asks again
-    again = AskAgain(env.ctx, phrases.QUESTION_AGAIN)
+    again = AskAgain(env.ctx, phrases.QUESTION_AGAIN, phrases.sorry_phrase)
     listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
                                        understood=lambda text: answer_question(env.arena, text) is not None),
                       again)

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
-from gpsr_smach import phrases
 from states.action_state import ActionRecord
 from states.attempts import RecoveryStep
 from states.say import SayState
@@ -14,12 +14,13 @@ from states.skill_context import SkillContextProtocol
 class AskAgain:
     """Recovery of a listen whose answer was not heard or not understood: say so and ask
     again, so that the person answers anew (listening again in silence would hear nothing).
-    When the robot cannot even say it, the call gives up."""
+    When the robot cannot even say it, the call gives up. ``sorry`` words the apology for a
+    failure's reason code (the plan's phrases: recoveries do not import the plan core)."""
 
     keys: tuple[str, ...] = ()
 
-    def __init__(self, ctx: SkillContextProtocol, question: str) -> None:
-        self.ctx, self.question = ctx, question
+    def __init__(self, ctx: SkillContextProtocol, question: str, sorry: Callable[[str], str]) -> None:
+        self.ctx, self.question, self.sorry = ctx, question, sorry
         self._sorry = ""
 
     def steps(self) -> list[RecoveryStep]:
@@ -30,5 +31,5 @@ class AskAgain:
         self._sorry = ""
 
     def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
-        self._sorry = phrases.sorry_phrase(record.reason)
+        self._sorry = self.sorry(record.reason)
         return "ASK_AGAIN"
