@@ -4,7 +4,9 @@ The plan machine ``PLAN`` has one container per task, labelled by step and actio
 (``STEP_2_GET_OBJECT``), in task order. Each task container holds:
 
 - ``CHECK_PRECONDITIONS``: the variant's preconditions (the robot holds what it is to hand
-  over, a person was found); unmet, the task is skipped after ``ANNOUNCE_SKIP``. When the
+  over, a person was found, a hand is free for what it is to take: with an object in each of
+  its two hands a third take is refused before it starts, unless an earlier task put one
+  down); unmet, the task is skipped after ``ANNOUNCE_SKIP``. When the
   variant's goal already holds (``done_if``: the robot holds the object to fetch, is at the
   place to go to), the task ends ``succeeded`` at once, reason OK, with the record's message
   ("I already have the coke");
@@ -71,6 +73,7 @@ from states.attempts import AttemptBudget, expose_keys
 from states.navigate import NavTarget
 from states.say import SayState
 from states.skill_context import SkillContextProtocol as SkillContext  # any skill context compiles
+from world_model.hands import Hand, hands_full
 from world_model.reasons import Reason
 
 TASK_OUTCOMES = ["succeeded", "failed", "skipped", "preempted"]
@@ -194,6 +197,7 @@ class PlanCompiler:
         for key, value in initial_userdata().items():  # upstream's update() takes UserData only
             machine.userdata[key] = value
         sentences: list[str] = []
+        held_before = self._held_before(task_list)
         # Every task container is built before the plan machine is opened: a build error
         # inside ``with machine:`` would leave upstream smach's construction lock taken.
         containers = []
@@ -201,7 +205,8 @@ class PlanCompiler:
             subtasks, requires = decomposed[label]
             run = TaskRun(task, label)
             plan.runs[int(task.step)] = run
-            containers.append(self._task_machine(task, subtasks, requires, plan, run, task_list))
+            containers.append(self._task_machine(task, subtasks, requires, plan, run, task_list,
+                                                 holds_two=len(held_before[label]) >= len(Hand)))
             sentences.extend(self._phrases(task, subtasks))
         with machine:
             for i, (label, container) in enumerate(zip(labels, containers, strict=True)):
@@ -220,10 +225,31 @@ class PlanCompiler:
         return CompiledPlan(machine, plan, task_list, labels, sentences,
                             {k: v[0] for k, v in decomposed.items()})
 
+    def _held_before(self, tasks: Sequence[Any]) -> dict[str, tuple[str, ...]]:
+        """What the plan expects the robot to hold when each task starts (by task label), if
+        every task before it succeeds: what it holds now, plus each object a task takes
+        (``requires: free_hand``, while a hand is free), minus each object a task hands over or
+        puts down (``requires: holding``)."""
+        held = list(self.ctx.world.robot.holding)
+        out: dict[str, tuple[str, ...]] = {}
+        for task in tasks:
+            out[task_label(task)] = tuple(held)
+            _, requires = self.variant(task).bind([str(p) for p in task.params])
+            if requires.get("free_hand"):
+                obj = canon(self.arena, requires["free_hand"])
+                if obj not in held and len(held) < len(Hand):
+                    held.append(obj)
+            if requires.get("holding"):
+                gone = canon(self.arena, requires["holding"])
+                held = [h for h in held if h != gone]
+        return out
+
     def _task_machine(self, task: Any, subtasks: list[Subtask], requires: dict[str, Any],
-                      plan: PlanContext, run: TaskRun, tasks: Sequence[Any]) -> smach.StateMachine:
+                      plan: PlanContext, run: TaskRun, tasks: Sequence[Any],
+                      holds_two: bool = False) -> smach.StateMachine:
         arena, world, behaviours = self.arena, self.ctx.world, self.behaviours
-        env = BuildEnv(self.ctx, behaviours, plan, run, receives_later=self._receives_later(task, tasks))
+        env = BuildEnv(self.ctx, behaviours, plan, run, receives_later=self._receives_later(task, tasks),
+                       holds_two=holds_two)
         params = [str(p) for p in task.params]
         variant = self.variant(task)
         done_if, done = variant.bind_done(params), _Done()
@@ -262,6 +288,11 @@ class PlanCompiler:
                 message = variant.done_message
                 done.message = message.render(params, arena_words(arena)) if message is not None else "done"
                 return "done"
+            taking = canon(arena, requires.get("free_hand")) if requires.get("free_hand") else None
+            if taking and taking not in world.robot.holding and world.robot.hands_full:
+                full = hands_full([display(arena, obj) for obj in world.robot.holding])
+                run.fail("CHECK_PRECONDITIONS", Reason.INVALID_GOAL, phrases.cannot_take(verb, full))
+                return "unmet"
             held = canon(arena, requires.get("holding")) if requires.get("holding") else None
             if held and held not in world.robot.holding:
                 run.fail("CHECK_PRECONDITIONS", Reason.NOT_HOLDING,

@@ -112,6 +112,27 @@ def skipped(why: str) -> str:
     return f"{why}. {SKIP}"
 
 
+# --------------------------------------------------------------------------- two hands
+
+
+def released_with(thing: str, hand: str, to: str | None = None) -> str:
+    """What the robot says after letting go of one of two objects it held, naming the hand:
+    "I put the soap down with my left hand." ``to``: None when placed, "you" (the operator),
+    a name, or "" for a person it does not name."""
+    if to is None:
+        return f"I put the {thing} down with my {hand} hand."
+    if to == "you":
+        return f"I gave you the {thing} with my {hand} hand."
+    if not to:
+        return f"I handed the {thing} over with my {hand} hand."
+    return f"I handed the {thing} to {to} with my {hand} hand."
+
+
+def cannot_take(verb: str, full: str) -> str:
+    """A take refused before it starts: "I cannot get the coke because my hands are full: ..."."""
+    return f"I cannot {verb} because {full}"
+
+
 # --------------------------------------------------------------------------- the robot's facts
 
 JOKE = "Why did the robot go on holiday? It needed to recharge its batteries."

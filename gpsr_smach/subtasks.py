@@ -87,6 +87,9 @@ class BuildEnv:
     plan: PlanContext
     run: TaskRun
     receives_later: bool = False
+    #: The plan expects the robot to hold two objects (one in each hand) when this task
+    #: starts: its release then says which hand let go.
+    holds_two: bool = False
 
     @property
     def arena(self) -> Arena:
@@ -242,19 +245,22 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 # ---------------------------------------------------------------------------- perception
 
 
-def _find_person(env: BuildEnv, who: str | None, room: str | None, label: str) -> AttemptBudget:
+def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str) -> AttemptBudget:
+    """Find a person at ``place`` (a room, or a piece: searched in its room; None: the room
+    the robot is in); the retries look from the views that cover that place."""
     world = env.ctx.world
     name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
     gesture = "waving" if who == "man_call" else ""
+    searched = canon(env.arena, place)
 
     def where() -> str:
-        r = canon(env.arena, room) if room else ""
-        if r in env.arena.rooms:
-            return r
-        return str(world.robot.room or env.arena.room_of(r) or "")
+        if searched in env.arena.rooms:
+            return searched
+        return str(world.robot.room or env.arena.room_of(searched) or "")
     state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=where, on_record=env.run.note, label=label,
                             output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
-    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints))
+    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints, place=searched,
+                                                 budget=env.budget))
 
 
 def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
@@ -318,11 +324,41 @@ def build_grab(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 def build_drop(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     obj, to = canon(env.arena, sub.arg(0)), sub.arg(1)
     common: dict[str, Any] = {"on_record": env.run.note, "label": label}
+    receiver: str | None = None  # who gets it, as the robot says it (None: it is put down)
     if to in ("operator", "me"):
-        return attempts(env, ReleaseState(env.ctx, obj, person="operator", **common))
-    if to in PERSON_WORDS or is_arena_person(env.arena, to):
-        return attempts(env, ReleaseState(env.ctx, obj, person=_person_arg(env, to), **common))
-    return attempts(env, ReleaseState(env.ctx, obj, location=canon(env.arena, to), **common))
+        leaf, receiver = ReleaseState(env.ctx, obj, person="operator", **common), "you"
+    elif to in PERSON_WORDS or is_arena_person(env.arena, to):
+        leaf = ReleaseState(env.ctx, obj, person=_person_arg(env, to), **common)
+        receiver = env.arena.display(canon(env.arena, to)).title() if is_arena_person(env.arena, to) else ""
+    else:
+        leaf = ReleaseState(env.ctx, obj, location=canon(env.arena, to), **common)
+    call = attempts(env, leaf)
+    if not env.holds_two:
+        return call
+    return _release_naming_the_hand(env, call, leaf, receiver)
+
+
+def _release_naming_the_hand(env: BuildEnv, call: AttemptBudget, leaf: ReleaseState,
+                              receiver: str | None) -> smach.State:
+    """The release, then (when the robot held two objects as it let go of one) the sentence
+    that says which hand it was: "I put the soap down with my left hand." Only plans that
+    expect two objects in hand get this state, so a one-object plan keeps its shape."""
+    thing = env.arena.display(leaf.object_name)
+
+    def sentence() -> str:
+        if leaf.hand is None or len(leaf.held_with) < 2:
+            return ""
+        return phrases.released_with(thing, leaf.hand, receiver)
+
+    say = SayState(env.ctx, sentence, skip_empty=True, label="SAY_HAND")
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    with sm:
+        smach.StateMachine.add(call.label, call, transitions=finish_transitions(call, "SAY_HAND", "failed"))
+        # the object is down whether or not the sentence could be said
+        smach.StateMachine.add("SAY_HAND", say, transitions={o: "preempted" if o == PREEMPTED else "succeeded"
+                                                              for o in say.get_registered_outcomes()})
+    expose_keys(sm)
+    return sm
 
 
 # ---------------------------------------------------------------------------- people

@@ -30,8 +30,7 @@ def apply_faults(sim: Simulation) -> None:
     f = sim.faults
     for obj in f.object_absent:
         if obj in sim.scene.objects:
-            if sim.robot.held == obj:
-                sim.robot.detach()
+            sim.robot.detach_object(obj)
             sim.scene.remove_object(obj)
     for obj in f.object_hidden:
         hide_object(sim.scene, sim.arena, obj)

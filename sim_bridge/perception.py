@@ -5,7 +5,9 @@ An object counts as seen when enough of its pixels are in the mask: at least `MI
 a fair share of the pixels it would cover unoccluded at that distance, so an object hidden
 behind another (or out of view) is not seen, and looking from elsewhere matters. A person is
 seen when their body shows; their face (and so their name) only when the head shows and they
-face the camera. Nothing here reads positions the camera could not see.
+face the camera. Nothing here reads positions the camera could not see. The camera's facts
+(image size, field of view, recognition ranges, when a face shows) are `world_model.camera`'s,
+the ones the executor plans its views with.
 """
 
 from __future__ import annotations
@@ -17,9 +19,8 @@ import numpy as np
 import pybullet as pb
 
 from sim_bridge.scene import Scene
+from world_model.camera import FACE_RANGE, FACE_TURN_LIMIT, FOV_DEG, HEIGHT, OBJECT_RANGE, WIDTH
 
-WIDTH, HEIGHT = 160, 120
-FOV_DEG = 45.0  # vertical; about 58 degrees horizontal at 4:3
 #: The near clipping plane lies beyond the robot's own head: the eye sits on the tilt joint,
 #: 6 cm above the pan cylinder, whose rim (about 6 cm away) otherwise shows as a dark band
 #: across the lower part of the view when the head tilts down to a table, hiding what lies
@@ -28,9 +29,6 @@ NEAR, FAR = 0.12, 15.0
 MIN_PIXELS = 6
 #: Share of its unoccluded projected area an object must show to be recognised.
 VISIBLE_SHARE = 0.3
-#: Objects farther than this are too small to recognise.
-OBJECT_RANGE = 3.2
-FACE_RANGE = 5.0
 PERSON_MIN_PIXELS = 40
 
 
@@ -120,7 +118,7 @@ def analyse(frame: Frame, scene: Scene, now: float) -> list[Seen]:
             expected_head = math.pi * 0.11 * 0.11 * f * f / max(d * d, 1e-6)
             head_share = links.get(0, 0) / max(expected_head, 1.0)
             to_camera = math.atan2(ey - st.pose.y, ex - st.pose.x)
-            facing = abs((to_camera - st.pose.yaw + math.pi) % (2 * math.pi) - math.pi) < math.radians(95)
+            facing = abs((to_camera - st.pose.yaw + math.pi) % (2 * math.pi) - math.pi) < FACE_TURN_LIMIT
             face = head_share >= 0.4 and facing and d <= FACE_RANGE
             seen.append(Seen(thing.kind, thing.name, (st.pose.x, st.pose.y, st.height / 2), total,
                              min(1.0, head_share), face_visible=face, distance=d))

@@ -7,10 +7,15 @@ Joint layout (all links massless, the base is moved with resetBasePositionAndOri
   1 head tilt  (revolute y; positive looks down) — the camera looks along this link's +x
   2 arm lift   (prismatic z, along the mast)
   3 arm extend (prismatic x, forward)
-  4 gripper    (fixed; the grasp point is its origin)
+  4 gripper    (fixed; its origin is the middle between the two hands)
 
-The arm's analytic "IK": turn the base to face the target, lift to its height, extend to its
-distance. Reach limits are the joint limits below.
+Two hands, left and right, sit on the gripper link `HAND_OFFSET_Y` to either side of its
+origin; each holds one object (a fixed constraint to the gripper link, `Grip`), as the
+thesis robot Justina carries one object in each of its two hands. Lift and extension are
+shared, so both hands move together.
+
+The arm's analytic "IK": turn the base so that the hand's point faces the target, lift to its
+height, extend to its distance. Reach limits are the joint limits below.
 """
 
 from __future__ import annotations
@@ -22,14 +27,19 @@ import pybullet as pb
 
 from sim_bridge.scene import quat_yaw
 from world_model.geometry import Point
+from world_model.hands import GRASP_ORDER, Hand
 
 BASE_RADIUS = 0.25
 BASE_HEIGHT = 0.3
 MAST_HEIGHT = 1.25
 HEAD_PAN, HEAD_TILT, ARM_LIFT, ARM_EXTEND, GRIPPER = 0, 1, 2, 3, 4
 CAMERA_LINK = HEAD_TILT
-#: Where the gripper's grasp point is, in the base frame, with the arm joints at zero.
+#: Where the gripper's origin is, in the base frame, with the arm joints at zero.
 GRIPPER_OFFSET_X = BASE_RADIUS + 0.06
+#: How far each hand's grasp point is beside the gripper's origin (left +y, right -y).
+HAND_OFFSET_Y = 0.1
+#: Each hand's side in the base frame (+1 left, -1 right).
+HAND_SIDE: dict[Hand, float] = {Hand.LEFT: 1.0, Hand.RIGHT: -1.0}
 LIFT_LIMITS = (0.2, 1.3)
 EXTEND_LIMITS = (0.0, 0.75)
 PAN_LIMITS = (-2.6, 2.6)
@@ -38,6 +48,8 @@ LINEAR_SPEED = 0.8  # m/s
 ANGULAR_SPEED = 1.6  # rad/s
 JOINT_SPEEDS = {HEAD_PAN: 2.0, HEAD_TILT: 2.0, ARM_LIFT: 0.4, ARM_EXTEND: 0.4}
 NAMED_ARM_POSES = {"home": (0.6, 0.0), "carry": (0.9, 0.05)}
+#: Bullet's collision group and mask of a dynamic body (what an object has when not held).
+OBJECT_GROUP, OBJECT_MASK = 1, -1
 
 
 def wrap(angle: float) -> float:
@@ -139,14 +151,25 @@ class BaseMotion(Motion):
         return False
 
 
+@dataclass
+class Grip:
+    """What one hand holds: the object and its body, the constraint that fixes it to the
+    gripper link, and the sim time it has been held since (a slip's timer; inf while the
+    grasp still runs)."""
+
+    obj: str
+    body: int
+    constraint: int
+    since: float = math.inf
+
+
 class Robot:
     """The robot's bodies and joint state in one pybullet client."""
 
     def __init__(self, client: int):
         self.client = client
         self.collides = lambda point: False  # set by the simulation: truth collision check
-        self.held: str | None = None
-        self.held_constraint: int | None = None
+        self.grips: dict[Hand, Grip] = {}
         c = client
         base_col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=BASE_RADIUS, height=BASE_HEIGHT, physicsClientId=c)
         base_vis = pb.createVisualShapeArray(
@@ -163,8 +186,12 @@ class Robot:
         arm_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(0.2, 0.025, 0.02), visualFramePosition=(-0.2, 0, 0),
                                        rgbaColor=(0.5, 0.5, 0.55, 1), physicsClientId=c)
         grip_col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=(0.03, 0.05, 0.02), physicsClientId=c)
-        grip_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(0.03, 0.05, 0.02), rgbaColor=(0.8, 0.3, 0.2, 1),
-                                        physicsClientId=c)
+        # the gripper bar and one finger block per hand, at the hands' grasp points
+        grip_vis = pb.createVisualShapeArray(
+            shapeTypes=[pb.GEOM_BOX] * 3,
+            halfExtents=[[0.02, HAND_OFFSET_Y, 0.01], [0.03, 0.025, 0.02], [0.03, 0.025, 0.02]],
+            visualFramePositions=[[0, 0, 0], [0, HAND_OFFSET_Y, 0], [0, -HAND_OFFSET_Y, 0]],
+            rgbaColors=[[0.5, 0.5, 0.55, 1], [0.8, 0.3, 0.2, 1], [0.8, 0.3, 0.2, 1]], physicsClientId=c)
         mast_top = MAST_HEIGHT - BASE_HEIGHT / 2
         self.body = pb.createMultiBody(
             0, base_col, base_vis, basePosition=(0, 0, BASE_HEIGHT / 2),
@@ -205,9 +232,17 @@ class Robot:
         pb.resetJointState(self.body, j, value, physicsClientId=self.client)
 
     def gripper_point(self) -> tuple[float, float, float]:
+        """The gripper's origin, between the two hands (map frame)."""
         x, y, yaw = self._pose
         reach = GRIPPER_OFFSET_X + self._joints[ARM_EXTEND]
         return (x + reach * math.cos(yaw), y + reach * math.sin(yaw), self._joints[ARM_LIFT])
+
+    def hand_point(self, hand: Hand) -> tuple[float, float, float]:
+        """Where a hand grasps (map frame): the gripper's origin moved sideways to that hand."""
+        gx, gy, gz = self.gripper_point()
+        side = HAND_SIDE[hand] * HAND_OFFSET_Y
+        yaw = self._pose[2]
+        return (gx - side * math.sin(yaw), gy + side * math.cos(yaw), gz)
 
     def camera_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]:
         """Camera eye, a point it looks at, and its up vector (map frame)."""
@@ -223,17 +258,22 @@ class Robot:
         return MAST_HEIGHT + 0.09
 
     # ------------------------------------------------------------------ arm geometry
-    def arm_solution(self, target: tuple[float, float, float]) -> tuple[float, float, float] | None:
-        """(base yaw, lift, extension) that put the grasp point on `target` without moving the
-        base's position; None when it is out of reach."""
+    def arm_solution(self, target: tuple[float, float, float], hand: Hand) -> tuple[float, float, float] | None:
+        """(base yaw, lift, extension) that put the hand's grasp point on `target` without
+        moving the base's position; None when it is out of reach."""
         x, y, _ = self._pose
         dist = math.hypot(target[0] - x, target[1] - y)
-        ext = dist - GRIPPER_OFFSET_X
+        side = HAND_SIDE[hand] * HAND_OFFSET_Y
+        if dist <= abs(side):
+            return None
+        forward = math.sqrt(dist * dist - side * side)  # the hand's point is `side` off the arm's line
+        ext = forward - GRIPPER_OFFSET_X
         if not (EXTEND_LIMITS[0] - 0.02 <= ext <= EXTEND_LIMITS[1]):
             return None
         if not (LIFT_LIMITS[0] <= target[2] <= LIFT_LIMITS[1]):
             return None
-        return (math.atan2(target[1] - y, target[0] - x), target[2], max(0.0, ext))
+        yaw = math.atan2(target[1] - y, target[0] - x) - math.atan2(side, forward)
+        return (wrap(yaw), target[2], max(0.0, ext))
 
     def look_angles(self, target: tuple[float, float, float]) -> tuple[float, float]:
         """Pan and tilt that point the camera at a map point."""
@@ -249,9 +289,28 @@ class Robot:
         for link in range(-1, 5):
             pb.setCollisionFilterPair(self.body, body, link, -1, 0, physicsClientId=self.client)
 
-    # ------------------------------------------------------------------ grasp
-    def attach(self, name: str, body: int) -> None:
-        """Fix an object to the gripper where it is now."""
+    # ------------------------------------------------------------------ hands
+    def held_in(self, hand: Hand) -> str | None:
+        """The object a hand holds, None when it is free."""
+        grip = self.grips.get(hand)
+        return None if grip is None else grip.obj
+
+    def holding(self) -> dict[Hand, str]:
+        """Hand -> the object it holds, for the hands that hold one (right hand first)."""
+        return {hand: self.grips[hand].obj for hand in GRASP_ORDER if hand in self.grips}
+
+    def hand_of(self, obj: str) -> Hand | None:
+        """The hand that holds `obj`, None when no hand does."""
+        return next((hand for hand, grip in self.grips.items() if grip.obj == obj), None)
+
+    def free_hand(self) -> Hand | None:
+        """The hand a grasp that names none uses: the first free one of `GRASP_ORDER`."""
+        return next((hand for hand in GRASP_ORDER if hand not in self.grips), None)
+
+    def attach(self, hand: Hand, name: str, body: int, since: float = math.inf) -> None:
+        """Fix an object to a (free) hand where it is now. While held it collides with nothing:
+        the arm is shared, so the other hand's object goes wherever this hand reaches (down to
+        a table top), and carrying must not push furniture or the other object."""
         state = pb.getLinkState(self.body, GRIPPER, computeForwardKinematics=True, physicsClientId=self.client)
         link_pos, link_orn = state[4], state[5]
         obj_pos, obj_orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
@@ -260,14 +319,28 @@ class Robot:
         cid = pb.createConstraint(self.body, GRIPPER, body, -1, pb.JOINT_FIXED, (0, 0, 0), local_pos, (0, 0, 0),
                                   parentFrameOrientation=local_orn, physicsClientId=self.client)
         pb.changeConstraint(cid, maxForce=500.0, physicsClientId=self.client)
-        self.held, self.held_constraint = name, cid
+        pb.setCollisionFilterGroupMask(body, -1, 0, 0, physicsClientId=self.client)
+        self.grips[hand] = Grip(name, body, cid, since)
 
-    def detach(self) -> str | None:
-        name = self.held
-        if self.held_constraint is not None:
-            pb.removeConstraint(self.held_constraint, physicsClientId=self.client)
-        self.held, self.held_constraint = None, None
-        return name
+    def detach(self, hand: Hand) -> str | None:
+        """Open one hand: the object it held (None if it held nothing) is free again."""
+        grip = self.grips.pop(hand, None)
+        if grip is None:
+            return None
+        pb.removeConstraint(grip.constraint, physicsClientId=self.client)
+        pb.setCollisionFilterGroupMask(grip.body, -1, OBJECT_GROUP, OBJECT_MASK, physicsClientId=self.client)
+        return grip.obj
+
+    def detach_object(self, obj: str) -> Hand | None:
+        """Open the hand that holds `obj`, if one does; that hand."""
+        hand = self.hand_of(obj)
+        if hand is not None:
+            self.detach(hand)
+        return hand
+
+    def detach_all(self) -> None:
+        for hand in list(self.grips):
+            self.detach(hand)
 
     def update(self, dt: float) -> None:
         """Advance the active motions by dt seconds."""

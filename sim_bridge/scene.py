@@ -10,6 +10,7 @@ is another home without code changes.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import pybullet as pb
@@ -113,6 +114,9 @@ class Scene:
         self.doors: dict[str, DoorState] = {}
         self.obstacles: dict[str, tuple[int, Obstacle]] = {}
         self.held_by_person: dict[str, tuple[str, int]] = {}  # object -> (person, constraint)
+        #: Whether one of the robot's hands holds an object (set by the simulation, which owns
+        #: the robot): a held object stands on no placement, even while a hand is over one.
+        self.held_by_robot: Callable[[str], bool] = lambda name: False
         self.wall_segments = wall_segments(
             [r.outline for r in arena.rooms.values()], [(d.center, d.width) for d in arena.doors.values()]
         )
@@ -285,9 +289,10 @@ class Scene:
         return None
 
     def location_of(self, name: str) -> str | None:
-        """The placement an object stands on (its centre above the top, within the footprint)."""
+        """The placement an object stands on (its centre above the top, within the footprint);
+        None for an object in one of the robot's hands."""
         (x, y, z), _ = self.object_pose(name)
-        if z < -1.0:
+        if z < -1.0 or self.held_by_robot(name):
             return None
         for loc in self.arena.locations.values():
             if contains(loc.footprint, (x, y)) and loc.height - 0.02 <= z <= loc.height + 0.4:

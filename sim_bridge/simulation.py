@@ -72,12 +72,12 @@ class Simulation:
         for body in self.scene.objects.values():
             self.robot.disable_collisions_with(body)
         self.robot.collides = self._robot_collides
+        self.scene.held_by_robot = lambda name: self.robot.hand_of(name) is not None
         self.faults = Faults.for_profile(profile, seed)
         self.epoch = 0.0
         self.localisation = Localisation()
         self.known_obstacles: set[str] = set()
         self.conversation = Conversation()
-        self.held_since = 0.0
         self.on_frame: list[Callable[[perception.Frame], None]] = []
         self._truth_grid: OccupancyGrid | None = None
         self._last_slow = -1.0
@@ -146,11 +146,11 @@ class Simulation:
         self.scene.update_doors(self.now)
         self.scene.update_people(self.now)
         self.localisation.update(self.faults.drift, self.arena, self.robot.base_pose()[:2])
-        if self.robot.held is not None:
-            slip = self.faults.slip_for(self.robot.held)
-            if slip is not None and slip.after > 0 and self.now - self.held_since >= slip.after:
+        for hand, grip in list(self.robot.grips.items()):  # each hand's object slips on its own timer
+            slip = self.faults.slip_for(grip.obj)
+            if slip is not None and slip.after > 0 and self.now - grip.since >= slip.after:
                 slip.times -= 1
-                self.robot.detach()
+                self.robot.detach(hand)
         self.conversation.say_due(self.now)
 
     def run_motion(self, motion: Motion, timeout: float, ctx: SkillContext, head: bool = False,

@@ -40,6 +40,7 @@ from sim_bridge.perception import Frame
 from sim_bridge.scenario import Scenario, ScenarioError, Staging, load_scenario, resolve_arena_path
 from sim_bridge.simulation import Simulation
 from sim_bridge.skills.servers import make_servers
+from sim_bridge.truth import robot_holding
 from world_model import yamlfile
 from world_model.arena import DEFAULT_ARENA, ArenaError, load_arena
 
@@ -137,7 +138,8 @@ class SimulatorNode(Node):
             if wanted and e["name"] not in wanted:
                 continue
             response.entities.append(EntityState(**e))
-        response.robot_holding = self.sim.robot.held or ""
+        with self.sim.lock:
+            response.robot_holding = robot_holding(self.sim.robot)
         response.sim_time = self.sim.now
         return response
 

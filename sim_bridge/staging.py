@@ -9,6 +9,7 @@ still apply, so one typo in a scenario does not leave the world half-built.
 from __future__ import annotations
 
 import math
+import zlib
 from typing import TYPE_CHECKING, Any
 
 import pybullet as pb
@@ -16,6 +17,7 @@ import pybullet as pb
 from sim_bridge.robot import ARM_EXTEND, ARM_LIFT, HEAD_PAN, HEAD_TILT, NAMED_ARM_POSES
 from sim_bridge.scenario import Staging
 from sim_bridge.scene import PERSON_RADIUS
+from world_model import standing
 from world_model.arena import Pose2D
 
 if TYPE_CHECKING:  # the simulation composes this module; only its type is needed here
@@ -28,8 +30,7 @@ def reset(sim: Simulation) -> None:
         sim.epoch = sim.now
         sim.robot.motion = None
         sim.robot.head_motion = None
-        if sim.robot.held is not None:
-            sim.robot.detach()
+        sim.robot.detach_all()
         s = sim.arena.robot_start
         sim.robot.set_base_pose(s.x, s.y, s.yaw)
         sim.robot.set_joint(ARM_LIFT, NAMED_ARM_POSES["home"][0])
@@ -98,8 +99,11 @@ def stage(sim: Simulation, staging: Staging, faults: dict[str, Any] | None = Non
 
 def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
     """Where a person stands when staged at a place: their own spot if it is in that room;
-    else in front of the robot's stand pose of the place (so the robot, arriving there,
-    sees them), moved to free space."""
+    else one of the spots where a person plausibly stands there (`world_model.standing`),
+    picked by a stable hash of person and place (the same every run, but not the same spot
+    for everyone, so evaluations exercise the search), the next one along when someone
+    already stands there; at a place where nothing fits, ahead of its stand pose, moved to
+    free space."""
     spec = sim.scene.people[person].spec
     canon = sim.arena.resolve(where) or where
     if canon in sim.arena.rooms and spec.room == canon:
@@ -108,6 +112,15 @@ def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
     if pose is None:
         return None
     if canon in sim.arena.locations or canon in sim.arena.rooms:
+        spots = standing.spots_at(sim.arena, canon)
+        if spots:
+            # crc32, not hash(): Python salts str hashes per process
+            first = zlib.crc32(f"{person}@{canon}".encode()) % len(spots)
+            others = [st.pose.point for name, st in sim.scene.people.items()
+                      if name != person and st.present(sim.now)]
+            order = spots[first:] + spots[:first]
+            return next((s for s in order if all(math.dist(s.point, o) >= standing.PEOPLE_GAP for o in others)),
+                        order[0])
         sp = pose
         ahead = 1.2 if canon in sim.arena.rooms else 0.9
         side = 0.0 if canon in sim.arena.rooms else 0.7
@@ -128,24 +141,24 @@ def _stage_object(sim: Simulation, obj: str, where: str) -> list[str]:
     name = sim.arena.resolve(obj)
     if name is None or name not in sim.scene.objects:
         return [f"objects: unknown object {obj!r}"]
-    if sim.robot.held == name:
-        sim.robot.detach()
+    sim.robot.detach_object(name)
     if where == "absent":
         sim.scene.remove_object(name)
         return []
-    if where == "robot":
-        if sim.robot.held is not None:
-            sim.robot.detach()
+    if where == "robot":  # into a free hand (the right first), the arm in its carry pose
+        hand = sim.robot.free_hand()
+        if hand is None:
+            held = ", ".join(sim.robot.holding().values())
+            return [f"objects.{obj}: both of the robot's hands are full ({held})"]
         sim.robot.set_joint(ARM_LIFT, NAMED_ARM_POSES["carry"][0])
         sim.robot.set_joint(ARM_EXTEND, NAMED_ARM_POSES["carry"][1])
-        gx, gy, gz = sim.robot.gripper_point()
+        hx, hy, hz = sim.robot.hand_point(hand)
         sim.scene.release_from_person(name)
         pb.changeDynamics(sim.scene.objects[name], -1, mass=sim.arena.objects[name].mass,
                           physicsClientId=sim.client)
-        pb.resetBasePositionAndOrientation(sim.scene.objects[name], (gx, gy, gz), (0, 0, 0, 1),
+        pb.resetBasePositionAndOrientation(sim.scene.objects[name], (hx, hy, hz), (0, 0, 0, 1),
                                            physicsClientId=sim.client)
-        sim.robot.attach(name, sim.scene.objects[name])
-        sim.held_since = sim.now
+        sim.robot.attach(hand, name, sim.scene.objects[name], since=sim.now)
         return []
     if where in sim.scene.people:
         sim.scene.give_to_person(name, where)

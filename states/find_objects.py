@@ -38,10 +38,13 @@ class FindObjectsState(ActionState):
 
     def _record_detections(self, result: Any) -> set[str]:
         world, now = self.ctx.world, self.ctx.belief_time()
+        held = world.robot.holding
         seen: set[str] = set()
         for det in getattr(result, "detections", []) or []:
             if det.kind and det.kind != "object":
                 continue
+            if det.name in held and not det.location:
+                continue  # the object in the robot's own hand, in view: on no placement
             place = det.location or det.room or self._asked[1]
             if not det.name or not place:
                 continue

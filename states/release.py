@@ -1,4 +1,4 @@
-"""Release: open the gripper, placing the held object on a placement or handing it over."""
+"""Release: open the hand that holds an object, placing it on a placement or handing it over."""
 
 from __future__ import annotations
 
@@ -6,29 +6,37 @@ import logging
 from typing import Any
 
 from states.action_state import ActionState, Lazy
+from states.grasp import result_hand
 from states.skill_context import SkillContextProtocol
+from world_model.hands import Hand
 from world_model.world import WorldModelError
 
 log = logging.getLogger(__name__)
 
 
 class ReleaseState(ActionState):
-    """Release ``object_name`` onto ``location`` or to ``person`` ("operator" for the one who
-    gave the command); the world model records where it went."""
+    """Release ``object_name`` (from whichever hand holds it) onto ``location`` or to
+    ``person`` ("operator" for the one who gave the command); the world model records where it
+    went. After a success, `hand` is the hand that let go and `held_with` what the robot
+    believed it held just before (so a sentence can name the hand when it held two)."""
 
     def __init__(self, ctx: SkillContextProtocol, object_name: str, location: Lazy[str] = "",
                  person: Lazy[str] = "", **kwargs: Any) -> None:
         super().__init__(ctx, "release", **kwargs)
         self.object_name, self.location, self.person = object_name, self.reads(location), self.reads(person)
         self._target: tuple[str, str] = ("", "")
+        self.hand: Hand | None = None
+        self.held_with: tuple[str, ...] = ()
 
     def make_goal(self) -> Any:
         location, person = str(self.resolve(self.location) or ""), str(self.resolve(self.person) or "")
         self._target = (location, person)
+        self.hand, self.held_with = None, self.ctx.world.robot.holding
         return self.action.Goal(object_name=self.object_name, location=location, person=person)
 
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()
+        self.hand = result_hand(result) or world.robot.hand_of(self.object_name)
         location, person = self._target
         landed = str(getattr(result, "landed_on", "") or "")
         update, where = "", ""

@@ -21,6 +21,7 @@ from types import MappingProxyType
 from typing import Any
 
 from world_model.arena import Pose2D
+from world_model.hands import Hand
 
 # Item types (the thesis's `type` slot).
 OBJECT = "object"
@@ -126,7 +127,8 @@ class Item:
     - status: unknown, expected, seen, held, given, missing, lost
     - attributes: category, kind, gender, posture, gesture ... (text)
     - pose: believed pose in the arena frame, if known
-    - grasp: how it is held when the robot holds it ("gripper"), else None
+    - grasp: how it is held when the robot holds it: the hand ("left", "right"), or
+      "gripper" when the grasp named no hand; else None
     - zone: the placement or room it is believed at (the thesis's `zone`)
     - room: the room of that zone
     - possession: the robot, a person or a placement it is with
@@ -164,10 +166,18 @@ class Item:
         return replace(self, **changes)
 
 
+def _hands(mapping: Mapping[Hand, str] | None = None) -> Mapping[Hand, str]:
+    return MappingProxyType({Hand(h): obj for h, obj in (mapping or {}).items()})
+
+
 @dataclass(frozen=True)
 class RobotState:
     """The robot's belief about itself: pose and room, what it holds, and where the current
-    command was given (the thesis's `current_loc`, for "bring it to me")."""
+    command was given (the thesis's `current_loc`, for "bring it to me").
+
+    `holding` is every object it holds, in the order it took them (either hand); `hands`
+    says which hand holds which of them, for those whose hand a grasp reported (an object
+    taken by a skill that names no hand is in `holding` only)."""
 
     pose: Pose2D | None = None
     room: str | None = None
@@ -175,6 +185,20 @@ class RobotState:
     command_pose: Pose2D | None = None
     command_room: str | None = None
     time: float | None = None
+    hands: Mapping[Hand, str] = field(default_factory=_hands)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.hands, MappingProxyType):
+            object.__setattr__(self, "hands", _hands(self.hands))
+
+    def hand_of(self, obj: str) -> Hand | None:
+        """The hand believed to hold `obj` (None: not held, or its hand is not known)."""
+        return next((hand for hand, held in self.hands.items() if held == obj), None)
+
+    @property
+    def hands_full(self) -> bool:
+        """Whether every hand holds something (a take needs a free hand)."""
+        return len(self.holding) >= len(Hand)
 
 
 @dataclass(frozen=True)
@@ -257,10 +281,14 @@ def item_from_dict(d: Mapping[str, Any]) -> Item:
 
 def robot_to_dict(state: RobotState) -> dict[str, Any]:
     return {"pose": pose_to_dict(state.pose), "room": state.room, "holding": list(state.holding),
+            "hands": {str(hand): obj for hand, obj in state.hands.items()},
             "command_pose": pose_to_dict(state.command_pose), "command_room": state.command_room,
             "time": state.time}
 
 
 def robot_from_dict(d: Mapping[str, Any]) -> RobotState:
+    """The inverse of `robot_to_dict` (a journal written before the robot had two hands has no
+    ``hands``: what it holds is then in no known hand)."""
     return RobotState(pose_from_dict(d.get("pose")), d.get("room"), tuple(d.get("holding") or ()),
-                      pose_from_dict(d.get("command_pose")), d.get("command_room"), d.get("time"))
+                      pose_from_dict(d.get("command_pose")), d.get("command_room"), d.get("time"),
+                      hands={Hand(h): str(obj) for h, obj in (d.get("hands") or {}).items()})

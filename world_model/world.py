@@ -55,6 +55,7 @@ from world_model.beliefs import (
     Provenance,
     RobotState,
 )
+from world_model.hands import Hand
 
 log = logging.getLogger(__name__)
 
@@ -327,19 +328,27 @@ class WorldModel:
             return self._set("not_found", after, time)
 
     @_keeps_clock_on_error
-    def taken(self, obj: str, time: float, by_skill: str = "grasp") -> Item:
-        """The robot grasped `obj`: it is now in the robot's gripper."""
+    def taken(self, obj: str, time: float, by_skill: str = "grasp", hand: Hand | None = None) -> Item:
+        """The robot grasped `obj` (with `hand`, when the grasp said which): it is now in that
+        hand. Another object believed in that hand is not there any more (the hand was free
+        to take this one), so it leaves the robot's hands; where it is, the robot does not know."""
         with self._lock:
             self._advance(time)
             item = self._object(obj)
             rpose = self._robot.pose
-            after = item.evolve(status=STATUS_HELD, pose=rpose, grasp="gripper", zone=None, room=self._robot.room,
-                                possession=Possession(HELD_BY_ROBOT, ROBOT_ITEM), doubt=None,
+            after = item.evolve(status=STATUS_HELD, pose=rpose, grasp=str(hand) if hand else "gripper", zone=None,
+                                room=self._robot.room, possession=Possession(HELD_BY_ROBOT, ROBOT_ITEM), doubt=None,
                                 last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
                                 provenance=Provenance(ACTED, time, by_skill, rpose, note="taken"))
-            if item.name not in self._robot.holding:
-                self._set_robot("robot_holding", replace(self._robot, holding=self._robot.holding + (item.name,),
-                                                         time=time), time)
+            hands = {h: o for h, o in self._robot.hands.items() if o != item.name}
+            gone = hands.get(hand) if hand is not None else None
+            if hand is not None:
+                hands[hand] = item.name
+            holding = tuple(h for h in self._robot.holding if h not in (item.name, gone)) + (item.name,)
+            if holding != self._robot.holding or hands != dict(self._robot.hands):
+                self._set_robot("robot_holding", replace(self._robot, holding=holding, hands=hands, time=time), time)
+            if gone is not None:
+                self._lose_from_hand(gone, time)
             return self._set("taken", after, time)
 
     @_keeps_clock_on_error
@@ -397,10 +406,23 @@ class WorldModel:
                 self._release_from_robot(item.name, time)
             return self._set("told", after, time)
 
+    def _lose_from_hand(self, obj: str, time: float) -> None:
+        """`obj` was believed in a hand that a grasp has just found free: it slipped out
+        somewhere on the way, so it is missing (last known: in the robot's hand)."""
+        item = self._items.get(obj)
+        if item is None or item.status != STATUS_HELD:
+            return
+        after = item.evolve(status=STATUS_MISSING, pose=None, zone=None, room=None, possession=None, grasp=None,
+                            last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
+                            provenance=Provenance(ACTED, time, "grasp", self._robot.pose, note="not in my hand"),
+                            doubt="it was not in my hand any more")
+        self._set("not_found", after, time)
+
     def _release_from_robot(self, obj: str, time: float | None) -> None:
-        if obj in self._robot.holding:
+        if obj in self._robot.holding or obj in self._robot.hands.values():
             holding = tuple(h for h in self._robot.holding if h != obj)
-            self._set_robot("robot_holding", replace(self._robot, holding=holding, time=time), time)
+            hands = {h: o for h, o in self._robot.hands.items() if o != obj}
+            self._set_robot("robot_holding", replace(self._robot, holding=holding, hands=hands, time=time), time)
 
     # ------------------------------------------------------------------ updates: people
 

@@ -8,3 +8,6 @@ float64 yaw
 string room              # room it is in ("" outside)
 string location          # placement it stands on ("" if none)
 string held_by           # "robot", a person's name, or ""
+string hand              # an object the robot holds: the hand holding it, "left" | "right"; else ""
+string held_left         # the robot: what its left hand holds ("" if nothing); others ""
+string held_right        # the robot: what its right hand holds ("" if nothing); others ""

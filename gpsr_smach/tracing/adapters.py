@@ -49,6 +49,9 @@ def belief_summary(belief: Any) -> dict[str, Any] | None:
         if getattr(belief, "room", None):
             out["room"] = belief.room
         out["holding"] = list(getattr(belief, "holding", ()))
+        hands = getattr(belief, "hands", None)
+        if hands:
+            out["hands"] = {str(hand): obj for hand, obj in hands.items()}
     pose = pose_dict(getattr(belief, "pose", None))
     if pose is not None:
         out["pose"] = pose

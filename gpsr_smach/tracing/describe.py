@@ -62,7 +62,9 @@ def _world(data: Mapping[str, Any]) -> str:
     if after.get("holder"):
         text += f" with {after['holder']}"
     if after.get("holding") is not None:
-        text += f" holding [{', '.join(after['holding'])}]"
+        hand_of = {obj: hand for hand, obj in (after.get("hands") or {}).items()}
+        held = [f"{obj} ({hand_of[obj]} hand)" if obj in hand_of else str(obj) for obj in after["holding"]]
+        text += f" holding [{', '.join(held)}]"
     return text
 
 

@@ -78,7 +78,7 @@ _REF = re.compile(r"\{(next\.)?(\d+)(?::([a-z]*))?\}")
 _RECORD_KEYS = frozenset({"name", "from", "forms", "roles", "decomposition", "confirm", "explain",
                           "announce", "staging", "evaluation"})
 _WHEN_KEYS = frozenset({"count", "first", "second", "first_is", "next", "next_count", "same_first"})
-_PRECONDITIONS = frozenset({"holding", "person_found"})
+_PRECONDITIONS = frozenset({"holding", "person_found", "free_hand"})
 _DONE_KINDS = frozenset({"holding", "at"})
 _RELEASE_MODES = frozenset({"place", "handover"})
 

@@ -15,6 +15,7 @@ decomposition:
       - [find-object-man, $1, $2]
   - when: {count: [1, 2]}      # the second param, when given, is the place (already believed)
     done_if: {holding: $1, message: "I already have the {1}"}
+    requires: {free_hand: $1}  # one of the robot's two hands must be free to take it
     subtasks:
       - [ask_for, $1]
       - [go_to, $1]
@@ -34,5 +35,8 @@ confirm:
 explain:
   - "find the {1} on the {2}, align with it and grasp it"
   - "ask where the {1} is, then find it and grasp it"
+announce:
+  - "get the {1} {2:from}"
+  - "get the {1}"
 evaluation:
   skills: [find_objects, attend, move_arm, grasp]

@@ -15,10 +15,8 @@ from sim_bridge.robot import HEAD_PAN, HEAD_TILT, PAN_LIMITS, TILT_LIMITS, Joint
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult
 from sim_bridge.skills.navigation import _reason_of
+from world_model.camera import PEOPLE_SCAN, PEOPLE_TILT
 from world_model.reasons import Reason
-
-#: Head pans tried in turn when looking for people (radians from the current heading).
-PEOPLE_SCAN = (0.0, 0.75, -0.75)
 
 
 def _point_head(sim: Sim, ctx: SkillContext, pan: float, tilt: float) -> str:
@@ -147,7 +145,7 @@ def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str
                 and (not in_room or d["room"] == in_room))
 
     for offset in PEOPLE_SCAN:
-        status = _point_head(sim, ctx, base_pan + offset, 0.15)
+        status = _point_head(sim, ctx, base_pan + offset, PEOPLE_TILT)
         if status not in ("done",):
             reason, text = _reason_of(status)
             return SkillResult.fail(reason, f"looking around {text}", detections=list(detections.values()))

@@ -195,3 +195,69 @@ def test_a_skipped_task_is_announced_with_its_records_words(compiler: PlanCompil
     assert check(plan, plan.labels[0]) == "unmet"
     failure = plan.context.runs[1].failure
     assert failure is not None and (failure.reason, failure.message) == ("NOT_HOLDING", said)
+
+
+# ---------------------------------------------------------------------------- two hands
+
+TWO_TAKES = (("get_object", ["soap", "desk"]), ("get_object", ["tray", "tv_stand"]))
+
+
+def test_a_third_take_with_both_hands_full_is_refused_before_it_starts(compiler: PlanCompiler) -> None:
+    from world_model.hands import Hand
+    world = compiler.ctx.world
+    plan = compiler.compile(tasks(*TWO_TAKES, ("get_object", ["coke", "kitchen_table"])))
+    world.taken("soap", 1.0, hand=Hand.RIGHT)
+    assert check(plan, "STEP_3_GET_OBJECT") == "ok"  # one hand is still free
+    world.taken("tray", 2.0, hand=Hand.LEFT)
+    assert check(plan, "STEP_3_GET_OBJECT") == "unmet"
+    failure = plan.context.runs[3].failure
+    assert failure is not None and (failure.label, failure.reason, failure.message) == (
+        "CHECK_PRECONDITIONS", "INVALID_GOAL",
+        "I cannot get the coke from the kitchen table because my hands are full: I hold the soap and the tray")
+    # taking what it already holds is done, not refused
+    assert check(plan, "STEP_1_GET_OBJECT") == "done"
+    # an earlier task put one down: a hand is free again
+    world.placed_on("tray", "dining_table", 3.0)
+    assert check(plan, "STEP_3_GET_OBJECT") == "ok"
+    # without preconditions (recovery:=false) the take is tried, as before
+    world.taken("tray", 4.0, hand=Hand.LEFT)
+    off = PlanCompiler(compiler.ctx, Behaviours(preconditions=False)).compile(
+        tasks(("get_object", ["coke", "kitchen_table"])))
+    assert check(off, "STEP_1_GET_OBJECT") == "ok"
+
+
+def test_a_refused_take_is_skipped_and_announced(compiler: PlanCompiler) -> None:
+    world = compiler.ctx.world
+    world.taken("soap", 1.0)
+    world.taken("tray", 2.0)
+    quiet = PlanCompiler(compiler.ctx, Behaviours(announce_failures=False))  # no say on the fake context
+    plan = quiet.compile(tasks(("get_object", ["coke"])))
+    assert plan.machine.execute() == "failed"  # no skill runs: the task is skipped
+    assert plan.outcomes()[0] == {"step": 1, "action_type": "get_object", "outcome": "skipped",
+                                  "reason": "INVALID_GOAL",
+                                  "message": "I cannot get the coke because my hands are full: "
+                                             "I hold the soap and the tray"}
+
+
+def test_only_a_release_while_two_are_held_names_the_hand(compiler: PlanCompiler) -> None:
+    def drop_children(plan: Any, label: str) -> list[str]:
+        return list(plan.machine.get_children()[label].get_children())
+
+    one = compiler.compile(tasks(("get_object", ["tray", "tv_stand"]), ("put_object_in_location", ["desk", "tray"])))
+    assert "RELEASE_ATTEMPTS" in drop_children(one, "STEP_2_PUT_OBJECT_IN_LOCATION")
+    two = compiler.compile(tasks(*TWO_TAKES, ("put_object_in_location", ["dining_table", "tray"]),
+                                 ("deliver_in_position", ["soap", "current_loc"])))
+    put = two.machine.get_children()["STEP_3_PUT_OBJECT_IN_LOCATION"]
+    assert "RELEASE" in put.get_children() and "RELEASE_ATTEMPTS" not in put.get_children()
+    assert list(put.get_children()["RELEASE"].get_children()) == ["RELEASE_ATTEMPTS", "SAY_HAND"]
+    # the tray is down by then: the soap is the only object left, its release says nothing more
+    assert "RELEASE_ATTEMPTS" in drop_children(two, "STEP_4_DELIVER_IN_POSITION")
+
+
+def test_what_the_robot_says_names_the_hand() -> None:
+    from gpsr_smach import phrases
+    from world_model.hands import Hand
+    assert phrases.released_with("soap", Hand.LEFT) == "I put the soap down with my left hand."
+    assert phrases.released_with("soap", Hand.RIGHT, "you") == "I gave you the soap with my right hand."
+    assert phrases.released_with("tray", Hand.LEFT, "Anna") == "I handed the tray to Anna with my left hand."
+    assert phrases.released_with("tray", Hand.LEFT, "") == "I handed the tray over with my left hand."

@@ -46,12 +46,22 @@ def stage_request(stage: dict[str, Any]) -> dict[str, Any]:
     return req
 
 
-def check_truth(truth: Any, expected: dict[str, dict[str, Any]]) -> list[str]:
+def held_objects(robot_holding: str) -> set[str]:
+    """The objects the truth's ``robot_holding`` names ("" none, "soap,tray" one per hand)."""
+    return {name for name in robot_holding.split(",") if name}
+
+
+def check_truth(truth: Any, expected: dict[str, Any]) -> list[str]:
+    """The final ground truth against an ``expect: truth:`` block: ``robot_holding`` is the
+    one object held ("" for none) or a list of them (both hands, in any order); every other
+    key is an entity whose EntityState fields must match (``robot: {held_left: tray}``,
+    ``soap: {held_by: robot, hand: right}``)."""
     entities = {e.name: e for e in truth.entities}
     problems = []
     for name, fields in expected.items():
         if name == "robot_holding":
-            if truth.robot_holding != (fields or ""):
+            want = set(fields) if isinstance(fields, list) else held_objects(fields or "")
+            if held_objects(truth.robot_holding) != want:
                 problems.append(f"robot holds {truth.robot_holding!r}, expected {fields!r}")
             continue
         entity = entities.get(name)

@@ -111,7 +111,7 @@ def test_grasp_slips_on_the_way(arena):
     try:
         assert run(sim, "grasp", object_name="coke").success
         run(sim, "navigate", place="cabinet")
-        assert sim.robot.held is None
+        assert sim.robot.holding() == {}
         assert run(sim, "release", location="cabinet").reason == "NOT_HOLDING"
     finally:
         sim.close()

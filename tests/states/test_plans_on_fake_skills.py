@@ -16,8 +16,9 @@ from interpretation.interpreter import Interpreter  # noqa: E402
 from interpretation.tasks import TaskList  # noqa: E402
 from tests.gpsr_smach.new_action_type import NAME, write_catalogue  # noqa: E402
 from world_model.arena import Pose2D  # noqa: E402
+from world_model.hands import Hand  # noqa: E402
 
-from .conftest import Rig, abort  # noqa: E402
+from .conftest import Rig, abort, succeed  # noqa: E402
 
 pytestmark = pytest.mark.timeout(120)
 
@@ -74,3 +75,38 @@ def test_without_preconditions_holding_it_fails_as_before(rig: Rig) -> None:
     assert outcome == "failed"
     assert (outcomes[0]["reason"], outcomes[0]["message"]) == ("INVALID_GOAL",
                                                                "I could not get to the coke: I already hold the coke")
+
+
+# ---------------------------------------------------------------------------- two hands
+
+def _grasps(rig: Rig) -> None:
+    """The fake grasp fills the right hand, then the left (as the simulator does)."""
+    rig.fake.script["grasp"] = [succeed(held_object="soap", hand="right", held_right="soap"),
+                                succeed(held_object="tray", hand="left", held_left="tray", held_right="soap"),
+                                abort("INVALID_GOAL", "my hands are full: I hold the soap and the tray")]
+
+
+def test_two_objects_one_in_each_hand_and_the_release_names_the_hand(rig: Rig) -> None:
+    _grasps(rig)
+    rig.fake.script["release"] = [succeed(landed_on="dining_table", hand="left", held_right="soap")]
+    tasks = TaskList.of([("get_object", ["soap", "desk"]), ("get_object", ["tray", "tv_stand"]),
+                         ("put_object_in_location", ["dining_table", "tray"])])
+    outcome, outcomes = run(PlanCompiler(rig.ctx), tasks)
+    assert outcome == "succeeded", outcomes
+    assert [g.hand for g in rig.fake.goals["grasp"]] == ["", ""]  # any free hand: the server picks
+    assert rig.fake.goals["release"][0].object_name == "tray"
+    assert "I put the tray down with my left hand." in said(rig)
+    assert rig.world.robot.holding == ("soap",) and dict(rig.world.robot.hands) == {Hand.RIGHT: "soap"}
+
+
+def test_a_third_take_is_refused_before_it_tries(rig: Rig) -> None:
+    _grasps(rig)
+    tasks = TaskList.of([("get_object", ["soap", "desk"]), ("get_object", ["tray", "tv_stand"]),
+                         ("get_object", ["coke", "kitchen_table"])])
+    outcome, outcomes = run(PlanCompiler(rig.ctx), tasks)
+    assert outcome == "failed"
+    assert [o["outcome"] for o in outcomes] == ["succeeded", "succeeded", "skipped"]
+    assert outcomes[2]["reason"] == "INVALID_GOAL"
+    assert len(rig.fake.goals["grasp"]) == 2 and len(rig.fake.goals["navigate"]) == 2
+    assert said(rig)[-1] == ("I cannot get the coke from the kitchen table because my hands are full: "
+                             "I hold the soap and the tray. I will skip it.")

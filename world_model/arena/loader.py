@@ -7,6 +7,7 @@ so a bad file gets one report a person can fix from.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -153,9 +154,12 @@ class _Loader:
             raise ArenaError(self.source, self.problems)
 
         categories = {
-            cname: Category(cname, default, tuple(o for o, spec in objects.items() if spec.category == cname))
-            for cname, default in categories_raw.items()
+            cname: replace(cat, objects=tuple(o for o, spec in objects.items() if spec.category == cname))
+            for cname, cat in categories_raw.items()
         }
+        if entrance in doors:
+            # robot.entrance_door is what makes a door the entrance; 'entrance: true' only agrees
+            doors[entrance] = replace(doors[entrance], is_entrance=True)
         for spec in objects.values():
             if spec.category not in categories:
                 self.fail(f"object '{spec.name}'", "category",
@@ -262,9 +266,10 @@ class _Loader:
         return Location(_entry_name(entry), room, center, size, float(height or 0.0), float(yaw or 0.0),
                         stand, bool(placement), bool(beacon), bool(manipulable), category)
 
-    def category(self, entry: str, body: Mapping[str, Any]) -> str | None:
+    def category(self, entry: str, body: Mapping[str, Any]) -> Category:
+        # a Category even without a default location: None would drop the category from the section
         self.unknown_keys(body, entry, {"default_location"})
-        return self.field(body, entry, "default_location", as_name, default=None)
+        return Category(_entry_name(entry), self.field(body, entry, "default_location", as_name, default=None), ())
 
     def object(self, entry: str, body: Mapping[str, Any]) -> ObjectSpec | None:
         self.unknown_keys(body, entry, {"category", "kind", "shape", "size", "start", "mass"})

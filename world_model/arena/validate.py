@@ -16,7 +16,7 @@ from world_model.arena.model import OUTSIDE, Arena, Location, PersonSpec, Room, 
 from world_model.geometry import Point
 
 #: This part's public names, which the package re-exports.
-__all__ = ["MAX_STAND_BEARING", "MAX_STAND_DISTANCE", "PERSON_RADIUS", "WALL_MARGIN", "ArenaError",
+__all__ = ["DOOR_SLACK", "MAX_STAND_BEARING", "MAX_STAND_DISTANCE", "PERSON_RADIUS", "WALL_MARGIN", "ArenaError",
            "arena_problems", "validate_arena"]
 
 #: Clearance kept from furniture and walls by a person's standing spot (a person's radius).
@@ -27,6 +27,11 @@ MAX_STAND_DISTANCE = 1.0
 MAX_STAND_BEARING = math.radians(30.0)
 #: Gap furniture keeps from the wall line (half a wall's thickness).
 WALL_MARGIN = 0.05
+#: Width a door needs beyond the robot's diameter: on each side 0.05 m of wall (half its
+#: thickness), the 0.03 m the simulator's planner keeps from obstacles and 0.07 m so that its
+#: 0.1 m grid has a row of free cells through the opening wherever the door lies (0.05 m, half
+#: a cell, would just do; the rest keeps rounding from closing it).
+DOOR_SLACK = 0.3
 
 
 class ArenaError(ValueError):
@@ -121,11 +126,14 @@ class _Validator:
                     self.fail(entry, "center", f"({door.center[0]}, {door.center[1]}) is not on a wall of room '{room_name}'")
             if door.rooms[0] == door.rooms[1]:
                 self.fail(entry, "between", "a door must join two different rooms")
-            if door.width < 2 * self.a.robot_radius + 0.1:
-                self.fail(entry, "width", f"{door.width} m is too narrow for the robot "
-                          f"(radius {self.a.robot_radius} m needs at least {2 * self.a.robot_radius + 0.1:.2f} m)")
-            if door.is_entrance and OUTSIDE not in door.rooms:
-                self.fail(entry, "entrance", f"the entrance must lead to '{OUTSIDE}'")
+            needed = 2 * self.a.robot_radius + DOOR_SLACK
+            if door.width < needed - 1e-9:
+                self.fail(entry, "width", f"{door.width:g} m is too narrow for the robot (radius "
+                          f"{self.a.robot_radius:g} m needs at least {needed:.2f} m: its diameter + {DOOR_SLACK} m)")
+            if door.is_entrance and door.name != self.a.entrance_door:
+                self.fail(entry, "entrance", f"only the door robot.entrance_door names "
+                          f"('{self.a.entrance_door}') is the entrance; drop 'entrance: true' here or name "
+                          f"this door in robot.entrance_door")
 
     def locations(self) -> None:
         locs = list(self.a.locations.values())
@@ -135,16 +143,32 @@ class _Validator:
             if room is None:
                 self.fail(entry, "room", f"is in room '{loc.room}', which the arena does not define")
                 continue
-            for corner in loc.footprint:
-                if not room.contains(corner) or geometry.distance_to_outline(room.outline, corner) < WALL_MARGIN - 1e-9:
-                    self.fail(entry, "center", f"its footprint does not fit inside room '{loc.room}' "
-                              f"(corner ({corner[0]:.2f}, {corner[1]:.2f}) is outside or within {WALL_MARGIN} m of a wall)")
-                    break
+            problem = self.footprint_problem(loc, room)
+            if problem:
+                self.fail(entry, "center", f"its footprint does not fit inside room '{loc.room}' ({problem})")
+            if loc.manipulable and not loc.is_placement:
+                self.fail(entry, "manipulable", "only a placement can be manipulable "
+                          "(set 'placement: true' or drop 'manipulable: true')")
             self.stand_pose(entry, loc, room)
         for i, l1 in enumerate(locs):
             for l2 in locs[i + 1:]:
                 if geometry.convex_overlap(l1.footprint, l2.footprint):
                     self.fail(f"location '{l2.name}'", "center", f"its footprint overlaps location '{l1.name}'")
+
+    @staticmethod
+    def footprint_problem(loc: Location, room: Room) -> str | None:
+        """Why a piece's footprint is not inside its room at least `WALL_MARGIN` from the wall
+        line (None if it is). Corners inside and away from the walls are enough in a convex
+        room; the room's own corners are tested too, for a corner jutting into the piece."""
+        for x, y in loc.footprint:
+            if not room.contains((x, y)):
+                return f"its corner ({x:.2f}, {y:.2f}) is outside the room"
+            if geometry.distance_to_outline(room.outline, (x, y)) < WALL_MARGIN - 1e-9:
+                return f"its corner ({x:.2f}, {y:.2f}) is closer than {WALL_MARGIN} m to the wall line"
+        for x, y in room.outline:
+            if geometry.distance_to_polygon(loc.footprint, (x, y)) < WALL_MARGIN - 1e-9:
+                return f"the room's corner ({x:.2f}, {y:.2f}) is closer than {WALL_MARGIN} m to it"
+        return None
 
     def stand_pose(self, entry: str, loc: Location, room: Room) -> None:
         pose = loc.stand_pose
@@ -221,8 +245,10 @@ class _Validator:
         clearance = PERSON_RADIUS + self.a.robot_radius
         for i, person in enumerate(present):
             for other in present[i + 1:]:
-                if person.pose.distance_to(other.pose) < 2 * PERSON_RADIUS:
-                    self.fail(f"person '{other.name}'", "pose", f"stands on the spot of person '{person.name}'")
+                gap = person.pose.distance_to(other.pose)
+                if gap < 2 * PERSON_RADIUS - 1e-9:
+                    self.fail(f"person '{other.name}'", "pose", f"stands on the spot of person '{person.name}' "
+                              f"({gap:.2f} m apart; people in the scene stand at least {2 * PERSON_RADIUS} m apart)")
             for what, pose in stands:
                 if person.pose.distance_to(pose) < clearance:
                     self.fail(f"person '{person.name}'", "pose", f"blocks {what} (closer than {clearance} m)")
@@ -233,6 +259,10 @@ class _Validator:
             self.fail("robot", "entrance_door", f"'{self.a.entrance_door}' is not a door of the arena")
         elif OUTSIDE not in door.rooms:
             self.fail("robot", "entrance_door", f"door '{door.name}' does not lead to '{OUTSIDE}'")
+        elif not door.is_entrance:
+            # the loader marks it; an arena made in code must too (the simulator gives it a panel)
+            self.fail(f"door '{door.name}'", "entrance", "robot.entrance_door names this door, "
+                      "but it is not marked as the entrance (is_entrance)")
         for entry, key, pose, radius in (("robot", "waiting_pose", self.a.waiting_pose, self.a.robot_radius),
                                          ("operator", "pose", self.a.operator_pose, PERSON_RADIUS)):
             room_name = self.a.room_at(pose.point)
@@ -252,7 +282,12 @@ class _Validator:
         normalized = {normalize(n) for n in names}
         for alias, target in self.a.aliases.items():
             entry = f"alias '{alias}'"
-            if target not in names:
+            if target in names:
+                pass
+            elif normalize(target) in self.a.aliases:
+                self.fail(entry, "target", f"'{target}' is itself an alias (of "
+                          f"'{self.a.aliases[normalize(target)]}'); an alias must name a canonical name")
+            else:
                 self.fail(entry, "target", f"'{target}' is not a name the arena defines")
             if alias in normalized and canonical(alias) != target:
                 self.fail(entry, None, f"'{alias}' is already the name of something else")

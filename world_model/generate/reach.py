@@ -1,12 +1,14 @@
-"""Whether a robot can drive a generated arena: the arena tests' check (`world_model.floorplan`:
-every stand pose, room pose and the waiting pose reachable from the start through the doors on
-an occupancy grid, with the present people and the operator standing in the way; nothing inside
-reachable with the entrance closed), with a margin over the robot's radius like the
-simulator's planner keeps.
+"""Whether a robot can drive an arena, generated or written by hand (the reach check of
+`ARENA_FORMAT.md`): every stand pose, room pose and the waiting pose reachable from the start
+through the doors on an occupancy grid (`world_model.floorplan`), with the present people and
+the operator standing in the way; nothing inside reachable with the entrance closed; with a
+margin over the robot's radius like the simulator's planner keeps.
 
 `occupancy_grid` builds the same `floorplan.OccupancyGrid` as `OccupancyGrid.from_arena` (the
 same cells, the same blocking rule, cell by cell), visiting only the cells near each obstacle,
-so a candidate layout is checked in a fraction of a second.
+so a candidate layout is checked in a fraction of a second. The way through a door is checked
+on the plan instead (`_doorways`): whether a door's opening has a cell centre far enough from
+both jambs depends on where the grid lines fall, whether the robot fits through does not.
 """
 
 from __future__ import annotations
@@ -16,17 +18,20 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from world_model import geometry
-from world_model.arena import Arena, Pose2D
+from world_model.arena import Arena, Door, Pose2D
 from world_model.floorplan import WALL_HALF_THICKNESS, OccupancyGrid, wall_segments
 from world_model.geometry import Point
 
-#: Clearance over the robot's radius the generator asks for: the simulator plans with 0.03 m,
-#: on a grid whose cells lie half a cell off these, so a passage a little wider is needed.
+#: Clearance over the robot's radius the reach check asks for: the simulator plans with 0.03 m,
+#: on a grid whose points lie half a cell off these cells' centres, so a passage a little wider
+#: is needed.
 PLAN_MARGIN = 0.08
 #: A person's radius in the arena checks (the validator's).
 PERSON_RADIUS = 0.25
 #: How near (m) the robot must get to a person's standing spot to meet them there.
 PERSON_REACH = 1.0
+#: How far (m) past a door's wall band the check of the way through it looks for open floor.
+DOORWAY_REACH = 1.0
 
 
 def occupancy_grid(arena: Arena, resolution: float = 0.1, clearance: float | None = None,
@@ -164,20 +169,112 @@ class Reachability:
         return self.missing + [f"{what}, with person '{name}' at their spot" for name, what in self.blocking.items()]
 
 
-def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
-    """Check that the robot can get from its start to every place (see `places`) with the
-    present people and the operator in the way, near every person's spot, and to every place
-    still with any one person not in the scene put at their spot (staging does that when it
-    names them in their own room); and that the closed entrance keeps it out."""
-    found = Reachability()
+@dataclass(frozen=True)
+class _Doorway:
+    """The straight way through one open door along its axis: the cells it crosses out to open
+    floor on both sides, and why the robot cannot take it (None: it can)."""
+
+    door: str
+    cells: tuple[tuple[int, int], ...]
+    problem: str | None
+
+
+def _door_normal(arena: Arena, door: Door) -> Point | None:
+    """The unit normal of the wall a door is in (None if it is on no wall, which the validator
+    reports)."""
+    best: tuple[float, Point] | None = None
+    for name in door.rooms:
+        room = arena.rooms.get(name)
+        if room is None:
+            continue
+        outline = room.outline
+        for a, b in zip(outline, outline[1:] + outline[:1], strict=True):
+            length = math.dist(a, b)
+            gap = geometry.segment_distance(door.center, a, b)
+            if length > 0 and gap <= 0.05 and (best is None or gap < best[0]):
+                best = (gap, (-(b[1] - a[1]) / length, (b[0] - a[0]) / length))
+    return None if best is None else best[1]
+
+
+def _doorways(arena: Arena, grid: OccupancyGrid, margin: float, closed: Iterable[str] = ()) -> list[_Doorway]:
+    """The way through every open door, checked on the floor plan itself rather than on grid
+    cells: a door lets the robot through when a disc of its radius plus `margin`, moved along
+    the door's axis from open floor on one side to open floor on the other, touches no wall,
+    furniture, present person or the operator. Cells lie where they lie, so a door exactly
+    wide enough may have no cell centre far enough from both jambs; this does not depend on
+    that."""
+    shut = set(closed)
     clearance = arena.robot_radius + margin
-    grid = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena))
-    reached = grid.reachable_from(arena.robot_start.point)
-    if not reached:
-        found.missing.append("the robot's start is not in free space")
-        return found
-    targets = places(arena)
-    found.missing += [what for what, pose in targets.items() if grid.cell_of(pose.point) not in reached]
+    walls = wall_segments(arena, shut)
+    furniture = [(f"location '{name}'", loc.footprint) for name, loc in arena.locations.items()]
+    people = [(f"person '{name}'", p.pose.point) for name, p in arena.people.items() if p.present]
+    people.append(("the operator", arena.operator_pose.point))
+    needed = 2 * (clearance + WALL_HALF_THICKNESS)
+    # past the wall's band the way joins the grid's open floor (and must, within DOORWAY_REACH)
+    band = clearance + WALL_HALF_THICKNESS
+    step = grid.resolution / 4   # consecutive samples fall in the same or neighbouring cells
+    tolerance = 1e-9             # a door exactly as wide as needed passes
+
+    def in_the_way(p: Point) -> str | None:
+        for w in walls:
+            if geometry.segment_distance(p, w.start, w.end) < band - tolerance:
+                return f"a wall of room '{w.room}'"
+        for what, polygon in furniture:
+            if geometry.distance_to_polygon(polygon, p) < clearance - tolerance:
+                return what
+        for what, spot in people:
+            if math.dist(p, spot) < clearance + PERSON_RADIUS - tolerance:
+                return what
+        return None
+
+    out: list[_Doorway] = []
+    for door in arena.doors.values():
+        normal = _door_normal(arena, door)
+        if door.name in shut or normal is None:
+            continue
+        problem = None
+        if door.width < needed - tolerance:
+            problem = (f"{door.width:g} m wide, too narrow for the robot: it needs {needed:.2f} m, twice its "
+                       f"radius {arena.robot_radius:g} m + margin {margin:g} m + half a wall {WALL_HALF_THICKNESS:g} m")
+        cells: list[tuple[int, int]] = []
+        for side in (1.0, -1.0):
+            k = 0
+            while True:
+                t = k * step
+                p = (door.center[0] + side * t * normal[0], door.center[1] + side * t * normal[1])
+                if problem is None:
+                    what = in_the_way(p)
+                    if what is not None:
+                        problem = f"{what} is in the way of the robot going straight through it"
+                cells.append(grid.cell_of(p))
+                if t >= band and grid.is_free(p):
+                    break
+                if t > band + DOORWAY_REACH:
+                    if problem is None:
+                        problem = f"there is no open floor within {DOORWAY_REACH:g} m of it"
+                    break
+                k += 1
+        out.append(_Doorway(door.name, tuple(dict.fromkeys(cells)), problem))
+    return out
+
+
+def _opened(grid: OccupancyGrid, cells: Iterable[tuple[int, int]]) -> OccupancyGrid:
+    """A copy of `grid` with `cells` free."""
+    blocked = [list(row) for row in grid.blocked]
+    for i, j in cells:
+        if 0 <= i < grid.width and 0 <= j < grid.height:
+            blocked[j][i] = False
+    return OccupancyGrid(grid.origin, grid.resolution, grid.width, grid.height, blocked)
+
+
+def _through_doors(grid: OccupancyGrid, doorways: list[_Doorway]) -> OccupancyGrid:
+    """`grid` with the way through every door the robot can take open."""
+    return _opened(grid, [c for d in doorways if d.problem is None for c in d.cells])
+
+
+def _cut_off(arena: Arena, grid: OccupancyGrid, reached: set[tuple[int, int]]) -> list[str]:
+    """The places (see `places`) and people's spots the robot does not get to or near."""
+    out = [what for what, pose in places(arena).items() if grid.cell_of(pose.point) not in reached]
     cells = int(math.ceil(PERSON_REACH / grid.resolution))
     for name, person in arena.people.items():
         ci, cj = grid.cell_of(person.pose.point)
@@ -185,7 +282,50 @@ def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
                    for dj in range(-cells, cells + 1)
                    if math.hypot(di, dj) * grid.resolution <= PERSON_REACH)
         if not near:
-            found.missing.append(f"person '{name}' (no free spot within {PERSON_REACH} m)")
+            out.append(f"person '{name}' (no free spot within {PERSON_REACH} m)")
+    return out
+
+
+def _name_the_doors(arena: Arena, grid: OccupancyGrid, doorways: list[_Doorway], missing: list[str]) -> list[str]:
+    """`missing` with each place that only a door the robot cannot take cuts off marked with
+    that door and why: the place is reached once that door's way is opened (one door alone,
+    else all such doors together)."""
+    stuck = [d for d in doorways if d.problem is not None]
+    if not stuck or not missing:
+        return missing
+    start = arena.robot_start.point
+    why: dict[str, list[_Doorway]] = {}
+    trials = [[d] for d in stuck] + ([stuck] if len(stuck) > 1 else [])
+    for doors in trials:
+        opened = _opened(grid, [c for d in doors for c in d.cells])
+        now_missing = set(_cut_off(arena, opened, opened.reachable_from(start)))
+        for what in missing:
+            if what not in why and what not in now_missing:
+                why[what] = doors
+    return [what if what not in why else
+            f"{what}: cut off by " + "; ".join(f"door '{d.door}' ({d.problem})" for d in why[what])
+            for what in missing]
+
+
+def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
+    """Check that the robot can get from its start to every place (see `places`) with the
+    present people and the operator in the way, near every person's spot, and to every place
+    still with any one person not in the scene put at their spot (staging does that when it
+    names them in their own room); and that the closed entrance keeps it out. The robot is a
+    disc of its radius plus `margin` on the grid; the way through each door is checked along
+    the door's axis instead (see `_doorways`), and a place cut off only by a door the robot
+    cannot take names that door."""
+    found = Reachability()
+    clearance = arena.robot_radius + margin
+    grid = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena))
+    doorways = _doorways(arena, grid, margin)
+    grid = _through_doors(grid, doorways)
+    reached = grid.reachable_from(arena.robot_start.point)
+    if not reached:
+        found.missing.append("the robot's start is not in free space")
+        return found
+    targets = places(arena)
+    found.missing += _name_the_doors(arena, grid, doorways, _cut_off(arena, grid, reached))
     for name, person in arena.people.items():
         if person.present or not shuts_a_way(grid, reached, person.pose.point, clearance + PERSON_RADIUS):
             continue
@@ -194,8 +334,9 @@ def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
         cut = [what for what, pose in targets.items() if there.cell_of(pose.point) not in still]
         if cut:
             found.blocking[name] = cut[0]
-    closed = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena),
-                            closed_doors=[arena.entrance_door])
+    closed_doors = [arena.entrance_door]
+    closed = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena), closed_doors=closed_doors)
+    closed = _through_doors(closed, _doorways(arena, closed, margin, closed_doors))
     if closed.cell_of(arena.waiting_pose.point) in closed.reachable_from(arena.robot_start.point):
         found.missing.append("the waiting pose, with the entrance closed (another way in)")
     return found
