@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import pybullet as pb
 
 from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_segments
+from world_model import placing
 from world_model.arena import Arena, Location, ObjectSpec, PersonSpec, Pose2D
 from world_model.geometry import Point, contains
 
@@ -266,27 +267,14 @@ class Scene:
         return True
 
     def free_spot(self, loc: Location, spec: ObjectSpec, exclude: str = "") -> Point | None:
-        """A spot on the placement's top, away from objects already there: candidates along the
-        middle line of the top, from the centre outwards."""
-        half_w = loc.size[0] / 2 - max(spec.size[:2]) / 2 - 0.02
-        if half_w < 0:
-            half_w = 0.0
-        c, s = math.cos(loc.yaw), math.sin(loc.yaw)
-        others = [self.object_pose(n)[0] for n in self.objects if n != exclude and self.location_of(n) == loc.name]
-        radius = max(spec.size[:2]) / 2
-        step = 0.05
-        offsets = [0.0]
-        k = 1
-        while k * step <= half_w + 1e-9:
-            offsets += [k * step, -k * step]
-            k += 1
-        for depth in (0.0, -loc.size[1] / 4, loc.size[1] / 4):
-            for u in offsets:
-                x = loc.center[0] + c * u - s * depth
-                y = loc.center[1] + s * u + c * depth
-                if all(math.hypot(x - o[0], y - o[1]) >= radius + 0.06 for o in others):
-                    return (x, y)
-        return None
+        """A spot on the placement's top where a referee would stand the object: clear of the
+        objects already there and in sight from the stand pose (`world_model.placing`)."""
+        others = [placing.OnTop((pose[0], pose[1]), max(self.object_specs[n].size[:2]) / 2,
+                                self.object_specs[n].size[2])
+                  for n in self.objects if n != exclude and self.location_of(n) == loc.name
+                  for pose in (self.object_pose(n)[0],)]
+        spots = placing.free_spots(loc, max(spec.size[:2]) / 2, spec.size[2], others)
+        return spots[0] if spots else None
 
     def location_of(self, name: str) -> str | None:
         """The placement an object stands on (its centre above the top, within the footprint);

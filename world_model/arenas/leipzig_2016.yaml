@@ -162,11 +162,11 @@ people:
   madison:   {gender: female, room: living_room, pose: [5.9, 7.4, -1.5708], gesture: pointing_left, present: false}
   charlotte: {gender: female, room: corridor, pose: [0.5, 3.8, 0.0], present: false}
   liam:      {gender: male, room: office, pose: [0.6, 1.35, 0.0], present: false}
-  mason:     {gender: male, room: kitchen, pose: [3.0, 6.9, -1.5708], present: false}
+  mason:     {gender: male, room: kitchen, pose: [2.6, 5.0, 2.79], present: false}
   jacob:     {gender: male, room: bedroom, pose: [7.0, 0.5, 1.5708], gesture: rising_right_arm, present: false}
   ethan:     {gender: male, room: bathroom, pose: [5.0, 1.8, 3.1416], present: false}
   michael:   {gender: male, room: office, pose: [2.6, 1.5, 3.1416], gesture: pointing_right, present: false}
-  alexander: {gender: male, room: corridor, pose: [9.0, 3.8, 3.1416], present: false}
+  alexander: {gender: male, room: corridor, pose: [9.1, 3.4, 3.04], present: false}
   daniel:    {gender: male, room: living_room, pose: [7.0, 5.0, 1.5708], present: false}
 
 # Other spellings people and data use, mapped to canonical names.

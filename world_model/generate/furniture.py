@@ -161,7 +161,8 @@ class Layout:
         return [p.stand.point for p in self.pieces] + [s.point for s in self.room_stands.values()]
 
     def room_staging_spots(self) -> list[MM]:
-        """Where the simulator's staging puts a person "in" each room: ahead of its stand pose."""
+        """The open floor ahead of each room's stand pose, kept free of the people and the
+        operator the generator places, so that the robot overlooks the room from there."""
         return [(s.x + ROOM_STAGING_AHEAD * math.cos(s.yaw), s.y + ROOM_STAGING_AHEAD * math.sin(s.yaw))
                 for s in self.room_stands.values()]
 
@@ -330,7 +331,7 @@ def leaves_a_way(p: MM, room: Rect, pieces: list[Piece]) -> bool:
                for d in _LINES)
 
 
-#: Where the simulator's staging puts a person "in" a room: this far ahead of its stand pose.
+#: How far ahead of a room's stand pose the floor is kept open (the robot overlooks the room).
 ROOM_STAGING_AHEAD = 1200
 _STEP = {"east": (1, 0), "north": (0, 1), "west": (-1, 0), "south": (0, -1)}
 
