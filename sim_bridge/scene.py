@@ -269,12 +269,16 @@ class Scene:
     def free_spot(self, loc: Location, spec: ObjectSpec, exclude: str = "") -> Point | None:
         """A spot on the placement's top where a referee would stand the object: clear of the
         objects already there and in sight from the stand pose (`world_model.placing`)."""
+        spots = self.free_spots(loc, spec, exclude)
+        return spots[0] if spots else None
+
+    def free_spots(self, loc: Location, spec: ObjectSpec, exclude: str = "") -> list[Point]:
+        """Every such spot, best first (see `free_spot`)."""
         others = [placing.OnTop((pose[0], pose[1]), max(self.object_specs[n].size[:2]) / 2,
                                 self.object_specs[n].size[2])
                   for n in self.objects if n != exclude and self.location_of(n) == loc.name
                   for pose in (self.object_pose(n)[0],)]
-        spots = placing.free_spots(loc, max(spec.size[:2]) / 2, spec.size[2], others)
-        return spots[0] if spots else None
+        return placing.free_spots(loc, max(spec.size[:2]) / 2, spec.size[2], others)
 
     def location_of(self, name: str) -> str | None:
         """The placement an object stands on (its centre above the top, within the footprint);

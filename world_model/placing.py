@@ -51,7 +51,7 @@ def candidates(loc: Location, radius: float) -> list[Point]:
     # which way "front" runs in the top's own frame: towards the stand pose
     sx, sy = loc.stand_pose.x - loc.center[0], loc.stand_pose.y - loc.center[1]
     front = 1.0 if (-s * sx + c * sy) >= 0 else -1.0
-    rows = [0.0, front * half_d / 2, -front * half_d / 2]
+    rows = [0.0, front * half_d, -front * half_d]
     out = []
     for depth in rows:
         for u in _offsets(half_w):

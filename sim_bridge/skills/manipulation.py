@@ -67,17 +67,23 @@ def _home(lift: float | None = None) -> list[BaseMotion | JointMotion]:
 
 
 def _place_target(sim: Sim, location: str, obj: str | None) -> tuple[float, float, float]:
-    """Where the hand holding `obj` puts it down on a placement: just inside its near edge,
-    the object's bottom a little above the top."""
+    """Where the hand holding `obj` puts it down on a placement: the free spot of the top
+    nearest the robot (clear of what stands there, so it does not land on another object and
+    fall: `Scene.free_spots`), else just inside the top's near edge; the object's bottom a
+    little above the top."""
     loc = sim.arena.locations[location]
     x, y, _ = sim.robot.base_pose()
+    half = sim.arena.objects[obj].size[2] / 2 if obj in sim.arena.objects else 0.05
+    spots = sim.scene.free_spots(loc, sim.arena.objects[obj], exclude=obj) if obj in sim.arena.objects else []
+    if spots:
+        sx, sy = min(spots, key=lambda p: math.dist(p, (x, y)))
+        return (sx, sy, loc.height + half + 0.03)
     near = _nearest_on_polygon(loc.footprint, (x, y))
     cx, cy = loc.center
     d = math.dist(near, (cx, cy))
     inward = min(0.12, d)
     px = near[0] + (cx - near[0]) / max(d, 1e-6) * inward
     py = near[1] + (cy - near[1]) / max(d, 1e-6) * inward
-    half = sim.arena.objects[obj].size[2] / 2 if obj in sim.arena.objects else 0.05
     return (px, py, loc.height + half + 0.03)
 
 
