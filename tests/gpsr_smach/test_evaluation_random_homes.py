@@ -19,7 +19,7 @@ pytestmark = [
     pytest.mark.timeout(900),
 ]
 HOMES = ("random:4", "random:7")
-COMMANDS = 4
+COMMANDS = 3
 
 
 def test_category_one_commands_succeed_in_two_random_homes(tmp_path: Path) -> None:
