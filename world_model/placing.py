@@ -43,20 +43,16 @@ def _offsets(half: float) -> list[float]:
 
 
 def candidates(loc: Location, radius: float) -> list[Point]:
-    """Spots on the top where an object of ``radius`` fits: along the middle line from the
-    centre outwards, then the front and the back row (front: the stand pose's side)."""
+    """Spots on the top where an object of ``radius`` fits, on a `STEP` grid inside the top's
+    edge, nearest the stand pose first: a referee stands objects where the robot that stops
+    there can reach them, whichever side of the piece its stand pose faces."""
     half_w = max(0.0, loc.size[0] / 2 - radius - EDGE_GAP)
     half_d = max(0.0, loc.size[1] / 2 - radius - EDGE_GAP)
     c, s = math.cos(loc.yaw), math.sin(loc.yaw)
-    # which way "front" runs in the top's own frame: towards the stand pose
-    sx, sy = loc.stand_pose.x - loc.center[0], loc.stand_pose.y - loc.center[1]
-    front = 1.0 if (-s * sx + c * sy) >= 0 else -1.0
-    rows = [0.0, front * half_d, -front * half_d]
-    out = []
-    for depth in rows:
-        for u in _offsets(half_w):
-            out.append((loc.center[0] + c * u - s * depth, loc.center[1] + s * u + c * depth))
-    return out
+    spots = [(loc.center[0] + c * u - s * v, loc.center[1] + s * u + c * v)
+             for v in _offsets(half_d) for u in _offsets(half_w)]
+    stand = loc.stand_pose.point
+    return sorted(spots, key=lambda p: round(math.dist(p, stand), 6))
 
 
 def _hides(eye: camera.Point3, target: Point, target_z: float, other: OnTop, top: float) -> bool:

@@ -2,12 +2,13 @@
 the others, and in sight from the stand pose — neither hidden behind an object already there
 nor hiding one — even on a crowded top of the shipped arena and of generated homes."""
 
+import dataclasses
 import math
 
 import pytest
 
 from world_model import camera, geometry
-from world_model.arena import load_arena
+from world_model.arena import Pose2D, load_arena
 from world_model.generate import generate
 from world_model.placing import OBJECT_GAP, OnTop, _hides, candidates, free_spots
 
@@ -39,9 +40,27 @@ def test_candidates_lie_on_the_top_inside_its_edge():
             assert geometry.distance_to_polygon(loc.footprint, p) == 0.0
 
 
-def test_the_first_spot_is_the_middle_of_the_top():
+def test_the_first_spot_is_the_one_nearest_the_stand_pose_inside_the_edge():
+    arena = load_arena("leipzig_2016")
+    for loc in arena.locations.values():
+        if not loc.is_placement:
+            continue
+        spots = candidates(loc, 0.04)
+        stand = loc.stand_pose.point
+        assert math.dist(spots[0], stand) == min(math.dist(p, stand) for p in spots)
+        assert free_spots(loc, 0.04, 0.2, [])[0] == spots[0]
+
+
+def test_an_end_on_stand_pose_gets_objects_at_its_end_of_a_long_table():
+    """A stand pose at the short side of a 1.2 m table (as written for an unseen arena): the
+    objects stand at that end, within the arm's reach, not in the middle 1.3 m away."""
     loc = load_arena("leipzig_2016").locations["kitchen_table"]
-    assert math.dist(free_spots(loc, 0.04, 0.2, [])[0], loc.center) < 1e-9
+    end_on = dataclasses.replace(loc, size=(1.2, 0.8), yaw=0.0, center=(9.8, 6.4),
+                                 stand_pose=Pose2D(8.5, 6.4, 0.0))
+    on_top = _fill(None, end_on, [(0.04, 0.2), (0.04, 0.1), (0.03, 0.08)])
+    assert len(on_top) == 3
+    assert all(p.point[0] < 9.8 - 0.2 for p in on_top), [p.point for p in on_top]
+    assert not _hidden(end_on, on_top)
 
 
 @pytest.mark.parametrize("name", ["bedside", "desk", "kitchen_table", "sink", "bookcase"])
