@@ -274,10 +274,12 @@ class Scene:
 
     def free_spots(self, loc: Location, spec: ObjectSpec, exclude: str = "") -> list[Point]:
         """Every such spot, best first (see `free_spot`)."""
-        others = [placing.OnTop((pose[0], pose[1]), max(self.object_specs[n].size[:2]) / 2,
-                                self.object_specs[n].size[2])
-                  for n in self.objects if n != exclude and self.location_of(n) == loc.name
-                  for pose in (self.object_pose(n)[0],)]
+        others = []
+        for n in self.objects:
+            if n != exclude and self.location_of(n) == loc.name:
+                (x, y, _), _ = self.object_pose(n)
+                size = self.object_specs[n].size
+                others.append(placing.OnTop((x, y), max(size[:2]) / 2, size[2]))
         return placing.free_spots(loc, max(spec.size[:2]) / 2, spec.size[2], others)
 
     def location_of(self, name: str) -> str | None:

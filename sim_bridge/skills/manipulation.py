@@ -73,8 +73,9 @@ def _place_target(sim: Sim, location: str, obj: str | None) -> tuple[float, floa
     little above the top."""
     loc = sim.arena.locations[location]
     x, y, _ = sim.robot.base_pose()
-    half = sim.arena.objects[obj].size[2] / 2 if obj in sim.arena.objects else 0.05
-    spots = sim.scene.free_spots(loc, sim.arena.objects[obj], exclude=obj) if obj in sim.arena.objects else []
+    spec = sim.arena.objects.get(obj or "")
+    half = spec.size[2] / 2 if spec is not None else 0.05
+    spots = sim.scene.free_spots(loc, spec, exclude=obj or "") if spec is not None else []
     if spots:
         sx, sy = min(spots, key=lambda p: math.dist(p, (x, y)))
         return (sx, sy, loc.height + half + 0.03)
