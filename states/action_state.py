@@ -123,6 +123,7 @@ class ActionRecord:
     skipped: bool = False
     wall_seconds: float = 0.0
     history: list[tuple[str, str]] = field(default_factory=list)  # (outcome, reason) per attempt
+    resends: int = 0  # goals sent again, results asked for again, after a lost answer
 
     @property
     def succeeded(self) -> bool:
@@ -287,12 +288,8 @@ class ActionState(smach.State):
         sim_start = self.ctx.sim_now()
         sim_deadline = sim_start + limits.sim_timeout if sim_start > 0 else None
 
-        goal_future = client.send_goal_async(goal, feedback_callback=self._on_feedback)
-        goal_future.add_done_callback(lambda _f: wake.set())
-        waited = self._wait(goal_future, wall_deadline, sim_deadline, client)
+        goal_future, waited = self._send_goal(client, goal, record, wall_deadline, sim_deadline)
         if waited != "done":
-            # A handle that arrives late is cancelled at once: no orphan goal keeps running.
-            goal_future.add_done_callback(_cancel_late_goal)
             self._end_without_result(record, waited)
             return
         handle = goal_future.result()
@@ -301,10 +298,7 @@ class ActionState(smach.State):
             record.message = f"the {self.skill.replace('_', ' ')} skill refused the goal"
             self._emit_result(record)
             return
-        result_future = handle.get_result_async()
-        wake.clear()
-        result_future.add_done_callback(lambda _f: wake.set())
-        waited = self._wait(result_future, wall_deadline, sim_deadline, client)
+        result_future, waited = self._get_result(handle, client, record, wall_deadline, sim_deadline)
         if waited != "done":
             self._cancel(handle, result_future, wait=waited == "preempt")
             self._end_without_result(record, waited)
@@ -334,6 +328,60 @@ class ActionState(smach.State):
                 record.reason = Reason.INTERNAL
         self._emit_result(record)
 
+    def _send_goal(self, client: Any, goal: Any, record: ActionRecord, wall_deadline: float,
+                   sim_deadline: float | None) -> tuple[Any, str]:
+        """Send the goal and wait for its answer: (the goal future, how the wait ended).
+
+        An answer that does not come within ``accept_wait`` was lost (see `SkillLimits`): that
+        goal is cancelled by its id (it may be running) and a fresh one is sent, up to
+        ``resends`` times. A handle that arrives after its wait is cancelled at once, so no
+        orphan goal keeps running."""
+        limits = self.limits
+        for resend in range(max(0, limits.resends) + 1):
+            goal_id = _new_goal_id()
+            self._wake.clear()
+            future = client.send_goal_async(goal, feedback_callback=self._on_feedback, goal_uuid=goal_id)
+            future.add_done_callback(lambda _f: self._wake.set())
+            last = resend >= max(0, limits.resends)
+            accept_deadline = wall_deadline if last else min(wall_deadline, time.monotonic() + limits.accept_wait)
+            waited = self._wait(future, accept_deadline, sim_deadline, client)
+            if waited == "done":
+                return future, waited
+            future.add_done_callback(_cancel_late_goal)
+            if waited != "timeout" or time.monotonic() >= wall_deadline or last:
+                return future, waited
+            _cancel_goal_id(client, goal_id)
+            record.resends += 1
+            self.ctx.emit("goal_resent", self.skill, self.label, {
+                "attempt": record.attempts, "step": self._step, "resend": resend + 1,
+                "message": f"no answer to the goal within {limits.accept_wait:.0f} s: sent again"})
+        raise AssertionError("unreachable: the last send returns")
+
+    def _get_result(self, handle: Any, client: Any, record: ActionRecord, wall_deadline: float,
+                    sim_deadline: float | None) -> tuple[Any, str]:
+        """Ask for the result and wait for it: (the result future, how the wait ended).
+
+        When the goal's status says it ended but no result came within ``accept_wait`` (the
+        result's answer lost, as a goal's can be), the result is asked for again, up to
+        ``resends`` times."""
+        limits = self.limits
+        future = None
+        for asked in range(max(0, limits.resends) + 1):
+            self._wake.clear()
+            future = handle.get_result_async()
+            future.add_done_callback(lambda _f: self._wake.set())
+            if asked >= max(0, limits.resends):
+                break
+            waited = self._wait(future, wall_deadline, sim_deadline, client,
+                                give_up=_ended_without_result(handle, limits.accept_wait))
+            if waited != "ended":
+                return future, waited
+            record.resends += 1
+            self.ctx.emit("result_asked_again", self.skill, self.label, {
+                "attempt": record.attempts, "step": self._step, "resend": asked + 1,
+                "message": f"the goal ended but no result came within {limits.accept_wait:.0f} s: asked again"})
+        return future, self._wait(future, wall_deadline, sim_deadline, client)
+
     def _wait_for_server(self, client: Any, timeout: float) -> bool:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
@@ -345,8 +393,9 @@ class ActionState(smach.State):
         return client.server_is_ready()
 
     def _wait(self, future: Any, wall_deadline: float, sim_deadline: float | None,
-              client: Any) -> str:
-        """Wait for a future: "done", "preempt", "timeout" or "gone" (the server vanished)."""
+              client: Any, give_up: Callable[[], bool] | None = None) -> str:
+        """Wait for a future: "done", "preempt", "timeout", "gone" (the server vanished) or
+        "ended" (``give_up`` said so; it is asked every few checks)."""
         wake = self._wake
         gone_since: float | None = None
         next_check = time.monotonic() + SERVER_CHECK_PERIOD_S
@@ -359,6 +408,8 @@ class ActionState(smach.State):
             if sim_deadline is not None and self.ctx.sim_now() >= sim_deadline:
                 return "timeout"
             if now >= next_check:
+                if give_up is not None and give_up():
+                    return "ended"
                 next_check = now + SERVER_CHECK_PERIOD_S
                 if client.server_is_ready():
                     gone_since = None
@@ -415,6 +466,43 @@ def _read(ud: Any, key: str) -> Any:
         return ud[key]
     except (KeyError, AttributeError, smach.InvalidUserCodeError):
         return None
+
+
+#: Goal statuses (action_msgs/GoalStatus) after which a goal has a result to give.
+_TERMINAL_STATUSES = (4, 5, 6)  # SUCCEEDED, CANCELED, ABORTED
+
+
+def _new_goal_id() -> Any:
+    """A fresh goal id (unique_identifier_msgs/UUID), chosen here so a lost goal can be cancelled."""
+    import uuid
+
+    from unique_identifier_msgs.msg import UUID  # ROS: only when a goal is sent
+
+    return UUID(uuid=list(uuid.uuid4().bytes))
+
+
+def _cancel_goal_id(client: Any, goal_id: Any) -> None:
+    """Ask the server to cancel a goal known only by its id (its answer may never come)."""
+    try:
+        from rclpy.action.client import ClientGoalHandle
+
+        ClientGoalHandle(client, goal_id, None).cancel_goal_async()
+    except Exception:  # the client or node is shutting down
+        pass
+
+
+def _ended_without_result(handle: Any, grace: float) -> Callable[[], bool]:
+    """True once the goal's status has said, for `grace` wall seconds, that it ended."""
+    since: list[float] = []
+
+    def check() -> bool:
+        if getattr(handle, "status", None) not in _TERMINAL_STATUSES:
+            since.clear()
+            return False
+        if not since:
+            since.append(time.monotonic())
+        return time.monotonic() - since[0] >= grace
+    return check
 
 
 def _cancel_late_goal(future: Any) -> None:

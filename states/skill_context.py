@@ -65,13 +65,19 @@ class SkillLimits:
     - ``sim_timeout``: seconds of simulated time (``/clock``) the result may take;
     - ``wall_timeout``: a wall-clock cap on the same wait, so a stopped clock cannot hang us;
     - ``server_wait``: wall seconds to wait for the server to appear (discovery);
-    - ``cancel_wait``: wall seconds to wait for a cancelled goal to end.
+    - ``cancel_wait``: wall seconds to wait for a cancelled goal to end;
+    - ``accept_wait``: wall seconds to wait for the server to accept or reject a goal. Our
+      servers answer at once; a goal sent just after discovery can still lose its answer (the
+      server's side has not yet matched the client's reply reader), and the goal is then
+      cancelled by its id and sent again, up to ``resends`` times.
     """
 
     sim_timeout: float = 120.0
     wall_timeout: float = 120.0
     server_wait: float = 10.0
     cancel_wait: float = 3.0
+    accept_wait: float = 10.0
+    resends: int = 2
 
 
 #: Skills that legitimately take long (following, guiding, waiting for a door, listening).
@@ -108,7 +114,8 @@ class SkillConfig:
 
 @dataclass(frozen=True)
 class SkillEvent:
-    """One thing a leaf state did: ``kind`` is "goal", "feedback", "result" or "speech";
+    """One thing a leaf state did: ``kind`` is "goal", "feedback", "result", "speech", or
+    "goal_resent" / "result_asked_again" (an answer was lost, see `SkillLimits`);
     ``skill`` the skill name, ``label`` the state's label, ``data`` plain JSON-ready fields."""
 
     kind: str

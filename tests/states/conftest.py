@@ -83,6 +83,7 @@ class FakeSkills:
     script: dict[str, list[Behaviour]] = field(default_factory=dict)
     reject: dict[str, bool] = field(default_factory=dict)
     goals: dict[str, list[Any]] = field(default_factory=dict)
+    cancels: dict[str, int] = field(default_factory=dict)
     servers: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -92,12 +93,18 @@ class FakeSkills:
                 self.node, action, skill_server_name(skill),
                 execute_callback=self._execute(skill, action),
                 goal_callback=self._goal(skill),
-                cancel_callback=lambda _h: CancelResponse.ACCEPT, callback_group=group)
+                cancel_callback=self._cancel(skill), callback_group=group)
 
     def _goal(self, skill: str) -> Callable[[Any], Any]:
         def cb(goal: Any) -> Any:
             self.goals.setdefault(skill, []).append(goal)
             return GoalResponse.REJECT if self.reject.get(skill) else GoalResponse.ACCEPT
+        return cb
+
+    def _cancel(self, skill: str) -> Callable[[Any], Any]:
+        def cb(_handle: Any) -> Any:
+            self.cancels[skill] = self.cancels.get(skill, 0) + 1
+            return CancelResponse.ACCEPT
         return cb
 
     def _execute(self, skill: str, action: Any) -> Callable[[Any], Any]:

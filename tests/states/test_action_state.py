@@ -233,3 +233,82 @@ def test_observers_see_goal_feedback_result(rig: Rig) -> None:
     rig.ctx.observers.append(lambda e: events.append(e.kind))
     assert run(ActionState(rig.ctx, "say", Say.Goal(text="hi"))) == A.SUCCEEDED
     assert events[0] == "goal" and events[-1] == "result"
+
+
+class _LoseFirstAnswer:
+    """Stands in for an action client's transport: the first request of one kind reaches the
+    server, but its answer is dropped (its sequence number is not the one the client waits
+    on), as when the server has not yet matched the client's reply reader after discovery."""
+
+    def __init__(self, real: object, method: str) -> None:
+        self._real, self._method, self.lost = real, method, 0
+
+    def __enter__(self) -> object:
+        return self._real.__enter__()  # type: ignore[attr-defined]
+
+    def __exit__(self, *exc: object) -> object:
+        return self._real.__exit__(*exc)  # type: ignore[attr-defined]
+
+    def __getattr__(self, name: str) -> object:
+        send = getattr(self._real, name)
+        if name != self._method:
+            return send
+
+        def lose_first(request: object) -> int:
+            sequence = send(request)
+            if self.lost:
+                return sequence
+            self.lost += 1
+            return sequence + 1_000_000  # the real answer will find no one waiting for it
+        return lose_first
+
+
+def _losing(rig: Rig, skill: str, method: str) -> tuple[object, _LoseFirstAnswer]:
+    client = rig.ctx.client(skill)
+    transport = _LoseFirstAnswer(client._client_handle, method)  # type: ignore[attr-defined]
+    client._client_handle = transport  # type: ignore[attr-defined]
+    return client, transport
+
+
+LOSSY = SkillLimits(sim_timeout=30.0, wall_timeout=30.0, server_wait=15.0, cancel_wait=1.0, accept_wait=0.5)
+
+
+def test_a_lost_goal_answer_cancels_that_goal_and_sends_it_again(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [slow(20.0), succeed()]  # the lost goal would run for 20 s
+    client, transport = _losing(rig, "navigate", "send_goal_request")
+    events: list[str] = []
+    rig.ctx.observers.append(lambda ev: events.append(ev.kind))
+    try:
+        state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=LOSSY)
+        assert run(state) == A.SUCCEEDED
+    finally:
+        client._client_handle = transport._real  # type: ignore[attr-defined]
+    assert transport.lost == 1 and state.record.resends >= 1 and "goal_resent" in events
+    assert len(rig.fake.goals["navigate"]) >= 2
+    deadline = time.monotonic() + 10.0  # the lost goal's cancel reaches the server
+    while not rig.fake.cancels.get("navigate") and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert rig.fake.cancels.get("navigate", 0) >= 1
+
+
+def test_a_lost_result_answer_is_asked_for_again(rig: Rig) -> None:
+    client, transport = _losing(rig, "say", "send_result_request")
+    try:
+        state = ActionState(rig.ctx, "say", Say.Goal(text="hello"), limits=LOSSY)
+        assert run(state) == A.SUCCEEDED
+    finally:
+        client._client_handle = transport._real  # type: ignore[attr-defined]
+    assert transport.lost == 1 and state.record.resends >= 1
+    assert len(rig.fake.goals["say"]) == 1  # the goal itself was not sent again
+
+
+def test_without_resends_a_lost_goal_answer_times_out(rig: Rig) -> None:
+    client, transport = _losing(rig, "say", "send_goal_request")
+    limits = SkillLimits(sim_timeout=30.0, wall_timeout=1.0, server_wait=15.0, cancel_wait=1.0,
+                         accept_wait=0.2, resends=0)
+    try:
+        state = ActionState(rig.ctx, "say", Say.Goal(text="hello"), limits=limits)
+        assert run(state) == A.TIMEOUT
+    finally:
+        client._client_handle = transport._real  # type: ignore[attr-defined]
+    assert state.record.resends == 0
