@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Set
 
-from sim_bridge.planner import MARGIN, OccupancyGrid
+from sim_bridge.planner import MARGIN, Obstacle, OccupancyGrid, wall_direction, wall_segments
 from sim_bridge.robot import BASE_RADIUS, Robot
 from sim_bridge.scene import Scene
 from world_model.arena import Arena
@@ -23,17 +23,23 @@ PLAN_MARGIN = 0.03
 COLLISION_SLACK = 0.07
 
 
-def static_grid(arena: Arena, scene: Scene) -> OccupancyGrid:
-    """Walls and furniture over the rooms' extent (with the robot's start and waiting pose)."""
-    xs = [p[0] for r in arena.rooms.values() for p in r.outline]
-    ys = [p[1] for r in arena.rooms.values() for p in r.outline]
+def static_grid(arena: Arena) -> OccupancyGrid:
+    """Walls and furniture over the rooms' extent (with the robot's start and waiting pose),
+    every door's axis measured on the axis (`OccupancyGrid.add_doorways`). From the arena
+    alone, with the walls the scene builds (`wall_segments`), so the arena checks can ask the
+    very grid the simulation plans on."""
+    outlines = [r.outline for r in arena.rooms.values()]
+    xs = [p[0] for outline in outlines for p in outline]
+    ys = [p[1] for outline in outlines for p in outline]
     extra = [arena.robot_start.point, arena.waiting_pose.point]
     xs += [p[0] for p in extra]
     ys += [p[1] for p in extra]
     grid = OccupancyGrid.empty((min(xs) - MARGIN, min(ys) - MARGIN, max(xs) + MARGIN, max(ys) + MARGIN))
-    grid.add_segments(scene.wall_segments)
-    for ob in scene.static_obstacles():
-        grid.add_obstacle(ob)
+    doors = list(arena.doors.values())
+    grid.add_doorways([(d.center, wall_direction(outlines, d.center)) for d in doors])
+    grid.add_segments(wall_segments(outlines, [(d.center, d.width) for d in doors]))
+    for loc in arena.locations.values():
+        grid.add_obstacle(Obstacle.box(loc.name, loc.center, loc.size, loc.yaw))
     return grid
 
 

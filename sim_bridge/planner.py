@@ -3,9 +3,16 @@
 The grid covers the arena's rooms plus a margin outside (the robot starts outside the
 entrance). Obstacles are wall segments (room outlines less door gaps), closed door panels,
 furniture footprints and round obstacles (people, blocking boxes). A cell is free for a body of
-radius r when every obstacle is farther than r from the cell centre, so planning on the grid
-inflated by the robot's radius plus a safety margin gives paths the base can drive. Pure numpy
-and Python, no pybullet, no ROS, so it is unit-tested on its own.
+radius r when every obstacle is farther than r from the cell's point (its centre; for doors see
+below), so planning on the grid inflated by the robot's radius plus a safety margin gives paths
+the base can drive. Pure numpy and Python, no pybullet, no ROS, so it is unit-tested on its own.
+
+Doors: whether a door's opening has a cell centre far enough from both jambs depends on where
+the grid lines fall, whether the robot fits through does not. So the cells along each door's
+axis (through its centre, square to the wall) measure their distance at a point of the axis
+they cover rather than at their centre (`add_doorways`), and a point off the axis counts as
+that much nearer the jambs: a door wide enough for a body passes wherever it lies, and paths
+through a narrow one run along its axis.
 """
 
 from __future__ import annotations
@@ -27,6 +34,12 @@ RESOLUTION = 0.1
 MARGIN = 2.0
 #: Wall thickness in metres (outlines are wall centre lines).
 WALL_THICKNESS = 0.1
+#: How far either side of the wall line a door's axis is sampled: a robot's length, well past
+#: where the cells beside the axis are free again for any body that fits through the door.
+DOOR_AXIS_REACH = 0.6
+#: Rounding allowed in the free test: a passage exactly as wide as a body needs (a door of
+#: the loader's minimum width on its axis) passes whatever the last bits of the arithmetic.
+FREE_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -85,12 +98,32 @@ def _cut(seg: Segment, center: Point, width: float) -> list[Segment]:
     return out
 
 
+def wall_direction(outlines: Iterable[Sequence[Point]], point: Point) -> Point:
+    """The unit vector along the outline segment nearest to `point` (a door's wall)."""
+    best = (math.inf, (1.0, 0.0))
+    for pts in outlines:
+        for i in range(len(pts)):
+            (ax, ay), (bx, by) = pts[i], pts[(i + 1) % len(pts)]
+            length = math.hypot(bx - ax, by - ay)
+            if length < 1e-9:
+                continue
+            ux, uy = (bx - ax) / length, (by - ay) / length
+            t = max(0.0, min(length, (point[0] - ax) * ux + (point[1] - ay) * uy))
+            d = math.hypot(point[0] - (ax + ux * t), point[1] - (ay + uy * t))
+            if d < best[0]:
+                best = (d, (ux, uy))
+    return best[1]
+
+
 @dataclass
 class OccupancyGrid:
     """Distance-to-nearest-obstacle field on a regular grid; free/occupied for a given radius.
 
     `static` obstacles (walls, furniture) are computed once; `dynamic` ones (closed doors,
-    people, blocking boxes) are added per query through `with_obstacles`."""
+    people, blocking boxes) are added per query through `with_obstacles`. Each cell's distance
+    is measured at its point (`px`, `py`): its centre, or on a door's axis the point of the
+    axis it covers (`add_doorways`: `on_axis` marks those cells, `wall_ux`, `wall_uy` hold the
+    direction of their door's wall)."""
 
     origin: Point
     shape: tuple[int, int]  # (nx, ny)
@@ -98,6 +131,22 @@ class OccupancyGrid:
     distance: np.ndarray  # (nx, ny) metres to the nearest obstacle
     xs: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
     ys: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    px: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    py: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    on_axis: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0, dtype=bool))
+    wall_ux: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    wall_uy: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+    def __post_init__(self) -> None:
+        nx, ny = self.shape
+        if self.xs.shape != (nx,) or self.ys.shape != (ny,):
+            self.xs = self.origin[0] + np.arange(nx) * self.resolution
+            self.ys = self.origin[1] + np.arange(ny) * self.resolution
+        if self.px.shape != (nx, ny) or self.py.shape != (nx, ny):
+            self.px, self.py = np.meshgrid(self.xs, self.ys, indexing="ij")
+        if self.on_axis.shape != (nx, ny) or self.wall_ux.shape != (nx, ny) or self.wall_uy.shape != (nx, ny):
+            self.on_axis = np.zeros((nx, ny), dtype=bool)
+            self.wall_ux, self.wall_uy = np.zeros((nx, ny)), np.zeros((nx, ny))
 
     @staticmethod
     def empty(bounds: tuple[float, float, float, float], resolution: float = RESOLUTION) -> OccupancyGrid:
@@ -105,16 +154,46 @@ class OccupancyGrid:
         xmin, ymin, xmax, ymax = bounds
         nx = int(math.ceil((xmax - xmin) / resolution)) + 1
         ny = int(math.ceil((ymax - ymin) / resolution)) + 1
-        xs = xmin + np.arange(nx) * resolution
-        ys = ymin + np.arange(ny) * resolution
         dist = np.full((nx, ny), np.inf)
-        return OccupancyGrid((xmin, ymin), (nx, ny), resolution, dist, xs, ys)
+        return OccupancyGrid((xmin, ymin), (nx, ny), resolution, dist)
 
     def copy(self) -> OccupancyGrid:
-        return OccupancyGrid(self.origin, self.shape, self.resolution, self.distance.copy(), self.xs, self.ys)
+        # the points are never changed in place (`add_doorways` makes new ones), so they are shared
+        return OccupancyGrid(self.origin, self.shape, self.resolution, self.distance.copy(), self.xs, self.ys,
+                             self.px, self.py, self.on_axis, self.wall_ux, self.wall_uy)
+
+    def add_doorways(self, doors: Iterable[tuple[Point, Point]], reach: float = DOOR_AXIS_REACH) -> None:
+        """Let the cells along each door's axis measure their distance on the axis: `doors` are
+        (centre, unit vector along the wall) pairs; the cells the axis passes through, out to
+        `reach` either side of the wall line, take the point of the axis they cover nearest the
+        wall line, where the jambs are nearest (the door's centre for the cells the wall line
+        crosses). So a door is passable for a body exactly when its axis is, wherever the grid
+        lines fall. Comes before any obstacle is added (distances already taken are not taken
+        again)."""
+        if np.isfinite(self.distance).any():
+            raise ValueError("add_doorways must come before the grid's obstacles")
+        px, py, moved = self.px.copy(), self.py.copy(), self.on_axis.copy()
+        wall_ux, wall_uy = self.wall_ux.copy(), self.wall_uy.copy()
+        cx, cy = np.meshgrid(self.xs, self.ys, indexing="ij")
+        half = self.resolution / 2
+        for (dx, dy), (ux, uy) in doors:
+            ax, ay = -uy, ux  # the axis: square to the wall
+            s = (cx - dx) * ax + (cy - dy) * ay  # along the axis
+            q = (cx - dx) * ux + (cy - dy) * uy  # across it
+            # a cell's square meets the axis line when its centre is this near it, and covers
+            # this much of the axis either side of its centre's projection
+            extent = half * (abs(ux) + abs(uy)), half * (abs(ax) + abs(ay))
+            hit = (np.abs(s) <= reach) & (np.abs(q) <= extent[0] + 1e-9)
+            hit &= ~moved  # where two doors' axes cross, the first keeps the cell
+            nearest = np.sign(s) * np.maximum(np.abs(s) - extent[1], 0.0)
+            px[hit] = dx + nearest[hit] * ax
+            py[hit] = dy + nearest[hit] * ay
+            wall_ux[hit], wall_uy[hit] = ux, uy
+            moved |= hit
+        self.px, self.py, self.on_axis, self.wall_ux, self.wall_uy = px, py, moved, wall_ux, wall_uy
 
     def add_segments(self, segments: Iterable[Segment], thickness: float = WALL_THICKNESS) -> None:
-        gx, gy = np.meshgrid(self.xs, self.ys, indexing="ij")
+        gx, gy = self.px, self.py
         for (ax, ay), (bx, by) in segments:
             dx, dy = bx - ax, by - ay
             ll = dx * dx + dy * dy
@@ -126,7 +205,7 @@ class OccupancyGrid:
             np.minimum(self.distance, np.maximum(d, 0.0), out=self.distance)
 
     def add_obstacle(self, obstacle: Obstacle) -> None:
-        gx, gy = np.meshgrid(self.xs, self.ys, indexing="ij")
+        gx, gy = self.px, self.py
         if obstacle.polygon:
             poly = obstacle.polygon
             n = len(poly)
@@ -163,44 +242,70 @@ class OccupancyGrid:
     def center(self, cell: tuple[int, int]) -> Point:
         return (self.origin[0] + cell[0] * self.resolution, self.origin[1] + cell[1] * self.resolution)
 
+    def point(self, cell: tuple[int, int]) -> Point:
+        """Where a cell's distance holds: its centre, or its point on a door's axis."""
+        return (float(self.px[cell]), float(self.py[cell]))
+
     def inside(self, cell: tuple[int, int]) -> bool:
         return 0 <= cell[0] < self.shape[0] and 0 <= cell[1] < self.shape[1]
 
+    def _off_axis(self, cell: tuple[int, int], point: Point) -> float:
+        """How far `point` is off the axis of its axis cell's door: that much nearer a jamb it
+        may be. (Along the axis a cell's value holds for the cell, as everywhere on the grid.)"""
+        return abs((point[0] - float(self.px[cell])) * float(self.wall_ux[cell])
+                   + (point[1] - float(self.py[cell])) * float(self.wall_uy[cell]))
+
     def clearance(self, point: Point) -> float:
         """Distance from a point to the nearest obstacle (0 off the grid), bilinear-free: the
-        nearest cell's value less half a cell diagonal, so it never overestimates by much."""
+        nearest cell's value less half a cell diagonal, so it never overestimates by much (on
+        a door's axis less how far the point is off the axis)."""
         c = self.cell(point)
         if not self.inside(c):
             return 0.0
+        if self.on_axis[c]:
+            return float(self.distance[c]) - self._off_axis(c, point)
         return float(self.distance[c]) - self.resolution * 0.5
 
     def is_free(self, point: Point, radius: float) -> bool:
+        """Whether a body of `radius` fits at `point`: its cell is free (in a door's axis cells,
+        with the point's distance from the axis counted, so legs through a door keep to it)."""
         c = self.cell(point)
-        return self.inside(c) and bool(self.distance[c] >= radius)
+        if not self.inside(c):
+            return False
+        d = float(self.distance[c])
+        if self.on_axis[c]:
+            d -= self._off_axis(c, point)
+        return d >= radius - FREE_TOLERANCE
 
     def nearest_free(self, point: Point, radius: float, search: float) -> Point | None:
-        """The free cell centre nearest to `point` within `search` metres, or None."""
+        """The point (see `point`) of the free cell nearest to `point` within `search` metres, or None."""
         c = self.cell(point)
         r = int(math.ceil(search / self.resolution))
         best: tuple[float, tuple[int, int]] | None = None
         for i in range(c[0] - r, c[0] + r + 1):
             for j in range(c[1] - r, c[1] + r + 1):
-                if not self.inside((i, j)) or self.distance[i, j] < radius:
+                if not self.inside((i, j)) or self.distance[i, j] < radius - FREE_TOLERANCE:
                     continue
                 d = math.hypot(i - c[0], j - c[1]) * self.resolution
                 if d <= search and (best is None or d < best[0]):
                     best = (d, (i, j))
-        return None if best is None else self.center(best[1])
+        return None if best is None else self.point(best[1])
 
     def line_free(self, a: Point, b: Point, radius: float) -> bool:
-        """Whether a body of `radius` can move straight from a to b."""
+        """Whether a body of `radius` can move straight from a to b: `is_free` at points half a
+        cell apart along the way (all at once: smoothing asks this for every leg it tries)."""
         length = math.hypot(b[0] - a[0], b[1] - a[1])
         steps = max(1, int(math.ceil(length / (self.resolution * 0.5))))
-        for k in range(steps + 1):
-            t = k / steps
-            if not self.is_free((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])), radius):
-                return False
-        return True
+        t = np.arange(steps + 1) / steps
+        x, y = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+        i = np.rint((x - self.origin[0]) / self.resolution).astype(int)
+        j = np.rint((y - self.origin[1]) / self.resolution).astype(int)
+        if i.min() < 0 or j.min() < 0 or i.max() >= self.shape[0] or j.max() >= self.shape[1]:
+            return False
+        d = self.distance[i, j]
+        if self.on_axis[i, j].any():  # off a door's axis, that much nearer its jambs (0 elsewhere)
+            d = d - np.abs((x - self.px[i, j]) * self.wall_ux[i, j] + (y - self.py[i, j]) * self.wall_uy[i, j])
+        return bool((d >= radius - FREE_TOLERANCE).all())
 
     def astar(self, start: Point, goal: Point, radius: float) -> list[Point] | None:
         """Shortest 8-connected path of free cells from start to goal, smoothed to the fewest
@@ -209,7 +314,7 @@ class OccupancyGrid:
         s, g = self.cell(start), self.cell(goal)
         if not (self.inside(s) and self.inside(g)):
             return None
-        free = self.distance >= radius
+        free = self.distance >= radius - FREE_TOLERANCE
         if not (free[s] and free[g]):
             return None
         nx, ny = self.shape
@@ -255,7 +360,7 @@ class OccupancyGrid:
             cells.append(cur)
             cur = came[cur]
         cells.reverse()
-        points = [self.center(divmod(c, ny)) for c in cells]
+        points = [self.point(divmod(c, ny)) for c in cells]
         points[0], points[-1] = start, goal
         return self.smooth(points, radius)
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import pybullet as pb
 
-from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_segments
+from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_direction, wall_segments
 from world_model.arena import Arena, Location, ObjectSpec, PersonSpec, Pose2D
 from world_model.geometry import Point, contains
 
@@ -143,7 +143,7 @@ class Scene:
                              (0.85, 0.85, 0.8, 1.0))
             self.things[body] = Thing("wall", "wall")
         for door in self.arena.doors.values():
-            along = self._wall_direction(door.center)
+            along = wall_direction([r.outline for r in self.arena.rooms.values()], door.center)
             panel: int | None = None
             if door.opens_at is not None or door.is_entrance:
                 panel = self._box((door.width / 2, WALL_THICKNESS / 4, WALL_HEIGHT / 2 - 0.05),
@@ -164,22 +164,6 @@ class Scene:
         op = self.arena.operator_pose
         operator = PersonSpec("operator", "female", self.arena.room_at(op.point) or "", op)
         self._add_person("operator", operator, kind="operator")
-
-    def _wall_direction(self, point: Point) -> Point:
-        best = (math.inf, (1.0, 0.0))
-        for room in self.arena.rooms.values():
-            pts = room.outline
-            for i in range(len(pts)):
-                (ax, ay), (bx, by) = pts[i], pts[(i + 1) % len(pts)]
-                length = math.hypot(bx - ax, by - ay)
-                if length < 1e-9:
-                    continue
-                ux, uy = (bx - ax) / length, (by - ay) / length
-                t = max(0.0, min(length, (point[0] - ax) * ux + (point[1] - ay) * uy))
-                d = math.hypot(point[0] - (ax + ux * t), point[1] - (ay + uy * t))
-                if d < best[0]:
-                    best = (d, (ux, uy))
-        return best[1]
 
     def _make_object(self, spec: ObjectSpec) -> int:
         c = self.client
@@ -404,9 +388,6 @@ class Scene:
 
     def floor_obstacles(self) -> list[Obstacle]:
         return [ob for _, ob in self.obstacles.values() if ob.polygon or ob.radius > 0]
-
-    def static_obstacles(self) -> list[Obstacle]:
-        return [Obstacle.box(loc.name, loc.center, loc.size, loc.yaw) for loc in self.arena.locations.values()]
 
 
 def _gesture_arm(gesture: str | None, head_offset: float) -> tuple[tuple[float, float, float], tuple[float, ...]]:

@@ -81,7 +81,7 @@ class Simulation:
         self.on_frame: list[Callable[[perception.Frame], None]] = []
         self._truth_grid: OccupancyGrid | None = None
         self._last_slow = -1.0
-        self.static_grid = occupancy.static_grid(arena, self.scene)
+        self.static_grid = occupancy.static_grid(arena)
         self.people_motion = PeopleMotion(self.scene, arena, self.static_grid)
         self.reset()
 

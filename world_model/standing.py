@@ -47,6 +47,7 @@ from world_model.generate.reach import (
     PERSON_REACH,
     obstacles_in_scene,
     occupancy_grid,
+    open_doorways,
     places,
     shuts_a_way,
     with_person,
@@ -91,7 +92,8 @@ ROBOT_FREE = 0.05
 #: Gap kept between two people (their bodies and a little).
 PEOPLE_GAP = 2 * PERSON_RADIUS + 0.1
 #: Clearance the robot keeps over its radius on this rule's grid: the simulator's planning
-#: margin (the generator's larger one leaves no way through the shipped arenas' 0.9 m doors).
+#: margin, so the ways this rule keeps open are the simulator's (through a door along its
+#: axis, `open_doorways`).
 ROBOT_MARGIN = 0.03
 #: How near a stand pose a person crowds (allowed only where nothing else fits) the robot
 #: must still stop.
@@ -300,6 +302,8 @@ def _reach(arena: Arena) -> _Reach:
     def build() -> _Reach:
         clearance = arena.robot_radius + ROBOT_MARGIN
         grid = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena))
+        # a door is passed along its axis, as the simulator's planner passes it (not on cells)
+        grid = open_doorways(arena, grid, ROBOT_MARGIN)
         start = arena.robot_start.point
         reached = grid.reachable_from(start)
         targets = [start] + [p.point for p in places(arena).values()]

@@ -76,21 +76,15 @@ def examine_problems(arena: Arena, margin: float | None = None) -> list[str]:
 
 def simulator_reaches(arena: Arena, goal: tuple[float, float]) -> bool:
     """Whether the simulator's planner finds a path from the start to `goal`: its static grid
-    (walls with door gaps, furniture, as `sim_bridge.occupancy.static_grid` builds it) with the
-    present people and the operator, at its plan radius."""
-    from sim_bridge.occupancy import PLAN_MARGIN
-    from sim_bridge.planner import MARGIN, Obstacle, OccupancyGrid, wall_segments
+    (`sim_bridge.occupancy.static_grid`) with the present people and the operator, at its plan
+    radius."""
+    from sim_bridge.occupancy import PLAN_MARGIN, static_grid
+    from sim_bridge.planner import Obstacle
     from sim_bridge.scene import PERSON_RADIUS
 
-    xs = [p[0] for r in arena.rooms.values() for p in r.outline] + [arena.robot_start.x, arena.waiting_pose.x]
-    ys = [p[1] for r in arena.rooms.values() for p in r.outline] + [arena.robot_start.y, arena.waiting_pose.y]
-    grid = OccupancyGrid.empty((min(xs) - MARGIN, min(ys) - MARGIN, max(xs) + MARGIN, max(ys) + MARGIN))
-    grid.add_segments(wall_segments([r.outline for r in arena.rooms.values()],
-                                    [(d.center, d.width) for d in arena.doors.values()]))
-    for loc in arena.locations.values():
-        grid.add_obstacle(Obstacle.box(loc.name, loc.center, loc.size, loc.yaw))
     people = [p.pose.point for p in arena.people.values() if p.present] + [arena.operator_pose.point]
-    grid = grid.with_obstacles([Obstacle.disc(str(i), spot, PERSON_RADIUS) for i, spot in enumerate(people)])
+    grid = static_grid(arena).with_obstacles([Obstacle.disc(str(i), spot, PERSON_RADIUS)
+                                              for i, spot in enumerate(people)])
     return grid.astar(arena.robot_start.point, goal, arena.robot_radius + PLAN_MARGIN) is not None
 
 
@@ -101,17 +95,17 @@ def test_the_base_home_loads_and_passes_the_reach_check() -> None:
     assert examine_problems(load(home())) == []
 
 
-@pytest.mark.parametrize(("width", "radius"), [(0.85, 0.3), (0.89, 0.3), (0.79, 0.25)])
-def test_a_door_narrower_than_the_diameter_plus_0_3_m_is_refused(width: float, radius: float) -> None:
+@pytest.mark.parametrize(("width", "radius"), [(0.76, 0.3), (0.79, 0.3), (0.69, 0.25)])
+def test_a_door_narrower_than_the_diameter_plus_0_2_m_is_refused(width: float, radius: float) -> None:
     data = with_inner_door(4.0, 1.5, width)
     data["robot"]["radius"] = radius
     found = problems(data)
     assert any(p.startswith("door 'inner', field 'width'") and "too narrow" in p
-               and f"{2 * radius + 0.3:.2f} m" in p for p in found), found
+               and f"{2 * radius + 0.2:.2f} m" in p for p in found), found
 
 
-@pytest.mark.parametrize(("width", "radius"), [(0.9, 0.3), (0.8, 0.25)])
-def test_a_door_as_wide_as_the_diameter_plus_0_3_m_loads(width: float, radius: float) -> None:
+@pytest.mark.parametrize(("width", "radius"), [(0.8, 0.3), (0.7, 0.25)])
+def test_a_door_as_wide_as_the_diameter_plus_0_2_m_loads(width: float, radius: float) -> None:
     data = with_inner_door(4.0, 1.5, width)
     data["robot"]["radius"] = radius
     assert load(data).doors["inner"].width == width
@@ -120,31 +114,32 @@ def test_a_door_as_wide_as_the_diameter_plus_0_3_m_loads(width: float, radius: f
 @pytest.mark.parametrize("wall_x", [4.0, 4.03, 4.05])
 @pytest.mark.parametrize("offset", [k / 100 for k in range(10)])
 def test_the_narrowest_door_passes_the_reach_check_wherever_it_lies(wall_x: float, offset: float) -> None:
-    arena = load(with_inner_door(wall_x, 1.5 + offset, 0.9))
+    arena = load(with_inner_door(wall_x, 1.5 + offset, 0.8))
     assert examine_problems(arena) == []
 
 
 @pytest.mark.parametrize("wall_x", [4.0, 4.03, 4.05])
 @pytest.mark.parametrize("offset", [k / 100 for k in range(10)])
 def test_the_narrowest_door_passes_the_simulators_planner_wherever_it_lies(wall_x: float, offset: float) -> None:
-    arena = load(with_inner_door(wall_x, 1.5 + offset, 0.9))
+    arena = load(with_inner_door(wall_x, 1.5 + offset, 0.8))
     for pose in (arena.rooms["east"].stand_pose, arena.locations["shelf"].stand_pose):
         assert simulator_reaches(arena, pose.point)
 
 
 def test_a_place_behind_a_door_too_narrow_names_the_door() -> None:
     arena = load(home())
-    narrow = dataclasses.replace(arena.doors["inner"], width=0.8)   # made in code: the loader would refuse it
+    narrow = dataclasses.replace(arena.doors["inner"], width=0.7)   # made in code: the loader would refuse it
     arena = dataclasses.replace(arena, doors={**arena.doors, "inner": narrow}, _index={})
     found = examine_problems(arena)
     behind = [p for p in found if p.startswith("the stand pose of room 'east'")]
-    assert behind and "door 'inner'" in behind[0] and "too narrow" in behind[0] and "0.86 m" in behind[0], found
+    assert behind and "door 'inner'" in behind[0] and "too narrow" in behind[0] and "0.76 m" in behind[0], found
     assert all("door 'inner'" in p for p in found), found
 
 
 def test_a_larger_margin_than_the_door_allows_names_the_door() -> None:
-    found = examine_problems(load(with_inner_door(4.0, 1.5, 0.9)), margin=0.15)   # needs 1.0 m
-    assert found and all("door 'inner'" in p and "too narrow" in p for p in found), found
+    # the door is checked with the margin less the grid's slack: 2 * (0.3 + 0.10 + 0.05) m
+    found = examine_problems(load(with_inner_door(4.0, 1.5, 0.8)), margin=0.15)
+    assert found and all("door 'inner'" in p and "too narrow" in p and "needs 0.90 m" in p for p in found), found
 
 
 # -- 2. the reach check: how to run it, what it inflates, absent people's spots
@@ -158,7 +153,8 @@ def test_the_documented_numbers_are_the_codes() -> None:
 
     text = FORMAT.read_text(encoding="utf-8")
     assert reach.PLAN_MARGIN == 0.08 and "radius + 0.08 m (`PLAN_MARGIN`)" in text
-    assert validate.DOOR_SLACK == 0.3 and "diameter + 0.3 m" in text
+    assert validate.DOOR_SLACK == 0.2 and "diameter + 0.2 m" in text
+    assert reach.GRID_SLACK == 0.05 and "2 × (radius + 0.08 m)" in text
     assert WALL_HALF_THICKNESS == validate.WALL_MARGIN == 0.05
     assert reach.PERSON_RADIUS == validate.PERSON_RADIUS == 0.25 and reach.PERSON_REACH == 1.0
     assert reach.DOORWAY_REACH == 1.0 and "up to 1 m beyond" in text

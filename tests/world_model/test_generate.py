@@ -39,23 +39,16 @@ def made(seed: int, rooms: int | None = None) -> GeneratedArena:
 
 
 def _sim_reachable(arena: Arena) -> tuple[list[str], object]:
-    """What the simulator's planner cannot reach from the start: its static grid (walls with
-    door gaps, furniture) with the present people and the operator, free for the robot's plan
-    radius, flooded with A*'s moves (8 neighbours, no corner cutting)."""
-    from sim_bridge.occupancy import PLAN_MARGIN
-    from sim_bridge.planner import MARGIN, Obstacle, wall_segments
-    from sim_bridge.planner import OccupancyGrid as PlanGrid
+    """What the simulator's planner cannot reach from the start: its static grid
+    (`sim_bridge.occupancy.static_grid`: walls with door gaps, furniture) with the present
+    people and the operator, free for the robot's plan radius, flooded with A*'s moves (8
+    neighbours, no corner cutting)."""
+    from sim_bridge.occupancy import PLAN_MARGIN, static_grid
+    from sim_bridge.planner import Obstacle
     from sim_bridge.scene import PERSON_RADIUS
 
-    xs = [p[0] for r in arena.rooms.values() for p in r.outline] + [arena.robot_start.x, arena.waiting_pose.x]
-    ys = [p[1] for r in arena.rooms.values() for p in r.outline] + [arena.robot_start.y, arena.waiting_pose.y]
-    grid = PlanGrid.empty((min(xs) - MARGIN, min(ys) - MARGIN, max(xs) + MARGIN, max(ys) + MARGIN))
-    grid.add_segments(wall_segments([r.outline for r in arena.rooms.values()],
-                                    [(d.center, d.width) for d in arena.doors.values()]))
-    for loc in arena.locations.values():
-        grid.add_obstacle(Obstacle.box(loc.name, loc.center, loc.size, loc.yaw))
-    grid = grid.with_obstacles([Obstacle.disc(str(i), pose.point, PERSON_RADIUS)
-                                for i, pose in enumerate(obstacles_in_scene(arena))])
+    grid = static_grid(arena).with_obstacles([Obstacle.disc(str(i), pose.point, PERSON_RADIUS)
+                                              for i, pose in enumerate(obstacles_in_scene(arena))])
     radius = arena.robot_radius + PLAN_MARGIN
     free = grid.distance >= radius
     nx, ny = grid.shape

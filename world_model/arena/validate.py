@@ -28,10 +28,11 @@ MAX_STAND_BEARING = math.radians(30.0)
 #: Gap furniture keeps from the wall line (half a wall's thickness).
 WALL_MARGIN = 0.05
 #: Width a door needs beyond the robot's diameter: on each side 0.05 m of wall (half its
-#: thickness), the 0.03 m the simulator's planner keeps from obstacles and 0.07 m so that its
-#: 0.1 m grid has a row of free cells through the opening wherever the door lies (0.05 m, half
-#: a cell, would just do; the rest keeps rounding from closing it).
-DOOR_SLACK = 0.3
+#: thickness), the 0.03 m the simulator's planner keeps from obstacles, and 0.02 m to spare.
+#: The planner and the reach check measure a door's way along its axis, not at grid cells, so
+#: 0.16 m would pass wherever the door lies; the spare keeps a door of exactly the minimum off
+#: the edge.
+DOOR_SLACK = 0.2
 
 
 class ArenaError(ValueError):

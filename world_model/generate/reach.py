@@ -8,7 +8,9 @@ margin over the robot's radius like the simulator's planner keeps.
 same cells, the same blocking rule, cell by cell), visiting only the cells near each obstacle,
 so a candidate layout is checked in a fraction of a second. The way through a door is checked
 on the plan instead (`_doorways`): whether a door's opening has a cell centre far enough from
-both jambs depends on where the grid lines fall, whether the robot fits through does not.
+both jambs depends on where the grid lines fall, whether the robot fits through does not. The
+simulator's planner measures its door cells on the axis too (`sim_bridge.planner`), so the
+door check keeps the simulator's own margin, without what the grid adds for its cells.
 """
 
 from __future__ import annotations
@@ -26,6 +28,10 @@ from world_model.geometry import Point
 #: on a grid whose points lie half a cell off these cells' centres, so a passage a little wider
 #: is needed.
 PLAN_MARGIN = 0.08
+#: What `PLAN_MARGIN` adds to the simulator's 0.03 m for where its grid points fall (half a
+#: cell). Along a door's axis both checks measure at the axis points themselves, so the way
+#: through a door is checked with the margin less this: the simulator's own.
+GRID_SLACK = 0.05
 #: A person's radius in the arena checks (the validator's).
 PERSON_RADIUS = 0.25
 #: How near (m) the robot must get to a person's standing spot to meet them there.
@@ -258,6 +264,13 @@ def _doorways(arena: Arena, grid: OccupancyGrid, margin: float, closed: Iterable
     return out
 
 
+def open_doorways(arena: Arena, grid: OccupancyGrid, margin: float) -> OccupancyGrid:
+    """A copy of `grid` with the way along the axis of every door the robot (a disc of its
+    radius plus `margin`) fits through open (see `_doorways`): for a check on a grid of its own
+    that must let the robot through every door the simulator's planner does."""
+    return _through_doors(grid, _doorways(arena, grid, margin))
+
+
 def _opened(grid: OccupancyGrid, cells: Iterable[tuple[int, int]]) -> OccupancyGrid:
     """A copy of `grid` with `cells` free."""
     blocked = [list(row) for row in grid.blocked]
@@ -313,12 +326,13 @@ def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
     still with any one person not in the scene put at their spot (staging does that when it
     names them in their own room); and that the closed entrance keeps it out. The robot is a
     disc of its radius plus `margin` on the grid; the way through each door is checked along
-    the door's axis instead (see `_doorways`), and a place cut off only by a door the robot
-    cannot take names that door."""
+    the door's axis instead (see `_doorways`), with `margin` less `GRID_SLACK`, and a place
+    cut off only by a door the robot cannot take names that door."""
     found = Reachability()
     clearance = arena.robot_radius + margin
+    door_margin = max(0.0, margin - GRID_SLACK)
     grid = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena))
-    doorways = _doorways(arena, grid, margin)
+    doorways = _doorways(arena, grid, door_margin)
     grid = _through_doors(grid, doorways)
     reached = grid.reachable_from(arena.robot_start.point)
     if not reached:
@@ -336,7 +350,7 @@ def examine(arena: Arena, margin: float = PLAN_MARGIN) -> Reachability:
             found.blocking[name] = cut[0]
     closed_doors = [arena.entrance_door]
     closed = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena), closed_doors=closed_doors)
-    closed = _through_doors(closed, _doorways(arena, closed, margin, closed_doors))
+    closed = _through_doors(closed, _doorways(arena, closed, door_margin, closed_doors))
     if closed.cell_of(arena.waiting_pose.point) in closed.reachable_from(arena.robot_start.point):
         found.missing.append("the waiting pose, with the entrance closed (another way in)")
     return found
