@@ -67,7 +67,7 @@ from gpsr_smach.subtasks import (
     kind_of,
     label_of,
 )
-from interpretation.actions import Catalogue, Role, default_catalogue, first_phrase
+from interpretation.actions import MEETING_ROLES, Catalogue, Role, default_catalogue, first_phrase
 from states.action_state import STEP_KEY
 from states.attempts import AttemptBudget, expose_keys
 from states.navigate import NavTarget
@@ -171,14 +171,15 @@ class PlanCompiler:
 
     def subtasks_of(self, task: Any, tasks: Sequence[Any]) -> tuple[list[Subtask], dict[str, Any]]:
         subtasks, requires = self.variant(task).bind([str(p) for p in task.params])
-        receives = self._receives_later(task, tasks)
-        kept = [s for s in subtasks if s.only_if is None or (s.only_if == "receives" and receives)]
+        meets = self._meets_later(task, tasks)
+        kept = [s for s in subtasks if s.only_if is None or (s.only_if == "meets" and meets)]
         return kept, requires
 
-    def _receives_later(self, task: Any, tasks: Sequence[Any]) -> bool:
-        """Whether a later task hands something to the person this one finds."""
-        return any(self.catalogue.has_role(t.action_type, Role.HAND_OVER) and int(t.step) > int(task.step)
-                   for t in tasks)
+    def _meets_later(self, task: Any, tasks: Sequence[Any]) -> bool:
+        """Whether a later task deals with the person this one finds in person (hands them
+        something, talks with them): they must then be approached."""
+        return any(int(t.step) > int(task.step) and self.catalogue.has_role(t.action_type, role)
+                   for t in tasks for role in MEETING_ROLES)
 
     # ------------------------------------------------------------------ compile
 
@@ -248,8 +249,7 @@ class PlanCompiler:
                       plan: PlanContext, run: TaskRun, tasks: Sequence[Any],
                       holds_two: bool = False) -> smach.StateMachine:
         arena, world, behaviours = self.arena, self.ctx.world, self.behaviours
-        env = BuildEnv(self.ctx, behaviours, plan, run, receives_later=self._receives_later(task, tasks),
-                       holds_two=holds_two)
+        env = BuildEnv(self.ctx, behaviours, plan, run, holds_two=holds_two)
         params = [str(p) for p in task.params]
         variant = self.variant(task)
         done_if, done = variant.bind_done(params), _Done()

@@ -86,7 +86,6 @@ class BuildEnv:
     behaviours: Behaviours
     plan: PlanContext
     run: TaskRun
-    receives_later: bool = False
     #: The plan expects the robot to hold two objects (one in each hand) when this task
     #: starts: its release then says which hand let go.
     holds_two: bool = False

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from sim_bridge.faults import Faults, garble
-from sim_bridge.operator import OPERATOR, Script, Utterance
+from sim_bridge.operator import OPERATOR, PERSON_HEARING_RANGE, Script, Utterance
 from sim_bridge.scenario import parse_scripts
 from sim_bridge.scene import PersonState
 from world_model.arena import Question
@@ -77,7 +77,7 @@ class Conversation:
             d = math.hypot(st.pose.x - rx, st.pose.y - ry)
             if script.hearing_range is not None and d > script.hearing_range:
                 continue
-            matched, reply = script.react(text)
+            matched, reply = script.react(text, d)
             if matched and reply is not None and (best is None or d < best[0]):
                 best = (d, speaker, reply, script.reply_delay)
         if best is not None:
@@ -94,14 +94,15 @@ class Conversation:
     def set_scripts(self, raw: dict[str, Any], people: Iterable[str], questions: tuple[Question, ...],
                     seed: int) -> None:
         """Operator and people scripts (a scenario's `operator:`/`people:` sections); dialogue
-        state starts afresh. The arena's questions go to people without one, picked by seed."""
+        state starts afresh. The arena's questions go to people (the operator too) without one,
+        picked by seed."""
         self.scripts_raw = raw
         scripts = parse_scripts(raw)
         scripts.setdefault(OPERATOR, Script(OPERATOR))
-        for i, name in enumerate(people):
-            if name == OPERATOR:
-                continue
-            script = scripts.setdefault(name, Script(name, hearing_range=2.5))
+        listeners = [(i, name) for i, name in enumerate(people) if name != OPERATOR]
+        listeners.append((len(listeners) + 1, OPERATOR))  # picked last: the people keep their questions
+        for i, name in listeners:
+            script = scripts.setdefault(name, Script(name, hearing_range=PERSON_HEARING_RANGE))
             if script.question is None and questions:
                 q = questions[(seed * 7 + i) % len(questions)]
                 script.question = (q.text, q.answer)

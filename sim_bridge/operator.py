@@ -9,7 +9,9 @@ command is left is silent. A found person who asked a question checks the next t
 says against the answer and says whether it was right.
 
 Every listener within its hearing range tries its rules; the nearest one with a match speaks,
-`reply_delay` sim seconds after the robot finished speaking.
+`reply_delay` sim seconds after the robot finished speaking. The operator hears the robot
+anywhere (it gives commands from the waiting pose), but asks its question only as a person
+does, from within a person's hearing range: a robot that did not come to it is not asked.
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 OPERATOR = "operator"
+#: Metres within which a person (not the operator) hears the robot, unless their script says.
+PERSON_HEARING_RANGE = 2.5
 
 
 class ScriptError(ValueError):
@@ -30,6 +34,7 @@ class Rule:
     pattern: re.Pattern[str]
     reply: str | None  # None: stay silent
     times: int | None = None
+    within: float | None = None  # metres: the rule applies only this near the robot
 
     @staticmethod
     def parse(raw: Any, where: str) -> Rule:
@@ -50,7 +55,9 @@ class Rule:
 
 
 CONFIRM = r"(did you say|do you want me to|you want me to|should i|is (that|this) (right|correct)|robot yes or robot no|say robot yes)"
-READY = (r"(i am ready|i'm ready|ready for (a|your|the next) command|what can i do for you|how can i help|"
+# "I am ready for your question" is not a call for a command
+READY = (r"((i am|i'm) ready(?! for (a|your|the) question)|ready for (a|your|the next) command|"
+         r"what can i do for you|how can i help|"
          r"give me (a|your|the next) command|tell me (a|your|the next) command|waiting for (a|your) command)")
 REPEAT = r"(please repeat|could you repeat|say (it|that) again|i did not understand|i didn't understand)"
 ASK = r"(your question|ask me|what (do you|would you) (want|like) to (ask|know)|do you have a question)"
@@ -59,6 +66,7 @@ DEFAULT_OPERATOR_RULES = [
     Rule(re.compile(READY, re.IGNORECASE), "{next_command}"),
     Rule(re.compile(REPEAT, re.IGNORECASE), "{last}"),
     Rule(re.compile(CONFIRM, re.IGNORECASE), "robot yes"),
+    Rule(re.compile(ASK, re.IGNORECASE), "{question}", within=PERSON_HEARING_RANGE),
 ]
 DEFAULT_PERSON_RULES = [
     Rule(re.compile(ASK, re.IGNORECASE), "{question}"),
@@ -101,7 +109,7 @@ class Script:
         commands = raw.get("commands", []) or []
         if not isinstance(commands, list):
             raise ScriptError(f"{where}.commands: expected a list of sentences")
-        hearing = raw.get("hearing_range", None if speaker == OPERATOR else 2.5)
+        hearing = raw.get("hearing_range", None if speaker == OPERATOR else PERSON_HEARING_RANGE)
         question = None
         if "question" in raw:
             question = (str(raw["question"]), str(raw.get("answer", "")))
@@ -113,8 +121,8 @@ class Script:
         defaults = DEFAULT_OPERATOR_RULES if self.speaker == OPERATOR else DEFAULT_PERSON_RULES
         return self.rules + (defaults if self.use_defaults else [])
 
-    def react(self, robot_says: str) -> tuple[bool, str | None]:
-        """(matched, reply) for what the robot said; reply None means silent."""
+    def react(self, robot_says: str, distance: float = 0.0) -> tuple[bool, str | None]:
+        """(matched, reply) for what the robot said `distance` metres away; reply None means silent."""
         if self.awaiting_answer and self.question is not None:
             self.awaiting_answer = False
             right = answer_matches(robot_says, self.question[1])
@@ -125,6 +133,8 @@ class Script:
             if not m:
                 continue
             if rule.times is not None and self.used.get(i, 0) >= rule.times:
+                continue
+            if rule.within is not None and distance > rule.within:
                 continue
             self.used[i] = self.used.get(i, 0) + 1
             if rule.reply is None:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from .catalogue import (
     ACTIONS_DIR,
+    MEETING_ROLES,
+    ONLY_IF,
     STYLES,
     ActionType,
     Catalogue,
@@ -33,7 +35,7 @@ from .catalogue import (
 )
 
 __all__ = [
-    "ACTIONS_DIR", "STYLES", "ActionType", "Catalogue", "CatalogueError", "Evaluation", "Form", "KindOf",
+    "ACTIONS_DIR", "STYLES", "ActionType", "Catalogue", "CatalogueError", "Evaluation", "Form", "KindOf", "MEETING_ROLES", "ONLY_IF",
     "Phrase", "Ref", "Role", "StagingRule", "Subtask", "Variant", "When", "WordStyle", "action_for",
     "default_catalogue", "first_phrase", "load_catalogue", "load_record", "parse_record",
 ]

@@ -69,8 +69,18 @@ class Role(enum.StrEnum):
     #: "hand it to ..." names them, and a belief check looks for a person this way.
     FIND_PERSON = "find_person"
     #: hands the held object to the person an earlier task found, who must then be approached
-    #: (a subtask with ``only_if: receives``).
+    #: (a subtask with ``only_if: meets``).
     HAND_OVER = "hand_over"
+    #: talks with the person an earlier task found (listens to them, answers them), who must
+    #: then be approached so they are heard (a subtask with ``only_if: meets``).
+    TALK_TO = "talk_to"
+
+
+#: The conditions a subtask may be kept on (``only_if``): ``meets`` — a later task of the plan
+#: deals with the person this task finds in person (a role `MEETING_ROLES`).
+ONLY_IF = frozenset({"meets"})
+#: The roles of a later task for which ``only_if: meets`` keeps a subtask.
+MEETING_ROLES = (Role.HAND_OVER, Role.TALK_TO)
 
 
 _ROLES = {r.value: r for r in Role}
@@ -545,6 +555,8 @@ def _variant(path: Path, action_type: str, index: int, entry: Any) -> Variant:
         only_if = None
         if isinstance(raw, dict):
             only_if = raw.get("only_if")
+            if only_if not in ONLY_IF:
+                raise CatalogueError(f"{where}: `only_if` is one of {sorted(ONLY_IF)}, got {only_if!r}")
             raw = raw.get("subtask")
         if not isinstance(raw, list) or not raw or not isinstance(raw[0], str):
             raise CatalogueError(f"{where}: a subtask is [name, args...], got {raw!r}")

@@ -8,7 +8,8 @@ forms:
   - params: "[person, place]"
     meaning: >-
       go to the place and find that person there (`person` is an arena name, or `man_call`: the
-      person calling/waving), and approach them — a following `handover_object` hands to them
+      person calling/waving), and approach them when a later task hands them something or talks
+      with them (`handover_object`, `wait_for_user_instruction`)
 decomposition:
   - when: {count: 1}
     subtasks:
@@ -19,8 +20,8 @@ decomposition:
     subtasks:
       - [go_to_place, $2]
       - [find-object, $1, $2]
-      # the thesis stops here; a person who is to receive something must be approached
-      - {subtask: [go_to_person, $1], only_if: receives}
+      # the thesis stops here; a person who is to receive something, or to be heard, must be approached
+      - {subtask: [go_to_person, $1], only_if: meets}
 confirm:
   - when: {count: 2, next: handover_object}
     say: "hand {next.1:thing} to {1:person} {2:place}"

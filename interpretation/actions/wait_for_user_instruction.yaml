@@ -1,6 +1,7 @@
 # wait_for_user_instruction: say or answer something (thesis Appendix D.1).
 name: wait_for_user_instruction
 from: thesis
+roles: [talk_to]
 forms:
   - params: "[instruction]"
     meaning: >-

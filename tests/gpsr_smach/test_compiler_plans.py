@@ -72,6 +72,13 @@ def test_named_receiver_is_approached(compiler: PlanCompiler) -> None:
     assert "GO_TO_PERSON_ATTEMPTS" not in alone.machine.get_children()["STEP_1_FIND_PERSON_IN_ROOM"].get_children()
 
 
+def test_a_person_who_is_to_be_heard_is_approached(compiler: PlanCompiler) -> None:
+    # "find anna in the kitchen and answer a question": she must be within hearing
+    plan = compiler.compile(tasks(("find_person_in_room", ["anna", "kitchen"]),
+                                  ("wait_for_user_instruction", ["a_question"])))
+    assert "GO_TO_PERSON_ATTEMPTS" in plan.machine.get_children()["STEP_1_FIND_PERSON_IN_ROOM"].get_children()
+
+
 def test_get_object_of_a_person_is_find_and_follow(compiler: PlanCompiler) -> None:
     plan = compiler.compile(tasks(("update_object_location", ["man", "kitchen"]), ("get_object", ["man", "bathroom"])))
     get = plan.machine.get_children()["STEP_2_GET_OBJECT"]

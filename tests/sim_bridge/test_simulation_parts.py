@@ -87,6 +87,21 @@ def test_conversation_nearest_listener_replies_after_the_robot() -> None:
     assert not talk.pending_speech and talk.next_heard(since=0.0) is None
 
 
+def test_the_operator_asks_its_question_only_when_the_robot_came_to_it(arena: Arena) -> None:
+    talk = Conversation()
+    talk.set_scripts({}, [OPERATOR, "anna"], arena.questions, seed=1)
+    operator = talk.scripts[OPERATOR]
+    assert operator.question is not None and operator.hearing_range is None  # hears commands anywhere
+    far = {OPERATOR: SimpleNamespace(pose=Pose2D(6.0, 0.0), present=lambda now: True)}
+    talk.robot_says("I am ready for your question.", now=1.0, end_time=2.0, robot_at=(0.0, 0.0),
+                    people=far)  # type: ignore[arg-type]
+    assert talk.pending_speech == []  # six metres away: not asked
+    near = {OPERATOR: SimpleNamespace(pose=Pose2D(1.0, 0.0), present=lambda now: True)}
+    talk.robot_says("I am ready for your question.", now=3.0, end_time=4.0, robot_at=(0.0, 0.0),
+                    people=near)  # type: ignore[arg-type]
+    assert [(who, text) for _t, who, text in talk.pending_speech] == [(OPERATOR, operator.question[0])]
+
+
 def test_places_come_from_the_arena_alone(arena: Arena) -> None:
     assert resolve_place(arena, "garage") == (None, "NOT_FOUND")
     assert resolve_place(arena, "coke")[1] == "INVALID_GOAL"
