@@ -32,11 +32,13 @@ from gpsr_smach.demo.printing import Printer, outcome_table, plan_table, speech_
 from gpsr_smach.demo.steps import Step, steps_for
 from gpsr_smach.node.processes import NodeProcess, clean_shared_memory, console_script
 from gpsr_smach.node.ros_env import use_local_ros_env
+from gpsr_smach.node.service_calls import call_again
 from gpsr_smach.phrases import READY
 
 STOP_WAIT = 8.0          # wall seconds a node has after SIGINT, before harder signals
 STEP_WAIT = 300.0        # wall seconds one step may take
 START_WAIT = 60.0        # wall seconds for the simulator to come up
+CALL_WAIT = 10.0         # wall seconds for one service answer (a lost one is asked again, twice)
 END_WAIT = 60.0          # wall seconds for the executor to end the session and write its trace
 #: Session events after which the operator's sentence has been dealt with.
 STEP_DONE_EVENTS = ("summary", "answer", "check", "finished")
@@ -117,13 +119,11 @@ class Demo:
                                  objects=[f"{k}={v}" for k, v in step.objects.items()],
                                  people=[f"{k}={v}" for k, v in step.people.items()],
                                  faults_yaml="", scripts_yaml=yaml.safe_dump(scripts), robot_place="")
-        done = threading.Event()
-        future = self.stage_client.call_async(req)
-        future.add_done_callback(lambda _f: done.set())
-        if not done.wait(30.0):
+        try:
+            res = call_again(self.stage_client, req, _wait_future, CALL_WAIT)
+        except TimeoutError:
             self.printer.add(Text("  staging timed out", style="red"))
             return False
-        res = future.result()
         if not res.success:
             self.printer.add(Text(f"  staging failed: {res.message}", style="red"))
         return bool(res.success)
@@ -133,10 +133,11 @@ class Demo:
         if not self.forget_client.wait_for_service(timeout_sec=START_WAIT):
             self.printer.add(Text("  the executor offers no forget service", style="red"))
             return False
-        done = threading.Event()
-        future = self.forget_client.call_async(self.Trigger.Request())
-        future.add_done_callback(lambda _f: done.set())
-        if not done.wait(30.0) or future.result() is None or not future.result().success:
+        try:
+            res = call_again(self.forget_client, self.Trigger.Request(), _wait_future, CALL_WAIT)
+        except TimeoutError:
+            res = None
+        if res is None or not res.success:
             self.printer.add(Text("  the robot could not forget what it learnt", style="red"))
             return False
         return True
@@ -178,6 +179,15 @@ class Demo:
         self.executor.shutdown(timeout_sec=2.0)
         self.node.destroy_node()
         self.rclpy.try_shutdown()
+
+
+def _wait_future(future: Any, timeout: float) -> Any:
+    """The future's result once done (the demo's spinner thread completes it); TimeoutError after `timeout`."""
+    done = threading.Event()
+    future.add_done_callback(lambda _f: done.set())
+    if not done.wait(timeout):
+        raise TimeoutError
+    return future.result()
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:

@@ -25,6 +25,7 @@ from typing import Any
 
 from ..node.processes import NodeProcess, console_script
 from ..node.ros_env import use_local_ros_env
+from ..node.service_calls import call_again
 from .config import EvaluationConfig
 from .domains import DomainLease, claim_domain, preferred_domain
 from .jobs import CommandJob
@@ -138,7 +139,7 @@ class RosWorker:
                      and self._action.server_is_ready())
             # a node killed hard stays in the graph for a while: only an answer proves the
             # new simulator is serving
-            if ready and self._sim_time(timeout_s=2.0) is not None:
+            if ready and self._sim_time(each=2.0, tries=1) is not None:
                 return
             dead = [n.name for n in self._nodes if not n.alive]
             if dead:
@@ -199,11 +200,23 @@ class RosWorker:
             self._executor.spin_once(timeout_sec=0.05)
         return Wait.DONE
 
-    def _sim_time(self, timeout_s: float = SERVICE_TIMEOUT_S) -> float | None:
-        future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
-        if self._wait(future, timeout_s) is not Wait.DONE:
-            return None
-        return float(future.result().sim_time)
+    def _call(self, client: Any, request: Any, each: float = SERVICE_TIMEOUT_S / 3,
+              tries: int = 3) -> tuple[Wait, Any]:
+        """A service call, asked again when an answer does not come within `each` seconds (a
+        lost answer): (how the wait ended, the answer or None)."""
+        def wait(future: Future, each: float) -> tuple[Wait, Any]:
+            how = self._wait(future, each)
+            if how is Wait.TIMEOUT:
+                raise TimeoutError
+            return how, future.result() if how is Wait.DONE else None
+        try:
+            return call_again(client, request, wait, each, tries)  # type: ignore[no-any-return]
+        except TimeoutError:
+            return Wait.TIMEOUT, None
+
+    def _sim_time(self, each: float = SERVICE_TIMEOUT_S / 3, tries: int = 3) -> float | None:
+        how, answer = self._call(self._truth, GetGroundTruth.Request(names=["robot"]), each, tries)
+        return float(answer.sim_time) if how is Wait.DONE else None
 
     # ------------------------------------------------------------ one command
     def run(self, job: CommandJob) -> CommandRecord:
@@ -259,11 +272,10 @@ class RosWorker:
         request = staging_for(job, self.arena)
         how, problem = self._call_stage(request)
         if how is Wait.DONE and "no room" in problem:
-            future = self._truth.call_async(GetGroundTruth.Request(names=[]))
-            how = self._wait(future, SERVICE_TIMEOUT_S)
+            how, truth = self._call(self._truth, GetGroundTruth.Request(names=[]))
             if how is not Wait.DONE:
                 return how, problem
-            crowd = crowding_objects(job, future.result().entities, self.arena)
+            crowd = crowding_objects(job, truth.entities, self.arena)
             how, problem = self._call_stage(staging_for(job, self.arena, clear=crowd))
         return how, "; ".join(p for p in (*request.problems, problem) if p)
 
@@ -275,10 +287,10 @@ class RosWorker:
 
     def _robot_pose(self) -> tuple[float, float, float] | None:
         """Where the simulated robot truly is (x, y, yaw), or None without an answer."""
-        future = self._truth.call_async(GetGroundTruth.Request(names=["robot"]))
-        if self._wait(future, SERVICE_TIMEOUT_S) is not Wait.DONE:
+        how, truth = self._call(self._truth, GetGroundTruth.Request(names=["robot"]))
+        if how is not Wait.DONE:
             return None
-        robot = next((e for e in future.result().entities if e.name == "robot"), None)
+        robot = next((e for e in truth.entities if e.name == "robot"), None)
         return None if robot is None else (float(robot.x), float(robot.y), float(robot.yaw))
 
     def _wait_pose_belief(self, x: float, y: float) -> Wait:
@@ -300,16 +312,13 @@ class RosWorker:
 
     def _call_stage(self, staged: StagingRequest) -> tuple[Wait, str]:
         before = self._robot_pose()
-        future = self._stage.call_async(Stage.Request(
+        how, result = self._call(self._stage, Stage.Request(
             reset=staged.reset, clear_faults=True, objects=list(staged.objects),
             people=list(staged.people), robot_place=staged.robot_place))
-        how = self._wait(future, SERVICE_TIMEOUT_S)
         if how is not Wait.DONE:
             return how, ""
-        result = future.result()
         # the world was changed behind the robot's back: it forgets the last command's beliefs
-        forgot = self._forget.call_async(Trigger.Request())
-        how = self._wait(forgot, SERVICE_TIMEOUT_S)
+        how, _forgot = self._call(self._forget, Trigger.Request())
         if how is not Wait.DONE:
             return how, ""
         # the executor must hear where the staging put the robot (/gpsr/robot/pose, 20 Hz)

@@ -20,8 +20,8 @@ from gpsr_interfaces.action import ExecuteCommand  # type: ignore[attr-defined]
 from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
 from gpsr_smach.node.executor_node import FEEDBACK_DEPTH
+from gpsr_smach.node.service_calls import call_again
 from states.action_client import GoalSafeActionClient
-from tests.ros_calls import call_again
 
 
 @dataclass

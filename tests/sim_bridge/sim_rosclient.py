@@ -19,9 +19,9 @@ from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
 from gpsr_interfaces.srv import GetGroundTruth, Stage
+from gpsr_smach.node.service_calls import call_again
 from sim_bridge.skills.servers import ACTION_TYPES, fill
 from states.action_client import GoalSafeActionClient
-from tests.ros_calls import call_again
 
 
 class SimulatorProcess:

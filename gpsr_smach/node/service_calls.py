@@ -1,4 +1,4 @@
-"""A service call for the test clients, sent again when its answer is lost."""
+"""A service call sent again when its answer is lost (the demo, the evaluation, the test clients)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ def call_again(client: Any, request: Any, wait: Callable[[Any, float], Any], eac
     """Call, and send the request again when no answer comes within ``each`` seconds (``wait``
     raises TimeoutError): just after discovery, Fast DDS can drop the server's response before
     it has matched this client's reader. Only for calls that may be repeated (reading the
-    truth; staging resets the world)."""
+    truth; a staging puts the same things in the same places; forgetting twice forgets)."""
     for attempt in range(1, tries + 1):
         future = client.call_async(request)
         try:
