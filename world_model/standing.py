@@ -43,7 +43,9 @@ from world_model import camera, geometry
 from world_model.arena import Arena, Location, Pose2D, Room
 from world_model.floorplan import WALL_HALF_THICKNESS, OccupancyGrid, wall_segments
 from world_model.generate.reach import (
+    GRID_SLACK,
     PERSON_RADIUS,
+    PLAN_MARGIN,
     PERSON_REACH,
     obstacles_in_scene,
     occupancy_grid,
@@ -91,10 +93,12 @@ WATCH_ANGLES = tuple(math.radians(a) for a in (0, 20, -20, 40, -40, 60, -60))
 ROBOT_FREE = 0.05
 #: Gap kept between two people (their bodies and a little).
 PEOPLE_GAP = 2 * PERSON_RADIUS + 0.1
-#: Clearance the robot keeps over its radius on this rule's grid: the simulator's planning
-#: margin, so the ways this rule keeps open are the simulator's (through a door along its
-#: axis, `open_doorways`).
-ROBOT_MARGIN = 0.03
+#: Clearance the robot keeps over its radius on this rule's grid: the arena check's
+#: (`reach.PLAN_MARGIN`: the simulator's planning margin and half a cell for where its grid
+#: points fall), so a way this rule keeps open is one the simulator's planner finds; through
+#: a door along its axis with the simulator's own margin (`DOOR_MARGIN`, `open_doorways`).
+ROBOT_MARGIN = PLAN_MARGIN
+DOOR_MARGIN = PLAN_MARGIN - GRID_SLACK
 #: How near a stand pose a person crowds (allowed only where nothing else fits) the robot
 #: must still stop.
 STOP_SHORT = 0.6
@@ -303,7 +307,7 @@ def _reach(arena: Arena) -> _Reach:
         clearance = arena.robot_radius + ROBOT_MARGIN
         grid = occupancy_grid(arena, clearance=clearance, people=obstacles_in_scene(arena))
         # a door is passed along its axis, as the simulator's planner passes it (not on cells)
-        grid = open_doorways(arena, grid, ROBOT_MARGIN)
+        grid = open_doorways(arena, grid, DOOR_MARGIN)
         start = arena.robot_start.point
         reached = grid.reachable_from(start)
         targets = [start] + [p.point for p in places(arena).values()]

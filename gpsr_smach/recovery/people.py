@@ -162,7 +162,7 @@ def plan_views(arena: Arena, place: str, start: Pose2D, budget: int = DEFAULT_AT
         missing = everyone & ~first
         for h in head_turns:
             missing &= ~head_cover[h.label]
-        drives = _greedy_walks(views.walks, missing, start, slots - len(head_turns))
+        drives = _cover_walks(views.walks, missing, start, slots - len(head_turns))
         for w in drives:
             missing &= ~_mask_of(views.walks, w.view)
         score = (-bin(missing).count("1"), -len(drives), -len(head_turns))
@@ -185,6 +185,60 @@ def plan_views(arena: Arena, place: str, start: Pose2D, budget: int = DEFAULT_AT
 
 def _mask_of(walks: tuple[tuple[camera.View, int], ...], view: camera.View) -> int:
     return next(m for v, m in walks if v == view)
+
+
+#: Steps the exact cover may take before the greedy cover is used instead (each step looks
+#: at every view once).
+COVER_SEARCH_STEPS = 400
+
+
+def _cover_walks(walks: tuple[tuple[camera.View, int], ...], missing: int, start: Pose2D,
+                 slots: int) -> list[ViewStep]:
+    """Up to ``slots`` drives that see as many of the ``missing`` spots as can be: the fewest
+    drives that see them all (`_exact_cover`), driven nearest first; when no such drives fit
+    in the budget, the greedy cover."""
+    budget = [COVER_SEARCH_STEPS]
+    for k in range(1, slots + 1):
+        found = _exact_cover(walks, missing, k, budget)
+        if found is not None:
+            out: list[ViewStep] = []
+            todo, here = list(found), start
+            while todo:
+                nxt = min(todo, key=lambda i: (walks[i][0].pose.distance_to(here), i))
+                todo.remove(nxt)
+                out.append(ViewStep(GO_TO_VIEW, walks[nxt][0]))
+                here = walks[nxt][0].pose
+            return out
+    return _greedy_walks(walks, missing, start, slots)
+
+
+def _exact_cover(walks: tuple[tuple[camera.View, int], ...], missing: int, slots: int,
+                 budget: list[int]) -> list[int] | None:
+    """Indexes of at most ``slots`` views that together see every ``missing`` spot, or None
+    (also when the search used up its ``budget`` of steps). Branches on the spot the fewest
+    views see (every cover holds one of those), so the search stays small."""
+    if not missing:
+        return []
+    if slots == 0 or budget[0] <= 0:
+        return None
+    budget[0] -= 1
+    rarest: list[int] | None = None
+    bit = 0
+    rest = missing
+    while rest:
+        low = rest & -rest
+        rest ^= low
+        seeing = [i for i, (_view, mask) in enumerate(walks) if mask & low]
+        if not seeing:
+            return None  # nobody sees that spot from anywhere
+        if rarest is None or len(seeing) < len(rarest):
+            rarest, bit = seeing, low
+    assert rarest is not None and bit
+    for i in sorted(rarest, key=lambda i: -bin(walks[i][1] & missing).count("1")):
+        more = _exact_cover(walks, missing & ~walks[i][1], slots - 1, budget)
+        if more is not None:
+            return [i, *more]
+    return None
 
 
 def _greedy_walks(walks: tuple[tuple[camera.View, int], ...], missing: int, start: Pose2D,

@@ -26,6 +26,7 @@ from world_model.generate.reach import (
     PERSON_RADIUS,
     obstacles_in_scene,
     occupancy_grid,
+    open_doorways,
     places,
     with_person,
 )
@@ -92,6 +93,7 @@ def floor(name: str) -> tuple[OccupancyGrid, frozenset[tuple[int, int]]]:
     arena = arena_named(name)
     grid = occupancy_grid(arena, clearance=arena.robot_radius + standing.ROBOT_MARGIN,
                           people=obstacles_in_scene(arena))
+    grid = open_doorways(arena, grid, standing.DOOR_MARGIN)  # doors are passed on their axis
     return grid, frozenset(grid.reachable_from(arena.robot_start.point))
 
 
