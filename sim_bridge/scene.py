@@ -18,11 +18,12 @@ import pybullet as pb
 from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_direction, wall_segments
 from world_model import placing
 from world_model.arena import Arena, Location, ObjectSpec, PersonSpec, Pose2D
+from world_model.camera import PERSON_BODY_RADIUS
 from world_model.geometry import Point, contains
 
 WALL_HEIGHT = 2.0
-#: A person's body radius (the arena keeps standing spots this far from furniture).
-PERSON_RADIUS = 0.22
+#: A person's body radius (the camera model's: whom a person hides is drawn the same).
+PERSON_RADIUS = PERSON_BODY_RADIUS
 #: Seconds a door panel takes to slide open.
 DOOR_OPENING_TIME = 1.0
 

@@ -97,13 +97,17 @@ def stage(sim: Simulation, staging: Staging, faults: dict[str, Any] | None = Non
     return problems
 
 
+#: How many of its room's spots nearest a boxed-in piece a person staged at it may take.
+NEAREST_ROOM_SPOTS = 3
+
+
 def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
     """Where a person stands when staged at a place: their own spot if it is in that room;
     else one of the spots where a person plausibly stands there (`world_model.standing`),
     picked by a stable hash of person and place (the same every run, but not the same spot
     for everyone, so evaluations exercise the search), the next one along when someone
-    already stands there; at a place where nothing fits, ahead of its stand pose, moved to
-    free space."""
+    already stands there; at a piece where nobody fits, one of its room's spots nearest it;
+    where nothing fits at all, ahead of its stand pose, moved to free space."""
     spec = sim.scene.people[person].spec
     canon = sim.arena.resolve(where) or where
     if canon in sim.arena.rooms and spec.room == canon:
@@ -113,6 +117,12 @@ def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
         return None
     if canon in sim.arena.locations or canon in sim.arena.rooms:
         spots = standing.spots_at(sim.arena, canon)
+        if not spots and canon in sim.arena.locations:
+            # a piece boxed in so that nobody fits beside it: the spots of its room nearest it
+            # (the search at it looks at its room's spots then)
+            piece = sim.arena.locations[canon]
+            near = sorted(standing.spots_at(sim.arena, piece.room), key=lambda s: math.dist(s.point, piece.center))
+            spots = tuple(near[:NEAREST_ROOM_SPOTS])
         if spots:
             # crc32, not hash(): Python salts str hashes per process
             first = zlib.crc32(f"{person}@{canon}".encode()) % len(spots)

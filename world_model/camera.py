@@ -4,9 +4,10 @@ face, an object) is in view from a robot pose and head pan.
 
 The simulator renders with these constants (`sim_bridge.perception` and the people scan of
 `sim_bridge.skills.sensing` import them from here), so the robot's search plans and the
-simulated camera agree on one set of facts. The visibility test works on the arena map alone
-(walls and furniture footprints with their heights; people are not occluders here), with a
-small margin so that what it calls visible the renderer shows clearly.
+simulated camera agree on one set of facts. The visibility test works on the arena alone
+(walls and furniture footprints with their heights, and the people the arena puts in the
+scene, who hide whoever stands behind them), with a small margin so that what it calls
+visible the renderer shows clearly.
 """
 
 from __future__ import annotations
@@ -61,6 +62,10 @@ IMAGE_MARGIN = math.radians(1.5)
 FACING_MARGIN = math.radians(10.0)
 RANGE_MARGIN = 0.3
 SIGHT_GAP = 0.05
+#: The radius of a person's body as the simulator draws it (`sim_bridge.scene` takes it from
+#: here), and as an occluder of the line of sight, with the sight gap.
+PERSON_BODY_RADIUS = 0.22
+PERSON_OCCLUDER_RADIUS = PERSON_BODY_RADIUS + SIGHT_GAP
 
 
 @dataclass(frozen=True)
@@ -108,6 +113,8 @@ class _Occluders:
 
     walls: tuple[tuple[Point, Point], ...]
     furniture: tuple[tuple[tuple[Point, ...], float], ...]
+    #: Where the arena's people in the scene (and the operator) stand.
+    people: tuple[Point, ...] = ()
 
 
 def _occluders(arena: Arena) -> _Occluders:
@@ -115,7 +122,8 @@ def _occluders(arena: Arena) -> _Occluders:
         walls = tuple((w.start, w.end) for w in wall_segments(arena))
         grown = tuple((geometry.footprint(loc.center, (loc.size[0] + 2 * SIGHT_GAP, loc.size[1] + 2 * SIGHT_GAP),
                                           loc.yaw), loc.height) for loc in arena.locations.values())
-        return _Occluders(walls, grown)
+        people = tuple(p.pose.point for p in arena.people.values() if p.present) + (arena.operator_pose.point,)
+        return _Occluders(walls, grown, people)
     return per_arena(arena, "camera.occluders", build)
 
 
@@ -190,7 +198,21 @@ def _shows_face(arena: Arena, pose: Pose2D, pans: tuple[float, ...], person: Pos
     if math.dist(e, head) > FACE_RANGE - RANGE_MARGIN or not faces_camera(person, e):
         return False
     # the eye does not move with the pan: one line of sight serves every frame
-    return any(in_image(pose, pan, tilt, head) for pan in pans) and clear_line(arena, e, head)
+    return any(in_image(pose, pan, tilt, head) for pan in pans) and clear_line(arena, e, head) \
+        and not hidden_by_people(arena, e, person.point)
+
+
+def hidden_by_people(arena: Arena, eye_at: Point3, target: Point) -> bool:
+    """Whether one of the arena's people in the scene stands in the line of sight from the eye
+    to ``target`` (people stand taller than the camera and any face; whoever stands at the
+    target itself is the person looked at)."""
+    a = (eye_at[0], eye_at[1])
+    for who in _occluders(arena).people:
+        if math.dist(who, target) < 2 * PERSON_OCCLUDER_RADIUS:
+            continue
+        if geometry.segment_distance(who, a, target) < PERSON_OCCLUDER_RADIUS:
+            return True
+    return False
 
 
 def _cross(o: Point, a: Point, b: Point) -> float:

@@ -11,8 +11,8 @@ The rule, on the arena map alone (no simulator, no ROS):
   opening (`DOOR_SIDE` beyond the jambs, `DOOR_DEPTH` deep on either side), `PEOPLE_GAP` off the
   people of the scene, and far enough from every stand pose that the robot still stops there;
 - facing the room: away from the piece (in a room: towards its middle), turned no more than
-  needed (at most `MAX_TURN`) to have `OPEN_AHEAD` of free floor ahead, so never behind the
-  piece against a wall;
+  needed (at most `MAX_TURN`) to have `OPEN_AHEAD` of free floor ahead (no wall, piece or
+  person of the scene), so never behind the piece against a wall;
 - never on the only way between places: with the person there, the robot (the arena's radius
   plus `ROBOT_MARGIN`, on the occupancy grid of `world_model.generate.reach`) still reaches its
   start, the waiting pose and every stand pose of the rooms and the furniture, and can come
@@ -45,8 +45,8 @@ from world_model.floorplan import WALL_HALF_THICKNESS, OccupancyGrid, wall_segme
 from world_model.generate.reach import (
     GRID_SLACK,
     PERSON_RADIUS,
-    PLAN_MARGIN,
     PERSON_REACH,
+    PLAN_MARGIN,
     obstacles_in_scene,
     occupancy_grid,
     open_doorways,
@@ -202,7 +202,8 @@ def in_door_opening(arena: Arena, point: Point) -> bool:
 
 def _open_run(arena: Arena, start: Point, heading: float, limit: float, room: str) -> float:
     """How far (up to ``limit``) free floor of ``room`` runs from ``start`` along ``heading``:
-    the distance to the first wall, doorway or piece of furniture on the way."""
+    the distance to the first wall, doorway, piece of furniture or person of the scene on the
+    way (a person does not stand facing someone's back, and would hide their face)."""
     m = _map(arena)
     end = (start[0] + limit * math.cos(heading), start[1] + limit * math.sin(heading))
     ray = _box_of((start, end))
@@ -215,6 +216,12 @@ def _open_run(arena: Arena, start: Point, heading: float, limit: float, room: st
             fp = piece.footprint
             for i in range(len(fp)):
                 t = min(t, _crossing(start, end, fp[i], fp[(i + 1) % len(fp)]))
+    ux, uy = math.cos(heading), math.sin(heading)
+    for px, py in m.people:
+        along = (px - start[0]) * ux + (py - start[1]) * uy
+        off = abs((px - start[0]) * uy - (py - start[1]) * ux)
+        if 0.0 < along < limit + PERSON_RADIUS and off < PERSON_RADIUS:
+            t = min(t, max(0.0, along - math.sqrt(PERSON_RADIUS ** 2 - off ** 2)) / limit)
     return t * limit
 
 
