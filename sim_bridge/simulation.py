@@ -161,8 +161,11 @@ class Simulation:
 
     # ------------------------------------------------------------------ belief and places
     def believed_pose(self) -> Pose2D:
-        """Where localisation believes the robot is (see `Localisation.believed_pose`)."""
-        return self.localisation.believed_pose(self.robot.base_pose())
+        """Where localisation believes the robot is (see `Localisation.believed_pose`); under
+        the lock, so a staging half done (the robot reset to the start, not yet placed) is never
+        published."""
+        with self.lock:
+            return self.localisation.believed_pose(self.robot.base_pose())
 
     def belief_error(self) -> Point:
         """Believed minus true position now."""
