@@ -78,6 +78,10 @@ def arena_named(name: str) -> Arena:
 
 
 ARENAS = ["small_home", "leipzig_2016", *(f"random_{seed}" for seed in GENERATED_SEEDS)]
+#: The arenas every spot of which is checked against the rule on a grid of the test's own (a
+#: whole-floor search per spot: the evaluation's ten homes; the others' spots are covered by
+#: the search test below).
+RULE_ARENAS = ARENAS[:12]
 
 
 def searched_places(arena: Arena) -> list[str]:
@@ -173,7 +177,7 @@ def _towards_segment(p: tuple[float, float], a: tuple[float, float], b: tuple[fl
     return math.atan2(q[1] - p[1], q[0] - p[0])
 
 
-@pytest.mark.parametrize("name", ARENAS)
+@pytest.mark.parametrize("name", RULE_ARENAS)
 def test_every_spot_follows_the_rule(name: str) -> None:
     arena = arena_named(name)
     without = [p for p in arena.beacons if not standing.spots_at(arena, p)]
