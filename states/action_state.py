@@ -288,11 +288,10 @@ class ActionState(smach.State):
         sim_start = self.ctx.sim_now()
         sim_deadline = sim_start + limits.sim_timeout if sim_start > 0 else None
 
-        goal_future, waited = self._send_goal(client, goal, record, wall_deadline, sim_deadline)
+        handle, waited = self._send_goal(client, goal, record, wall_deadline, sim_deadline)
         if waited != "done":
             self._end_without_result(record, waited)
             return
-        handle = goal_future.result()
         if handle is None or not handle.accepted:
             record.outcome, record.reason = REJECTED, Reason.BUSY
             record.message = f"the {self.skill.replace('_', ' ')} skill refused the goal"
@@ -330,12 +329,13 @@ class ActionState(smach.State):
 
     def _send_goal(self, client: Any, goal: Any, record: ActionRecord, wall_deadline: float,
                    sim_deadline: float | None) -> tuple[Any, str]:
-        """Send the goal and wait for its answer: (the goal future, how the wait ended).
+        """Send the goal and wait for its answer: (the goal handle or None, how the wait ended).
 
-        An answer that does not come within ``accept_wait`` was lost (see `SkillLimits`): that
-        goal is cancelled by its id (it may be running) and a fresh one is sent, up to
-        ``resends`` times. A handle that arrives after its wait is cancelled at once, so no
-        orphan goal keeps running."""
+        An answer that does not come within ``accept_wait`` may be lost (see `SkillLimits`)
+        while the goal runs: the server is asked for that goal's result by its id. A goal the
+        server does not know (its result says STATUS_UNKNOWN) never arrived and is sent again,
+        up to ``resends`` times; a goal it knows is followed as if accepted, so nothing runs
+        twice. A handle that arrives after its wait is cancelled at once (no orphan goal)."""
         limits = self.limits
         for resend in range(max(0, limits.resends) + 1):
             goal_id = _new_goal_id()
@@ -346,16 +346,39 @@ class ActionState(smach.State):
             accept_deadline = wall_deadline if last else min(wall_deadline, time.monotonic() + limits.accept_wait)
             waited = self._wait(future, accept_deadline, sim_deadline, client)
             if waited == "done":
-                return future, waited
-            future.add_done_callback(_cancel_late_goal)
+                return future.result(), waited
             if waited != "timeout" or time.monotonic() >= wall_deadline or last:
-                return future, waited
-            _cancel_goal_id(client, goal_id)
+                future.add_done_callback(_cancel_late_goal)
+                return None, waited
+            known = self._goal_known(client, goal_id, wall_deadline, sim_deadline)
             record.resends += 1
             self.ctx.emit("goal_resent", self.skill, self.label, {
                 "attempt": record.attempts, "step": self._step, "resend": resend + 1,
-                "message": f"no answer to the goal within {limits.accept_wait:.0f} s: sent again"})
+                "message": f"no answer to the goal within {limits.accept_wait:.0f} s: "
+                           + ("it runs, followed by its id" if known else "sent again")})
+            if known:
+                return _AdoptedGoal(client, goal_id), "done"
+            future.add_done_callback(_cancel_late_goal)  # should it still arrive
         raise AssertionError("unreachable: the last send returns")
+
+    def _goal_known(self, client: Any, goal_id: Any, wall_deadline: float, sim_deadline: float | None) -> bool:
+        """Whether the server has the goal ``goal_id`` (it answers a result request for it
+        with a status other than STATUS_UNKNOWN, at once when it does not know it). Asked
+        within ``accept_wait``; no answer counts as not known."""
+        probe = _AdoptedGoal(client, goal_id)
+        try:
+            future = probe.get_result_async()
+        except Exception:  # the client or node is shutting down
+            return False
+        self._wake.clear()
+        future.add_done_callback(lambda _f: self._wake.set())
+        deadline = min(wall_deadline, time.monotonic() + self.limits.accept_wait)
+        # a known goal that is still running answers only when it ends: "timeout" then means
+        # the server kept the request, i.e. it has the goal
+        waited = self._wait(future, deadline, sim_deadline, client)
+        if waited != "done":
+            return waited == "timeout"
+        return getattr(future.result(), "status", 0) != 0  # 0: STATUS_UNKNOWN
 
     def _get_result(self, handle: Any, client: Any, record: ActionRecord, wall_deadline: float,
                     sim_deadline: float | None) -> tuple[Any, str]:
@@ -481,16 +504,6 @@ def _new_goal_id() -> Any:
     return UUID(uuid=list(uuid.uuid4().bytes))
 
 
-def _cancel_goal_id(client: Any, goal_id: Any) -> None:
-    """Ask the server to cancel a goal known only by its id (its answer may never come)."""
-    try:
-        from rclpy.action.client import ClientGoalHandle
-
-        ClientGoalHandle(client, goal_id, None).cancel_goal_async()
-    except Exception:  # the client or node is shutting down
-        pass
-
-
 def _ended_without_result(handle: Any, grace: float) -> Callable[[], bool]:
     """True once the goal's status has said, for `grace` wall seconds, that it ended."""
     since: list[float] = []
@@ -503,6 +516,28 @@ def _ended_without_result(handle: Any, grace: float) -> Callable[[], bool]:
             since.append(time.monotonic())
         return time.monotonic() - since[0] >= grace
     return check
+
+
+class _AdoptedGoal:
+    """A goal handle made from a goal id alone, for a goal whose acceptance was not heard."""
+
+    accepted = True
+
+    def __init__(self, client: Any, goal_id: Any) -> None:
+        from rclpy.action.client import ClientGoalHandle
+
+        self._handle = ClientGoalHandle(client, goal_id, None)
+        self.goal_id = goal_id
+
+    @property
+    def status(self) -> int:
+        return int(self._handle.status)
+
+    def get_result_async(self) -> Any:
+        return self._handle.get_result_async()
+
+    def cancel_goal_async(self) -> Any:
+        return self._handle.cancel_goal_async()
 
 
 def _cancel_late_goal(future: Any) -> None:

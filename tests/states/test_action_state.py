@@ -235,13 +235,15 @@ def test_observers_see_goal_feedback_result(rig: Rig) -> None:
     assert events[0] == "goal" and events[-1] == "result"
 
 
-class _LoseFirstAnswer:
-    """Stands in for an action client's transport: the first request of one kind reaches the
-    server, but its answer is dropped (its sequence number is not the one the client waits
-    on), as when the server has not yet matched the client's reply reader after discovery."""
+class _LoseFirst:
+    """Stands in for an action client's transport: the first request of one kind is lost.
+    With ``reaches_server`` it still reaches the server and only its answer is dropped (its
+    sequence number is not the one the client waits on), as when the server has not yet
+    matched the client's reply reader after discovery; without, it is never sent."""
 
-    def __init__(self, real: object, method: str) -> None:
-        self._real, self._method, self.lost = real, method, 0
+    def __init__(self, real: object, method: str, reaches_server: bool = True) -> None:
+        self._real, self._method, self._reaches = real, method, reaches_server
+        self.lost = 0
 
     def __enter__(self) -> object:
         return self._real.__enter__()  # type: ignore[attr-defined]
@@ -255,17 +257,17 @@ class _LoseFirstAnswer:
             return send
 
         def lose_first(request: object) -> int:
-            sequence = send(request)
             if self.lost:
-                return sequence
+                return int(send(request))
             self.lost += 1
-            return sequence + 1_000_000  # the real answer will find no one waiting for it
+            sequence = int(send(request)) if self._reaches else 0
+            return sequence + 1_000_000  # its answer, if any, finds no one waiting for it
         return lose_first
 
 
-def _losing(rig: Rig, skill: str, method: str) -> tuple[object, _LoseFirstAnswer]:
+def _losing(rig: Rig, skill: str, method: str, reaches_server: bool = True) -> tuple[object, _LoseFirst]:
     client = rig.ctx.client(skill)
-    transport = _LoseFirstAnswer(client._client_handle, method)  # type: ignore[attr-defined]
+    transport = _LoseFirst(client._client_handle, method, reaches_server)  # type: ignore[attr-defined]
     client._client_handle = transport  # type: ignore[attr-defined]
     return client, transport
 
@@ -273,8 +275,8 @@ def _losing(rig: Rig, skill: str, method: str) -> tuple[object, _LoseFirstAnswer
 LOSSY = SkillLimits(sim_timeout=30.0, wall_timeout=30.0, server_wait=15.0, cancel_wait=1.0, accept_wait=0.5)
 
 
-def test_a_lost_goal_answer_cancels_that_goal_and_sends_it_again(rig: Rig) -> None:
-    rig.fake.script["navigate"] = [slow(20.0), succeed()]  # the lost goal would run for 20 s
+def test_a_goal_whose_answer_is_lost_is_followed_by_its_id_and_runs_once(rig: Rig) -> None:
+    rig.fake.script["navigate"] = [slow(2.0)]
     client, transport = _losing(rig, "navigate", "send_goal_request")
     events: list[str] = []
     rig.ctx.observers.append(lambda ev: events.append(ev.kind))
@@ -284,11 +286,19 @@ def test_a_lost_goal_answer_cancels_that_goal_and_sends_it_again(rig: Rig) -> No
     finally:
         client._client_handle = transport._real  # type: ignore[attr-defined]
     assert transport.lost == 1 and state.record.resends >= 1 and "goal_resent" in events
-    assert len(rig.fake.goals["navigate"]) >= 2
-    deadline = time.monotonic() + 10.0  # the lost goal's cancel reaches the server
-    while not rig.fake.cancels.get("navigate") and time.monotonic() < deadline:
-        time.sleep(0.02)
-    assert rig.fake.cancels.get("navigate", 0) >= 1
+    assert len(rig.fake.goals["navigate"]) == 1  # the goal ran once: nothing sent again
+    assert not rig.fake.cancels.get("navigate")
+
+
+def test_a_goal_that_never_reached_the_server_is_sent_again(rig: Rig) -> None:
+    client, transport = _losing(rig, "navigate", "send_goal_request", reaches_server=False)
+    try:
+        state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=LOSSY)
+        assert run(state) == A.SUCCEEDED
+    finally:
+        client._client_handle = transport._real  # type: ignore[attr-defined]
+    assert transport.lost == 1 and state.record.resends >= 1
+    assert len(rig.fake.goals["navigate"]) == 1  # the server only ever saw the second
 
 
 def test_a_lost_result_answer_is_asked_for_again(rig: Rig) -> None:
