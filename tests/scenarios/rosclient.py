@@ -49,7 +49,7 @@ class ExecutorClient:
         self.forget_srv = self.node.create_client(Trigger, "/gpsr/executor/forget")
         self.robot_speech: list[str] = []
         self.statuses: list[Any] = []
-        self.node.create_subscription(String, "/gpsr/speech/robot", self._on_speech, 50)
+        self._speech_sub = self.node.create_subscription(String, "/gpsr/speech/robot", self._on_speech, 50)
         self.node.create_subscription(ExecutorStatus, "/gpsr/executor/status",
                                       lambda m: self.statuses.append(m), 50)
         self.executor = MultiThreadedExecutor(num_threads=4, context=self.context)
@@ -69,7 +69,9 @@ class ExecutorClient:
             while self.action.server_is_ready() and time.monotonic() < deadline:
                 time.sleep(0.05)
         while time.monotonic() < deadline:
-            if self.action.server_is_ready() and self.truth.service_is_ready() and self.stage_srv.service_is_ready():
+            # and the robot's speech is heard: a command said at once must not be missed
+            if self.action.server_is_ready() and self.truth.service_is_ready() and self.stage_srv.service_is_ready() \
+                    and self._speech_sub.get_publisher_count() > 0:
                 return True
             time.sleep(0.1)
         return False
