@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 import pytest
 
@@ -265,11 +267,16 @@ class _LoseFirst:
         return lose_first
 
 
-def _losing(rig: Rig, skill: str, method: str, reaches_server: bool = True) -> tuple[object, _LoseFirst]:
+@contextmanager
+def _losing(rig: Rig, skill: str, method: str, reaches_server: bool = True) -> Iterator[_LoseFirst]:
+    """The skill's client loses its first request of ``method`` (see `_LoseFirst`) inside."""
     client = rig.ctx.client(skill)
     transport = _LoseFirst(client._client_handle, method, reaches_server)  # type: ignore[attr-defined]
     client._client_handle = transport  # type: ignore[attr-defined]
-    return client, transport
+    try:
+        yield transport
+    finally:
+        client._client_handle = transport._real  # type: ignore[attr-defined]
 
 
 LOSSY = SkillLimits(sim_timeout=30.0, wall_timeout=30.0, server_wait=15.0, cancel_wait=1.0, accept_wait=0.5)
@@ -277,48 +284,36 @@ LOSSY = SkillLimits(sim_timeout=30.0, wall_timeout=30.0, server_wait=15.0, cance
 
 def test_a_goal_whose_answer_is_lost_is_followed_by_its_id_and_runs_once(rig: Rig) -> None:
     rig.fake.script["navigate"] = [slow(2.0)]
-    client, transport = _losing(rig, "navigate", "send_goal_request")
     events: list[str] = []
     rig.ctx.observers.append(lambda ev: events.append(ev.kind))
-    try:
+    with _losing(rig, "navigate", "send_goal_request") as transport:
         state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=LOSSY)
         assert run(state) == A.SUCCEEDED
-    finally:
-        client._client_handle = transport._real  # type: ignore[attr-defined]
     assert transport.lost == 1 and state.record.resends >= 1 and "goal_resent" in events
     assert len(rig.fake.goals["navigate"]) == 1  # the goal ran once: nothing sent again
     assert not rig.fake.cancels.get("navigate")
 
 
 def test_a_goal_that_never_reached_the_server_is_sent_again(rig: Rig) -> None:
-    client, transport = _losing(rig, "navigate", "send_goal_request", reaches_server=False)
-    try:
+    with _losing(rig, "navigate", "send_goal_request", reaches_server=False) as transport:
         state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=LOSSY)
         assert run(state) == A.SUCCEEDED
-    finally:
-        client._client_handle = transport._real  # type: ignore[attr-defined]
     assert transport.lost == 1 and state.record.resends >= 1
     assert len(rig.fake.goals["navigate"]) == 1  # the server only ever saw the second
 
 
 def test_a_lost_result_answer_is_asked_for_again(rig: Rig) -> None:
-    client, transport = _losing(rig, "say", "send_result_request")
-    try:
+    with _losing(rig, "say", "send_result_request") as transport:
         state = ActionState(rig.ctx, "say", Say.Goal(text="hello"), limits=LOSSY)
         assert run(state) == A.SUCCEEDED
-    finally:
-        client._client_handle = transport._real  # type: ignore[attr-defined]
     assert transport.lost == 1 and state.record.resends >= 1
     assert len(rig.fake.goals["say"]) == 1  # the goal itself was not sent again
 
 
 def test_without_resends_a_lost_goal_answer_times_out(rig: Rig) -> None:
-    client, transport = _losing(rig, "say", "send_goal_request")
     limits = SkillLimits(sim_timeout=30.0, wall_timeout=1.0, server_wait=15.0, cancel_wait=1.0,
                          accept_wait=0.2, resends=0)
-    try:
+    with _losing(rig, "say", "send_goal_request"):
         state = ActionState(rig.ctx, "say", Say.Goal(text="hello"), limits=limits)
         assert run(state) == A.TIMEOUT
-    finally:
-        client._client_handle = transport._real  # type: ignore[attr-defined]
     assert state.record.resends == 0
