@@ -223,7 +223,6 @@ def _exact_cover(walks: tuple[tuple[camera.View, int], ...], missing: int, slots
         return None
     budget[0] -= 1
     rarest: list[int] | None = None
-    bit = 0
     rest = missing
     while rest:
         low = rest & -rest
@@ -232,8 +231,8 @@ def _exact_cover(walks: tuple[tuple[camera.View, int], ...], missing: int, slots
         if not seeing:
             return None  # nobody sees that spot from anywhere
         if rarest is None or len(seeing) < len(rarest):
-            rarest, bit = seeing, low
-    assert rarest is not None and bit
+            rarest = seeing
+    assert rarest is not None
     for i in sorted(rarest, key=lambda i: -bin(walks[i][1] & missing).count("1")):
         more = _exact_cover(walks, missing & ~walks[i][1], slots - 1, budget)
         if more is not None:
