@@ -84,11 +84,35 @@ def client(server: subprocess.Popen[str]) -> Iterator[tuple[ActionClient, Single
     executor.add_node(node)
     action = ActionClient(node, Navigate, "/gpsr/skills/navigate")
     assert action.wait_for_server(timeout_sec=20), "the navigate server did not appear"
+    _round_trip_once(action, executor)
     yield action, executor
     action.destroy()
     executor.shutdown()
     node.destroy_node()
     rclpy.try_shutdown(context=context)
+
+
+def _round_trip_once(action: ActionClient, executor: SingleThreadedExecutor) -> None:
+    """One goal answered and ended, sent again while its answer does not come (a few times).
+
+    Fast DDS drops a service answer when the server has not yet matched the new client's
+    reply reader (the server logs "failed to send response"): the first goal of a new client
+    can go unanswered on a loaded machine. The tests below are about the interface's round
+    trip, so they start once this client is heard both ways."""
+    for _ in range(4):
+        future = action.send_goal_async(Navigate.Goal(place="warm up"))
+        deadline = time.monotonic() + 5.0
+        while not future.done() and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        if not future.done():
+            continue  # unanswered: a goal that did reach the server ends by itself in 0.5 s
+        ended = future.result().get_result_async()
+        deadline = time.monotonic() + 10.0
+        while not ended.done() and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        if ended.done():
+            return
+    pytest.fail("the navigate server never answered a goal of this client")
 
 
 def spin_until(executor: SingleThreadedExecutor, future, timeout: float = 10.0):  # type: ignore[no-untyped-def]

@@ -75,7 +75,12 @@ def test_server_killed_mid_goal() -> None:
                 assert next_line(fake, 60.0) == "goal", "the navigate goal never reached the fake server"
                 fake.kill()               # the navigate goal's result will never come
                 fake.wait(timeout=5)
-                client.result(handle, run, timeout=120)  # the bound: it gives up, it does not hang
+                try:
+                    client.result(handle, run, timeout=120)  # the bound: it gives up, it does not hang
+                except TimeoutError:
+                    assert isinstance(nodes[0], Node)
+                    pytest.fail("the command did not end within 120 s; the executor's log ends:\n"
+                                + nodes[0].output()[-4000:])
                 outcomes = run.summary["outcomes"]
                 assert run.summary["outcome"] == "failed"
                 assert outcomes[0]["outcome"] == "failed"
