@@ -40,6 +40,7 @@ from sim_bridge.perception import Frame
 from sim_bridge.scenario import Scenario, ScenarioError, Staging, load_scenario, resolve_arena_path
 from sim_bridge.simulation import Simulation
 from sim_bridge.skills.servers import make_servers
+from sim_bridge.topics import OPERATOR_SPEECH_TOPIC, ROBOT_SPEECH_TOPIC, speech_qos
 from sim_bridge.truth import robot_holding
 from world_model import yamlfile
 from world_model.arena import DEFAULT_ARENA, ArenaError, load_arena
@@ -88,8 +89,8 @@ class SimulatorNode(Node):
         self.clock_pub = self.create_publisher(Clock, "/clock", 10)
         self.pose_pub = self.create_publisher(RobotPose, "/gpsr/robot/pose", 10)
         self.image_pub = self.create_publisher(Image, "/gpsr/camera/image", 2)
-        self.robot_speech_pub = self.create_publisher(String, "/gpsr/speech/robot", 20)
-        self.operator_speech_pub = self.create_publisher(String, "/gpsr/speech/operator", 20)
+        self.robot_speech_pub = self.create_publisher(String, ROBOT_SPEECH_TOPIC, speech_qos())
+        self.operator_speech_pub = self.create_publisher(String, OPERATOR_SPEECH_TOPIC, speech_qos())
         self.sim.on_speech.append(self._publish_speech)
         self.sim.on_frame.append(self._publish_frame)
         group = ReentrantCallbackGroup()

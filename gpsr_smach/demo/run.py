@@ -34,6 +34,7 @@ from gpsr_smach.node.processes import NodeProcess, clean_shared_memory, console_
 from gpsr_smach.node.ros_env import use_local_ros_env
 from gpsr_smach.node.service_calls import call_again
 from gpsr_smach.phrases import READY
+from sim_bridge.topics import OPERATOR_SPEECH_TOPIC, ROBOT_SPEECH_TOPIC, speech_qos
 
 STOP_WAIT = 8.0          # wall seconds a node has after SIGINT, before harder signals
 STEP_WAIT = 300.0        # wall seconds one step may take
@@ -70,8 +71,8 @@ class Demo:
         self.events: queue.Queue[dict[str, Any]] = queue.Queue()
         self.summaries: list[dict[str, Any]] = []
         self.last_speech = 0.0  # the latest sim time stamp of a sentence heard on the speech topics
-        self.node.create_subscription(String, "/gpsr/speech/robot", self._speech, 50)
-        self.node.create_subscription(String, "/gpsr/speech/operator", self._speech, 50)
+        self.node.create_subscription(String, ROBOT_SPEECH_TOPIC, self._speech, speech_qos())
+        self.node.create_subscription(String, OPERATOR_SPEECH_TOPIC, self._speech, speech_qos())
         self.node.create_subscription(String, SESSION_TOPIC, self._session, session_qos())
         self.executor = SingleThreadedExecutor()
         self.executor.add_node(self.node)

@@ -21,6 +21,7 @@ from gpsr_interfaces.msg import ExecutorStatus  # type: ignore[attr-defined]
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defined]
 from gpsr_smach.node.executor_node import FEEDBACK_DEPTH
 from gpsr_smach.node.service_calls import call_again
+from sim_bridge.topics import ROBOT_SPEECH_TOPIC, speech_qos
 from states.action_client import GoalSafeActionClient
 
 
@@ -49,7 +50,7 @@ class ExecutorClient:
         self.forget_srv = self.node.create_client(Trigger, "/gpsr/executor/forget")
         self.robot_speech: list[str] = []
         self.statuses: list[Any] = []
-        self._speech_sub = self.node.create_subscription(String, "/gpsr/speech/robot", self._on_speech, 50)
+        self._speech_sub = self.node.create_subscription(String, ROBOT_SPEECH_TOPIC, self._on_speech, speech_qos())
         self.node.create_subscription(ExecutorStatus, "/gpsr/executor/status",
                                       lambda m: self.statuses.append(m), 50)
         self.executor = MultiThreadedExecutor(num_threads=4, context=self.context)

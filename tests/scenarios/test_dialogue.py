@@ -52,11 +52,12 @@ class DialogueClient(ExecutorClient):
         from std_msgs.msg import String
 
         from gpsr_smach.node.session_ros import session_qos
+        from sim_bridge.topics import OPERATOR_SPEECH_TOPIC, ROBOT_SPEECH_TOPIC, speech_qos
 
         self.speech: list[tuple[str, str]] = []   # (speaker, text), in arrival order
         self.events: list[dict[str, Any]] = []
-        self.node.create_subscription(String, "/gpsr/speech/robot", self._on_said, 50)
-        self.node.create_subscription(String, "/gpsr/speech/operator", self._on_said, 50)
+        self.node.create_subscription(String, ROBOT_SPEECH_TOPIC, self._on_said, speech_qos())
+        self.node.create_subscription(String, OPERATOR_SPEECH_TOPIC, self._on_said, speech_qos())
         self.node.create_subscription(String, SESSION_TOPIC, self._on_event, session_qos())
 
     def _on_said(self, msg: Any) -> None:

@@ -21,6 +21,7 @@ from std_msgs.msg import String
 from gpsr_interfaces.srv import GetGroundTruth, Stage
 from gpsr_smach.node.service_calls import call_again
 from sim_bridge.skills.servers import ACTION_TYPES, fill
+from sim_bridge.topics import OPERATOR_SPEECH_TOPIC, ROBOT_SPEECH_TOPIC, speech_qos
 from states.action_client import GoalSafeActionClient
 
 
@@ -59,8 +60,8 @@ class SimClient:
         self.stage_cli = self.node.create_client(Stage, "/gpsr/sim/stage")
         self.speech: list[dict[str, Any]] = []
         self.frames = 0
-        self.node.create_subscription(String, "/gpsr/speech/robot", self._speech, 50)
-        self.node.create_subscription(String, "/gpsr/speech/operator", self._speech, 50)
+        self.node.create_subscription(String, ROBOT_SPEECH_TOPIC, self._speech, speech_qos())
+        self.node.create_subscription(String, OPERATOR_SPEECH_TOPIC, self._speech, speech_qos())
         self.node.create_subscription(Image, "/gpsr/camera/image", self._frame, 5)
         self.executor = MultiThreadedExecutor(num_threads=4)
         self.executor.add_node(self.node)

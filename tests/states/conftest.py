@@ -118,6 +118,14 @@ class FakeSkills:
         """The server vanishes (as when its process dies): its goals never end."""
         self.servers.pop(skill).destroy()
 
+    def close(self) -> None:
+        """Every server leaves the graph now. Left to the garbage collector (each server's
+        callbacks refer back to this object: a cycle), they stayed discovered, unanswering,
+        long after their test, and later tests in the same process and ROS domain (a
+        scenario's killed skill server) saw a skill server that was not there."""
+        for skill in list(self.servers):
+            self.servers.pop(skill).destroy()
+
 
 @dataclass
 class Rig:
@@ -163,10 +171,12 @@ def _rig_attempt() -> Iterator[Rig | list[str]]:
         for spinner in spinners:
             spinner.join(timeout=5.0)  # nothing is destroyed while it still spins
         ctx.destroy()
+        fake.close()
         client_node.destroy_node()
         server_node.destroy_node()
         for context in contexts:
             rclpy.try_shutdown(context=context)
+            context.destroy()
 
 
 @pytest.fixture()
