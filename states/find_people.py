@@ -1,4 +1,5 @@
-"""Find people: look for a person (anyone, a named one, or one making a gesture).
+"""Find people: look for a person (anyone but the operator, a named one, or one making a
+gesture).
 
 People seen go into the beliefs with their pose (`WorldModel.person_seen`); the person the
 search was for is kept as `found` (a name, or a track id for someone not recognised) and
@@ -15,7 +16,7 @@ from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
 from world_model.reasons import Reason
-from world_model.world import WorldModelError
+from world_model.world import OPERATOR, WorldModelError
 
 log = logging.getLogger(__name__)
 
@@ -39,8 +40,11 @@ class FindPeopleState(ActionState):
         return self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture, room=self._room)
 
     def _wanted(self, det: Any) -> bool:
+        # "a person" is someone other than the operator who asked: the operator, who stands
+        # by the robot at the start, would otherwise be found at once, and the one the
+        # command means never looked for
         wanted = str(self.resolve(self.name) or "")
-        return (not wanted or det.name == wanted) and \
+        return (det.name == wanted if wanted else det.name != OPERATOR) and \
             (not self.gesture or det.gesture.replace(" ", "_") == self.gesture.replace(" ", "_")) and \
             (not self._room or not det.room or det.room == self._room)
 

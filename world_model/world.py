@@ -63,6 +63,8 @@ log = logging.getLogger(__name__)
 COMMAND_POSITION = "current_loc"
 #: The item name the robot's own state is reported under in events.
 ROBOT_ITEM = "robot"
+#: The name the operator (the person who gives the commands) goes by in beliefs and detections.
+OPERATOR = "operator"
 
 Subscriber = Callable[[BeliefEvent], None]
 
@@ -372,7 +374,7 @@ class WorldModel:
         with self._lock:
             self._advance(time)
             item = self._object(obj)
-            who = "operator" if person.strip().lower() == "operator" else self._person_name(person)
+            who = OPERATOR if person.strip().lower() == OPERATOR else self._person_name(person)
             holder = self._items.get(who)
             rpose = self._robot.pose
             after = item.evolve(status=STATUS_GIVEN, grasp=None, zone=None,
