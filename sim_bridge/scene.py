@@ -26,6 +26,12 @@ WALL_HEIGHT = 2.0
 PERSON_RADIUS = PERSON_BODY_RADIUS
 #: Seconds a door panel takes to slide open.
 DOOR_OPENING_TIME = 1.0
+#: Rolling (and spinning) friction of an object on a top. Round things (shape `sphere`: fruit,
+#: balls) get more: a paprika or an apple is no perfect ball, and with the value of boxes and
+#: cans the little push of an opening gripper rolled it off the edge of the top it was put on
+#: (6 of 1000 thesis-grammar commands over ten generated homes).
+ROLLING_FRICTION = 0.001
+ROUND_ROLLING_FRICTION = 0.02
 
 
 def quat_yaw(yaw: float) -> tuple[float, float, float, float]:
@@ -183,7 +189,8 @@ class Scene:
             vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=color, physicsClientId=c)
         body = pb.createMultiBody(spec.mass, col, vis, basePosition=(*FAR_AWAY, -5.0), physicsClientId=c)
         # sleeping lets objects at rest cost nothing per step (pybullet keeps bodies awake by default)
-        pb.changeDynamics(body, -1, lateralFriction=1.0, rollingFriction=0.001, spinningFriction=0.001,
+        rolling = ROUND_ROLLING_FRICTION if spec.shape == "sphere" else ROLLING_FRICTION
+        pb.changeDynamics(body, -1, lateralFriction=1.0, rollingFriction=rolling, spinningFriction=rolling,
                           activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=c)
         return body
 

@@ -353,3 +353,22 @@ def test_speech_fault_garbles_or_loses_what_is_said(arena):
         assert reasons <= {"OK", "NO_SPEECH"} and reasons
     finally:
         sim.close()
+
+
+def test_a_round_object_put_down_stays_on_the_top() -> None:
+    # generated home 4: the paprika put on the tv stand near its edge rolled off the top when
+    # round objects rolled as freely as boxes (the robot attends the stand first, as plans do)
+    from world_model.generate import generate
+
+    sim = Simulation(generate(4).arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="sink", objects={"paprika": "sink"}))
+        assert run(sim, "find_objects", names=["paprika"], location="sink").success
+        assert run(sim, "grasp", object_name="paprika").success
+        assert run(sim, "navigate", place="tv_stand").success
+        assert run(sim, "attend", location="tv_stand").success
+        assert run(sim, "move_arm", pose="place", location="tv_stand").success
+        r = run(sim, "release", location="tv_stand")
+        assert r.success and r.data["landed_on"] == "tv_stand", r.message
+    finally:
+        sim.close()
