@@ -20,7 +20,9 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-OPERATOR = "operator"
+# the operator's name, the same in the simulator and in the executor's beliefs
+from world_model.world import OPERATOR as OPERATOR
+
 #: Metres within which a person (not the operator) hears the robot, unless their script says.
 PERSON_HEARING_RANGE = 2.5
 

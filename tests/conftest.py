@@ -10,6 +10,7 @@ starts) run on.
 
 import os
 
+from gpsr_smach.evaluation.config import DEFAULT_DOMAINS
 from gpsr_smach.evaluation.domains import DomainLease, claim_domain
 from gpsr_smach.node.ros_env import use_local_ros_env
 
@@ -18,7 +19,7 @@ use_local_ros_env()
 _worker_domain: DomainLease | None = None
 if os.environ.get("PYTEST_XDIST_WORKER"):
     # before any test (or rclpy.init) reads it; held until the worker exits
-    _worker_domain = claim_domain(10, 100)
+    _worker_domain = claim_domain(*DEFAULT_DOMAINS)
     os.environ["ROS_DOMAIN_ID"] = str(_worker_domain.domain_id)
 os.environ.setdefault("ROS_DOMAIN_ID", str(10 + os.getpid() % 90))
 

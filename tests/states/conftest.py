@@ -124,7 +124,7 @@ class FakeSkills:
         long after their test, and later tests in the same process and ROS domain (a
         scenario's killed skill server) saw a skill server that was not there."""
         for skill in list(self.servers):
-            self.servers.pop(skill).destroy()
+            self.kill(skill)
 
 
 @dataclass
