@@ -288,24 +288,34 @@ class ActionState(smach.State):
         sim_start = self.ctx.sim_now()
         sim_deadline = sim_start + limits.sim_timeout if sim_start > 0 else None
 
-        handle, waited = self._send_goal(client, goal, record, wall_deadline, sim_deadline)
-        if waited != "done":
-            self._end_without_result(record, waited)
-            return
-        if handle is None or not handle.accepted:
-            record.outcome, record.reason = REJECTED, Reason.BUSY
-            record.message = f"the {self.skill.replace('_', ' ')} skill refused the goal"
-            self._emit_result(record)
-            return
-        result_future, waited = self._get_result(handle, client, record, wall_deadline, sim_deadline)
-        if waited != "done":
-            self._cancel(handle, result_future, wait=waited == "preempt")
-            self._end_without_result(record, waited)
-            return
         from action_msgs.msg import GoalStatus  # type: ignore[attr-defined]  # ROS: only when a goal ran
 
-        response = result_future.result()
-        status = getattr(response, "status", GoalStatus.STATUS_UNKNOWN)
+        while True:
+            handle, waited = self._send_goal(client, goal, record, wall_deadline, sim_deadline)
+            if waited != "done":
+                self._end_without_result(record, waited)
+                return
+            if handle is None or not handle.accepted:
+                record.outcome, record.reason = REJECTED, Reason.BUSY
+                record.message = f"the {self.skill.replace('_', ' ')} skill refused the goal"
+                self._emit_result(record)
+                return
+            result_future, waited = self._get_result(handle, client, record, wall_deadline, sim_deadline)
+            if waited != "done":
+                self._cancel(handle, result_future, wait=waited == "preempt")
+                self._end_without_result(record, waited)
+                return
+            response = result_future.result()
+            status = getattr(response, "status", GoalStatus.STATUS_UNKNOWN)
+            # a goal followed by its id that the server turns out not to know (its probe's
+            # "unknown" came too late) never arrived: it is sent again, within the resends
+            if not (isinstance(handle, _AdoptedGoal) and status == GoalStatus.STATUS_UNKNOWN
+                    and record.resends < max(0, limits.resends) and time.monotonic() < wall_deadline):
+                break
+            record.resends += 1
+            self.ctx.emit("goal_resent", self.skill, self.label, {
+                "attempt": record.attempts, "step": self._step, "resend": record.resends,
+                "message": "the goal followed by its id is unknown to the server: sent again"})
         result = getattr(response, "result", None)
         record.result = result
         record.reason = str(getattr(result, "reason", "") or "")

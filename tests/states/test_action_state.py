@@ -302,6 +302,18 @@ def test_a_goal_that_never_reached_the_server_is_sent_again(rig: Rig) -> None:
     assert len(rig.fake.goals["navigate"]) == 1  # the server only ever saw the second
 
 
+def test_a_followed_goal_the_server_turns_out_not_to_know_is_sent_again(rig: Rig) -> None:
+    # the goal never arrives and the probe's "unknown" is lost too (as one answered too late
+    # under load): the goal is followed by its id until its result says the server never had it
+    with _losing(rig, "navigate", "send_goal_request", reaches_server=False) as goal_transport, \
+            _losing(rig, "navigate", "send_result_request") as result_transport:
+        state = ActionState(rig.ctx, "navigate", Navigate.Goal(place="kitchen"), limits=LOSSY)
+        assert run(state) == A.SUCCEEDED
+    assert goal_transport.lost == 1 and result_transport.lost == 1
+    assert state.record.resends >= 2  # followed by its id, then sent again
+    assert len(rig.fake.goals["navigate"]) == 1  # the server only ever saw the second
+
+
 def test_a_lost_result_answer_is_asked_for_again(rig: Rig) -> None:
     with _losing(rig, "say", "send_result_request") as transport:
         state = ActionState(rig.ctx, "say", Say.Goal(text="hello"), limits=LOSSY)
