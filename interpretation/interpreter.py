@@ -43,6 +43,20 @@ class _Failure(Exception):
         self.readings = readings or []
 
 
+def _structure(matches: list[Match]) -> str:
+    """The 2024 structure and follow-ups of a reading ("" when a clause is none of them)."""
+    names: list[str] = []
+    for i, m in enumerate(matches):
+        if m.template.joins is not None and names:
+            names[-1] = m.template.joins
+            continue
+        name = m.structure(first=i == 0)
+        if name is None:
+            return ""
+        names.append(name)
+    return "+".join(names)
+
+
 class Interpreter:
     """Understands commands with one arena's vocabulary.
 
@@ -169,6 +183,7 @@ class Interpreter:
             syntax=syntax,
             paraphrase=paraphrase(task_list, self.vocabulary, self.catalogue),
             clauses=tuple(readings),
+            structure=_structure([o.match for o in outcomes]),
         )
 
     def _templates_for(self, verbs: frozenset[str]) -> list[Template]:
@@ -201,12 +216,12 @@ class Interpreter:
                 best = m
         if best is None or best.score < self.templates.threshold:
             raise _Failure(self._diagnose(clause, context, best, misses))
-        tasks = best.template.tasks(best.bindings)
+        tasks = best.tasks()
         if tasks is None:
             raise _Failure(f"I understood '{clause.text}' only in part.")
         for m in matches:
             if m is not best and m.score == best.score and m.weight == best.weight:
-                other = m.template.tasks(m.bindings)
+                other = m.tasks()
                 if other != tasks:
                     raise _Failure(
                         f"'{clause.text}' can mean two things to me ({best.template.name} or "

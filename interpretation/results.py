@@ -33,6 +33,8 @@ class InterpretationResult:
 
     ``template`` names the templates of the clauses in order, joined by "+";
     ``score`` is the lowest clause score (the weakest part of the reading).
+    ``structure`` names the 2024-2026 command set's structure and follow-ups the clauses are
+    ("takeObjFromPlcmt+deliverObjToMe"; empty when a clause is none of them).
     ``low_confidence`` is set when the task list comes from the trained-parser
     fallback rather than the grammar: the executor must always confirm it.
     """
@@ -46,6 +48,7 @@ class InterpretationResult:
     paraphrase: str
     clauses: tuple[ClauseReading, ...] = ()
     low_confidence: bool = False
+    structure: str = ""  # the 2024 structure and follow-ups said ("takeObjFromPlcmt+deliverObjToMe")
 
     ok = True
 
@@ -62,6 +65,7 @@ class InterpretationResult:
             "tasks": self.tasks.to_list(),
             "sexpr": self.tasks.to_sexpr(),
             "template": self.template,
+            "structure": self.structure,
             "score": round(self.score, 4),
             "paraphrase": self.paraphrase,
             "words": self.words,

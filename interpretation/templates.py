@@ -44,10 +44,13 @@ class Slot:
     says: str = ""
     missing: str = ""
     weight: float = 1.0
+    described: bool | None = None  # True: only a described person; False: never one
 
     def accepts(self, tok: Token) -> bool:
         """Whether a token can fill this slot."""
         if tok.tag != self.syntax:
+            return False
+        if self.described is not None and bool(tok.attrs) != self.described:
             return False
         if self.verbs and not (self.verbs & tok.verbs):
             return False
@@ -84,13 +87,21 @@ class Template:
     provides: tuple[tuple[str, str], ...] = ()
     absorbable: bool = False
     verb_classes: frozenset[str] = frozenset()
+    structure: Any = None  # the 2024 structure name (or a map, see templates.yaml) ...
+    follow_up: Any = None  # ... and the follow-up name it is after an earlier clause
+    joins: str | None = None
 
-    def tasks(self, bindings: Mapping[str, str]) -> list[tuple[str, tuple[str, ...]]] | None:
-        """The conceptual dependency with its slots filled; None if a required one is empty."""
+    def tasks(self, bindings: Mapping[str, str], attrs: Mapping[str, tuple[str, ...]] | None = None,
+              ) -> list[tuple[str, tuple[str, ...]]] | None:
+        """The conceptual dependency with its slots filled; None if a required one is empty.
+        ``-Slot+-`` is the description the slot's token carries (none: nothing)."""
         out = []
         for action_type, params in self.conceptual_dependency:
             values: list[str] = []
             for p in params:
+                if len(p) > 3 and p[0] == "-" and p[-2:] == "+-":
+                    values.extend((attrs or {}).get(p[1:-2], ()))
+                    continue
                 if len(p) > 2 and p[0] == "-" and p[-1] == "-":
                     ref = p[1:-1]
                     optional = ref.endswith("?")
@@ -117,6 +128,27 @@ class Match:
     bindings: dict[str, str]
     types: dict[str, frozenset[str]]
     context_used: list[ContextValue] = field(default_factory=list)
+    attrs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def tasks(self) -> list[tuple[str, tuple[str, ...]]] | None:
+        """The template's tasks with this match's bindings."""
+        return self.template.tasks(self.bindings, self.attrs)
+
+    def structure(self, first: bool) -> str | None:
+        """The 2024 structure (``first`` clause) or follow-up this match is, if it is one."""
+        name = self.template.structure if first or self.template.follow_up is None \
+            else self.template.follow_up
+        if not isinstance(name, Mapping):
+            return None if name is None else str(name)
+        said = {slot.name for slot in self.template.params
+                if slot.syntax != "context" and slot.name in self.bindings}
+        types = {t for slot in said for t in self.types.get(slot, ())}
+        for key, value in name.items():
+            if (key in said or key == "default" or key in types
+                    or (key == "described" and self.attrs)
+                    or (key == "clothes" and any(len(a) == 2 for a in self.attrs.values()))):
+                return str(value)
+        return None
 
 
 @dataclass
@@ -170,6 +202,7 @@ class TemplateSet:
         matched = 0.0
         bindings: dict[str, str] = {}
         types: dict[str, frozenset[str]] = {}
+        attrs: dict[str, tuple[str, ...]] = {}
         context_used: list[ContextValue] = []
         for slot in template.params:
             if slot.syntax == "context":
@@ -199,6 +232,8 @@ class TemplateSet:
                 else:
                     bindings[slot.name] = tok.word
                     types[slot.name] = tok.types
+                    if tok.attrs:
+                        attrs[slot.name] = tok.attrs
                 continue
             if slot.context:
                 cv = context.get(slot.context)
@@ -218,7 +253,7 @@ class TemplateSet:
                 leftover += lw.get(tokens[k].tag, 1.0)
         total = matched + leftover
         score = matched / total if total > 0 else 0.0
-        return Match(template, score, matched, bindings, types, context_used)
+        return Match(template, score, matched, bindings, types, context_used, attrs)
 
 
 def _frozen(value: Any) -> frozenset[str]:
@@ -252,6 +287,7 @@ def _template(raw: Any, path: Path | str) -> Template:
                 says=str(p.get("says", "")),
                 missing=str(p.get("missing", "")),
                 weight=float(p.get("weight", DEFAULT_WEIGHTS.get(syntax, 1.0))),
+                described=None if p.get("described") is None else bool(p["described"]),
             )
         )
     cd = []
@@ -275,4 +311,7 @@ def _template(raw: Any, path: Path | str) -> Template:
         provides=provides,
         absorbable=bool(raw.get("absorbable", False)),
         verb_classes=verb_classes,
+        structure=raw.get("structure"),
+        follow_up=raw.get("follow_up"),
+        joins=None if raw.get("joins") is None else str(raw["joins"]),
     )

@@ -39,6 +39,7 @@ class Token:
     types: frozenset[str] = frozenset()
     verbs: frozenset[str] = frozenset()
     corrected: str | None = None
+    attrs: tuple[str, ...] = ()  # a described person's description (see `vocabulary.Entry`)
 
     def to_dict(self) -> dict[str, object]:
         """Plain data for JSON output."""
@@ -49,6 +50,8 @@ class Token:
             out["verbs"] = sorted(self.verbs)
         if self.corrected is not None:
             out["corrected"] = self.corrected
+        if self.attrs:
+            out["attrs"] = list(self.attrs)
         return out
 
 
@@ -125,7 +128,8 @@ class Tokenizer:
             span = by_start.get(i)
             if span is not None:
                 entry = self._entries[span.label]
-                tokens.append(Token(span.text, entry.word, entry.tag, entry.types, entry.verbs))
+                tokens.append(Token(span.text, entry.word, entry.tag, entry.types, entry.verbs,
+                                    attrs=entry.attrs))
                 i = span.end
                 continue
             tok = doc[i]

@@ -28,6 +28,12 @@ NOUN_TYPES = (
     "object",
     "category",
     "gesture",
+    "posture",
+    "colour",
+    "garment",
+    "clothes",
+    "person_info",
+    "comparison",
     "question",
     "information",
 )
@@ -57,6 +63,19 @@ class Entry:
     tag: str
     types: frozenset[str] = frozenset()
     verbs: frozenset[str] = frozenset()
+    attrs: tuple[str, ...] = ()  # a described person's description: (gesture,), (colour, garment)
+
+
+@dataclass(frozen=True)
+class Describe:
+    """How a described person is worded (lexicon ``describe``): templates with ``{person}``,
+    ``{value}`` (a gesture or posture phrase), ``{colour}`` and ``{garment}``."""
+
+    person_words: tuple[str, ...] = ()
+    gesture: tuple[str, ...] = ()
+    posture: tuple[str, ...] = ()
+    clothes: tuple[str, ...] = ()
+    worn: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -71,6 +90,14 @@ class Lexicon:
     pronouns: dict[str, str]
     sequence: frozenset[str]
     fillers: frozenset[str]
+    gestures: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    postures: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    colours: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    garments: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    person_info: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    comparisons: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    describe: Describe = Describe()
+    trash: tuple[str, ...] = ()
 
     @classmethod
     def load(cls, path: Path | str = LEXICON_PATH) -> Lexicon:
@@ -90,7 +117,25 @@ class Lexicon:
             pronouns=pronouns,
             sequence=frozenset(str(p).lower() for p in data.get("sequence", [])),
             fillers=frozenset(str(p).lower() for p in data.get("fillers", [])),
+            gestures=_phrase_table(data.get("gestures", {})),
+            postures=_phrase_table(data.get("postures", {})),
+            colours=_phrase_table(data.get("colours", {})),
+            garments=_phrase_table(data.get("garments", {})),
+            person_info=_phrase_table(data.get("person_info", {})),
+            comparisons=_phrase_table(data.get("comparisons", {})),
+            describe=Describe(**{str(k): tuple(str(p).lower() for p in v)
+                                 for k, v in (data.get("describe") or {}).items()}),
+            trash=tuple(str(p).lower() for p in data.get("trash", [])),
         )
+
+    def value_of(self, table: str, phrase: str) -> str | None:
+        """The canonical value a phrase of a word table says (``gestures``: "rising left arm"
+        -> raising_left_arm), or None."""
+        phrase = " ".join(phrase.lower().split())
+        for value, phrases in getattr(self, table).items():
+            if phrase in phrases:
+                return str(value)
+        return None
 
     def function_words(self) -> dict[str, tuple[str, str]]:
         """Every single function word -> (syntax tag, word)."""
@@ -138,7 +183,7 @@ class Vocabulary:
     arena_name: str = ""
 
     def add(self, phrase: str, word: str, tag: str, types: Iterable[str] = (),
-            verbs: Iterable[str] = ()) -> None:
+            verbs: Iterable[str] = (), attrs: tuple[str, ...] = ()) -> None:
         """Add a phrase; a phrase already known gets the new types added to its own."""
         phrase = " ".join(phrase.lower().replace("_", " ").split())
         if not phrase:
@@ -154,7 +199,8 @@ class Vocabulary:
             new_verbs |= old.verbs
             if old.tag == "noun":
                 tag, word = old.tag, old.word
-        self.entries[phrase] = Entry(phrase, word, tag, new_types, new_verbs)
+        self.entries[phrase] = Entry(phrase, word, tag, new_types, new_verbs, attrs or
+                                     (old.attrs if old is not None else ()))
         if tag == "noun":
             self.kinds[word] = self.kinds.get(word, frozenset()) | new_types
 
@@ -187,8 +233,18 @@ class Vocabulary:
                 gender = getattr(spec, "gender", None)
                 if gender:
                     vocab.genders[canonical(name)] = str(gender)
-        for name in getattr(arena, "gestures", None) or ():
-            vocab.add_noun(str(name), "gesture")
+        categories = getattr(arena, "categories", None)
+        if isinstance(categories, Mapping):
+            for name, spec in categories.items():
+                for form in (getattr(spec, "singular", None), getattr(spec, "plural", None)):
+                    if form:
+                        vocab.add(str(form), canonical(name), "noun", ("category",))
+        trash = getattr(arena, "trash_bin", None)
+        if trash:
+            types = vocab.kinds.get(canonical(str(trash)), frozenset()) | {"trash_bin"}
+            vocab.kinds[canonical(str(trash))] = types
+            for phrase in lex.trash:
+                vocab.add(phrase, canonical(str(trash)), "noun", types)
         aliases = getattr(arena, "aliases", None) or {}
         for alias, target in aliases.items():
             word = canonical(str(target))
@@ -209,6 +265,38 @@ class Vocabulary:
                     first, _, rest = phrase.partition(" ")
                     if first in ("the", "a", "an") and rest:
                         self.add(rest, word, "noun", (noun_type,))
+        for table, noun_type in ((lex.gestures, "gesture"), (lex.postures, "posture"),
+                                 (lex.colours, "colour"), (lex.garments, "garment"),
+                                 (lex.person_info, "person_info"), (lex.comparisons, "comparison")):
+            for word, phrases in table.items():
+                for phrase in phrases:
+                    self.add(phrase, word, "noun", (noun_type,))
+        self._add_descriptions()
+
+    def _add_descriptions(self) -> None:
+        """Described people as one keyword each: "person raising their left arm" is the
+        person ``man`` with the description (raising_left_arm,)."""
+        lex = self.lexicon
+        d = lex.describe
+        person = ("person",)
+        for kind, table in (("gesture", lex.gestures), ("posture", lex.postures)):
+            for value, phrases in table.items():
+                for phrase in phrases:
+                    for form in getattr(d, kind):
+                        for who in d.person_words:
+                            self.add(form.format(person=who, value=phrase), "man", "noun", person,
+                                     attrs=(value,))
+        for colour, colour_phrases in lex.colours.items():
+            for garment, garment_phrases in lex.garments.items():
+                for cp in colour_phrases:
+                    for gp in garment_phrases:
+                        for form in d.clothes:
+                            for who in d.person_words:
+                                self.add(form.format(person=who, colour=cp, garment=gp), "man",
+                                         "noun", person, attrs=(colour, garment))
+                        for form in d.worn:
+                            self.add(form.format(colour=cp, garment=gp), f"{colour}_{garment}",
+                                     "noun", ("clothes",), attrs=(colour, garment))
 
     def types_of(self, word: str) -> frozenset[str]:
         """The noun types of a canonical noun word (empty if unknown)."""

@@ -42,6 +42,15 @@ verbs:
   follow: [follow]
   guide: [guide]
   escort: [guide]
+  lead: [guide]
+  fetch: [take]
+  meet: [meet]
+  greet: [greet]
+  salute: [greet]
+  say hello to: [greet]
+  introduce yourself to: [greet]
+  tell me how many: [count]
+  throw: [place]
 
 # Things the robot can be asked to say or do in talk (noun type
 # "information"), and the "question" it can be asked to answer (noun type
@@ -64,12 +73,71 @@ information:
   a_joke: [a joke]
 questions:
   a_question: [a question, the question]
+  quiz: [a quiz, the quiz]
 
 # People that are not named (noun type "person"). "man" and "man_call" are
 # the thesis's words (Appendix D): a person, and a person calling the robot.
 people:
-  man: [a person, person, someone, somebody, the person]
+  man: [a person, person, someone, somebody, the person, persons, people]
   man_call: [the calling person, a calling person, calling person]
+
+# How people are described and objects compared (the 2024-2026 command set): each
+# canonical value with the phrases that say it, in the 2016 and the 2024 wordings ("rising
+# left arm" and "raising their left arm" are one gesture). The values are the world model's
+# (world_model/attributes.py); these are only the words. `describe` says how a described
+# person is worded around the person word (`{person}`: person, persons, people; `{value}`: a
+# phrase of the table), so "person raising their left arm" and "sitting person" are one
+# keyword each: a person with that description.
+gestures:
+  waving: [waving]
+  raising_left_arm: [raising their left arm, raising the left arm, raising left arm,
+                     rising left arm, raising her left arm, raising his left arm]
+  raising_right_arm: [raising their right arm, raising the right arm, raising right arm,
+                      rising right arm, raising her right arm, raising his right arm]
+  pointing_left: [pointing to the left, pointing left]
+  pointing_right: [pointing to the right, pointing right]
+postures:
+  standing: [standing]
+  sitting: [sitting]
+  lying: [lying, lying down]
+colours:
+  blue: [blue]
+  yellow: [yellow]
+  black: [black]
+  white: [white]
+  red: [red]
+  orange: [orange]
+  gray: [gray, grey]
+garments:
+  t_shirt: [t shirt, t shirts, t-shirt, t-shirts, tshirt, tshirts]
+  shirt: [shirt, shirts]
+  blouse: [blouse, blouses]
+  sweater: [sweater, sweaters]
+  coat: [coat, coats]
+  jacket: [jacket, jackets]
+describe:
+  person_words: [person, persons, people]
+  gesture: ["{value} {person}", "{person} {value}", "{person} who is {value}"]
+  posture: ["{value} {person}", "{person} {value}", "{person} who is {value}"]
+  clothes: ["{person} wearing {colour} {garment}", "{person} wearing a {colour} {garment}",
+            "{person} wearing an {colour} {garment}", "{person} in {colour} {garment}",
+            "{person} in a {colour} {garment}"]
+  # clothes said without a person ("people in the kitchen are wearing red shirts")
+  worn: ["wearing {colour} {garment}", "wearing a {colour} {garment}", "wearing an {colour} {garment}"]
+# What the robot can be asked to tell about a person, and how objects are compared.
+person_info:
+  name: [name]
+  pose: [pose, posture]
+  gesture: [gesture]
+comparisons:
+  biggest: [biggest]
+  largest: [largest]
+  smallest: [smallest]
+  heaviest: [heaviest]
+  lightest: [lightest]
+  thinnest: [thinnest]
+# Phrases that name the arena's trash bin (its `trash_bin: true` location).
+trash: [trash, the trash, trash bin, trash can, bin, garbage]
 
 # Function words the syntax tags.
 prepositions: [to, from, in, at, on, into, inside, of, onto, off, for, with]
@@ -82,7 +150,8 @@ pronouns:
 sequence: [and, then, also, after, afterwards]
 # Words that carry nothing for the interpretation; dropped from the syntax.
 fillers: [the, a, an, please, robot, which, who, is, are, there, you, could, can, would,
-          will, kindly, now, just, next, finally, first, some, any, one, my, way]
+          will, kindly, now, just, next, finally, first, some, any, one, my, way, what,
+          object, objects]
 
 # Only for the optional trained-pipeline fallback (interpretation/fallback.py):
 # verbs outside the grammar, by lemma, with the verb classes they stand for.

@@ -22,10 +22,19 @@
 #     missing   what the robot says it did not understand when it is absent
 #     weight    its share of the score (default: vrb, noun, pron, context 1;
 #               prep 0.5)
+#     described for a person: true takes only a described person ("the person raising
+#               their left arm", one keyword), false never one
+#   -Slot+- in a task's params: the description the slot's keyword carries (a gesture or
+#     posture, or a colour and a garment), nothing when it carries none.
 #   conceptual_dependency: the tasks the template produces, thesis style:
 #     [action_type, [params]]; -Slot- is the slot's keyword, -Slot?- the same
 #     but left out when the slot is empty; other words are literal.
 #   provides: what this clause offers later clauses (key: -Slot-).
+#   structure, follow_up: the 2024-2026 command set's structure (main) or follow-up this
+#     clause is (`--json` names them: takeObjFromPlcmt+deliverObjToMe); a map chooses by the
+#     match, its first key that holds: a slot name (that slot was said), `described` (a
+#     described person was said), `clothes` (described by clothes), a noun type of a said
+#     slot, `default`. `joins: NAME`: with the clause before, this one is the structure NAME.
 #   absorbable: true for a clause that only prepares a later one (going to a
 #     place, finding a person): when the very next clause takes an implicit
 #     argument from it, its own tasks are dropped — the next clause's tasks
@@ -43,6 +52,7 @@ leftover_weight: {unk: 1.0, noun: 1.0, vrb: 1.0, pron: 1.0, prep: 0.25}
 
 templates:
   - name: go_to_place
+    structure: goToLoc
     description: go to a room, a placement or a beacon
     params:
       - {slot: Action_go, syntax: vrb, verbs: [goto]}
@@ -55,10 +65,11 @@ templates:
     absorbable: true
 
   - name: take_object_from
+    structure: takeObjFromPlcmt
     description: take an object from a placement (or the place the robot was sent to)
     params:
       - {slot: Action_take, syntax: vrb, verbs: [take]}
-      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to take}
+      - {slot: Object, syntax: noun, types: [object, category], says: object, missing: what to take}
       - {slot: From, syntax: prep, words: [from, on, in, at, off], optional: true}
       - {slot: Source, syntax: noun, types: [placement, room, beacon], context: place,
          says: placement, missing: where to take it from}
@@ -77,10 +88,12 @@ templates:
     provides: {object: -Object-}
 
   - name: find_object_in
+    structure: findObjInRoom
+    follow_up: findObj
     description: look for an object in a room or on a placement, and take it
     params:
       - {slot: Action_find, syntax: vrb, verbs: [find]}
-      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to look for}
+      - {slot: Object, syntax: noun, types: [object, category], says: object, missing: what to look for}
       - {slot: In, syntax: prep, words: [in, on, at, from], optional: true}
       - {slot: Place, syntax: noun, types: [room, placement, beacon], context: place,
          says: room, missing: where to look}
@@ -102,7 +115,7 @@ templates:
     description: find a person (anyone) in a room or at a beacon
     params:
       - {slot: Action_find, syntax: vrb, verbs: [find]}
-      - {slot: Person, syntax: noun, types: [person], words: [man], says: person}
+      - {slot: Person, syntax: noun, types: [person], words: [man], says: person, described: false}
       - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
       - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
          says: room, missing: where to look for the person}
@@ -125,6 +138,7 @@ templates:
     absorbable: true
 
   - name: talk
+    follow_up: {question: answerQuestion, default: talkInfo}
     description: say something or answer a question (to the person found, or the operator)
     params:
       - {slot: Action_talk, syntax: vrb, verbs: [speak, answer]}
@@ -150,6 +164,7 @@ templates:
       - [get_object, [-Person-, "-Destination?-"]]
 
   - name: deliver_to_me
+    follow_up: deliverObjToMe
     description: bring the object taken before back to the operator
     params:
       - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
@@ -171,10 +186,12 @@ templates:
       - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
          says: room, missing: where to find -Person-}
     conceptual_dependency:
-      - [find_person_in_room, [-Person-, -Place-]]
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
       - [handover_object, [-Object-]]
+    follow_up: {described: deliverObjToPrsInRoom, default: deliverObjToNameAtBeac}
 
   - name: bring_me_object_from
+    structure: bringMeObjFromPlcmt
     description: fetch a named object from a placement and bring it to the operator ("bring me the soup from the desk")
     params:
       - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
@@ -214,11 +231,12 @@ templates:
          says: room, missing: where to find -Person-}
     conceptual_dependency:
       - [get_object, [-Object-]]
-      - [find_person_in_room, [-Person-, -Place-]]
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
       - [handover_object, [-Object-]]
     provides: {object: -Object-}
 
   - name: deliver_to_placement
+    follow_up: placeObjOnPlcmt
     description: put the object taken before on a placement
     params:
       - {slot: Action_place, syntax: vrb, verbs: [deliver, place]}
@@ -228,3 +246,277 @@ templates:
          missing: where to put it}
     conceptual_dependency:
       - [put_object_in_location, [-Place-, -Object-]]
+
+  # --- the 2024-2026 command set (data/gpsr2024/command_set.yaml): people described by
+  # gesture, posture or clothes, meeting, greeting, guiding, counting, comparing ---
+
+  - name: find_described_person
+    description: find a person described by gesture, posture or clothes in a room or at a place
+    structure: findPrsInRoom
+    follow_up: findPrs
+    params:
+      - {slot: Action_find, syntax: vrb, verbs: [find]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: true, says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to look for the person}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
+    provides: {person: -Person-, met: -Person-}
+
+  - name: take_found_object
+    description: take the object found before (the find already takes it)
+    follow_up: takeObj
+    params:
+      - {slot: Action_take, syntax: vrb, verbs: [take]}
+      - {slot: Object, syntax: pron, words: [it], refers: object, missing: what to take}
+    conceptual_dependency: []
+
+  - name: meet_person
+    description: meet a named person in a room or at a place (find them and get to know them)
+    structure: meetPrsAtBeac
+    follow_up: meetName
+    params:
+      - {slot: Action_meet, syntax: vrb, verbs: [meet]}
+      - {slot: Person, syntax: noun, types: [person], not_words: [man, man_call], says: person,
+         missing: whom to meet}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to meet -Person-}
+    conceptual_dependency:
+      - [meet_person, [-Person-, -Place-]]
+    provides: {person: -Person-, met: -Person-}
+
+  - name: find_them
+    description: find the person met before somewhere else
+    joins: meetNameAtLocThenFindInRm
+    params:
+      - {slot: Action_find, syntax: vrb, verbs: [find]}
+      - {slot: Person, syntax: pron, words: [her, him, them], refers: person, says: person,
+         missing: whom to find}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: room,
+         missing: where to look for them}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-]]
+    provides: {person: -Person-, met: -Person-}
+
+  - name: follow_met_person
+    description: follow the person found by description, met or greeted before (to a place, if said)
+    follow_up: {Destination: followPrsToRoom, default: followPrs}
+    params:
+      - {slot: Action_follow, syntax: vrb, verbs: [follow]}
+      - {slot: Person, syntax: pron, words: [her, him, them], refers: person, says: person,
+         missing: whom to follow}
+      - {slot: Met, syntax: context, context: met}
+      - {slot: To, syntax: prep, words: [to, into], optional: true}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], optional: true,
+         says: room}
+    conceptual_dependency:
+      - [follow_person, [-Person-, "-Destination?-"]]
+
+  - name: guide_met_person
+    description: guide the person found, met or greeted before to a place
+    follow_up: guidePrsToBeacon
+    params:
+      - {slot: Action_guide, syntax: vrb, verbs: [guide]}
+      - {slot: Person, syntax: pron, words: [her, him, them], refers: person, says: person,
+         missing: whom to guide}
+      - {slot: To, syntax: prep, words: [to, into], optional: true}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], says: place,
+         missing: where to take them}
+    conceptual_dependency:
+      - [guide_person, [-Person-, -Destination-]]
+
+  - name: throw_in_trash
+    description: throw the object taken before in the trash bin
+    follow_up: putObjInTrash
+    params:
+      - {slot: Action_throw, syntax: vrb, verbs: [place], words: [throw], weight: 1.1}
+      - {slot: Object, syntax: pron, words: [it], refers: object, missing: what to throw away}
+      - {slot: In, syntax: prep, words: [in, into, to], optional: true}
+      - {slot: Bin, syntax: noun, types: [trash_bin], says: trash bin, missing: where to throw it}
+    conceptual_dependency:
+      - [put_object_in_location, [-Bin-, -Object-]]
+
+  - name: count_objects
+    description: count the objects (of a category) on a placement and tell the operator
+    structure: countObjOnPlcmt
+    params:
+      - {slot: Action_count, syntax: vrb, verbs: [count]}
+      - {slot: Category, syntax: noun, types: [category], optional: true, says: category}
+      - {slot: On, syntax: prep, words: [on, in, at], optional: true}
+      - {slot: Placement, syntax: noun, types: [placement], says: placement,
+         missing: where to count them}
+    conceptual_dependency:
+      - [count_objects, ["-Category?-", -Placement-]]
+
+  - name: count_people
+    description: count the people (described by gesture, posture or clothes) in a room and tell the operator
+    structure: {clothes: countClothPrsInRoom, default: countPrsInRoom}
+    params:
+      - {slot: Action_count, syntax: vrb, verbs: [count]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], says: people}
+      - {slot: In, syntax: prep, words: [in, at], optional: true}
+      - {slot: Room, syntax: noun, types: [room], says: room, missing: where to count them}
+      - {slot: Clothes, syntax: noun, types: [clothes], optional: true, says: clothes}
+    conceptual_dependency:
+      - [count_people, [-Room-, -Person+-, -Clothes+-]]
+
+  - name: tell_person_info
+    description: tell the operator the name, pose or gesture of the person in a room or at a place
+    structure: tellPrsInfoInLoc
+    params:
+      - {slot: Action_tell, syntax: vrb, verbs: [speak]}
+      - {slot: Me, syntax: pron, words: [me]}
+      - {slot: Info, syntax: noun, types: [person_info], says: thing to tell}
+      - {slot: Of, syntax: prep, words: [of], optional: true}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: false, says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where that person is}
+    conceptual_dependency:
+      - [tell_person_info, [-Info-, -Place-]]
+
+  - name: tell_person_info_to_person
+    description: tell the person at one place the name, pose or gesture of the person at another
+    structure: tellPrsInfoAtLocToPrsAtLoc
+    params:
+      - {slot: Action_tell, syntax: vrb, verbs: [speak]}
+      - {slot: Info, syntax: noun, types: [person_info], says: thing to tell}
+      - {slot: Of, syntax: prep, words: [of], optional: true}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: false, says: person}
+      - {slot: At, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where that person is}
+      - {slot: To, syntax: prep, words: [to]}
+      - {slot: Listener, syntax: noun, types: [person], words: [man], described: false,
+         says: person, missing: to whom}
+      - {slot: At2, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: ListenerPlace, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where the person to tell is}
+    conceptual_dependency:
+      - [tell_person_info, [-Info-, -Place-, -ListenerPlace-]]
+
+  - name: tell_extreme_object
+    description: tell the operator which object (of a category) on a placement is the biggest, heaviest, ...
+    structure: {Category: tellCatPropOnPlcmt, default: tellObjPropOnPlcmt}
+    params:
+      - {slot: Action_tell, syntax: vrb, verbs: [speak]}
+      - {slot: Me, syntax: pron, words: [me], optional: true}
+      - {slot: Comparison, syntax: noun, types: [comparison], says: comparison}
+      - {slot: Category, syntax: noun, types: [category], optional: true, says: category}
+      - {slot: On, syntax: prep, words: [on, in, at], optional: true}
+      - {slot: Placement, syntax: noun, types: [placement], says: placement,
+         missing: where to compare the objects}
+    conceptual_dependency:
+      - [tell_extreme_object, [-Comparison-, -Placement-, "-Category?-"]]
+
+  - name: talk_to_described_person
+    description: say something to a person described by gesture or posture in a room or at a place
+    structure: talkInfoToGestPrsInRoom
+    params:
+      - {slot: Action_talk, syntax: vrb, verbs: [speak]}
+      - {slot: Info, syntax: noun, types: [information], says: thing to say, missing: what to say}
+      - {slot: To, syntax: prep, words: [to]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: true, says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: room,
+         missing: where to look for the person}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
+      - [wait_for_user_instruction, [-Info-]]
+
+  - name: answer_described_person
+    description: answer the question (or quiz) of a person described by gesture or posture
+    structure: answerToGestPrsInRoom
+    params:
+      - {slot: Action_answer, syntax: vrb, verbs: [answer]}
+      - {slot: Question, syntax: noun, types: [question], says: question}
+      - {slot: Of, syntax: prep, words: [of, from, to]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: true, says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: room,
+         missing: where to look for the person}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
+      - [wait_for_user_instruction, [-Question-]]
+
+  - name: follow_named_person_from
+    description: follow a named person from a place (to a room, if said)
+    structure: followNameFromBeacToRoom
+    params:
+      - {slot: Action_follow, syntax: vrb, verbs: [follow]}
+      - {slot: Person, syntax: noun, types: [person], not_words: [man, man_call], says: person}
+      - {slot: From, syntax: prep, words: [from, at, in]}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where -Person- is}
+      - {slot: To, syntax: prep, words: [to, into], optional: true}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], optional: true,
+         says: room}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-]]
+      - [follow_person, [-Person-, "-Destination?-"]]
+
+  - name: follow_described_person
+    description: follow a person described by gesture, posture or clothes in a room or at a place
+    structure: followPrsAtLoc
+    params:
+      - {slot: Action_follow, syntax: vrb, verbs: [follow]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: true, says: person}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where that person is}
+      - {slot: To, syntax: prep, words: [to, into], optional: true}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], optional: true,
+         says: room}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
+      - [follow_person, [-Person-, "-Destination?-"]]
+
+  - name: guide_named_person
+    description: guide a named person from a place to another
+    structure: guideNameFromBeacToBeac
+    params:
+      - {slot: Action_guide, syntax: vrb, verbs: [guide]}
+      - {slot: Person, syntax: noun, types: [person], not_words: [man, man_call], says: person}
+      - {slot: From, syntax: prep, words: [from, at, in], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where -Person- is}
+      - {slot: To, syntax: prep, words: [to, into]}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], says: place,
+         missing: where to take -Person-}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-]]
+      - [guide_person, [-Person-, -Destination-]]
+
+  - name: guide_described_person
+    description: guide a person described by gesture, posture or clothes from a place to another
+    structure: {clothes: guideClothPrsFromBeacToBeac, default: guidePrsFromBeacToBeac}
+    params:
+      - {slot: Action_guide, syntax: vrb, verbs: [guide]}
+      - {slot: Person, syntax: noun, types: [person], words: [man], described: true, says: person}
+      - {slot: From, syntax: prep, words: [from, at, in], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
+         missing: where that person is}
+      - {slot: To, syntax: prep, words: [to, into]}
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon], says: place,
+         missing: where to take them}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
+      - [guide_person, [-Person-, -Destination-]]
+
+  - name: greet_person
+    description: greet a named person, or one described by clothes, in a room or at a place
+    structure: {described: greetClothDscInRm, default: greetNameInRm}
+    params:
+      - {slot: Action_greet, syntax: vrb, verbs: [greet]}
+      - {slot: Person, syntax: noun, types: [person], not_words: [man_call], says: person,
+         missing: whom to greet}
+      - {slot: In, syntax: prep, words: [in, at, on, near, by], optional: true}
+      - {slot: Place, syntax: noun, types: [room, beacon, placement], context: place,
+         says: room, missing: where to look for -Person-}
+    conceptual_dependency:
+      - [find_person_in_room, [-Person-, -Place-, -Person+-]]
+      - [greet_person, [-Person-]]
+    provides: {person: -Person-, met: -Person-}
