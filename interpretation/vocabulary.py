@@ -241,10 +241,10 @@ class Vocabulary:
                         vocab.add(str(form), canonical(name), "noun", ("category",))
         trash = getattr(arena, "trash_bin", None)
         if trash:
-            types = vocab.kinds.get(canonical(str(trash)), frozenset()) | {"trash_bin"}
-            vocab.kinds[canonical(str(trash))] = types
+            bin_types = vocab.kinds.get(canonical(str(trash)), frozenset()) | {"trash_bin"}
+            vocab.kinds[canonical(str(trash))] = bin_types
             for phrase in lex.trash:
-                vocab.add(phrase, canonical(str(trash)), "noun", types)
+                vocab.add(phrase, canonical(str(trash)), "noun", bin_types)
         aliases = getattr(arena, "aliases", None) or {}
         for alias, target in aliases.items():
             word = canonical(str(target))

@@ -11,6 +11,8 @@ with the generator's licence):
 - ``thesis``       the 2015 GPSR Category II grammar (the thesis's, Appendix A)
 - ``thesis-srgs``  the same grammar as the thesis printed it, in SRGS XML
 - ``2016-cat1``    the 2016 Leipzig Category I grammar
+- ``gpsr2024``     the 2024-2026 command set (``data/gpsr2024``: structures, not a grammar
+                   file; see ``gpsr2024``); its lines are read back by ``match2024``
 - or a path to a grammar file (GPSRCmdGen text, or ``.grxml`` SRGS).
 """
 
@@ -34,7 +36,7 @@ GRAMMARS: dict[str, tuple[Path, str | None]] = {
 }
 
 __all__ = [
-    "GRAMMARS", "ExpansionError", "GeneratedCommand", "GrammarError", "TruthError",
+    "GPSR2024", "GRAMMARS", "ExpansionError", "GeneratedCommand", "GrammarError", "TruthError",
     "generate", "grammar_by_name",
 ]
 
@@ -76,9 +78,15 @@ def grammar_by_name(grammar: str) -> Grammar:
     return load_grammar(grammar)
 
 
+GPSR2024 = "gpsr2024"
+
+
 def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
-             truth: TruthTable | None = None) -> list[GeneratedCommand]:
-    """``count`` commands of a grammar with an arena's words; the same seed, the same list."""
+             truth: TruthTable | None = None, structure: str | None = None) -> list[GeneratedCommand]:
+    """``count`` commands of a grammar with an arena's words; the same seed, the same list.
+    ``structure``: only that main structure (``gpsr2024``)."""
+    if grammar == GPSR2024:
+        return _generate_2024(arena, count, seed, structure)
     g = grammar if isinstance(grammar, Grammar) else grammar_by_name(grammar)
     table = truth or TruthTable.load()
     expander = Expander(g, arena)
@@ -90,4 +98,20 @@ def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
         staging = staging_of(tasks, arena)
         out.append(GeneratedCommand(text, tree, tasks, staging.objects, staging.people,
                                     g.name, index))
+    return out
+
+
+def _generate_2024(arena: Any, count: int, seed: int, structure: str | None) -> list[GeneratedCommand]:
+    from .gpsr2024 import Generator, structure_name
+
+    generator = Generator(arena)
+    rng = random.Random(seed)
+    out = []
+    for index in range(count):
+        parts = generator.draw(rng, structure)
+        text, tasks = generator.text_and_truth(parts)
+        staging = staging_of(tasks, arena)
+        derivation = {"structure": structure_name(parts), "parts": [p.to_dict() for p in parts]}
+        out.append(GeneratedCommand(text, derivation, tasks, staging.objects, staging.people,
+                                    GPSR2024, index))
     return out

@@ -1,5 +1,8 @@
-"""``python -m interpretation.generate --grammar thesis|thesis-srgs|2016-cat1 --arena FILE
---count N --seed S [--out FILE]``: generated commands as JSONL (one object a line)."""
+"""``python -m interpretation.generate --grammar thesis|thesis-srgs|2016-cat1|gpsr2024 --arena A
+--count N --seed S [--structure NAME] [--out FILE]``: generated commands as JSONL (one object a
+line). ``--truth-of FILE [--arena A]``: each line of FILE (the 2024-2026 set's exact wording,
+this generator's or the official one's) read back by the strict matcher: its structure, fillers
+and truth task list, or why it matches no structure (exit status 1 when a line matched none)."""
 
 from __future__ import annotations
 
@@ -19,13 +22,18 @@ def main(argv: list[str] | None = None) -> int:
                         help="a shipped arena's name or an arena file")
     parser.add_argument("--count", type=int, default=10)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--structure", help="gpsr2024: only this main structure")
+    parser.add_argument("--truth-of", metavar="FILE",
+                        help="read each line of FILE with the gpsr2024 strict matcher")
     parser.add_argument("--out", help="write here instead of standard output")
     args = parser.parse_args(argv)
     from world_model.arena import ArenaError, load_arena
 
+    if args.truth_of:
+        return _truth_of(args.truth_of, args.arena, args.out)
     try:
         arena = load_arena(args.arena)
-        commands = generate(args.grammar, arena, args.count, args.seed)
+        commands = generate(args.grammar, arena, args.count, args.seed, structure=args.structure)
     except (ArenaError, ValueError, OSError) as exc:
         print(f"generate: {exc}", file=sys.stderr)
         return 2
@@ -37,6 +45,35 @@ def main(argv: list[str] | None = None) -> int:
         if args.out:
             out.close()
     return 0
+
+
+def _truth_of(path: str, arena_name: str, out_path: str | None) -> int:
+    from world_model.arena import ArenaError, load_arena
+
+    from .match2024 import Matcher, NoMatch
+
+    try:
+        arena = load_arena(arena_name)
+        matcher = Matcher(arena)
+        with open(path, encoding="utf-8") as fh:
+            lines = [line.strip() for line in fh if line.strip()]
+    except (ArenaError, ValueError, OSError) as exc:
+        print(f"generate: {exc}", file=sys.stderr)
+        return 2
+    missed = 0
+    out = open(out_path, "w", encoding="utf-8") if out_path else sys.stdout
+    try:
+        for line in lines:
+            try:
+                record = matcher.read(line).to_dict()
+            except NoMatch as exc:
+                missed += 1
+                record = {"ok": False, "text": line, "reason": str(exc)}
+            out.write(json.dumps(record) + "\n")
+    finally:
+        if out_path:
+            out.close()
+    return 1 if missed else 0
 
 
 if __name__ == "__main__":
