@@ -216,6 +216,11 @@ class Interpreter:
                 best = m
         if best is None or best.score < self.templates.threshold:
             raise _Failure(self._diagnose(clause, context, best, misses))
+        if best.unused:
+            # a named word the reading leaves out would be a shorter task list than was asked
+            shown = ", ".join(f"'{t.text}'" for t in best.unused)
+            raise _Failure(f"I understood part of '{clause.text}', but not what {shown} "
+                           f"{'means' if len(best.unused) == 1 else 'mean'} there.")
         tasks = best.tasks()
         if tasks is None:
             raise _Failure(f"I understood '{clause.text}' only in part.")

@@ -129,6 +129,7 @@ class Match:
     types: dict[str, frozenset[str]]
     context_used: list[ContextValue] = field(default_factory=list)
     attrs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    unused: tuple[Token, ...] = ()  # named words (nouns) of the clause no slot took
 
     def tasks(self) -> list[tuple[str, tuple[str, ...]]] | None:
         """The template's tasks with this match's bindings."""
@@ -248,12 +249,15 @@ class TemplateSet:
             return Miss(template, slot, matched, bindings, "missing")
         leftover = 0.0
         lw = self.leftover_weight
+        unused: list[Token] = []
         for k in range(n):
             if not used[k]:
                 leftover += lw.get(tokens[k].tag, 1.0)
+                if tokens[k].tag == "noun":
+                    unused.append(tokens[k])
         total = matched + leftover
         score = matched / total if total > 0 else 0.0
-        return Match(template, score, matched, bindings, types, context_used, attrs)
+        return Match(template, score, matched, bindings, types, context_used, attrs, tuple(unused))
 
 
 def _frozen(value: Any) -> frozenset[str]:

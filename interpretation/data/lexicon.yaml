@@ -156,7 +156,6 @@ fillers: [the, a, an, please, robot, which, who, is, are, there, you, could, can
 # Only for the optional trained-pipeline fallback (interpretation/fallback.py):
 # verbs outside the grammar, by lemma, with the verb classes they stand for.
 fallback_verbs:
-  fetch: [take, deliver]
   grab: [take]
   collect: [take]
   retrieve: [take]
@@ -167,7 +166,6 @@ fallback_verbs:
   seek: [find]
   search: [find]
   spot: [find]
-  meet: [find]
   drop: [place]
   leave: [place]
   set: [place]

@@ -18,7 +18,7 @@ def with_fallback(leipzig: Arena) -> Interpreter:
 
 
 def test_out_of_grammar_verb_gives_a_low_confidence_reading(with_fallback: Interpreter) -> None:
-    result = with_fallback.interpret("could you fetch the coke from the bar and bring it to me")
+    result = with_fallback.interpret("could you retrieve the coke from the bar and bring it to me")
     assert result.ok and result.low_confidence
     assert result.tasks.compact()[:2] == [["update_object_location", ["coke", "bar"]],
                                           ["get_object", ["coke", "bar"]]]
