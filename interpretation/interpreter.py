@@ -17,7 +17,7 @@ from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
-from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet
+from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet, features
 from .tokens import Token, Tokenizer
 from .vocabulary import NOUN_TYPES, Lexicon, Vocabulary, display
 
@@ -94,6 +94,11 @@ class Interpreter:
                                 + ", ".join(unknown))
         self.fallback = fallback
         self._candidates: dict[frozenset[str], list[Template]] = {}
+        self._slot_words = self.templates.slot_words
+        # (verb classes, clause features) -> the templates that may fit: clauses that differ
+        # only in their arena names share an entry
+        self._fitting: dict[tuple[frozenset[str], frozenset[str]], list[Template]] = {}
+        self._readings: dict[tuple[Any, ...], Template] = {}  # clause shape -> its template
 
     # -- public -----------------------------------------------------------------
 
@@ -202,19 +207,34 @@ class Interpreter:
         if not candidates:
             verb = next(t.text for t in toks if t.tag == "vrb")
             raise _Failure(f"I know the verb '{verb}', but I have no plan for '{clause.text}' yet.")
+        shape = self._shape(toks, context)
+        known = self._readings.get(shape)
+        if known is not None:
+            # a clause of this shape was read before: its one best template reads this one
+            m = self.templates.match(known, toks, context)
+            if isinstance(m, Match) and m.score >= self.templates.threshold and not m.unused:
+                tasks = m.tasks()
+                if tasks is not None:
+                    return _ClauseOutcome(m, tasks)
+        key = (clause.verb_classes, features(toks, self._slot_words))
+        fitting = self._fitting.get(key)
+        if fitting is None:
+            fitting = [t for t in candidates if t.may_fit(key[1])]
+            if len(self._fitting) < 10_000:
+                self._fitting[key] = fitting
         matches: list[Match] = []
-        misses: list[Miss] = []
-        for template in candidates:
+        for template in fitting:
             m = self.templates.match(template, toks, context)
             if isinstance(m, Match):
                 matches.append(m)
-            else:
-                misses.append(m)
         best: Match | None = None
         for m in matches:
             if best is None or (m.score, m.weight) > (best.score, best.weight):
                 best = m
         if best is None or best.score < self.templates.threshold:
+            # every template again, for how far each got: the reason names what was missing
+            misses = [m for t in candidates
+                      if isinstance(m := self.templates.match(t, toks, context), Miss)]
             raise _Failure(self._diagnose(clause, context, best, misses))
         if best.unused:
             # a named word the reading leaves out would be a shorter task list than was asked
@@ -224,15 +244,29 @@ class Interpreter:
         tasks = best.tasks()
         if tasks is None:
             raise _Failure(f"I understood '{clause.text}' only in part.")
+        tied = False
         for m in matches:
             if m is not best and m.score == best.score and m.weight == best.weight:
+                tied = True
                 other = m.tasks()
                 if other != tasks:
                     raise _Failure(
                         f"'{clause.text}' can mean two things to me ({best.template.name} or "
                         f"{m.template.name}); please say it another way."
                     )
+        if not tied and len(self._readings) < 10_000:
+            self._readings[shape] = best.template
         return _ClauseOutcome(best, tasks)
+
+    def _shape(self, toks: tuple[Token, ...], context: dict[str, ContextValue]) -> tuple[Any, ...]:
+        """What a reading depends on, with the arena's names left out: each token's tag,
+        types, verb classes, description and (for the words templates name) word; and the
+        context's keys and types. Two clauses of one shape are read by the same template."""
+        words = self._slot_words
+        return (tuple((t.tag, t.types, t.verbs, bool(t.attrs), t.word if t.word in words else "")
+                      for t in toks),
+                tuple((k, cv.types, cv.word if cv.word in words else "")
+                      for k, cv in context.items()))
 
     # -- reasons a person can act on ------------------------------------------------
 

@@ -3,7 +3,7 @@
 A blank spaCy English pipeline tokenizes; one ``PhraseMatcher`` on the lower
 case form, compiled once per vocabulary, finds every known phrase, multi-word
 ones included (``look for`` -> ``look_for``, ``kitchen table`` ->
-``kitchen_table``); ``filter_spans`` keeps the longest. Words outside the
+``kitchen_table``); the longest phrase is kept (spaCy's ``filter_spans`` rule). Words outside the
 vocabulary are function words (tagged by the lexicon), a slip of a function
 word (``form`` for ``from``, corrected), punctuation, or unknown.
 """
@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import spacy
 from spacy.matcher import PhraseMatcher
-from spacy.util import filter_spans
 
 from .vocabulary import Entry, Vocabulary
 
@@ -82,6 +81,7 @@ class Tokenizer:
 
     # corrected slips are only tried on words at least this long ("tp" is not "to")
     MIN_SLIP_LENGTH = 3
+    MAX_CACHED = 50_000
 
     def __init__(self, vocabulary: Vocabulary) -> None:
         self.vocabulary = vocabulary
@@ -100,6 +100,7 @@ class Tokenizer:
             if (tag in ("prep", "pron", "seq") and len(w) >= 2) or w == "the"
         ]
         self._slips: dict[str, str | None] = {}
+        self._tokens: dict[object, Token] = {}
 
     def _slip(self, lower: str) -> str | None:
         """The function word a slightly misspoken word most likely is, or None."""
@@ -115,41 +116,70 @@ class Tokenizer:
             self._slips[lower] = found
         return found
 
+    def _word(self, surface: str, lower: str) -> Token:
+        """A word no phrase matched: a function word, a mark, a corrected slip or unknown."""
+        function = self._function
+        known = function.get(lower)
+        if known is not None:
+            return Token(surface, known[1], known[0])
+        if lower in SEQUENCE_MARKS:
+            return Token(surface, lower, "seq")
+        if lower in ("'s", "'"):
+            return Token(surface, lower, "det")
+        slip = self._slip(lower)
+        if slip is not None:
+            tag, word = function[slip]
+            return Token(surface, word, tag, corrected=surface)
+        return Token(surface, lower, "unk")
+
+    def _remember(self, key: object, token: Token) -> None:
+        # tokens are immutable, so one is reused for every command that says the same words;
+        # bounded, so a stream of new words cannot grow it without end
+        if len(self._tokens) < self.MAX_CACHED:
+            self._tokens[key] = token
+
     def tokenize(self, text: str) -> list[Token]:
         """Keyword substitution of one command."""
         doc = self.nlp.make_doc(text)
-        spans = filter_spans(self.matcher(doc, as_spans=True))
-        by_start = {span.start: span for span in spans}
+        toks = list(doc)
+        n = len(toks)
+        by_start: dict[int, tuple[int, int]] = {}
+        matches = self.matcher(doc)
+        if matches:
+            # the longest phrase wins, then the earliest (spaCy's filter_spans rule), on the
+            # matcher's (id, start, end) triples: no Span objects to build
+            taken = bytearray(n)
+            for match_id, start, end in sorted(matches, key=lambda m: (m[1] - m[2], m[1])):
+                if not any(taken[start:end]):
+                    taken[start:end] = b"\x01" * (end - start)
+                    by_start[start] = (match_id, end)
         tokens: list[Token] = []
-        function = self._function
+        cache = self._tokens
         i = 0
-        n = len(doc)
         while i < n:
-            span = by_start.get(i)
-            if span is not None:
-                entry = self._entries[span.label]
-                tokens.append(Token(span.text, entry.word, entry.tag, entry.types, entry.verbs,
-                                    attrs=entry.attrs))
-                i = span.end
+            found = by_start.get(i)
+            if found is not None:
+                match_id, end = found
+                last = toks[end - 1]
+                surface = text[toks[i].idx:last.idx + len(last.text)]
+                key = (match_id, surface)
+                token = cache.get(key)
+                if token is None:
+                    entry = self._entries[match_id]
+                    token = Token(surface, entry.word, entry.tag, entry.types, entry.verbs,
+                                  attrs=entry.attrs)
+                    self._remember(key, token)
+                tokens.append(token)
+                i = end
                 continue
-            tok = doc[i]
+            tok = toks[i]
             i += 1
             if tok.is_space:
                 continue
             surface = tok.text
-            lower = tok.lower_
-            known = function.get(lower)
-            if known is not None:
-                tokens.append(Token(surface, known[1], known[0]))
-            elif lower in SEQUENCE_MARKS:
-                tokens.append(Token(surface, lower, "seq"))
-            elif lower in ("'s", "'"):
-                tokens.append(Token(surface, lower, "det"))
-            else:
-                slip = self._slip(lower)
-                if slip is not None:
-                    tag, word = function[slip]
-                    tokens.append(Token(surface, word, tag, corrected=surface))
-                else:
-                    tokens.append(Token(surface, lower, "unk"))
+            token = cache.get(surface)
+            if token is None:
+                token = self._word(surface, tok.lower_)
+                self._remember(surface, token)
+            tokens.append(token)
         return tokens

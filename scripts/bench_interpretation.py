@@ -5,6 +5,13 @@ grammar and 2016 Category I, Leipzig vocabulary). The interpreter is built
 once (that compiles the phrase matcher); only interpretation is timed.
 ``--json`` prints one object: commands_per_second, p50_ms, p99_ms (and the
 set sizes and how many commands gave exactly their ground truth).
+
+The 2024-2026 set (``gpsr2024``, the same arena) is timed apart: gpsr2024_commands_per_second
+and gpsr2024_p99_ms, and, in the same run on the same commands, the floor any spaCy-based
+reading pays: a blank English tokenizer and one lower-case PhraseMatcher over the arena's
+names, built once (matcher_only_per_second). The two are timed in alternating blocks of
+100 commands, so a load that comes and goes weighs on both alike; gpsr2024_vs_matcher is
+their ratio (absolute rates move with the machine, the ratio much less).
 """
 
 from __future__ import annotations
@@ -17,7 +24,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from interpretation.generate import generate  # noqa: E402
+import spacy  # noqa: E402
+from spacy.matcher import PhraseMatcher  # noqa: E402
+
+from interpretation.generate import GPSR2024, generate  # noqa: E402
 from interpretation.interpreter import Interpreter  # noqa: E402
 from world_model.arena import load_arena  # noqa: E402
 
@@ -27,6 +37,52 @@ def percentile(sorted_values: list[float], q: float) -> float:
         return 0.0
     k = min(len(sorted_values) - 1, max(0, round(q * (len(sorted_values) - 1))))
     return sorted_values[k]
+
+
+BLOCK = 100
+
+
+def floor_matcher(arena: object) -> tuple[object, object]:
+    """The blank tokenizer and one PhraseMatcher (lower case) over the arena's names."""
+    nlp = spacy.blank("en")
+    matcher = PhraseMatcher(nlp.vocab, attr="LOWER")
+    names = {n.replace("_", " ") for n in arena.all_names()} | set(arena.aliases)  # type: ignore[attr-defined]
+    matcher.add("ARENA", [nlp.make_doc(n) for n in sorted(names)])
+    return nlp, matcher
+
+
+def time_2024(interpreter: Interpreter, arena: object, texts: list[str], rounds: int) -> dict[str, float]:
+    """The 2024 set against the matcher floor, in alternating blocks."""
+    nlp, matcher = floor_matcher(arena)
+    make_doc = nlp.make_doc  # type: ignore[attr-defined]
+    for text in texts[:200]:  # warm-up
+        interpreter.interpret(text)
+        matcher(make_doc(text))  # type: ignore[operator]
+    clock = time.perf_counter
+    latencies: list[float] = []
+    reading = floor = 0.0
+    for _ in range(rounds):
+        for k in range(0, len(texts), BLOCK):
+            block = texts[k:k + BLOCK]
+            start = clock()
+            for text in block:
+                matcher(make_doc(text))  # type: ignore[operator]
+            floor += clock() - start
+            start = clock()
+            for text in block:
+                t = clock()
+                interpreter.interpret(text)
+                latencies.append(clock() - t)
+            reading += clock() - start
+    latencies.sort()
+    n = len(latencies)
+    return {
+        "gpsr2024_commands_per_second": round(n / reading, 1),
+        "gpsr2024_p50_ms": round(percentile(latencies, 0.50) * 1000, 4),
+        "gpsr2024_p99_ms": round(percentile(latencies, 0.99) * 1000, 4),
+        "matcher_only_per_second": round(n / floor, 1),
+        "gpsr2024_vs_matcher": round(floor / reading, 4),
+    }
 
 
 def main() -> int:
@@ -72,6 +128,12 @@ def main() -> int:
         "exact": exact,
         "build_s": round(build_s, 3),
     }
+    commands_2024 = generate(GPSR2024, arena, args.count, seed=12345)
+    figures.update(time_2024(interpreter, arena, [c.text for c in commands_2024], args.rounds))
+    figures["gpsr2024_commands"] = len(commands_2024)
+    figures["gpsr2024_exact"] = sum(
+        1 for c in commands_2024
+        if (r := interpreter.interpret(c.text)).ok and r.tasks.compact() == c.tasks.compact())
     if args.json:
         print(json.dumps(figures))
     else:
@@ -79,7 +141,7 @@ def main() -> int:
               f"arena {arena.name})")
         for key, value in figures.items():
             print(f"  {key:<22} {value}")
-        print("  target                 >= 5000 commands/s, p99 < 2 ms")
+        print("  target                 >= 5000 commands/s, p99 < 2 ms; gpsr2024_vs_matcher >= 0.1")
     return 0
 
 
