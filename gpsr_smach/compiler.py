@@ -6,7 +6,10 @@ The plan machine ``PLAN`` has one container per task, labelled by step and actio
 - ``CHECK_PRECONDITIONS``: the variant's preconditions (the robot holds what it is to hand
   over, a person was found, a hand is free for what it is to take: with an object in each of
   its two hands a third take is refused before it starts, unless an earlier task put one
-  down); unmet, the task is skipped after ``ANNOUNCE_SKIP``. When the
+  down; the robot has the skill the task needs: a task of a variant that requires a skill
+  the robot lacks has no subtask states at all, and is always skipped, "I cannot count the
+  drinks on the bookcase yet: I have no skill to count objects"); unmet, the task is skipped
+  after ``ANNOUNCE_SKIP``. When the
   variant's goal already holds (``done_if``: the robot holds the object to fetch, is at the
   place to go to), the task ends ``succeeded`` at once, reason OK, with the record's message
   ("I already have the coke");
@@ -70,6 +73,7 @@ from gpsr_smach.subtasks import (
 from interpretation.actions import MEETING_ROLES, Catalogue, Role, default_catalogue, first_phrase
 from states.action_state import STEP_KEY
 from states.attempts import AttemptBudget, expose_keys
+from states.errors import UnknownSkillError
 from states.navigate import NavTarget
 from states.say import SayState
 from states.skill_context import SkillContextProtocol as SkillContext  # any skill context compiles
@@ -170,10 +174,26 @@ class PlanCompiler:
         return found
 
     def subtasks_of(self, task: Any, tasks: Sequence[Any]) -> tuple[list[Subtask], dict[str, Any]]:
+        """The subtasks the task's state machine runs (none when it needs a skill the robot
+        lacks: it is then skipped, announced) and its preconditions."""
         subtasks, requires = self.variant(task).bind([str(p) for p in task.params])
+        if self.lacking_skill(requires):
+            return [], requires
         meets = self._meets_later(task, tasks)
         kept = [s for s in subtasks if s.only_if is None or (s.only_if == "meets" and meets)]
         return kept, requires
+
+    def lacking_skill(self, requires: dict[str, Any]) -> str | None:
+        """The skill a variant requires (``requires: {skill: NAME}``) that the robot's skill
+        context does not have, or None."""
+        skill = requires.get("skill")
+        if not skill:
+            return None
+        try:
+            self.ctx.action_type(str(skill))
+        except (UnknownSkillError, KeyError):
+            return str(skill)
+        return None
 
     def _meets_later(self, task: Any, tasks: Sequence[Any]) -> bool:
         """Whether a later task deals with the person this one finds in person (hands them
@@ -208,7 +228,10 @@ class PlanCompiler:
             plan.runs[int(task.step)] = run
             containers.append(self._task_machine(task, subtasks, requires, plan, run, task_list,
                                                  holds_two=len(held_before[label]) >= len(Hand)))
-            sentences.extend(self._phrases(task, subtasks))
+            if self.lacking_skill(requires):
+                sentences.append(phrases.will_say_cannot(_task_verb(task, self.arena, self.catalogue)))
+            else:
+                sentences.extend(self._phrases(task, subtasks))
         with machine:
             for i, (label, container) in enumerate(zip(labels, containers, strict=True)):
                 nxt = labels[i + 1] if i + 1 < len(labels) else "FINISH"
@@ -254,6 +277,7 @@ class PlanCompiler:
         variant = self.variant(task)
         done_if, done = variant.bind_done(params), _Done()
         verb = _task_verb(task, arena, self.catalogue)
+        lacking = self.lacking_skill(requires)
         names = _unique([label_of(arena, s) for s in subtasks])
         built = [build(env, s, label) for s, label in zip(subtasks, names, strict=True)]
         labels = [child_label(label, state) for label, state in built]
@@ -282,6 +306,9 @@ class PlanCompiler:
             run.reset()
             done.message = None
             ud[PlanKey.SEARCH] = ObjectSearch()  # where this task looks for its object: none yet
+            if lacking:  # not a behaviour: without the skill there is nothing the task could do
+                run.fail("CHECK_PRECONDITIONS", Reason.INVALID_GOAL, phrases.lacks_skill(verb, lacking))
+                return "unmet"
             if not behaviours.preconditions:
                 return "ok"
             if done_if and already_done():

@@ -16,7 +16,7 @@ from world_model.arena import Arena
 from world_model.reasons import Reason
 
 INSTRUCTIONS = {
-    "a_question": "answer a question", "your_name": "tell my name", "the_name_of_your_team": "tell my team's name",
+    "a_question": "answer a question", "quiz": "answer a quiz question", "your_name": "tell my name", "the_name_of_your_team": "tell my team's name",
     "your_teams_name": "tell my team's name", "the_time": "tell the time", "what_time_is_it": "tell the time",
     "the_date": "tell the date", "what_day_is_today": "tell what day it is",
     "what_day_is_tomorrow": "tell what day tomorrow is", "the_day_of_the_month": "tell the day of the month",
@@ -99,7 +99,8 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
     if name == "find-object":
         if a1 in PERSON_WORDS:
             where = f" in {_the(arena, a2)}" if a2 else ""
-            return f"look for {'the person calling me' if a1 == 'man_call' else 'a person'}{where}"
+            doing = f" {display(arena, sub.arg(2))}" if sub.arg(2) else ""  # a gesture
+            return f"look for {'the person calling me' if a1 == 'man_call' else 'a person'}{doing}{where}"
         if a1 and arena.kind_of(a1) == "person":
             return f"look for {_the(arena, a1)}" + (f" in {_the(arena, a2)}" if a2 else "")
         return f"look for {_the(arena, a1)} there"
@@ -122,6 +123,13 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
         return f"put it on {_the(arena, a2)}"
     if name == "user_instruction":
         return INSTRUCTIONS.get(a1 or "", f"say {display(arena, a1)}" if a1 else "say that I am ready")
+    if name == "guide":
+        who = "them" if a1 in PERSON_WORDS or not a1 else _the(arena, a1)
+        return f"guide {who} to {_the(arena, a2)}"
+    if name == "greet":
+        return "greet them" if a1 in PERSON_WORDS or not a1 else f"greet {_the(arena, a1)}"
+    if name == "say_answer":
+        return f"tell their {display(arena, a1)}" if a1 else "tell what I learnt"
     return None
 
 
@@ -160,6 +168,14 @@ def failure_phrase(arena: Arena, sub: Subtask, where: str | None = None) -> str:
             a2 and arena.kind_of(a2) == "person") else f"put {_the(arena, a1)} on {_the(arena, a2)}"
     if name == "user_instruction":
         return INSTRUCTIONS.get(a1 or "", "do what you asked")
+    if name == "guide":
+        return f"guide the person to {_the(arena, a2)}"
+    if name == "greet":
+        return "greet the person"
+    if name == "learn_person_info":
+        return f"learn the person's {display(arena, a1)}"
+    if name == "say_answer":
+        return "tell what I learnt"
     return "do it"
 
 

@@ -112,6 +112,52 @@ def skipped(why: str) -> str:
     return f"{why}. {SKIP}"
 
 
+def lacks_skill(verb: str, skill: str) -> str:
+    """A task whose variant needs a skill the robot does not have (``requires: {skill}``):
+    "I cannot count the drinks on the bookcase yet: I have no skill to count objects"."""
+    return f"I cannot {verb} yet: I have no skill to {skill.replace('_', ' ')}"
+
+
+def will_say_cannot(verb: str) -> str:
+    """Such a task in the plan explanation (an infinitive, as the subtasks' phrases)."""
+    return f"tell you that I cannot {verb} yet"
+
+
+# --------------------------------------------------------------------------- people
+
+
+def follow_me(place: str) -> str:
+    """Said before guiding a person."""
+    return f"Please follow me to the {place}."
+
+
+def greeting(name: str, facts: Mapping[str, str]) -> str:
+    """What the robot says to greet a person ("" for a name it does not know)."""
+    me = facts.get("name", "a service robot")
+    team = facts.get("team")
+    return f"Hello{' ' + name if name else ''}! My name is {me}" + (f", of team {team}" if team else "") + \
+        ". Nice to meet you."
+
+
+#: How a gesture value is said in a sentence ("The person in the kitchen is ...").
+GESTURE_WORDS: dict[str, str] = {
+    "waving": "waving", "raising_left_arm": "raising their left arm", "rising_left_arm": "raising their left arm",
+    "raising_right_arm": "raising their right arm", "rising_right_arm": "raising their right arm",
+    "pointing_left": "pointing to the left", "pointing_right": "pointing to the right"}
+
+
+def person_is_called(where: str, name: str) -> str:
+    return f"The person {where} is {name}."
+
+
+def person_gesture(where: str, gesture: str) -> str:
+    """What the robot tells of the gesture it saw ("" when it saw none)."""
+    if not gesture.strip():
+        return f"I did not see the person {where} make any gesture."
+    value = "_".join(gesture.lower().split())
+    return f"The person {where} is {GESTURE_WORDS.get(value, gesture.replace('_', ' '))}."
+
+
 # --------------------------------------------------------------------------- two hands
 
 

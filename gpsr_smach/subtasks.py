@@ -41,6 +41,7 @@ from states.find_objects import FindObjectsState
 from states.find_people import PERSON_FOUND_KEY, PERSON_KEY, FindPeopleState
 from states.follow_person import FollowPersonState
 from states.grasp import GraspState
+from states.guide_person import GuidePersonState
 from states.listen import HEARD_KEY, ListenState
 from states.move_arm import MoveArmState
 from states.navigate import NavigateState, NavTarget
@@ -48,6 +49,7 @@ from states.release import ReleaseState
 from states.say import SayState
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Arena, Pose2D
+from world_model.arena.model import POSTURES
 from world_model.beliefs import OBJECT, STATUS_HELD
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
@@ -67,7 +69,7 @@ class PlanKey:
     PERSON = PERSON_KEY              # the person found last (a name or a track id)
     PERSON_FOUND = PERSON_FOUND_KEY  # whether a person search of the plan succeeded
     HEARD = HEARD_KEY                # the words heard last
-    ANSWER = "answer"                # the answer to the question heard
+    ANSWER = "answer"                # what to tell: the answer to the question heard, what was learnt
     COMMAND_POSE = "command_pose"    # where the command was given (Pose2D or None)
     SEARCH = SEARCH_KEY              # the task's object search (`ObjectSearch`)
 
@@ -99,12 +101,20 @@ class BuildEnv:
         return self.behaviours.budget
 
 
+#: The words a task says a person's posture with (a description: [man, place, posture]).
+POSTURE_WORDS = frozenset(POSTURES)
+#: The questions the robot listens to and answers (wait_for_user_instruction): a question, a quiz.
+QUESTION_WORDS = frozenset({"a_question", "quiz"})
+
+
 def kind_of(arena: Arena, word: str) -> str:
-    """The kind of a param word: person, object, place, current_loc or other."""
+    """The kind of a param word: person, object, place, current_loc, posture or other."""
     if word == COMMAND_POSITION:
         return "current_loc"
     if word in PERSON_WORDS:
         return "person"
+    if word in POSTURE_WORDS:
+        return "posture"
     kind = arena.kind_of(word)
     if kind == "person":
         return "person"
@@ -244,12 +254,14 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 # ---------------------------------------------------------------------------- perception
 
 
-def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str) -> AttemptBudget:
+def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
+                 gesture: str = "") -> AttemptBudget:
     """Find a person at ``place`` (a room, or a piece: searched in its room; None: the room
-    the robot is in); the retries look from the views that cover that place."""
+    the robot is in), making ``gesture`` if given; the retries look from the views that cover
+    that place."""
     world = env.ctx.world
     name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
-    gesture = "waving" if who == "man_call" else ""
+    gesture = gesture or ("waving" if who == "man_call" else "")
     searched = canon(env.arena, place)
 
     def where() -> str:
@@ -262,10 +274,23 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str) 
                                                  budget=env.budget))
 
 
+def _gesture_of(description: tuple[str, ...]) -> str:
+    """The gesture a person is looked for by (``find-object man place DESCRIPTION``): the find
+    skill sees gestures only; a posture or clothes (colour, garment) it cannot see, and a
+    record must not ask for them (its variant requires the skill that can)."""
+    if not description:
+        return ""
+    if len(description) == 1 and description[0] not in POSTURE_WORDS:
+        return description[0]
+    raise CompileError(f"I cannot look for a person by {' '.join(description).replace('_', ' ')}: "
+                       "I can only see gestures")
+
+
 def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     what, where = sub.arg(0), sub.arg(1)
     if what in PERSON_WORDS or is_arena_person(env.arena, what):
-        return _find_person(env, what, where, label)
+        description = tuple(a for a in sub.args[2:] if a)
+        return _find_person(env, what, where, label, gesture=_gesture_of(description))
     obj = canon(env.arena, what)
     world = env.ctx.world
 
@@ -391,6 +416,96 @@ def _chain(sm: smach.StateMachine, states: list[tuple[str, smach.State]]) -> Non
     expose_keys(sm)
 
 
+def build_guide(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """guide: ask the person found before (or the one named) to follow, then lead them to the
+    place (the guide_person skill checks that they keep up). Guiding is one long call, as
+    following is: a person who fell behind is not found again by guiding again."""
+    who, place = sub.arg(0), canon(env.arena, sub.arg(1))
+    if not place:
+        raise CompileError("a guide needs the place to lead the person to")
+    say = SayState(env.ctx, phrases.follow_me(env.arena.display(place)), on_record=env.run.note,
+                   label="SAY_FOLLOW_ME")
+    guide = GuidePersonState(env.ctx, place, person=_person_arg(env, who), on_record=env.run.note,
+                             label="GUIDE_PERSON")
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    _chain(sm, [("SAY_FOLLOW_ME", say), ("GUIDE_PERSON", guide)])
+    return sm
+
+
+def _title(arena: Arena, who: str) -> str:
+    """A known person's name as said ("Anna"); "" for anyone else (a track id, nobody)."""
+    return arena.display(canon(arena, who)).title() if is_arena_person(arena, who) else ""
+
+
+def build_greet(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """greet: say hello to the person found before (by name when the robot knows it) and
+    introduce itself."""
+    named = _title(env.arena, sub.arg(0) or "")
+
+    def sentence(ud: Any) -> str:
+        return phrases.greeting(named or _title(env.arena, str(ud[PlanKey.PERSON] or "")), env.arena.robot_facts)
+    return SayState(env.ctx, FromUserdata((PlanKey.PERSON,), sentence), on_record=env.run.note, label=label)
+
+
+#: What the robot can learn about a person from what its find saw (tell_person_info).
+SEEN_INFO = frozenset({"name", "gesture"})
+
+
+def _seen_person(run: TaskRun, arena: Arena, who: str, room: str) -> Any:
+    """The detection of the person ``who`` (a name, or a track id for someone not recognised)
+    in the last successful person search of this task, or None."""
+    for record in reversed(run.records):
+        if record.skill != "find_people" or not record.succeeded or record.result is None:
+            continue
+        people = [d for d in getattr(record.result, "detections", []) or [] if not d.kind or d.kind == "person"]
+        if is_arena_person(arena, who):
+            return next((d for d in people if d.name == who), None)
+        # someone not recognised: the first one seen without a name in the room searched
+        return next((d for d in people if not d.name
+                     and (not room or not d.room or d.room == room)), None)
+    return None
+
+
+def build_learn_person_info(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """learn_person_info INFO PLACE: what this task's find saw of the person it found: their
+    name (recognised by face) or their gesture, into the plan's answer for a later
+    ``say_answer``. What it did not see it does not make up: the subtask fails, saying so."""
+    info, place = sub.arg(0) or "", canon(env.arena, sub.arg(1))
+    arena, run = env.arena, env.run
+    where = f"{'in' if place in arena.rooms else 'at'} the {arena.display(place)}" if place else "here"
+
+    def room() -> str:  # the room the find searched (see `_find_person`)
+        if place in arena.rooms:
+            return place
+        return str(env.ctx.world.robot.room or (arena.room_of(place) if place else "") or "")
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.PERSON], output_keys=[PlanKey.ANSWER])
+    def learn(ud: Any) -> str:
+        who = str(ud[PlanKey.PERSON] or "")
+        if info not in SEEN_INFO:
+            run.fail(label, Reason.INVALID_GOAL, f"I cannot perceive a person's {info.replace('_', ' ')}")
+            return "failed"
+        if info == "name":
+            name = _title(arena, who)
+            if not name:
+                run.fail(label, Reason.NOT_FOUND, "I did not recognise the person, so I do not know their name")
+                return "failed"
+            ud[PlanKey.ANSWER] = phrases.person_is_called(where, name)
+            return "succeeded"
+        seen = _seen_person(run, arena, who, room())
+        if seen is None:
+            run.fail(label, Reason.NOT_FOUND, "I did not see the person well enough")
+            return "failed"
+        ud[PlanKey.ANSWER] = phrases.person_gesture(where, str(getattr(seen, "gesture", "") or ""))
+        return "succeeded"
+    return smach.CBState(learn)
+
+
+def build_say_answer(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """say_answer: say what an earlier subtask of the task learnt (the plan's answer)."""
+    return SayState(env.ctx, from_key(PlanKey.ANSWER), on_record=env.run.note, label=label)
+
+
 def _heard_place(arena: Arena, text: str) -> str | None:
     """The place named in an answer ("it is on the desk" -> desk), placements first."""
     words = re.findall(r"[a-z0-9']+", text.lower())
@@ -477,7 +592,7 @@ def answer_question(arena: Arena, text: str) -> str | None:
 def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     instruction = sub.arg(0) or ""
     run = env.run
-    if instruction != "a_question":
+    if instruction not in QUESTION_WORDS:  # a quiz is answered as a question is
         return SayState(env.ctx, lambda: instruction_reply(env.arena, instruction), on_record=run.note,
                         label=label)
 
@@ -536,6 +651,10 @@ BUILDERS: dict[str, tuple[str, Builder]] = {
     "drop manipulator": ("RELEASE", build_drop),
     "user_instruction": ("USER_INSTRUCTION", build_user_instruction),
     "update_belief": ("UPDATE_BELIEF", build_update_belief),
+    "guide": ("GUIDE", build_guide),
+    "greet": ("GREET", build_greet),
+    "learn_person_info": ("LEARN_PERSON_INFO", build_learn_person_info),
+    "say_answer": ("SAY_ANSWER", build_say_answer),
 }
 
 
@@ -555,5 +674,5 @@ def build(env: BuildEnv, sub: Subtask, label: str | None = None) -> tuple[str, s
     return label, BUILDERS[sub.name][1](env, sub, label)
 
 
-__all__ = ["BUILDERS", "BuildEnv", "PlanKey", "build", "child_label", "initial_userdata", "kind_of", "label_of",
-           "finish_transitions", "FAILURES", "SUB_OUTCOMES"]
+__all__ = ["BUILDERS", "BuildEnv", "PlanKey", "POSTURE_WORDS", "QUESTION_WORDS", "build", "child_label",
+           "initial_userdata", "kind_of", "label_of", "finish_transitions", "FAILURES", "SUB_OUTCOMES"]

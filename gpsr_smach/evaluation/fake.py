@@ -3,7 +3,8 @@
 It lets the pipeline (generation, staging, aggregation, report, charts) run and
 be tested without the simulator and the executor. It is not a model of the
 robot: each task becomes a fixed list of skill calls (its record's ``evaluation``
-in ``interpretation/actions/``), each attempt succeeds with the profile's
+in ``interpretation/actions/``; one naming a skill the robot does not have is skipped, as the
+executor skips a task that requires it), each attempt succeeds with the profile's
 per-attempt rate (table 5-14's, `world_model.thesis_rates`), and with recovery on
 a call is retried up to the attempts budget. Figures from it say nothing about
 the real system.
@@ -17,7 +18,7 @@ from typing import Any
 
 from interpretation.actions import Catalogue, Evaluation, Role, default_catalogue
 from world_model.reasons import Reason
-from world_model.skills import DEFAULT_ATTEMPTS
+from world_model.skills import DEFAULT_ATTEMPTS, SKILLS
 from world_model.thesis_rates import PROFILES, per_attempt_rates
 
 from .jobs import CommandJob
@@ -54,6 +55,12 @@ class FakeRunner:
             if known is not None and known.needs_holding and not holding:
                 outcomes.append({"step": step, "action_type": action, "outcome": "skipped",
                                  "reason": Reason.NOT_HOLDING, "message": "nothing to hand over"})
+                continue
+            missing = [s for s in evaluation.skills if s not in SKILLS]
+            if missing:
+                lacking = missing[0].replace("_", " ")
+                outcomes.append({"step": step, "action_type": action, "outcome": "skipped",
+                                 "reason": Reason.INVALID_GOAL, "message": f"I have no skill to {lacking}"})
                 continue
             for skill in evaluation.skills:
                 ok = False

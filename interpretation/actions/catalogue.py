@@ -87,8 +87,8 @@ _ROLES = {r.value: r for r in Role}
 _REF = re.compile(r"\{(next\.)?(\d+)(?::([a-z]*))?\}")
 _RECORD_KEYS = frozenset({"name", "from", "forms", "roles", "decomposition", "confirm", "explain",
                           "announce", "staging", "evaluation"})
-_WHEN_KEYS = frozenset({"count", "first", "second", "first_is", "next", "next_count", "same_first"})
-_PRECONDITIONS = frozenset({"holding", "person_found", "free_hand"})
+_WHEN_KEYS = frozenset({"count", "first", "second", "third", "first_is", "next", "next_count", "same_first"})
+_PRECONDITIONS = frozenset({"holding", "person_found", "free_hand", "skill"})
 _DONE_KINDS = frozenset({"holding", "at"})
 _RELEASE_MODES = frozenset({"place", "handover"})
 
@@ -108,6 +108,7 @@ class When:
     counts: tuple[int, ...] | None = None   # how many params
     first: str | None = None                # the kind of param 1
     second: str | None = None               # the kind of param 2
+    third: str | None = None                # the kind of param 3
     first_is: str | None = None             # param 1 is this word
     next: str | None = None                 # the next task's action_type
     next_counts: tuple[int, ...] | None = None
@@ -117,8 +118,8 @@ class When:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_on_words", self.first is not None or self.second is not None
-                           or self.first_is is not None or self.next is not None)
-        object.__setattr__(self, "_kinds", tuple((k, i) for i, k in enumerate((self.first, self.second))
+                           or self.third is not None or self.first_is is not None or self.next is not None)
+        object.__setattr__(self, "_kinds", tuple((k, i) for i, k in enumerate((self.first, self.second, self.third))
                                                  if k is not None))
 
     def matches(self, params: Sequence[str], kind_of: KindOf | None = None,
@@ -483,8 +484,8 @@ def _when(where: str, value: Any) -> When:
         return v
     if (value.get("next_count") is not None or value.get("same_first")) and value.get("next") is None:
         raise CatalogueError(f"{where}: `next_count` and `same_first` need `next` (the next task's action_type)")
-    return When(_counts(where, value.get("count"), "count"), word("first"), word("second"), word("first_is"),
-                word("next"), _counts(where, value.get("next_count"), "next_count"),
+    return When(_counts(where, value.get("count"), "count"), word("first"), word("second"), word("third"),
+                word("first_is"), word("next"), _counts(where, value.get("next_count"), "next_count"),
                 bool(value.get("same_first", False)))
 
 
@@ -548,8 +549,8 @@ def _variant(path: Path, action_type: str, index: int, entry: Any) -> Variant:
     if unknown:
         raise CatalogueError(f"{where}: unknown keys {sorted(unknown)}")
     when = _when(where, entry.get("when"))
-    if when.second is not None or when.first_is is not None or when.next is not None:
-        raise CatalogueError(f"{where}: a variant's `when` takes `count` and `first` only")
+    if when.next is not None:
+        raise CatalogueError(f"{where}: a variant's `when` cannot name the next task")
     subtasks = []
     for raw in entry["subtasks"]:
         only_if = None
@@ -564,6 +565,9 @@ def _variant(path: Path, action_type: str, index: int, entry: Any) -> Variant:
     requires = entry.get("requires") or {}
     if not isinstance(requires, dict) or set(requires) - _PRECONDITIONS:
         raise CatalogueError(f"{where}: `requires` is a mapping of {sorted(_PRECONDITIONS)}")
+    skill = requires.get("skill")
+    if skill is not None and not (isinstance(skill, str) and re.fullmatch(r"[a-z][a-z0-9_]*", skill)):
+        raise CatalogueError(f"{where}: `requires.skill` is the name of a skill (count_objects), got {skill!r}")
     done = entry.get("done_if") or {}
     if not isinstance(done, dict):
         raise CatalogueError(f"{where}: `done_if` must be a mapping")

@@ -1,4 +1,5 @@
-# find_person_in_room: go to a place and find a person there (thesis Appendix D.1).
+# find_person_in_room: go to a place and find a person there (thesis Appendix D.1), and the
+# described person of the 2024 commands (a gesture, a posture, or clothes).
 name: find_person_in_room
 from: thesis
 roles: [find_person]
@@ -10,6 +11,17 @@ forms:
       go to the place and find that person there (`person` is an arena name, or `man_call`: the
       person calling/waving), and approach them when a later task hands them something or talks
       with them (`handover_object`, `wait_for_user_instruction`)
+  - params: "[man, place, gesture]"
+    meaning: >-
+      NEW (2024): as `[person, place]`, for a person making the gesture (`waving`,
+      `raising_left_arm`, `raising_right_arm`, `pointing_left`, `pointing_right`): the person
+      search looks for it
+  - params: "[man, place, posture] / [man, place, colour, garment]"
+    meaning: >-
+      NEW (2024): a person in the posture (`standing`, `sitting`, `lying`) or wearing the clothes
+      (`red`, `jacket`). The robot cannot perceive postures or clothes yet: the task is skipped,
+      announced ("I cannot find a lying person in the office yet: I have no skill to recognise
+      postures"), and so is a later task that needs the person found
 decomposition:
   - when: {count: 1}
     subtasks:
@@ -22,20 +34,63 @@ decomposition:
       - [find-object, $1, $2]
       # the thesis stops here; a person who is to receive something, or to be heard, must be approached
       - {subtask: [go_to_person, $1], only_if: meets}
+  - when: {count: 3, third: posture}
+    requires: {skill: recognise_postures}  # none yet: skipped
+    subtasks:
+      - [go_to_place, $2]
+      - [find-object, $1, $2, $3]
+      - {subtask: [go_to_person, $1], only_if: meets}
+  - when: {count: 3}                       # a gesture: the person search looks for it
+    subtasks:
+      - [go_to_place, $2]
+      - [find-object, $1, $2, $3]
+      - {subtask: [go_to_person, $1], only_if: meets}
+  - when: {count: 4}
+    requires: {skill: recognise_clothes}   # none yet: skipped
+    subtasks:
+      - [go_to_place, $2]
+      - [find-object, $1, $2, $3, $4]
+      - {subtask: [go_to_person, $1], only_if: meets}
 confirm:
   - when: {count: 2, next: handover_object}
     say: "hand {next.1:thing} to {1:person} {2:place}"
+  - when: {count: 3, third: posture, next: handover_object}
+    say: "hand {next.1:thing} to a {3} person {2:place}"
+  - when: {count: 3, next: handover_object}
+    say: "hand {next.1:thing} to a person {3} {2:place}"
+  - when: {count: 4, next: handover_object}
+    say: "hand {next.1:thing} to a person wearing a {3} {4} {2:place}"
   - when: {count: 1}
     say: "find a person {1:place}"
   - when: {count: 2}
     say: "find {1:person} {2:place}"
+  - when: {count: 3, third: posture}
+    say: "find a {3} person {2:place}"
+  - when: {count: 3}
+    say: "find a person {3} {2:place}"
+  - when: {count: 4}
+    say: "find a person wearing a {3} {4} {2:place}"
 explain:
+  - when: {count: 4}
+    say: "tell you that I cannot find a person wearing a {3} {4} yet"
+  - when: {count: 3}
+    say: "look for a person who is {3} in the {2} and approach: I can see gestures, not postures yet"
   - "look for {1:title} in the {2} and approach"
   - "look for a person in the {1} and approach"
+announce:
+  - when: {count: 4}
+    say: "find a person wearing a {3} {4} {2:place}"
+  - when: {count: 3}
+    say: "find a {3} person {2:place}"
+  - "find {1:person} {2:place}"
+  - "find a person {1:place}"
 staging:
   - when: {count: 1}
     person: man
     at: $1
+  - when: {count: [3, 4]}
+    person: man
+    at: $2
   - when: {count: 2}
     person: $1
     at: $2

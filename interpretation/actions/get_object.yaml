@@ -7,6 +7,10 @@ forms:
     meaning: find the object at the place, align, reach and grasp it
   - params: "[object]"
     meaning: "the object's place was not said: ask where it is, then as above"
+  - params: "[category, place] / [category]"
+    meaning: >-
+      NEW (2024): any object of the category (`drinks`). Not done yet: the robot's find and grasp
+      take a named object only, so with a category the task fails, announced
   - params: "[person, place] / [person]"
     meaning: find that person and follow them (to the place, if given; else until they stop)
 decomposition:
@@ -28,6 +32,12 @@ confirm:
     say: "follow {1:person} to the {2}"
   - when: {first: person}
     say: "follow {1:person}"
+  - when: {first: category}
+    say: "get one of the {1} {2:from}"
+    names_object: 1
+  - when: {first: category}
+    say: "get one of the {1}"
+    names_object: 1
   - say: "get the {1} {2:from}"
     names_object: 1
   - say: "get the {1}"

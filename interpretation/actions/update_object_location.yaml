@@ -7,6 +7,10 @@ forms:
     meaning: >-
       the object is believed to be at the place (a placement, or a room when only the room was
       said): go there. Always followed by `get_object` with the same object
+  - params: "[category, place]"
+    meaning: >-
+      NEW (2024): an object of the category (`drinks`) is at the place: go there (nothing is
+      believed of a category). Followed by `get_object [category, place]`
   - params: "[person, room]"
     meaning: >-
       the person (`man`: the person found; `man_call`; or a name) is in the room: go there.
@@ -27,12 +31,20 @@ confirm:
     say: "find {1:person} {2:place} and follow {1:pronoun} to the {next.2}"
   - when: {count: 2, first: person, next: get_object, same_first: true}
     say: "find {1:person} {2:place} and follow {1:pronoun}"
+  - when: {count: 2, first: category, second: room, next: get_object, same_first: true}
+    say: "find one of the {1} in the {2}"
+    names_object: 1
+  - when: {count: 2, first: category, next: get_object, same_first: true}
+    say: "get one of the {1} from the {2}"
+    names_object: 1
   - when: {count: 2, second: room, next: get_object, same_first: true}
     say: "find the {1} in the {2}"
     names_object: 1
   - when: {count: 2, next: get_object, same_first: true}
     say: "get the {1} from the {2}"
     names_object: 1
+  - when: {count: 2, first: category}
+    say: "go where the {1} are, {2:place}"
   - when: {count: 2}
     say: "go where the {1} is, {2:place}"
 explain:

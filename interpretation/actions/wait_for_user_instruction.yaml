@@ -6,7 +6,8 @@ forms:
   - params: "[instruction]"
     meaning: >-
       say it is ready, then answer or say `instruction` to the person found before, or to the
-      operator if none: `a_question` (listen to a question and answer it), `your_name`,
+      operator if none: `a_question` (listen to a question and answer it), `quiz` (NEW, 2024:
+      answer a quiz question, as `a_question`), `your_name`,
       `the_name_of_your_team`, `the_time`, `what_time_is_it`, `the_date`, `what_day_is_today`,
       `what_day_is_tomorrow`, `the_day_of_the_month`, `the_day_of_the_week`,
       `something_about_yourself`, `your_teams_name`, `your_teams_country`,
@@ -20,10 +21,14 @@ confirm:
     say: "wait for an instruction"
   - when: {first_is: a_question}
     say: "answer a question"
+  - when: {first_is: quiz}
+    say: "answer a quiz"
   - "tell {1:robot}"
 explain:
   - when: {first_is: a_question}
     say: "listen to a question and answer it"
+  - when: {first_is: quiz}
+    say: "listen to a quiz question and answer it"
   - "tell {1}"
   - "tell what I was asked"
 evaluation:

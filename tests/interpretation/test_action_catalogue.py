@@ -4,6 +4,7 @@ bad records named by their file, and no module but the loader naming an action t
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from pathlib import Path
 
 import pytest
@@ -98,6 +99,8 @@ decomposition:
     (GOOD + "confirm:\n  - 'go to the {{next.1}}'\n", "names the next task"),
     (GOOD.replace("    subtasks:", "    done_if: {{holding: $1}}\n    subtasks:"), "with a `message`"),
     (GOOD.replace("    subtasks:", "    requires: {{flying: true}}\n    subtasks:"), "`requires` is a mapping"),
+    (GOOD.replace("    subtasks:", "    requires: {{skill: [count]}}\n    subtasks:"), "`requires.skill` is the name"),
+    (GOOD.replace("{{count: 1}}", "{{count: 1, next: get_object}}"), "cannot name the next task"),
     (GOOD.split("decomposition:")[0], "`decomposition` must be a non-empty list"),
     (GOOD + "evaluation: {{release: throw}}\n", "`release` is one of"),
     ("name: [broken\n", "broken.yaml"),
@@ -116,11 +119,21 @@ def test_an_empty_folder_is_an_error(tmp_path: Path) -> None:
         load_catalogue(tmp_path)
 
 
+#: The packages where a skill is named by its string (its leaf state, its server, the registry):
+#: an action type spelled like a skill (follow_person, guide_person) is a skill's name there.
+SKILL_SIDES = ("states", "sim_bridge", "world_model")
+
+
 def test_no_module_but_the_catalogue_spells_an_action_type() -> None:
-    names = "|".join(re.escape(n) for n in default_catalogue().names)
-    quoted = re.compile(rf"""["']({names})["']""")
+    from world_model.skills import SKILLS
+    names = default_catalogue().names
+
+    def pattern(words: Sequence[str]) -> re.Pattern[str]:
+        return re.compile(rf"""["']({"|".join(re.escape(n) for n in words)})["']""")
+    everywhere, off_skill_sides = pattern([n for n in names if n not in SKILLS]), pattern(names)
     found = []
     for package in PACKAGES:
+        quoted = everywhere if package in SKILL_SIDES else off_skill_sides
         for path in sorted((ROOT / package).rglob("*.py")):
             if ACTIONS_DIR in path.resolve().parents:
                 continue
@@ -153,6 +166,38 @@ def test_confirmations_come_from_the_records(interpreter: Interpreter, command: 
     result = interpreter.interpret(command)
     assert result.ok, result
     assert result.paraphrase == f"You want me to {said}. Is that right?"
+
+
+@pytest.mark.parametrize(("tasks", "said"), [
+    ([("count_objects", ["drinks", "bookcase"])], "count the drinks on the bookcase"),
+    ([("find_person_in_room", ["man", "office", "lying"])], "find a lying person in the office"),
+    ([("find_person_in_room", ["man", "kitchen", "red", "jacket"])],
+     "find a person wearing a red jacket in the kitchen"),
+    ([("find_person_in_room", ["man", "kitchen", "waving"]), ("guide_person", ["man", "bedroom"])],
+     "find a person waving in the kitchen and guide them to the bedroom"),
+    ([("guide_person", ["anna", "bedroom"])], "guide Anna to the bedroom"),
+    ([("find_person_in_room", ["anna", "kitchen"]), ("greet_person", ["anna"])],
+     "find anna in the kitchen and greet Anna"),
+    ([("meet_person", ["anna", "kitchen"])], "meet Anna in the kitchen"),
+    ([("find_person_in_room", ["man", "bar", "sitting"]), ("follow_person", ["man", "kitchen"])],
+     "find a sitting person at the bar and follow them to the kitchen"),
+    ([("count_people", ["kitchen", "red", "t_shirt"])], "count the people wearing red t shirts in the kitchen"),
+    ([("count_people", ["kitchen", "sitting"])], "count the sitting people in the kitchen"),
+    ([("tell_person_info", ["name", "desk"])], "tell you the name of the person at the desk"),
+    ([("tell_person_info", ["gesture", "desk", "bar"])],
+     "tell the gesture of the person at the desk to the person at the bar"),
+    ([("tell_extreme_object", ["heaviest", "bookcase", "drinks"])],
+     "tell you which is the heaviest of the drinks on the bookcase"),
+    ([("update_object_location", ["drinks", "bookcase"]), ("get_object", ["drinks", "bookcase"]),
+      ("save_position", ["current_loc"]), ("deliver_in_position", ["drinks", "current_loc"])],
+     "get one of the drinks from the bookcase and bring it to you"),
+    ([("find_person_in_room", ["man", "kitchen", "waving"]), ("wait_for_user_instruction", ["quiz"])],
+     "find a person waving in the kitchen and answer a quiz"),
+])
+def test_the_2024_action_types_are_confirmed(interpreter: Interpreter, tasks: list[tuple[str, list[str]]],
+                                             said: str) -> None:
+    vocab = interpreter.vocabulary
+    assert paraphrase(TaskList.of(tasks), vocab) == f"You want me to {said}. Is that right?"
 
 
 def test_pairs_and_singles_without_a_vocabulary() -> None:

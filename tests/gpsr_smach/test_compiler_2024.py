@@ -1,0 +1,250 @@
+"""The 2024 action types compile: each one's plan shape, the described person's find, the
+guide and greet builders, what a person search saw told back, the quiz, and the `skill`
+precondition that skips (and announces) a task the robot has no skill for."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+from typing import Any
+
+import pytest
+
+import smach_compat as smach
+from gpsr_smach.behaviours import Behaviours
+from gpsr_smach.compiler import PlanCompiler
+from gpsr_smach.decomposition import Subtask
+from gpsr_smach.evaluation.fake import FakeRunner
+from gpsr_smach.evaluation.jobs import CommandJob
+from gpsr_smach.plan_context import PlanContext, TaskRun
+from gpsr_smach.subtasks import BuildEnv, PlanKey, build, kind_of
+from interpretation.tasks import TaskList
+from states.action_state import ActionRecord, resolve
+from states.find_people import FindPeopleState
+from states.guide_person import GuidePersonState
+from tests.gpsr_smach.test_compiler_plans import FakeContext, check
+from world_model.arena import load_arena
+from world_model.world import WorldModel
+
+
+@pytest.fixture()
+def compiler() -> PlanCompiler:
+    return PlanCompiler(FakeContext(WorldModel(load_arena("leipzig_2016"))))  # type: ignore[arg-type]
+
+
+def tasks(*pairs: tuple[str, list[str]]) -> TaskList:
+    return TaskList.of(pairs)
+
+
+def children(plan: Any, label: str) -> list[str]:
+    return [c for c in plan.machine.get_children()[label].get_children()
+            if c not in ("CHECK_PRECONDITIONS", "ANNOUNCE_FAILURE", "ANNOUNCE_SKIP")]
+
+
+SKIPPED: list[str] = []  # a task the robot has no skill for has no subtask states
+
+# one task list per 2024 structure that brings a new action type (or a changed one), and the
+# subtask states of each task
+PLANS = [
+    ([("find_person_in_room", ["man", "kitchen", "waving"]), ("follow_person", ["man"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["FIND_AND_FOLLOW"]]),
+    ([("find_person_in_room", ["emma", "bar"]), ("follow_person", ["emma", "kitchen"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["FIND_AND_FOLLOW"]]),
+    ([("find_person_in_room", ["anna", "bar"]), ("guide_person", ["anna", "bedroom"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["GO_TO_PERSON_ATTEMPTS", "GUIDE"]]),
+    ([("find_person_in_room", ["anna", "kitchen"]), ("greet_person", ["anna"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["GO_TO_PERSON_ATTEMPTS", "GREET"]]),
+    ([("meet_person", ["anna", "kitchen"]), ("find_person_in_room", ["anna", "bedroom"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS"],
+      ["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"]]),
+    ([("count_objects", ["drinks", "bookcase"])], [SKIPPED]),
+    ([("count_objects", ["bookcase"])], [SKIPPED]),
+    ([("count_people", ["kitchen"])], [SKIPPED]),
+    ([("count_people", ["kitchen", "sitting"])], [SKIPPED]),
+    ([("count_people", ["kitchen", "red", "t_shirt"])], [SKIPPED]),
+    ([("tell_person_info", ["name", "desk"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
+       "SAY_ANSWER"]]),
+    ([("tell_person_info", ["gesture", "desk", "bar"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
+       "FIND_PERSON_2_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS", "SAY_ANSWER"]]),
+    ([("tell_person_info", ["pose", "desk"])], [SKIPPED]),
+    ([("tell_extreme_object", ["heaviest", "desk"])], [SKIPPED]),
+    ([("tell_extreme_object", ["biggest", "bookcase", "drinks"])], [SKIPPED]),
+    ([("find_person_in_room", ["man", "office", "lying"]), ("greet_person", ["man"])],
+     [SKIPPED, ["GO_TO_PERSON_ATTEMPTS", "GREET"]]),
+    ([("find_person_in_room", ["man", "kitchen", "red", "jacket"]), ("guide_person", ["man", "bedroom"])],
+     [SKIPPED, ["GO_TO_PERSON_ATTEMPTS", "GUIDE"]]),
+    ([("find_person_in_room", ["man", "kitchen", "waving"]), ("wait_for_user_instruction", ["quiz"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS"], ["USER_INSTRUCTION"]]),
+    ([("update_object_location", ["drinks", "bookcase"]), ("get_object", ["drinks", "bookcase"])],
+     [["UPDATE_BELIEF", "GO_TO_PLACE_ATTEMPTS"],
+      ["ASK_FOR", "GO_TO_ATTEMPTS", "ATTEND_ATTEMPTS", "FIND_OBJECT_ATTEMPTS", "MOVE_ARM_ATTEMPTS",
+       "GRASP_ATTEMPTS"]]),
+]
+
+
+@pytest.mark.parametrize(("task_list", "shapes"), PLANS, ids=[" + ".join(t[0] for t in p[0]) for p in PLANS])
+def test_each_2024_task_list_compiles(compiler: PlanCompiler, task_list: list[tuple[str, list[str]]],
+                                      shapes: list[list[str]]) -> None:
+    plan = compiler.compile(tasks(*task_list))
+    assert [children(plan, label) for label in plan.labels] == shapes
+    assert plan.explanation.endswith(".")
+
+
+def test_every_new_action_type_is_in_a_plan_above() -> None:
+    from interpretation.actions import default_catalogue
+    new = {r.name for r in default_catalogue() if r.origin == "new"} - {"go_to_location"}
+    assert new <= {name for task_list, _ in PLANS for name, _ in task_list}
+
+
+# ---------------------------------------------------------------------------- requires: {skill}
+
+
+def test_a_task_without_its_skill_is_skipped_and_says_why(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(tasks(("count_objects", ["drinks", "bookcase"])))
+    assert plan.explanation == "I will tell you that I cannot count the drinks on the bookcase yet."
+    assert check(plan, "STEP_1_COUNT_OBJECTS") == "unmet"
+    failure = plan.context.runs[1].failure
+    assert failure is not None and (failure.label, failure.reason, failure.message) == (
+        "CHECK_PRECONDITIONS", "INVALID_GOAL",
+        "I cannot count the drinks on the bookcase yet: I have no skill to count objects")
+    quiet = PlanCompiler(compiler.ctx, Behaviours(announce_failures=False))  # no say on the fake context
+    plan = quiet.compile(tasks(("find_person_in_room", ["man", "office", "lying"]), ("greet_person", ["man"])))
+    assert plan.machine.execute() == "failed"  # no skill runs: both are skipped
+    assert plan.outcomes() == [
+        {"step": 1, "action_type": "find_person_in_room", "outcome": "skipped", "reason": "INVALID_GOAL",
+         "message": "I cannot find a lying person in the office yet: I have no skill to recognise postures"},
+        {"step": 2, "action_type": "greet_person", "outcome": "skipped", "reason": "NOT_FOUND",
+         "message": "I cannot greet the person because I did not find the person"}]
+
+
+def test_a_missing_skill_is_not_a_behaviour(compiler: PlanCompiler) -> None:
+    # recovery:=false switches the preconditions off; without the skill there is still nothing to do
+    off = PlanCompiler(compiler.ctx, Behaviours(preconditions=False))
+    plan = off.compile(tasks(("tell_extreme_object", ["heaviest", "desk"])))
+    assert children(plan, "STEP_1_TELL_EXTREME_OBJECT") == []
+    assert check(plan, "STEP_1_TELL_EXTREME_OBJECT") == "unmet"
+    failure = plan.context.runs[1].failure
+    assert failure is not None and failure.message == \
+        "I cannot tell which is the heaviest object on the desk yet: I have no skill to compare objects"
+
+
+class CountingContext(FakeContext):
+    """A skill context whose robot can count objects (a skill the registry will have)."""
+
+    def action_type(self, skill: str) -> Any:
+        return object() if skill == "count_objects" else super().action_type(skill)
+
+
+def test_with_the_skill_the_task_does_its_subtasks() -> None:
+    ctx = CountingContext(WorldModel(load_arena("leipzig_2016")))
+    plan = PlanCompiler(ctx).compile(tasks(("count_objects", ["drinks", "bookcase"])))  # type: ignore[arg-type]
+    assert children(plan, "STEP_1_COUNT_OBJECTS") == ["GO_TO_PLACEMENT_ATTEMPTS", "ATTEND_ATTEMPTS"]
+    assert check(plan, "STEP_1_COUNT_OBJECTS") == "ok"
+
+
+def test_a_skill_precondition_names_a_skill(tmp_path: Any) -> None:
+    from interpretation.actions import CatalogueError, load_catalogue
+    (tmp_path / "broken.yaml").write_text(
+        "name: broken\nforms:\n  - {params: '[place]', meaning: go}\ndecomposition:\n"
+        "  - requires: {skill: $1}\n    subtasks:\n      - [go_to_place, $1]\n", encoding="utf-8")
+    with pytest.raises(CatalogueError, match="`requires.skill` is the name of a skill"):
+        load_catalogue(tmp_path)
+
+
+def test_the_fake_runner_skips_a_task_without_its_skill() -> None:
+    job = CommandJob(0, "count the drinks on the bookcase",
+                     [{"plan": "user_speech", "action_type": "count_objects", "params": ["drinks", "bookcase"],
+                       "step": 1}])
+    record = FakeRunner("ideal", 1, recovery=True).run(job)
+    assert record.attempts == [] and record.outcome == "failed"
+
+
+# ---------------------------------------------------------------------------- the builders
+
+
+def env_of(compiler: PlanCompiler) -> BuildEnv:
+    task = SimpleNamespace(step=1, action_type="t", params=[])
+    return BuildEnv(compiler.ctx, compiler.behaviours, PlanContext([task]), TaskRun(task, "STEP_1_T"))
+
+
+def leaves(state: Any) -> list[Any]:
+    if isinstance(state, smach.StateMachine):
+        return [leaf for child in state.get_children().values() for leaf in leaves(child)]
+    return [state]
+
+
+def test_a_described_persons_gesture_is_looked_for(compiler: PlanCompiler) -> None:
+    _, state = build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "pointing_left")))
+    find = [s for s in leaves(state) if isinstance(s, FindPeopleState)]
+    assert [f.gesture for f in find] == ["pointing_left"]
+    _, calling = build(env_of(compiler), Subtask("find-object", ("man_call", "kitchen")))
+    assert [s.gesture for s in leaves(calling) if isinstance(s, FindPeopleState)] == ["waving"]
+    assert kind_of(compiler.arena, "lying") == "posture" and kind_of(compiler.arena, "waving") == "other"
+
+
+def test_a_posture_is_never_passed_off_as_a_gesture(compiler: PlanCompiler) -> None:
+    from gpsr_smach.errors import CompileError
+    with pytest.raises(CompileError, match="I can only see gestures"):
+        build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "sitting")))
+    with pytest.raises(CompileError, match="red jacket"):
+        build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "red", "jacket")))
+
+
+def test_the_guide_asks_to_be_followed_then_guides(compiler: PlanCompiler) -> None:
+    label, state = build(env_of(compiler), Subtask("guide", ("anna", "bedroom")))
+    assert label == "GUIDE"
+    assert list(state.get_children()) == ["SAY_FOLLOW_ME", "GUIDE_PERSON"]
+    guide = state.get_children()["GUIDE_PERSON"]
+    assert isinstance(guide, GuidePersonState) and guide.place == "bedroom"
+    assert guide.resolve(guide.person) == "anna"
+    assert state.get_children()["SAY_FOLLOW_ME"].resolve(state.get_children()["SAY_FOLLOW_ME"].text) == \
+        "Please follow me to the bedroom."
+
+
+def userdata(**values: Any) -> Any:
+    ud = smach.UserData()
+    for key, value in values.items():
+        ud[key] = value
+    return ud
+
+
+def test_the_greeting_names_a_person_the_robot_recognised(compiler: PlanCompiler) -> None:
+    facts = compiler.arena.robot_facts
+    _, greet = build(env_of(compiler), Subtask("greet", ("man",)))
+    said = resolve(greet.text, userdata(**{PlanKey.PERSON: "anna"}))
+    assert said.startswith("Hello Anna! My name is ") and facts.get("name", "a service robot") in said
+    assert resolve(greet.text, userdata(**{PlanKey.PERSON: "person_1"})).startswith("Hello! My name is ")
+
+
+def seen(*people: tuple[str, str, str]) -> ActionRecord:
+    detections = [SimpleNamespace(name=n, kind="person", gesture=g, room=r) for n, g, r in people]
+    return ActionRecord("find_people", "FIND_PERSON", outcome="succeeded", result=SimpleNamespace(detections=detections))
+
+
+def learn(compiler: PlanCompiler, info: str, person: str, *people: tuple[str, str, str]) -> tuple[str, Any, TaskRun]:
+    env = env_of(compiler)
+    env.run.records.append(seen(*people))
+    _, state = build(env, Subtask("learn_person_info", (info, "desk")))
+    ud = userdata(**{PlanKey.PERSON: person, PlanKey.ANSWER: ""})
+    return str(state.execute(ud)), ud[PlanKey.ANSWER], env.run
+
+
+def test_what_a_person_search_saw_is_told_and_nothing_else(compiler: PlanCompiler) -> None:
+    assert learn(compiler, "name", "anna", ("anna", "", "office"))[:2] == \
+        ("succeeded", "The person at the desk is Anna.")
+    assert learn(compiler, "gesture", "person_1", ("", "raising left arm", "office"))[:2] == \
+        ("succeeded", "The person at the desk is raising their left arm.")
+    assert learn(compiler, "gesture", "anna", ("anna", "", "office"))[:2] == \
+        ("succeeded", "I did not see the person at the desk make any gesture.")
+    # a face not recognised: no name is made up
+    outcome, _, run = learn(compiler, "name", "person_1", ("", "waving", "office"))
+    assert outcome == "failed" and run.failure is not None and run.failure.reason == "NOT_FOUND"
+    assert "do not know their name" in run.failure.message
+
+
+def test_a_quiz_is_answered_as_a_question(compiler: PlanCompiler) -> None:
+    _, quiz = build(env_of(compiler), Subtask("user_instruction", ("quiz",)))
+    _, question = build(env_of(compiler), Subtask("user_instruction", ("a_question",)))
+    assert list(quiz.get_children()) == list(question.get_children()) == \
+        ["SAY_READY", "LISTEN_ATTEMPTS", "THINK", "ANSWER"]
