@@ -215,6 +215,7 @@ class Interpreter:
             if isinstance(m, Match) and m.score >= self.templates.threshold and not m.unused:
                 tasks = m.tasks()
                 if tasks is not None:
+                    self._check_pronouns(clause, m)
                     return _ClauseOutcome(m, tasks)
         key = (clause.verb_classes, features(toks, self._slot_words))
         fitting = self._fitting.get(key)
@@ -244,6 +245,7 @@ class Interpreter:
         tasks = best.tasks()
         if tasks is None:
             raise _Failure(f"I understood '{clause.text}' only in part.")
+        self._check_pronouns(clause, best)
         tied = False
         for m in matches:
             if m is not best and m.score == best.score and m.weight == best.weight:
@@ -257,6 +259,18 @@ class Interpreter:
         if not tied and len(self._readings) < 10_000:
             self._readings[shape] = best.template
         return _ClauseOutcome(best, tasks)
+
+    def _check_pronouns(self, clause: Clause, match: Match) -> None:
+        """"her" / "him" must fit the gender of the named person they stand for (the arena's)."""
+        for slot in match.template.params:
+            if not slot.refers or slot.name not in match.bindings:
+                continue
+            word = match.bindings[slot.name]
+            gender = self.vocabulary.genders.get(word)
+            pron = next((t for t in clause.tokens if t.tag == "pron" and slot.accepts(t)), None)
+            if gender and pron is not None and (pron.word, gender) in (("her", "male"), ("him", "female")):
+                raise _Failure(f"'{pron.text}' cannot stand for {display(word).title()} in "
+                               f"'{clause.text}': please say whom you mean.")
 
     def _shape(self, toks: tuple[Token, ...], context: dict[str, ContextValue]) -> tuple[Any, ...]:
         """What a reading depends on, with the arena's names left out: each token's tag,

@@ -10,14 +10,14 @@ import argparse
 import json
 import sys
 
-from . import GRAMMARS, generate
+from . import GPSR2024, GRAMMARS, generate
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m interpretation.generate",
                                      description=__doc__)
     parser.add_argument("--grammar", default="2016-cat1",
-                        help=f"{', '.join(GRAMMARS)} or a grammar file")
+                        help=f"{', '.join(GRAMMARS)}, {GPSR2024} or a grammar file")
     parser.add_argument("--arena", default="leipzig_2016",
                         help="a shipped arena's name or an arena file")
     parser.add_argument("--count", type=int, default=10)

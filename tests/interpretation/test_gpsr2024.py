@@ -121,6 +121,16 @@ def test_an_unresolvable_reference_is_named(interpreter: Interpreter) -> None:
     assert "'them'" in result.reason
 
 
+def test_her_and_him_follow_the_arenas_gender(interpreter: Interpreter, leipzig: Arena) -> None:
+    man = next(n for n, p in leipzig.people.items() if p.gender == "male")
+    result = interpreter.interpret(f"meet {man} in the kitchen and follow her")
+    assert not result.ok
+    assert "'her'" in result.reason
+    result = interpreter.interpret(f"meet {man} in the kitchen and follow him")
+    assert result.ok, result.reason
+    assert result.tasks.compact()[-1] == ["follow_person", [man]]
+
+
 def test_unknown_words_are_quoted_as_said(interpreter: Interpreter) -> None:
     result = interpreter.interpret("tell me how many Gizmos there are on the bookcase")
     assert not result.ok
