@@ -2,7 +2,9 @@
 --count N --seed S [--structure NAME] [--out FILE]``: generated commands as JSONL (one object a
 line). ``--truth-of FILE [--arena A]``: each line of FILE (the 2024-2026 set's exact wording,
 this generator's or the official one's) read back by the strict matcher: its structure, fillers
-and truth task list, or why it matches no structure (exit status 1 when a line matched none)."""
+and truth task list, or why it matches no structure (exit status 1 when a line matched none).
+``--write-cmdgen-data DIR [--arena A]``: the arena's names, rooms, locations and objects as
+the official generator's data files (see ``cmdgen_data``), to draw its commands in that arena."""
 
 from __future__ import annotations
 
@@ -25,12 +27,24 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--structure", help="gpsr2024: only this main structure")
     parser.add_argument("--truth-of", metavar="FILE",
                         help="read each line of FILE with the gpsr2024 strict matcher")
+    parser.add_argument("--write-cmdgen-data", metavar="DIR",
+                        help="write the arena's words as the official generator's data files")
     parser.add_argument("--out", help="write here instead of standard output")
     args = parser.parse_args(argv)
     from world_model.arena import ArenaError, load_arena
 
     if args.truth_of:
         return _truth_of(args.truth_of, args.arena, args.out)
+    if args.write_cmdgen_data:
+        from .cmdgen_data import write_cmdgen_data
+
+        try:
+            for path in write_cmdgen_data(load_arena(args.arena), args.write_cmdgen_data):
+                print(path)
+        except (ArenaError, OSError) as exc:
+            print(f"generate: {exc}", file=sys.stderr)
+            return 2
+        return 0
     try:
         arena = load_arena(args.arena)
         commands = generate(args.grammar, arena, args.count, args.seed, structure=args.structure)

@@ -155,3 +155,20 @@ def test_truth_of_reads_a_file(tmp_path: Path, leipzig: Arena, capsys: pytest.Ca
     assert [r["ok"] for r in records] == [True] * 20 + [False]
     assert all(r["structure"] and r["tasks"] for r in records[:20])
     assert "matches no structure" in records[-1]["reason"]
+
+
+def test_the_official_generators_data_files_list_the_arenas_words(tmp_path: Path, leipzig: Arena) -> None:
+    from interpretation.generate.cmdgen_data import write_cmdgen_data
+
+    write_cmdgen_data(leipzig, tmp_path)
+    rows = {name: [line.strip("| ").split(" | ") for line in
+                   (tmp_path / name).read_text(encoding="utf-8").splitlines()[2:] if line.startswith("|")]
+            for name in ("names/names.md", "maps/room_names.md", "maps/location_names.md")}
+    assert {r[0].lower() for r in rows["names/names.md"]} == set(leipzig.people)
+    assert {r[0].replace(" ", "_") for r in rows["maps/room_names.md"]} == set(leipzig.rooms)
+    marked = {r[1].removesuffix(" (p)").replace(" ", "_") for r in rows["maps/location_names.md"]
+              if r[1].endswith("(p)")}
+    assert marked == set(leipzig.placements)
+    objects = (tmp_path / "objects/objects.md").read_text(encoding="utf-8")
+    assert objects.count("# Class ") == len(leipzig.categories)
+    assert all(f"| {o} |" in objects for o in leipzig.objects)
