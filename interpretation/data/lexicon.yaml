@@ -137,7 +137,7 @@ comparisons:
   lightest: [lightest]
   thinnest: [thinnest]
 # Phrases that name the arena's trash bin (its `trash_bin: true` location).
-trash: [trash, the trash, trash bin, trash can, bin, garbage]
+trash: [trash, trash bin, trash can, bin, garbage]
 
 # Function words the syntax tags.
 prepositions: [to, from, in, at, on, into, inside, of, onto, off, for, with]
