@@ -251,6 +251,7 @@ class Vocabulary:
             types = vocab.kinds.get(word)
             if types:
                 vocab.add(str(alias), word, "noun", types)
+        vocab._add_attributes()
         return vocab
 
     def _add_lexicon(self) -> None:
@@ -265,6 +266,11 @@ class Vocabulary:
                     first, _, rest = phrase.partition(" ")
                     if first in ("the", "a", "an") and rest:
                         self.add(rest, word, "noun", (noun_type,))
+
+    def _add_attributes(self) -> None:
+        """The description and comparison words; after the arena's names, so an object the
+        arena calls "orange" stays the object (the colour is said within its phrases)."""
+        lex = self.lexicon
         for table, noun_type in ((lex.gestures, "gesture"), (lex.postures, "posture"),
                                  (lex.colours, "colour"), (lex.garments, "garment"),
                                  (lex.person_info, "person_info"), (lex.comparisons, "comparison")):

@@ -3,6 +3,7 @@ strict matcher reads them back to the same truth; every named word is kept."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -107,6 +108,19 @@ def test_the_issues_commands(interpreter: Interpreter, text: str, tasks: list) -
     result = interpreter.interpret(text)
     assert result.ok, result.reason
     assert result.tasks.compact() == tasks
+
+
+def test_an_arena_name_wins_over_a_word_list_word(leipzig: Arena) -> None:
+    # the official object list has an "orange", the colour list one too
+    home = dataclasses.replace(leipzig, objects={**leipzig.objects, "orange": dataclasses.replace(
+        leipzig.objects["coke"], name="orange")})
+    reader = Interpreter(home)
+    result = reader.interpret("take an orange from the bookcase and deliver it to me")
+    assert result.ok, result.reason
+    assert result.tasks.compact()[1] == ["get_object", ["orange", "bookcase"]]
+    result = reader.interpret("tell me how many people in the kitchen are wearing orange shirts")
+    assert result.ok, result.reason
+    assert result.tasks.compact() == [["count_people", ["kitchen", "orange", "shirt"]]]
 
 
 def test_a_named_word_left_unused_is_an_error(interpreter: Interpreter) -> None:
