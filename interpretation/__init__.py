@@ -18,7 +18,9 @@ The executor's use::
 ``templates`` (data templates, scoring), ``interpreter``, ``paraphrase``,
 ``tasks`` (the task list contract), ``actions`` (the action catalogue: one record
 per action_type, read by both sides), ``results``, ``fallback`` (optional trained
-pipeline), ``generate`` (command generator with ground truth), ``cli``.
+pipeline), ``generate`` (command generators with ground truth: the 2015/2016 grammars and the
+2024-2026 command set, whose strict reader ``generate.match2024`` gives the truth of a line),
+``cli``.
 Names are imported lazily so ``interpretation.tasks`` does not load spaCy.
 """
 
