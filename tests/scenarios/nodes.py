@@ -103,12 +103,20 @@ class Node:
     def name(self) -> str:
         return self.module.split(".")[-1]
 
-    def stop(self, timeout: float = 10.0) -> int | None:
+    def stop(self, timeout: float = 30.0) -> int | None:
+        """SIGINT, and the exit status once the node has shut down. A node still running after
+        ``timeout`` (a bound for a machine under load: a clean stop takes about a second idle)
+        prints its threads' stacks into its log, so the log shows where it hung, and is killed."""
         if self.proc.poll() is None:
             self.proc.send_signal(signal.SIGINT)
             try:
                 self.proc.wait(timeout=timeout)
             except subprocess.TimeoutExpired:
+                self.dump_stacks()
+                try:
+                    self.proc.wait(timeout=2.0)  # the dump's time to reach the log
+                except subprocess.TimeoutExpired:
+                    pass
                 self.proc.kill()
                 self.proc.wait(timeout=5.0)
         return self.proc.returncode
