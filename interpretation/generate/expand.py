@@ -12,6 +12,7 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
+from ..vocabulary import Lexicon
 from .grammar import Element, Grammar, Group, Literal, RuleRef, Wildcard
 
 MAX_DEPTH = 40
@@ -52,7 +53,8 @@ class ArenaWords:
             "male": sorted(n for n, p in arena.people.items() if p.gender == "male"),
         }
         self.categories = sorted(arena.categories)
-        self.gestures = sorted(str(g) for g in arena.gestures)
+        # gestures are the grammar's fixed values (lexicon), not the arena's
+        self.gestures = sorted(Lexicon.load().gestures)
 
     def choices(self, wildcard: Wildcard) -> list[Word]:
         """Every value the wildcard may take (objects or names of a missing type: all)."""
