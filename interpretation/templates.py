@@ -145,7 +145,7 @@ class Match:
         """The 2024 structure (``first`` clause) or follow-up this match is, if it is one."""
         name = self.template.structure if first or self.template.follow_up is None \
             else self.template.follow_up
-        if not isinstance(name, Mapping):
+        if not isinstance(name, dict):  # a plain name (YAML gives a map as a dict)
             return None if name is None else str(name)
         said = {slot.name for slot in self.template.params
                 if slot.syntax != "context" and slot.name in self.bindings}

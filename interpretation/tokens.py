@@ -172,14 +172,13 @@ class Tokenizer:
                 tokens.append(token)
                 i = end
                 continue
-            tok = toks[i]
+            surface = toks[i].text
             i += 1
-            if tok.is_space:
-                continue
-            surface = tok.text
             token = cache.get(surface)
             if token is None:
-                token = self._word(surface, tok.lower_)
+                if surface.isspace():
+                    continue
+                token = self._word(surface, surface.lower())
                 self._remember(surface, token)
             tokens.append(token)
         return tokens
