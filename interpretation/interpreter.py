@@ -7,6 +7,7 @@ it cannot understand gives an ``InterpretationError`` with a reason.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -157,24 +158,26 @@ class Interpreter:
                            f"{MAX_CLAUSES} at a time.")
         context: dict[str, ContextValue] = {}
         outcomes: list[_ClauseOutcome] = []
+        readings: list[ClauseReading] = []
         for index, clause in enumerate(parts):
             try:
                 outcome = self._read_clause(index, clause, context)
             except _Failure as failure:
-                failure.readings = [ClauseReading(c.text, o.match.template.name, o.match.score)
-                                    for c, o in zip(parts, outcomes, strict=False)]
+                failure.readings = readings
                 raise
             for cv in outcome.match.context_used:
                 if cv.clause == index - 1 and outcomes[cv.clause].match.template.absorbable:
                     outcomes[cv.clause].absorbed = True
             outcomes.append(outcome)
+            readings.append(ClauseReading(clause.text, outcome.match.template.name,
+                                          outcome.match.score))
             for key, slot in outcome.match.template.provides:
                 value = outcome.match.bindings.get(slot)
                 if value is not None:
                     context[key] = ContextValue(value, outcome.match.types.get(slot, frozenset()),
                                                 index)
-        readings = [ClauseReading(c.text, o.match.template.name, o.match.score, o.absorbed)
-                    for c, o in zip(parts, outcomes, strict=True)]
+        readings = [ClauseReading(r.text, r.template, r.score, o.absorbed)
+                    for r, o in zip(readings, outcomes, strict=True)]
         pairs = [task for o in outcomes if not o.absorbed for task in o.tasks]
         task_list = TaskList.of(pairs)
         return InterpretationResult(
@@ -184,7 +187,7 @@ class Interpreter:
             score=min(o.match.score for o in outcomes),
             tokens=tuple(tokens),
             syntax=syntax,
-            paraphrase=paraphrase(task_list, self.vocabulary, self.catalogue),
+            wording=functools.partial(paraphrase, task_list, self.vocabulary, self.catalogue),
             clauses=tuple(readings),
             structure=_structure([o.match for o in outcomes]),
         )

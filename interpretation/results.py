@@ -6,6 +6,8 @@ never raised, so a caller always gets something it can say to a person.
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -45,12 +47,18 @@ class InterpretationResult:
     score: float
     tokens: tuple[Token, ...]
     syntax: tuple[str, ...]
-    paraphrase: str
+    wording: Callable[[], str] = field(default=lambda: "", repr=False, compare=False)
     clauses: tuple[ClauseReading, ...] = ()
     low_confidence: bool = False
     structure: str = ""  # the 2024 structure and follow-ups said ("takeObjFromPlcmt+deliverObjToMe")
 
     ok = True
+
+    @functools.cached_property
+    def paraphrase(self) -> str:
+        """The confirmation question ("You want me to ... Is that right?"), worded by
+        ``wording`` when first asked for: understanding a command does not wait for it."""
+        return self.wording()
 
     @property
     def words(self) -> list[str]:
