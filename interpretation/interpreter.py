@@ -99,7 +99,7 @@ class Interpreter:
         # (verb classes, clause features) -> the templates that may fit: clauses that differ
         # only in their arena names share an entry
         self._fitting: dict[tuple[frozenset[str], frozenset[str]], list[Template]] = {}
-        self._readings: dict[tuple[Any, ...], Template] = {}  # clause shape -> its template
+        self._readings: dict[tuple[Any, ...], Match] = {}  # clause shape -> how one was read
 
     # -- public -----------------------------------------------------------------
 
@@ -211,13 +211,13 @@ class Interpreter:
         shape = self._shape(toks, context)
         known = self._readings.get(shape)
         if known is not None:
-            # a clause of this shape was read before: its one best template reads this one
-            m = self.templates.match(known, toks, context)
-            if isinstance(m, Match) and m.score >= self.templates.threshold and not m.unused:
-                tasks = m.tasks()
-                if tasks is not None:
-                    self._check_pronouns(clause, m)
-                    return _ClauseOutcome(m, tasks)
+            # a clause of this shape was read before: its one best template fills the same
+            # slots from the same places, so only the words are read again
+            m = self.templates.rebind(known, toks, context)
+            tasks = m.tasks()
+            if tasks is not None:
+                self._check_pronouns(clause, m)
+                return _ClauseOutcome(m, tasks)
         key = (clause.verb_classes, features(toks, self._slot_words))
         fitting = self._fitting.get(key)
         if fitting is None:
@@ -226,17 +226,17 @@ class Interpreter:
                 self._fitting[key] = fitting
         matches: list[Match] = []
         for template in fitting:
-            m = self.templates.match(template, toks, context)
-            if isinstance(m, Match):
-                matches.append(m)
+            found = self.templates.match(template, toks, context)
+            if isinstance(found, Match):
+                matches.append(found)
         best: Match | None = None
         for m in matches:
             if best is None or (m.score, m.weight) > (best.score, best.weight):
                 best = m
         if best is None or best.score < self.templates.threshold:
             # every template again, for how far each got: the reason names what was missing
-            misses = [m for t in candidates
-                      if isinstance(m := self.templates.match(t, toks, context), Miss)]
+            misses = [miss for t in candidates
+                      if isinstance(miss := self.templates.match(t, toks, context), Miss)]
             raise _Failure(self._diagnose(clause, context, best, misses))
         if best.unused:
             # a named word the reading leaves out would be a shorter task list than was asked
@@ -258,7 +258,7 @@ class Interpreter:
                         f"{m.template.name}); please say it another way."
                     )
         if not tied and len(self._readings) < 10_000:
-            self._readings[shape] = best.template
+            self._readings[shape] = best
         return _ClauseOutcome(best, tasks)
 
     def _check_pronouns(self, clause: Clause, match: Match) -> None:

@@ -136,6 +136,9 @@ class Match:
     context_used: list[ContextValue] = field(default_factory=list)
     attrs: dict[str, tuple[str, ...]] = field(default_factory=dict)
     unused: tuple[Token, ...] = ()  # named words (nouns) of the clause no slot took
+    trace: tuple[tuple[str, int | str], ...] = ()  # how each slot was filled (see `rebind`)
+
+    unused_at: tuple[int, ...] = ()  # where the unused named words are
 
     def tasks(self) -> list[tuple[str, tuple[str, ...]]] | None:
         """The template's tasks with this match's bindings."""
@@ -217,6 +220,7 @@ class TemplateSet:
         types: dict[str, frozenset[str]] = {}
         attrs: dict[str, tuple[str, ...]] = {}
         context_used: list[ContextValue] = []
+        trace: list[tuple[str, int | str]] = []  # per bound slot: a token's index or a context key
         for slot in template.params:
             if slot.syntax == "context":
                 cv = context.get(slot.context or "")
@@ -225,6 +229,7 @@ class TemplateSet:
                 bindings[slot.name] = cv.word
                 types[slot.name] = cv.types
                 context_used.append(cv)
+                trace.append((slot.name, slot.context or ""))
                 matched += slot.weight
                 continue
             j = pos
@@ -242,11 +247,13 @@ class TemplateSet:
                     bindings[slot.name] = cv.word
                     types[slot.name] = cv.types
                     context_used.append(cv)
+                    trace.append((slot.name, slot.refers))
                 else:
                     bindings[slot.name] = tok.word
                     types[slot.name] = tok.types
                     if tok.attrs:
                         attrs[slot.name] = tok.attrs
+                    trace.append((slot.name, j))
                 continue
             if slot.context:
                 cv = context.get(slot.context)
@@ -254,6 +261,7 @@ class TemplateSet:
                     bindings[slot.name] = cv.word
                     types[slot.name] = cv.types
                     context_used.append(cv)
+                    trace.append((slot.name, slot.context))
                     matched += slot.weight
                     continue
             if slot.optional:
@@ -261,15 +269,41 @@ class TemplateSet:
             return Miss(template, slot, matched, bindings, "missing")
         leftover = 0.0
         lw = self.leftover_weight
-        unused: list[Token] = []
+        unused: list[int] = []
         for k in range(n):
             if not used[k]:
                 leftover += lw.get(tokens[k].tag, 1.0)
                 if tokens[k].tag == "noun":
-                    unused.append(tokens[k])
+                    unused.append(k)
         total = matched + leftover
         score = matched / total if total > 0 else 0.0
-        return Match(template, score, matched, bindings, types, context_used, attrs, tuple(unused))
+        return Match(template, score, matched, bindings, types, context_used, attrs,
+                     tuple(tokens[k] for k in unused), tuple(trace), tuple(unused))
+
+    def rebind(self, like: Match, tokens: tuple[Token, ...],
+               context: Mapping[str, ContextValue]) -> Match:
+        """The match of a clause of the same shape as ``like``'s (see the interpreter): the
+        same slots take the tokens at the same places and the same context keys, so only the
+        words are read again; score, weight and the unused places are ``like``'s."""
+        bindings: dict[str, str] = {}
+        types: dict[str, frozenset[str]] = {}
+        attrs: dict[str, tuple[str, ...]] = {}
+        context_used: list[ContextValue] = []
+        for name, at in like.trace:
+            if isinstance(at, int):
+                tok = tokens[at]
+                bindings[name] = tok.word
+                types[name] = tok.types
+                if tok.attrs:
+                    attrs[name] = tok.attrs
+            else:
+                cv = context[at]
+                bindings[name] = cv.word
+                types[name] = cv.types
+                context_used.append(cv)
+        unused = tuple(tokens[k] for k in like.unused_at)
+        return Match(like.template, like.score, like.weight, bindings, types, context_used, attrs,
+                     unused, like.trace, like.unused_at)
 
 
 def features(tokens: Iterable[Token], words: frozenset[str]) -> frozenset[str]:
