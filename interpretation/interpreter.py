@@ -83,7 +83,6 @@ class Interpreter:
             Lexicon.load(lexicon) if lexicon is not None else Lexicon.load()
         )
         self.vocabulary = Vocabulary.from_arena(arena, lex)
-        self.tokenizer = Tokenizer(self.vocabulary)
         if isinstance(templates, TemplateSet):
             self.templates = templates
         else:
@@ -96,6 +95,7 @@ class Interpreter:
         self.fallback = fallback
         self._candidates: dict[frozenset[str], list[Template]] = {}
         self._slot_words = self.templates.slot_words
+        self.tokenizer = Tokenizer(self.vocabulary, self._slot_words)
         # (verb classes, clause features) -> the templates that may fit: clauses that differ
         # only in their arena names share an entry
         self._fitting: dict[tuple[frozenset[str], frozenset[str]], list[Template]] = {}
@@ -278,7 +278,7 @@ class Interpreter:
         types, verb classes, description and (for the words templates name) word; and the
         context's keys and types. Two clauses of one shape are read by the same template."""
         words = self._slot_words
-        return (tuple((t.tag, t.types, t.verbs, bool(t.attrs), t.word if t.word in words else "")
+        return (tuple(t.shape or (t.tag, t.types, t.verbs, bool(t.attrs), t.word if t.word in words else "")
                       for t in toks),
                 tuple((k, cv.types, cv.word if cv.word in words else "")
                       for k, cv in context.items()))

@@ -9,6 +9,7 @@ references become the task params.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -102,26 +103,29 @@ class Template:
         """The conceptual dependency with its slots filled; None if a required one is empty.
         ``-Slot+-`` is the description the slot's token carries (none: nothing)."""
         out = []
-        for action_type, params in self.conceptual_dependency:
+        for action_type, params in self._compiled:
             values: list[str] = []
-            for p in params:
-                if len(p) > 3 and p[0] == "-" and p[-2:] == "+-":
-                    values.extend((attrs or {}).get(p[1:-2], ()))
-                    continue
-                if len(p) > 2 and p[0] == "-" and p[-1] == "-":
-                    ref = p[1:-1]
-                    optional = ref.endswith("?")
-                    ref = ref.rstrip("?")
+            for kind, ref in params:
+                if kind == _LITERAL:
+                    values.append(ref)
+                elif kind == _DESCRIPTION:
+                    if attrs:
+                        values.extend(attrs.get(ref, ()))
+                else:
                     value = bindings.get(ref)
                     if value is None:
-                        if optional:
+                        if kind == _OPTIONAL:
                             continue
                         return None
                     values.append(value)
-                else:
-                    values.append(p)
             out.append((action_type, tuple(values)))
         return out
+
+    @functools.cached_property
+    def _compiled(self) -> tuple[tuple[str, tuple[tuple[int, str], ...]], ...]:
+        """The conceptual dependency's params as (kind, slot or word), read once."""
+        return tuple((action_type, tuple(_param_kind(p) for p in params))
+                     for action_type, params in self.conceptual_dependency)
 
 
 @dataclass
@@ -304,6 +308,20 @@ class TemplateSet:
         unused = tuple(tokens[k] for k in like.unused_at)
         return Match(like.template, like.score, like.weight, bindings, types, context_used, attrs,
                      unused, like.trace, like.unused_at)
+
+
+_LITERAL, _SLOT, _OPTIONAL, _DESCRIPTION = range(4)
+
+
+def _param_kind(p: str) -> tuple[int, str]:
+    """A conceptual dependency param: -Slot-, -Slot?- (left out when empty), -Slot+- (the
+    slot's description) or a literal word."""
+    if len(p) > 3 and p[0] == "-" and p[-2:] == "+-":
+        return _DESCRIPTION, p[1:-2]
+    if len(p) > 2 and p[0] == "-" and p[-1] == "-":
+        ref = p[1:-1]
+        return (_OPTIONAL, ref.rstrip("?")) if ref.endswith("?") else (_SLOT, ref)
+    return _LITERAL, p
 
 
 def features(tokens: Iterable[Token], words: frozenset[str]) -> frozenset[str]:

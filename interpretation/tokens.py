@@ -10,7 +10,8 @@ word (``form`` for ``from``, corrected), punctuation, or unknown.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 import spacy
 from spacy.matcher import PhraseMatcher
@@ -39,6 +40,8 @@ class Token:
     verbs: frozenset[str] = frozenset()
     corrected: str | None = None
     attrs: tuple[str, ...] = ()  # a described person's description (see `vocabulary.Entry`)
+    # what the interpreter's reading depends on (see `Interpreter`), set by the tokenizer
+    shape: tuple[Any, ...] | None = field(default=None, compare=False, repr=False)
 
     def to_dict(self) -> dict[str, object]:
         """Plain data for JSON output."""
@@ -83,8 +86,11 @@ class Tokenizer:
     MIN_SLIP_LENGTH = 3
     MAX_CACHED = 50_000
 
-    def __init__(self, vocabulary: Vocabulary) -> None:
+    def __init__(self, vocabulary: Vocabulary, shape_words: frozenset[str] = frozenset()) -> None:
+        """``shape_words``: the words whose identity a reading depends on (the templates'),
+        kept in each token's `Token.shape`; other words are left out of it."""
         self.vocabulary = vocabulary
+        self._shape_words = shape_words
         self.nlp = spacy.blank("en")
         self.matcher = PhraseMatcher(self.nlp.vocab, attr="LOWER")
         self._entries: dict[int, Entry] = {}
@@ -132,11 +138,14 @@ class Tokenizer:
             return Token(surface, word, tag, corrected=surface)
         return Token(surface, lower, "unk")
 
-    def _remember(self, key: object, token: Token) -> None:
-        # tokens are immutable, so one is reused for every command that says the same words;
-        # bounded, so a stream of new words cannot grow it without end
+    def _remember(self, key: object, token: Token) -> Token:
+        """The token with its shape, kept: tokens are immutable, so one is reused for every
+        command that says the same words (bounded, so new words cannot grow it without end)."""
+        token = replace(token, shape=(token.tag, token.types, token.verbs, bool(token.attrs),
+                                      token.word if token.word in self._shape_words else ""))
         if len(self._tokens) < self.MAX_CACHED:
             self._tokens[key] = token
+        return token
 
     def tokenize(self, text: str) -> list[Token]:
         """Keyword substitution of one command."""
@@ -166,9 +175,8 @@ class Tokenizer:
                 token = cache.get(key)
                 if token is None:
                     entry = self._entries[match_id]
-                    token = Token(surface, entry.word, entry.tag, entry.types, entry.verbs,
-                                  attrs=entry.attrs)
-                    self._remember(key, token)
+                    token = self._remember(key, Token(surface, entry.word, entry.tag, entry.types,
+                                                      entry.verbs, attrs=entry.attrs))
                 tokens.append(token)
                 i = end
                 continue
@@ -178,7 +186,6 @@ class Tokenizer:
             if token is None:
                 if surface.isspace():
                     continue
-                token = self._word(surface, surface.lower())
-                self._remember(surface, token)
+                token = self._remember(surface, self._word(surface, surface.lower()))
             tokens.append(token)
         return tokens
