@@ -125,7 +125,8 @@ class Item:
     - type: object, person, location, room (or robot)
     - name: canonical arena name (or a track id for an unidentified person)
     - status: unknown, expected, seen, held, given, missing, lost
-    - attributes: category, kind, gender, posture, gesture ... (text)
+    - attributes: category, kind, gender, posture, gesture ... (text; a person's posture and
+      gesture only once seen, never from the arena's scene defaults)
     - pose: believed pose in the arena frame, if known
     - grasp: how it is held when the robot holds it: the hand ("left", "right"), or
       "gripper" when the grasp named no hand; else None

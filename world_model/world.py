@@ -151,9 +151,9 @@ class WorldModel:
                 room=loc.room, possession=Possession(ON_PLACEMENT, place),
                 provenance=Provenance(PRIOR, None, from_file, note=note))
         for person in arena.people.values():
-            attributes = {"gender": person.gender, "posture": person.posture}
-            if person.gesture:
-                attributes["gesture"] = person.gesture
+            # only the gender: posture, gesture and clothes are the scene's defaults, which the
+            # robot believes once it has seen them (`person_seen`), not before
+            attributes = {"gender": person.gender}
             if people_priors and person.present:
                 self._items[person.name] = Item(
                     PERSON, person.name, STATUS_EXPECTED, attributes, zone=person.room, room=person.room,

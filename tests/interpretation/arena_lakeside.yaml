@@ -272,6 +272,21 @@ locations:
     placement: true
     beacon: true
     category: tableware
+  recycling_bin:
+    room: scullery
+    center:
+    - 1.55
+    - 7.75
+    size:
+    - 0.4
+    - 0.35
+    height: 0.5
+    stand_pose:
+    - 1.55
+    - 6.9
+    - 1.5708
+    placement: true
+    trash_bin: true
   spice_rack:
     room: scullery
     center:
@@ -394,14 +409,20 @@ locations:
     beacon: true
 categories:
   tools:
+    singular: tool
     default_location: workbench
   toys:
+    singular: toy
     default_location: changing_table
   fruits:
+    singular: fruit
     default_location: fruit_bowl_stand
   beverages:
+    singular: beverage
     default_location: spice_rack
   cleaning:
+    singular: cleaning supply
+    plural: cleaning supplies
     default_location: window_sill
   tableware:
     default_location: wash_basin
@@ -566,10 +587,6 @@ objects:
     - 0.12
     start: wash_basin
     mass: 0.2
-gestures:
-- waving
-- clapping
-- raising both arms
 people:
   oliver:
     gender: male
@@ -578,6 +595,9 @@ people:
     - 5.1
     - 4.95
     - 3.1416
+    clothes:
+      colour: black
+      garment: jacket
   grace:
     gender: female
     room: workshop
@@ -585,6 +605,10 @@ people:
     - 3.0
     - 0.8
     - 3.1416
+    posture: sitting
+    clothes:
+      colour: orange
+      garment: t shirt
   hugo:
     gender: male
     room: nursery
@@ -599,6 +623,10 @@ people:
     - 6.0
     - 5.0
     - 0.0
+    gesture: waving
+    clothes:
+      colour: white
+      garment: blouse
   kenji:
     gender: male
     room: laundry
@@ -606,6 +634,7 @@ people:
     - 4.5
     - 0.6
     - 1.5708
+    gesture: pointing_left
   lucia:
     gender: female
     room: sun_lounge
@@ -613,6 +642,11 @@ people:
     - 9.5
     - 5.1
     - 3.1416
+    posture: sitting
+    gesture: raising left arm
+    clothes:
+      colour: blue
+      garment: sweater
   mary_ann:
     gender: female
     room: workshop
@@ -637,6 +671,10 @@ people:
     - 5.1
     - 3.1416
     present: false
+    gesture: pointing right
+    clothes:
+      colour: red
+      garment: coat
   tobias:
     gender: male
     room: nursery
@@ -645,6 +683,7 @@ people:
     - 1.6
     - 0.0
     present: false
+    posture: lying
 aliases:
   work shop: workshop
   laundry room: laundry
@@ -655,6 +694,7 @@ aliases:
   oj: orange_juice
   teddy: teddy_bear
   maryann: mary_ann
+  recycling: recycling_bin
 questions:
 - q: What is the capital of Norway?
   a: Oslo

@@ -371,7 +371,7 @@ def test_people_in_the_scene_stand_at_least_half_a_metre_apart() -> None:
 
 @pytest.mark.parametrize("written", ["raising right arm", "raising_right_arm", "Raising Right Arm"])
 def test_a_gesture_is_written_either_way(written: str) -> None:
-    data = home(gestures=["raising right arm"])
+    data = home()
     data["people"] = {"ada": {"gender": "female", "room": "east", "pose": [5.5, 2.3], "gesture": written}}
     assert load(data).people["ada"].gesture == "raising_right_arm"
 

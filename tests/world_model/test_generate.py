@@ -148,7 +148,12 @@ def test_the_words_are_the_shipped_arena_s(leipzig: Arena) -> None:
         assert set(arena.objects) <= set(leipzig.objects)
         assert set(arena.categories) == set(leipzig.categories)
         assert set(arena.people) <= set(leipzig.people)
-        assert arena.questions == leipzig.questions and arena.gestures == leipzig.gestures
+        assert arena.questions == leipzig.questions
+        assert {c: (cat.singular, cat.plural) for c, cat in arena.categories.items()} == \
+            {c: (cat.singular, cat.plural) for c, cat in leipzig.categories.items()}
+        assert arena.trash_bin == "trash_bin" and arena.locations["trash_bin"].manipulable
+        assert all(o.start != "trash_bin" for o in arena.objects.values())
+        assert "trash_bin" not in {c.default_location for c in arena.categories.values()}
         assert arena.robot_facts == leipzig.robot_facts
         assert set(arena.locations) <= set(KINDS)
         for name, person in arena.people.items():
@@ -156,6 +161,13 @@ def test_the_words_are_the_shipped_arena_s(leipzig: Arena) -> None:
         for room in arena.rooms:   # every room has somewhere to put an object
             assert any(loc.room == room and loc.manipulable for loc in arena.placements.values()), room
         assert any(p.gesture == "waving" and p.present for p in arena.people.values())
+        # one absent person sits and one lies (unless the home had no room for them)
+        postures = [p.posture for p in arena.people.values() if not p.present]
+        assert postures.count("sitting") <= 1 and postures.count("lying") <= 1
+        assert "sitting" in postures or "lying" in postures
+        assert all(p.posture == "standing" for p in arena.people.values() if p.present)
+        for name, person in arena.people.items():
+            assert person.clothes == leipzig.people[name].clothes
 
 
 def test_generated_commands_are_understood() -> None:

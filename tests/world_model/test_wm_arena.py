@@ -69,7 +69,7 @@ def test_resolve_aliases_and_kinds(leipzig: Arena):
     assert leipzig.kind_of("drinks") == "category"
     assert leipzig.kind_of("Anna") == "person"
     assert leipzig.kind_of("entrance") == "door"
-    assert leipzig.kind_of("waving") == "gesture"
+    assert leipzig.kind_of("waving") is None   # a gesture is a fixed value, not an arena name
     assert leipzig.kind_of("nothing here") is None
     assert leipzig.room_of("coke") == "kitchen"
     assert leipzig.room_of("desk") == "office"
@@ -131,7 +131,7 @@ FUNCTION_WORDS = {"the", "a", "an", "of", "in", "on", "and", "to"}
 
 
 def _words(arena: Arena) -> set[str]:
-    names = set(arena.all_names()) | set(arena.aliases)
+    names = set(arena.all_names()) | set(arena.aliases) | {w for c in arena.categories.values() for w in c.words}
     return {w for n in names for w in n.replace("_", " ").split()} - FUNCTION_WORDS
 
 

@@ -4,6 +4,7 @@ leipzig_2016 (the shared seed data is read from ../shared next to the repository
 from __future__ import annotations
 
 from world_model.arena import Arena
+from world_model.attributes import Gesture, parse_value
 
 #: Params of the expected task lists that are not names of things in the arena: the person
 #: placeholders of the thesis's plans ("man", "man_call"), the remembered command position, and
@@ -79,7 +80,9 @@ def test_2016_vocabulary_resolves(leipzig: Arena, shared):
             assert leipzig.objects[oname].kind == obj["type"], obj
             assert leipzig.objects[oname].category == cname, obj
     for gesture in vocab["gestures"]:
-        assert leipzig.kind_of(gesture) == "gesture", gesture
+        # gestures are fixed values now, not arena names; the 2016 wording "rising" is "raising"
+        assert parse_value(Gesture, gesture.replace("rising", "raising")) is not None, gesture
+        assert leipzig.kind_of(gesture) is None, gesture
     texts = {q.text for q in leipzig.questions}
     for question in vocab["questions"]:
         assert question["q"] in texts, question["q"]

@@ -8,10 +8,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
+from enum import StrEnum
+from typing import Any, TypeVar
 
 from world_model.arena.model import OUTSIDE, Pose2D, canonical
+from world_model.attributes import Clothes, Colour, Garment, parse_value
 from world_model.geometry import Point
+
+E = TypeVar("E", bound=StrEnum)
 
 
 class FieldProblem(Exception):
@@ -86,6 +90,44 @@ def one_of(options: tuple[str, ...]) -> Callable[[Any], str]:
             raise FieldProblem(f"must be one of {', '.join(options)}, not {value!r}")
         return value.strip().lower()
     return convert
+
+
+def fixed_value(kind: type[E]) -> Callable[[Any], E]:
+    """A converter to one of the fixed values of `kind` (`world_model.attributes`), written
+    either way (`raising left arm` or `raising_left_arm`)."""
+    def convert(value: Any) -> E:
+        found = parse_value(kind, value) if isinstance(value, str) else None
+        if found is None:
+            raise FieldProblem(f"must be one of {', '.join(kind)} (written with spaces or '_'), not {value!r}")
+        return found
+    return convert
+
+
+def as_clothes(value: Any) -> Clothes:
+    """A person's clothes: `{colour: <Colour>, garment: <Garment>}`, both required."""
+    if not isinstance(value, dict):
+        raise FieldProblem(f"must be a mapping {{colour: ..., garment: ...}}, not {value_kind(value)}")
+    unknown = sorted(str(k) for k in value if k not in ("colour", "garment"))
+    if unknown:
+        raise FieldProblem(f"unknown field '{unknown[0]}' (known: colour, garment)")
+    parts = []
+    for key, kind in (("colour", Colour), ("garment", Garment)):
+        if value.get(key) is None:
+            raise FieldProblem(f"its {key} is missing (clothes are {{colour: ..., garment: ...}})")
+        try:
+            parts.append(fixed_value(kind)(value[key]))
+        except FieldProblem as exc:
+            raise FieldProblem(f"its {key} {exc}") from None
+    colour, garment = parts
+    assert isinstance(colour, Colour) and isinstance(garment, Garment)
+    return Clothes(colour, garment)
+
+
+def as_phrase(value: Any) -> str:
+    """A word or phrase that names something (`soft drink`), canonical (`soft_drink`)."""
+    if not isinstance(value, str) or not canonical(value):
+        raise FieldProblem(f"must be a word or phrase, not {value_kind(value)} ({value!r})")
+    return canonical(value)
 
 
 def as_numbers(value: Any, count: tuple[int, ...], what: str) -> tuple[float, ...]:

@@ -17,11 +17,13 @@ from world_model import geometry, yamlfile
 from world_model.arena.convert import (
     FieldProblem,
     as_bool,
+    as_clothes,
     as_mapping,
     as_name,
     as_name_pair,
     as_non_negative,
     as_number,
+    as_phrase,
     as_point,
     as_polygon,
     as_pose,
@@ -30,15 +32,14 @@ from world_model.arena.convert import (
     as_size2,
     as_size3,
     as_string,
-    as_string_list,
     as_text,
+    fixed_value,
     one_of,
     value_kind,
 )
 from world_model.arena.model import (
     GENDERS,
     OBJECT_KINDS,
-    POSTURES,
     SHAPES,
     Arena,
     Category,
@@ -53,6 +54,7 @@ from world_model.arena.model import (
     normalize,
 )
 from world_model.arena.validate import ArenaError, arena_problems, problem
+from world_model.attributes import Gesture, Posture
 from world_model.geometry import Point
 
 #: This part's public names, which the package re-exports.
@@ -116,9 +118,13 @@ class _Loader:
         if not isinstance(data, dict):
             raise ArenaError(self.source, [f"the file must be a mapping of sections, not {value_kind(data)}"])
         known = {"name", "description", "rooms", "doors", "locations", "categories", "objects",
-                 "people", "gestures", "questions", "aliases", "robot", "operator", "robot_facts"}
+                 "people", "questions", "aliases", "robot", "operator", "robot_facts"}
         for key in data:
-            if key not in known:
+            if key == "gestures":
+                self.fail("section 'gestures'", None, "gestures are no longer words an arena defines: they are "
+                          f"fixed values ({', '.join(Gesture)}), set per person in the person's 'gesture' "
+                          "field; drop this section")
+            elif key not in known:
                 self.fail(f"section '{key}'", None, f"unknown section (known: {', '.join(sorted(known))})")
         name = self.field(data, "arena", "name", as_string, default=Path(self.source).stem)
         description = self.field(data, "arena", "description", as_string, default="")
@@ -128,9 +134,6 @@ class _Loader:
         categories_raw = self.section(data, "categories", "category", self.category, required=False)
         objects = self.section(data, "objects", "object", self.object)
         people = self.section(data, "people", "person", self.person, required=False)
-        no_gestures: list[str] = []
-        gestures = tuple(canonical(g) for g in self.field(data, "arena", "gestures", as_string_list,
-                                                          default=no_gestures) or ())
         questions = self.questions(data.get("questions", []))
         aliases = self.aliases(data.get("aliases", {}))
         robot = self.field(data, "arena", "robot", as_mapping, required=True) or {}
@@ -167,7 +170,7 @@ class _Loader:
         arena = Arena(
             name=name or Path(self.source).stem, source=self.source, rooms=rooms, doors=doors,
             locations=locations, objects=objects, categories=categories, people=people,
-            gestures=gestures, questions=questions, aliases=aliases, robot_start=robot_start,
+            questions=questions, aliases=aliases, robot_start=robot_start,
             waiting_pose=waiting_pose, entrance_door=entrance, operator_pose=operator_pose,
             robot_facts=facts, robot_radius=radius if radius is not None else 0.3,
             description=description or "",
@@ -246,7 +249,7 @@ class _Loader:
 
     def location(self, entry: str, body: Mapping[str, Any]) -> Location | None:
         self.unknown_keys(body, entry, {"room", "center", "size", "height", "yaw", "stand_pose",
-                                        "placement", "beacon", "manipulable", "category"})
+                                        "placement", "beacon", "manipulable", "category", "trash_bin"})
         room = self.field(body, entry, "room", as_name, required=True)
         center = self.field(body, entry, "center", as_point, required=True)
         size = self.field(body, entry, "size", as_size2, required=True)
@@ -257,6 +260,7 @@ class _Loader:
         beacon = self.field(body, entry, "beacon", as_bool, default=False)
         manipulable = self.field(body, entry, "manipulable", as_bool, default=bool(placement))
         category = self.field(body, entry, "category", as_name, default=None)
+        trash_bin = self.field(body, entry, "trash_bin", as_bool, default=False)
         if not placement and not beacon:
             self.fail(entry, "placement", "a location must be a placement, a beacon or both "
                       "(set 'placement: true' or 'beacon: true')")
@@ -264,12 +268,15 @@ class _Loader:
             return None
         assert room is not None and center is not None and size is not None and stand is not None
         return Location(_entry_name(entry), room, center, size, float(height or 0.0), float(yaw or 0.0),
-                        stand, bool(placement), bool(beacon), bool(manipulable), category)
+                        stand, bool(placement), bool(beacon), bool(manipulable), category, bool(trash_bin))
 
     def category(self, entry: str, body: Mapping[str, Any]) -> Category:
         # a Category even without a default location: None would drop the category from the section
-        self.unknown_keys(body, entry, {"default_location"})
-        return Category(_entry_name(entry), self.field(body, entry, "default_location", as_name, default=None), ())
+        self.unknown_keys(body, entry, {"default_location", "singular", "plural"})
+        name = _entry_name(entry)
+        return Category(name, self.field(body, entry, "default_location", as_name, default=None), (),
+                        self.field(body, entry, "singular", as_phrase, default=name) or name,
+                        self.field(body, entry, "plural", as_phrase, default=name) or name)
 
     def object(self, entry: str, body: Mapping[str, Any]) -> ObjectSpec | None:
         self.unknown_keys(body, entry, {"category", "kind", "shape", "size", "start", "mass"})
@@ -284,21 +291,22 @@ class _Loader:
         return ObjectSpec(_entry_name(entry), category, kind or "known", shape or "box", size, start, mass or 0.3)
 
     def person(self, entry: str, body: Mapping[str, Any]) -> PersonSpec | None:
-        self.unknown_keys(body, entry, {"gender", "room", "pose", "posture", "gesture", "route",
+        self.unknown_keys(body, entry, {"gender", "room", "pose", "posture", "gesture", "clothes", "route",
                                         "arrives_at", "present"})
         gender = self.field(body, entry, "gender", one_of(GENDERS), required=True)
         room = self.field(body, entry, "room", as_name, required=True)
         pose = self.field(body, entry, "pose", as_pose, required=True)
-        posture = self.field(body, entry, "posture", one_of(POSTURES), default="standing")
-        gesture = self.field(body, entry, "gesture", as_name, default=None)
+        posture = self.field(body, entry, "posture", fixed_value(Posture), default=Posture.STANDING)
+        gesture = self.field(body, entry, "gesture", fixed_value(Gesture), default=None)
+        clothes = self.field(body, entry, "clothes", as_clothes, default=None)
         no_route: tuple[Pose2D, ...] = ()
         route = self.field(body, entry, "route", as_pose_list, default=no_route)
         arrives_at = self.field(body, entry, "arrives_at", as_non_negative, default=None)
         present = self.field(body, entry, "present", as_bool, default=True)
         if gender is None or room is None or pose is None:
             return None
-        return PersonSpec(_entry_name(entry), gender, room, pose, posture or "standing", gesture,
-                          route or (), arrives_at, bool(present))
+        return PersonSpec(_entry_name(entry), gender, room, pose, posture or Posture.STANDING, gesture,
+                          route or (), arrives_at, bool(present), clothes)
 
     def questions(self, raw: Any) -> tuple[Question, ...]:
         if not isinstance(raw, list):

@@ -14,6 +14,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from world_model import geometry
+from world_model.attributes import Clothes, Gesture, Posture
 from world_model.geometry import Point
 
 #: This part's public names, which the package re-exports.
@@ -24,9 +25,11 @@ __all__ = ["GENDERS", "KINDS", "OBJECT_KINDS", "OUTSIDE", "POSTURES", "SHAPES", 
 #: The world beyond the entrance door: a door may lead there, no room may be called so.
 OUTSIDE = "outside"
 
-KINDS = ("room", "placement", "beacon", "object", "category", "person", "door", "gesture")
+#: What a name of an arena may denote (`Arena.kind_of`). Gestures, postures and clothes are
+#: fixed values (`world_model.attributes`), not names an arena defines.
+KINDS = ("room", "placement", "beacon", "object", "category", "person", "door")
 GENDERS = ("female", "male")
-POSTURES = ("standing", "sitting", "lying")
+POSTURES = tuple(str(p) for p in Posture)
 OBJECT_KINDS = ("known", "alike")
 SHAPES = ("box", "cylinder", "sphere")
 
@@ -90,6 +93,8 @@ class Location:
     is_beacon: bool
     manipulable: bool
     category: str | None = None
+    #: Where "throw it in the trash" puts things (at most one location of an arena).
+    trash_bin: bool = False
 
     @property
     def footprint(self) -> tuple[Point, ...]:
@@ -113,29 +118,48 @@ class ObjectSpec:
 
 @dataclass(frozen=True)
 class Category:
-    """An object category, the placement where its objects usually are, and its objects."""
+    """An object category, the placement where its objects usually are, its objects, and how
+    commands name one of it and many of it (`singular` "drink", `plural` "drinks"; canonical
+    like every name; both default to the category's name)."""
 
     name: str
     default_location: str | None
     objects: tuple[str, ...]
+    singular: str = ""
+    plural: str = ""
+
+    def __post_init__(self) -> None:
+        # an empty word is the category's own name (frozen: set through object.__setattr__)
+        for word in ("singular", "plural"):
+            if not getattr(self, word):
+                object.__setattr__(self, word, self.name)
+
+    @property
+    def words(self) -> tuple[str, ...]:
+        """The category's name and the other canonical words that name it (no repeats)."""
+        return tuple(dict.fromkeys((self.name, self.singular, self.plural)))
 
 
 @dataclass(frozen=True)
 class PersonSpec:
     """A person of the arena: gender (for "her"/"him"), the room and spot they stand at,
-    posture and gesture, an optional walking route, and when they arrive (None: there from the
-    start). `present` false means the person is known by name but not in the scene at the start
-    (a scenario's staging puts them somewhere)."""
+    posture, gesture and clothes, an optional walking route, and when they arrive (None: there
+    from the start). `present` false means the person is known by name but not in the scene at
+    the start (a scenario's staging puts them somewhere).
+
+    Posture, gesture and clothes are scene defaults: what the simulator shows. The world model
+    does not believe them until the robot has seen them (its priors hold only the gender)."""
 
     name: str
     gender: str
     room: str
     pose: Pose2D
-    posture: str = "standing"
-    gesture: str | None = None
+    posture: Posture = Posture.STANDING
+    gesture: Gesture | None = None
     route: tuple[Pose2D, ...] = ()
     arrives_at: float | None = None
     present: bool = True
+    clothes: Clothes | None = None
 
 
 @dataclass(frozen=True)
@@ -158,7 +182,6 @@ class Arena:
     objects: dict[str, ObjectSpec]
     categories: dict[str, Category]
     people: dict[str, PersonSpec]
-    gestures: tuple[str, ...]
     questions: tuple[Question, ...]
     aliases: dict[str, str]
     robot_start: Pose2D
@@ -174,6 +197,9 @@ class Arena:
         index: dict[str, str] = {}
         for name in self.all_names():
             index[normalize(name)] = name
+        for category in self.categories.values():
+            for word in category.words:
+                index.setdefault(normalize(word), category.name)
         for alias, target in self.aliases.items():
             index.setdefault(normalize(alias), target)
         self._index.clear()
@@ -187,24 +213,30 @@ class Arena:
     def beacons(self) -> dict[str, Location]:
         return {n: loc for n, loc in self.locations.items() if loc.is_beacon}
 
+    @property
+    def trash_bin(self) -> str | None:
+        """The location "throw it in the trash" puts things on (its canonical name), or None
+        when the arena has none."""
+        return next((n for n, loc in self.locations.items() if loc.trash_bin), None)
+
     def all_names(self) -> Iterator[str]:
         """Every canonical name of the arena (rooms, locations, objects, categories, people,
-        doors, gestures)."""
+        doors). A category's singular and plural resolve to it but are not names of their own."""
         yield from self.rooms
         yield from self.locations
         yield from self.objects
         yield from self.categories
         yield from self.people
         yield from self.doors
-        yield from (canonical(g) for g in self.gestures)
 
     def resolve(self, word: str) -> str | None:
-        """The canonical name for a name or alias in any case, with spaces or underscores."""
+        """The canonical name for a name, a category's singular or plural, or an alias, in any
+        case, with spaces or underscores."""
         return self._index.get(normalize(word))
 
     def kind_of(self, name: str) -> str | None:
         """What a name (or alias) denotes: "room", "placement", "beacon" (a location that is both
-        is a "placement"), "object", "category", "person", "door" or "gesture"."""
+        is a "placement"), "object", "category", "person" or "door" (see `KINDS`)."""
         canon = self.resolve(name)
         if canon is None:
             return None
@@ -220,7 +252,7 @@ class Arena:
             return "person"
         if canon in self.doors:
             return "door"
-        return "gesture"
+        return None
 
     def room_of(self, name: str) -> str | None:
         """The room a location is in, an object starts in, or a person is in at the start."""

@@ -92,8 +92,7 @@ class _Validator:
     def names(self) -> None:
         seen: dict[str, str] = {}
         groups = (("room", self.a.rooms), ("location", self.a.locations), ("object", self.a.objects),
-                  ("category", self.a.categories), ("person", self.a.people), ("door", self.a.doors),
-                  ("gesture", {canonical(g): g for g in self.a.gestures}))
+                  ("category", self.a.categories), ("person", self.a.people), ("door", self.a.doors))
         for kind, names in groups:
             for name in names:
                 if name == OUTSIDE:
@@ -103,6 +102,21 @@ class _Validator:
                               "every name in an arena must denote one thing")
                 else:
                     seen[name] = kind
+        # a category's singular and plural name it too: no other thing may be called so
+        said: dict[str, str] = {}
+        for cat in self.a.categories.values():
+            for key, word in (("singular", cat.singular), ("plural", cat.plural)):
+                if word == cat.name:
+                    continue
+                if word == OUTSIDE:
+                    self.fail(f"category '{cat.name}'", key, f"'{OUTSIDE}' is reserved for the world beyond the entrance")
+                elif word in seen:
+                    self.fail(f"category '{cat.name}'", key, f"'{word}' is already the name of {seen[word]} "
+                              f"'{word}'; every name in an arena must denote one thing")
+                elif said.get(word, cat.name) != cat.name:
+                    self.fail(f"category '{cat.name}'", key, f"'{word}' already names category "
+                              f"'{said[word]}'; every name in an arena must denote one thing")
+                said.setdefault(word, cat.name)
 
     def rooms(self) -> None:
         rooms = list(self.a.rooms.values())
@@ -212,6 +226,14 @@ class _Validator:
                 if loc is None or not loc.is_placement:
                     self.fail(f"category '{cat.name}'", "default_location",
                               f"'{cat.default_location}' is not a placement of the arena")
+        bins = [loc for loc in self.a.locations.values() if loc.trash_bin]
+        for loc in bins[1:]:
+            self.fail(f"location '{loc.name}'", "trash_bin", f"location '{bins[0].name}' is already the "
+                      "trash bin; an arena has at most one")
+        for loc in bins:
+            if not loc.is_placement or not loc.manipulable:
+                self.fail(f"location '{loc.name}'", "trash_bin", "the trash bin is where things are put: it must "
+                          "be a placement the robot may put objects on (placement: true, not manipulable: false)")
         for loc in self.a.locations.values():
             if loc.category is not None and loc.category not in self.a.categories:
                 self.fail(f"location '{loc.name}'", "category",
@@ -228,8 +250,6 @@ class _Validator:
             problem = self.free_space_problem(person.pose.point, PERSON_RADIUS, room)
             if problem:
                 self.fail(entry, "pose", problem)
-            if person.gesture is not None and person.gesture not in self.a.gestures:
-                self.fail(entry, "gesture", f"'{person.gesture}' is not one of the arena's gestures")
             for i, step in enumerate(person.route, start=1):
                 in_room = self.a.room_at(step.point)
                 if in_room is None:
@@ -281,6 +301,7 @@ class _Validator:
     def aliases(self) -> None:
         names = set(self.a.all_names())
         normalized = {normalize(n) for n in names}
+        category_words = {normalize(w): cat.name for cat in self.a.categories.values() for w in cat.words}
         for alias, target in self.a.aliases.items():
             entry = f"alias '{alias}'"
             if target in names:
@@ -292,6 +313,9 @@ class _Validator:
                 self.fail(entry, "target", f"'{target}' is not a name the arena defines")
             if alias in normalized and canonical(alias) != target:
                 self.fail(entry, None, f"'{alias}' is already the name of something else")
+            elif category_words.get(alias, target) != target:
+                self.fail(entry, None, f"'{alias}' already names category '{category_words[alias]}' "
+                          "(its singular or plural)")
 
 
 def _interiors_overlap(a: tuple[Point, ...], b: tuple[Point, ...]) -> bool:

@@ -3,7 +3,7 @@
 # that nothing in the code is tied to one arena's vocabulary.
 #
 #   y=6 +--------------+-------------------+
-#       | pantry       | navigation console|
+#       | pail pantry  | navigation console|
 #       | counter      |             sofa  |
 #       |   GALLEY     |   SALOON          |
 #  y=3.4+---hatch------+------hatch--------+
@@ -45,6 +45,7 @@ robot_facts:
 locations:
   counter:            {room: galley, center: [0.3, 4.7], size: [0.5, 1.2], height: 0.9, stand_pose: [1.1, 4.7, 3.1416], placement: true, category: provisions}
   pantry:             {room: galley, center: [2.0, 5.75], size: [1.0, 0.4], height: 1.0, stand_pose: [2.0, 5.0, 1.5708], placement: true, category: beverages}
+  slop_pail:          {room: galley, center: [0.9, 5.75], size: [0.35, 0.35], height: 0.45, stand_pose: [0.95, 4.95, 1.5708], placement: true, trash_bin: true}
   navigation_console: {room: saloon, center: [5.0, 5.75], size: [1.2, 0.4], height: 0.8, stand_pose: [5.0, 5.0, 1.5708], placement: true, beacon: true, category: instruments}
   sofa:               {room: saloon, center: [7.6, 4.6], size: [0.6, 1.4], height: 0.45, stand_pose: [6.7, 4.6, 0.0], beacon: true, manipulable: false}
   bunk:               {room: cabin, center: [3.4, 1.0], size: [1.9, 0.9], height: 0.5, stand_pose: [1.8, 1.0, 0.0], beacon: true, manipulable: false}
@@ -52,11 +53,11 @@ locations:
   vanity:             {room: washroom, center: [7.7, 1.0], size: [0.5, 0.8], height: 0.85, stand_pose: [6.9, 1.0, 0.0], placement: true, category: grooming}
 
 categories:
-  provisions:  {default_location: counter}
-  beverages:   {default_location: pantry}
-  instruments: {default_location: navigation_console}
-  linens:      {default_location: locker}
-  grooming:    {default_location: vanity}
+  provisions:  {default_location: counter, singular: provision}
+  beverages:   {default_location: pantry, singular: beverage}
+  instruments: {default_location: navigation_console, singular: instrument}
+  linens:      {default_location: locker, singular: linen}
+  grooming:    {default_location: vanity, singular: grooming item, plural: grooming items}
 
 objects:
   crackers:   {category: provisions, kind: known, shape: box, size: [0.15, 0.05, 0.2], start: counter}
@@ -69,18 +70,17 @@ objects:
   toothpaste: {category: grooming, kind: known, shape: box, size: [0.18, 0.04, 0.04], start: vanity}
   comb:       {category: grooming, kind: known, shape: box, size: [0.15, 0.03, 0.01], start: vanity}
 
-gestures: [beckoning, saluting]
-
 people:
-  marta:  {gender: female, room: galley, pose: [3.0, 3.9, 3.1416], gesture: beckoning}
-  oskar:  {gender: male, room: saloon, pose: [4.1, 3.9, 0.0], posture: sitting}
-  ingrid: {gender: female, room: cabin, pose: [1.0, 1.7, 0.0], present: false}
+  marta:  {gender: female, room: galley, pose: [3.0, 3.9, 3.1416], gesture: waving, clothes: {colour: yellow, garment: coat}}
+  oskar:  {gender: male, room: saloon, pose: [4.1, 3.9, 0.0], posture: sitting, gesture: raising right arm, clothes: {colour: blue, garment: sweater}}
+  ingrid: {gender: female, room: cabin, pose: [1.0, 1.7, 0.0], posture: lying, present: false}
 
 aliases:
   kitchenette: galley
   loo: washroom
   gangplank: gangway
   sea chest: locker
+  waste pail: slop_pail
 
 questions:
   - {q: "How many knots is a nautical mile per hour?", a: "One knot is one nautical mile per hour."}

@@ -8,7 +8,7 @@
 # 3.1416 west, -1.5708 south). Outlines are wall centre lines.
 #
 #   y=8 +----------------------+----------------------+
-#       | cupboard sink bookcase sideshelf | tv stand   |
+#       | cupboard sink bookcase sideshelf | tv stand bin|
 #       | bar   dining    kitchen      ==  living  shelf|
 #       |       table     table        door table       |
 #       |            KITCHEN           |   LIVING ROOM  |
@@ -98,17 +98,20 @@ locations:
   tv_stand:     {room: living_room, center: [7.2, 7.7], size: [1.2, 0.45], height: 0.5, stand_pose: [7.2, 6.9, 1.5708], placement: true, beacon: true}
   living_shelf: {room: living_room, center: [9.75, 7.2], size: [0.4, 1.0], height: 0.8, stand_pose: [9.0, 7.2, 0.0], placement: true, category: toiletries}
   living_table: {room: living_room, center: [7.0, 5.8], size: [1.0, 0.6], height: 0.45, stand_pose: [7.0, 6.65, -1.5708], placement: true, beacon: true}
+  # where "throw it in the trash" puts things (not in figure 5-3: the 2024 commands need one)
+  trash_bin:    {room: living_room, center: [9.15, 7.75], size: [0.35, 0.35], height: 0.5, stand_pose: [9.1, 6.95, 1.5708], placement: true, trash_bin: true}
   # corridor
   cabinet:      {room: corridor, center: [4.5, 4.35], size: [0.8, 0.4], height: 0.8, stand_pose: [4.5, 3.6, 1.5708], placement: true, beacon: true}
 
-# The generator's categories and where their objects usually are.
+# The generator's categories, where their objects usually are, and how commands name one of
+# them ("a drink") and many ("drinks"; the plural is the category's name unless given).
 categories:
-  snacks:     {default_location: desk}
-  candies:    {default_location: bedside}
+  snacks:     {default_location: desk, singular: snack}
+  candies:    {default_location: bedside, singular: candy}
   food:       {default_location: sideshelf}
-  drinks:     {default_location: bookcase}
-  toiletries: {default_location: living_shelf}
-  containers: {default_location: sink}
+  drinks:     {default_location: bookcase, singular: drink}
+  toiletries: {default_location: living_shelf, singular: toiletry}
+  containers: {default_location: sink, singular: container}
 
 # kind: known (the robot was trained on it) or alike (a look-alike).
 # size [x, y, z] m; for a cylinder x = y = diameter. start: the placement the
@@ -138,36 +141,37 @@ objects:
   tray:         {category: containers, kind: known, shape: box, size: [0.3, 0.22, 0.03], start: sink, mass: 0.4}
   plate:        {category: containers, kind: known, shape: cylinder, size: [0.22, 0.22, 0.02], start: sink, mass: 0.3}
 
-gestures: [waving, rising left arm, rising right arm, pointing left, pointing right]
-
 # People: the 2016 generator's twenty names plus the thesis's anna and alfred.
 # pose: the standing spot [x, y, yaw]. present: false means known by name but
 # not in the scene until a scenario stages them there (their pose is where
 # staging puts them by default). arrives_at: simulated second they appear.
+# posture (standing unless given), gesture and clothes are what the simulator
+# shows (the 2016 generator's "rising left arm" is raising_left_arm); the
+# robot believes them only once it has seen them.
 people:
-  anna:      {gender: female, room: kitchen, pose: [5.1, 4.95, 3.1416]}
-  alfred:    {gender: male, room: office, pose: [3.0, 0.8, 3.1416]}
-  emma:      {gender: female, room: bedroom, pose: [6.0, 0.6, 0.0]}
-  noah:      {gender: male, room: living_room, pose: [6.0, 5.0, 0.0], gesture: waving}
-  james:     {gender: male, room: bathroom, pose: [4.0, 0.6, 1.5708]}
+  anna:      {gender: female, room: kitchen, pose: [5.1, 4.95, 3.1416], clothes: {colour: red, garment: blouse}}
+  alfred:    {gender: male, room: office, pose: [3.0, 0.8, 3.1416], clothes: {colour: blue, garment: shirt}}
+  emma:      {gender: female, room: bedroom, pose: [6.0, 0.6, 0.0], clothes: {colour: yellow, garment: sweater}}
+  noah:      {gender: male, room: living_room, pose: [6.0, 5.0, 0.0], gesture: waving, clothes: {colour: black, garment: jacket}}
+  james:     {gender: male, room: bathroom, pose: [4.0, 0.6, 1.5708], clothes: {colour: white, garment: t_shirt}}
   william:   {gender: male, room: living_room, pose: [9.5, 5.1, 3.1416], arrives_at: 90.0,
-              route: [[9.5, 5.1], [9.5, 6.1], [9.0, 5.1]]}
-  taylor:    {gender: female, room: office, pose: [3.0, 2.0, 3.1416], gesture: waving, present: false}
-  sophia:    {gender: female, room: kitchen, pose: [3.55, 4.95, 1.5708], present: false}
-  isabella:  {gender: female, room: living_room, pose: [9.5, 5.1, 3.1416], present: false}
-  ava:       {gender: female, room: bedroom, pose: [6.0, 1.6, 0.0], present: false}
-  robin:     {gender: female, room: living_room, pose: [9.5, 6.0, 3.1416], gesture: rising_left_arm, present: false}
+              route: [[9.5, 5.1], [9.5, 6.1], [9.0, 5.1]], clothes: {colour: gray, garment: coat}}
+  taylor:    {gender: female, room: office, pose: [3.0, 2.0, 3.1416], gesture: waving, clothes: {colour: orange, garment: t_shirt}, present: false}
+  sophia:    {gender: female, room: kitchen, pose: [3.55, 4.95, 1.5708], posture: sitting, present: false}
+  isabella:  {gender: female, room: living_room, pose: [9.5, 5.1, 3.1416], clothes: {colour: blue, garment: coat}, present: false}
+  ava:       {gender: female, room: bedroom, pose: [6.0, 1.6, 0.0], posture: lying, present: false}
+  robin:     {gender: female, room: living_room, pose: [9.5, 6.0, 3.1416], gesture: raising_left_arm, present: false}
   emily:     {gender: female, room: bathroom, pose: [4.0, 1.8, 0.0], present: false}
   angel:     {gender: female, room: kitchen, pose: [0.45, 6.8, 0.0], posture: sitting, present: false}
-  madison:   {gender: female, room: living_room, pose: [5.9, 7.4, -1.5708], gesture: pointing_left, present: false}
+  madison:   {gender: female, room: living_room, pose: [5.9, 7.4, -1.5708], gesture: pointing_left, clothes: {colour: white, garment: blouse}, present: false}
   charlotte: {gender: female, room: corridor, pose: [0.5, 3.8, 0.0], present: false}
   liam:      {gender: male, room: office, pose: [0.6, 1.35, 0.0], present: false}
   mason:     {gender: male, room: kitchen, pose: [2.6, 5.0, 2.79], present: false}
-  jacob:     {gender: male, room: bedroom, pose: [7.0, 0.5, 1.5708], gesture: rising_right_arm, present: false}
-  ethan:     {gender: male, room: bathroom, pose: [5.0, 1.8, 3.1416], present: false}
-  michael:   {gender: male, room: office, pose: [2.6, 1.5, 3.1416], gesture: pointing_right, present: false}
+  jacob:     {gender: male, room: bedroom, pose: [7.0, 0.5, 1.5708], gesture: raising_right_arm, present: false}
+  ethan:     {gender: male, room: bathroom, pose: [5.0, 1.8, 3.1416], clothes: {colour: black, garment: sweater}, present: false}
+  michael:   {gender: male, room: office, pose: [2.6, 1.5, 3.1416], gesture: pointing_right, clothes: {colour: blue, garment: jacket}, present: false}
   alexander: {gender: male, room: corridor, pose: [9.1, 3.4, 3.04], present: false}
-  daniel:    {gender: male, room: living_room, pose: [7.0, 5.0, 1.5708], present: false}
+  daniel:    {gender: male, room: living_room, pose: [7.0, 5.0, 1.5708], posture: sitting, clothes: {colour: red, garment: sweater}, present: false}
 
 # Other spellings people and data use, mapped to canonical names.
 aliases:
@@ -192,8 +196,8 @@ aliases:
   biscuits: bisquits
   chocolate syrup: choco_syrup
   pumpernickel: pumper_nickel
-  raising left arm: rising_left_arm
-  raising right arm: rising_right_arm
+  trash can: trash_bin
+  garbage can: trash_bin
   front door: entrance
   entrance door: entrance
 

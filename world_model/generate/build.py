@@ -3,6 +3,11 @@
 start through the doors). A draw that fails is thrown away and the next one drawn from the
 same `random.Random(seed)`, a bounded number of times, so a seed always gives the same file;
 people whose standing spot alone would cut a way off are left out of the home instead.
+
+The trash bin is added last, to a draw that passed, at the first place (no random draw: in the
+kitchen, else another room) clear of everything the home has where it still passes
+(`furniture.trash_bin_places`); so the rest of a home is the one drawn without a bin, and only
+a draw with no place for the bin is drawn anew.
 """
 
 from __future__ import annotations
@@ -12,14 +17,16 @@ from dataclasses import dataclass
 
 from world_model.arena import Arena, ArenaError, parse_arena
 from world_model.generate.emit import emit
-from world_model.generate.furniture import furnish
-from world_model.generate.population import populate, vocabulary
+from world_model.generate.furniture import Layout, furnish, trash_bin_places
+from world_model.generate.population import Population, populate, vocabulary
 from world_model.generate.reach import examine
-from world_model.generate.rooms import MAX_ROOMS, MIN_ROOMS, plan_floor
+from world_model.generate.rooms import MAX_ROOMS, MIN_ROOMS, FloorPlan, plan_floor
 
 #: Draws tried before a seed is given up on; furniture drawn anew this often per floor plan.
 MAX_DRAWS = 40
 FURNISH_TRIES = 4
+#: Places for the trash bin checked (loader and reach check) before the draw is given up.
+BIN_TRIES = 8
 
 
 class GenerationError(RuntimeError):
@@ -80,7 +87,30 @@ def generate(seed: int, rooms: int | None = None) -> GeneratedArena:
             arena = parse_arena(text, f"{name}.yaml")
             found = examine(arena)
         last = found.problems
-        if not last:
-            return GeneratedArena(text, arena, draw)
+        if last:
+            continue
+        home = _with_bin(name, command, plan, layout, population)
+        if isinstance(home, GeneratedArena):
+            return GeneratedArena(home.text, home.arena, draw)
+        last = home
     raise GenerationError(f"seed {seed}: no home of {count} rooms passed the checks in {MAX_DRAWS} draws; "
                           f"the last: {'; '.join(last[:5])}")
+
+
+def _with_bin(name: str, command: str, plan: FloorPlan, layout: Layout,
+              population: Population) -> GeneratedArena | list[str]:
+    """The home with its trash bin at the first of `BIN_TRIES` places where it passes the
+    loader and the reach check (`draws` not set), or the last problems found."""
+    spots = [p.pose.point for p in population.people] + [population.operator.point, population.waiting.point]
+    last = ["no place for the trash bin"]
+    for _, bin_piece in zip(range(BIN_TRIES), trash_bin_places(plan, layout, spots), strict=False):
+        text = emit(name, command, plan, Layout([*layout.pieces, bin_piece], layout.room_stands), population)
+        try:
+            arena = parse_arena(text, f"{name}.yaml")
+        except ArenaError as exc:
+            last = exc.problems
+            continue
+        last = examine(arena).problems
+        if not last:
+            return GeneratedArena(text, arena, 0)
+    return last

@@ -58,7 +58,7 @@ def emit(name: str, command: str, plan: FloorPlan, layout: Layout, population: P
     lines = [
         f"# A generated home ({command}).",
         "# Rooms, doors and furniture are drawn from the seed; the words (objects, categories,",
-        f"# people, gestures, questions, robot facts) are those of {words.name}.",
+        f"# people, questions, robot facts) are those of {words.name}.",
         "#",
         "# Frame: x east, y north, metres; yaw in radians (0 east, 1.5708 north).",
         f"name: {text(name)}",
@@ -114,9 +114,15 @@ def emit(name: str, command: str, plan: FloorPlan, layout: Layout, population: P
             category = population.location_category.get(piece.name)
             if category is not None:
                 fields.append(("category", category))
+            if piece.kind.trash_bin:
+                fields.append(("trash_bin", "true"))
             lines.append(f"  {piece.name}: " + flow(fields))
     lines += ["", "categories:"]
-    lines += [f"  {c}: " + flow([("default_location", place)]) for c, place in population.categories.items()]
+    for c, place in population.categories.items():
+        fields = [("default_location", place)]
+        cat = words.categories[c]
+        fields += [(key, word) for key, word in (("singular", cat.singular), ("plural", cat.plural)) if word != c]
+        lines.append(f"  {c}: " + flow(fields))
     lines += ["", "objects:"]
     for obj in population.objects:
         fields = [("category", obj.category), ("kind", obj.kind), ("shape", obj.shape),
@@ -125,13 +131,16 @@ def emit(name: str, command: str, plan: FloorPlan, layout: Layout, population: P
             fields.append(("start", obj.start))
         fields.append(("mass", number(obj.mass)))
         lines.append(f"  {obj.name}: " + flow(fields))
-    lines += ["", "gestures: " + flow_list(text(Arena.display(g)) for g in words.gestures), "", "people:"]
+    lines += ["", "people:"]
     for person in population.people:
         fields = [("gender", person.gender), ("room", person.room), ("pose", pose(person.pose))]
         if person.posture != "standing":
-            fields.append(("posture", person.posture))
+            fields.append(("posture", str(person.posture)))
         if person.gesture is not None:
-            fields.append(("gesture", person.gesture))
+            fields.append(("gesture", str(person.gesture)))
+        if person.clothes is not None:
+            fields.append(("clothes", flow([("colour", str(person.clothes.colour)),
+                                            ("garment", str(person.clothes.garment))])))
         if person.arrives_at is not None:
             fields.append(("arrives_at", number(person.arrives_at)))
         if person.route:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from world_model.generate.rooms import MM, DoorPlan, FloorPlan, Rect, RoomPlan
@@ -44,6 +45,8 @@ class Kind:
     free: bool = False
     #: Whether the robot may stand beside the piece (a bed) as well as in front of it.
     sides: bool = False
+    #: Whether it is the home's trash bin (where "throw it in the trash" puts things).
+    trash_bin: bool = False
 
     @property
     def manipulable(self) -> bool:
@@ -52,9 +55,9 @@ class Kind:
 
 def _k(name: str, rooms: str, width: tuple[int, int], depth: tuple[int, int], height: tuple[int, int],
        flags: str = "p") -> Kind:
-    """A catalogue line: flags p(lacement) b(eacon) f(ree-standing) s(ides)."""
+    """A catalogue line: flags p(lacement) b(eacon) f(ree-standing) s(ides) t(rash bin)."""
     return Kind(name, tuple(rooms.split()), width, depth, height, "p" in flags, "b" in flags,
-                "f" in flags, "s" in flags)
+                "f" in flags, "s" in flags, "t" in flags)
 
 
 #: The furniture list. Tall pieces (fridge, wardrobe) are landmarks, not placements: their top
@@ -91,7 +94,12 @@ CATALOGUE: tuple[Kind, ...] = (
     _k("cabinet", "corridor", (600, 1000), (300, 400), (800, 950), "pb"),
     _k("shoe_rack", "corridor", (600, 900), (300, 350), (400, 500)),
 )
-KINDS = {k.name: k for k in CATALOGUE}
+#: The home's trash bin: not drawn with the rest (`trash_bin_places` puts it where it changes
+#: nothing else of the home).
+#: Its rooms are in order of preference: the kitchen's, else the first other room with a place.
+TRASH_BIN = _k("trash_bin", "kitchen dining_room living_room corridor office bedroom bathroom",
+               (400, 400), (350, 350), (500, 500), "pt")
+KINDS = {k.name: k for k in (*CATALOGUE, TRASH_BIN)}
 
 #: What each kind of room always has, the biggest piece first (every list has a placement, so
 #: objects said to be "in" the room have somewhere to stand), and what it may have.
@@ -468,3 +476,52 @@ def furnish(rng: random.Random, plan: FloorPlan) -> Layout | None:
     return Layout(pieces, stands)
 
 
+
+
+#: The trash bin keeps this far from every stand pose, from the floor each room's stand pose
+#: overlooks and from the people's spots; its own stand pose keeps as far from the people as
+#: the generator's other stand poses do.
+BIN_CLEARANCE = 500
+BIN_STAND_CLEARANCE = 650
+
+
+def trash_bin_places(plan: FloorPlan, layout: Layout, people: list[MM]) -> Iterator[Piece]:
+    """Where the home's trash bin may go, best first: against a wall of the kitchen (else of
+    another room, `TRASH_BIN.rooms` in order), corners first, its stand pose in front of it,
+    clear of the doorways, of the other furniture and its stand poses, of the floor each room's
+    stand pose overlooks, and of the people's spots (`people`: every person's, the operator's
+    and the waiting pose). No random draw: the bin is added to a home already drawn, which
+    stays as it was."""
+    rooms = sorted(plan.rooms, key=lambda r: TRASH_BIN.rooms.index(r.kind))
+    for room in rooms:
+        yield from _bin_places_in(plan, layout, room, people)
+
+
+def _bin_places_in(plan: FloorPlan, layout: Layout, room: RoomPlan, people: list[MM]) -> Iterator[Piece]:
+    r = room.rect
+    here = layout.in_room(room.name)
+    placer = _Room(room, door_zones(plan, room), [p.stand.point for p in here])
+    placer.pieces = list(here)
+    keep_clear = layout.stand_points() + layout.room_staging_spots()
+    width, depth = TRASH_BIN.width[0], TRASH_BIN.depth[0]
+    for gap, side in ((g, s) for g in STAND_GAPS for s in ("north", "west", "east", "south")):
+        horizontal = side in ("south", "north")
+        lo, hi = (r.x0, r.x1) if horizontal else (r.y0, r.y1)
+        first, last = lo + WALL_GAP + width // 2, hi - WALL_GAP - width // 2
+        spots = sorted(range(first, last + 1, 50), key=lambda a: (min(a - first, last - a), a))
+        for along in spots:
+            half = width // 2
+            rect = {"south": Rect(along - half, r.y0 + WALL_GAP, along + half, r.y0 + WALL_GAP + depth),
+                    "north": Rect(along - half, r.y1 - WALL_GAP - depth, along + half, r.y1 - WALL_GAP),
+                    "west": Rect(r.x0 + WALL_GAP, along - half, r.x0 + WALL_GAP + depth, along + half),
+                    "east": Rect(r.x1 - WALL_GAP - depth, along - half, r.x1 - WALL_GAP, along + half)}[side]
+            cx, cy = rect.center
+            inward = {"south": "north", "north": "south", "west": "east", "east": "west"}[side]
+            dx, dy = _STEP[inward]
+            stand = Pose(cx + dx * (depth // 2 + gap), cy + dy * (depth // 2 + gap), HEADING[side])
+            if not placer.fits(rect, stand, False):
+                continue
+            if any(rect.distance(p) < BIN_CLEARANCE for p in keep_clear + people) \
+                    or any(math.dist(stand.point, p) < BIN_STAND_CLEARANCE for p in people):
+                continue
+            yield Piece(TRASH_BIN, room.name, rect, TRASH_BIN.height[0], stand, not horizontal)

@@ -2,9 +2,11 @@
 categories with their usual placements, the objects on placements, the people with their
 standing spots, and the aliases.
 
-Every word comes from a shipped arena's vocabulary (`leipzig_2016`: its objects, categories,
-people, gestures, questions and robot facts), so the interpreter and the command generator
-know them; only the furniture names are the generator's own (`furniture.CATALOGUE`).
+Every word comes from a shipped arena's vocabulary (`leipzig_2016`: its objects, categories
+with their singular and plural, people, questions and robot facts), so the interpreter and the
+command generator know them; only the furniture names are the generator's own
+(`furniture.CATALOGUE`). Gestures and postures are the fixed values of `world_model.attributes`;
+a person wears the clothes the vocabulary arena gives them.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import random
 from dataclasses import dataclass, field, replace
 
 from world_model.arena import DEFAULT_ARENA, Arena, ObjectSpec, load_arena, normalize
+from world_model.attributes import Clothes, Gesture, Posture
 from world_model.generate.furniture import HEADING, Layout, Piece, Pose, door_zones, leaves_a_way
 from world_model.generate.rooms import MM, FloorPlan, Rect, RoomPlan
 
@@ -59,11 +62,12 @@ class Person:
     gender: str
     room: str
     pose: Pose
-    posture: str = "standing"
-    gesture: str | None = None
+    posture: Posture = Posture.STANDING
+    gesture: Gesture | None = None
     route: tuple[Pose, ...] = ()
     arrives_at: float | None = None
     present: bool = True
+    clothes: Clothes | None = None
 
 
 @dataclass
@@ -151,7 +155,9 @@ def _facing(p: MM, target: MM) -> float:
 def _people(rng: random.Random, plan: FloorPlan, layout: Layout, words: Arena, waiting: Pose,
             operator: Pose) -> list[Person] | None:
     """A subset of the vocabulary's people, a few present in the scene (one arrives late and
-    walks a route), the others known by name with a spot staging puts them at."""
+    walks a route), the others known by name with a spot staging puts them at. Two waving (one
+    present), now and then another gesture; one absent person sitting and one lying; clothes as
+    the vocabulary arena has them."""
     rooms = [r for r in plan.rooms if r.kind != "corridor"]   # nobody stands about in the corridor
     total = min(len(words.people), rng.randint(2 * len(plan.rooms) + 2, 3 * len(plan.rooms) + 4))
     chosen = set(rng.sample(sorted(words.people), total))
@@ -161,7 +167,9 @@ def _people(rng: random.Random, plan: FloorPlan, layout: Layout, words: Arena, w
     waving = set(rng.sample(sorted(present), 1)) | set(rng.sample(sorted(set(names) - present), 1))
     late = rng.choice(sorted(present))
     sitting = rng.choice(sorted(set(names) - present))
-    gestures = [g for g in words.gestures if g != "waving"]
+    # not drawn: a draw here would change every later one, and so every home
+    lying = next(n for n in names if n not in present and n != sitting)
+    gestures = [g for g in Gesture if g is not Gesture.WAVING]
     taken: list[MM] = layout.stand_points() + [waiting.point, operator.point]
     people_at: list[MM] = []
 
@@ -189,7 +197,7 @@ def _people(rng: random.Random, plan: FloorPlan, layout: Layout, words: Arena, w
             present_rooms.append(room)
         spot = rng.choice(spots)
         people_at.append(spot)
-        gesture = "waving" if name in waving else (rng.choice(gestures) if gestures and rng.random() < 0.3 else None)
+        gesture = Gesture.WAVING if name in waving else (rng.choice(gestures) if rng.random() < 0.3 else None)
         pose = Pose(spot[0], spot[1], _facing(spot, room.rect.center))
         route: tuple[Pose, ...] = ()
         arrives_at = None
@@ -203,13 +211,15 @@ def _people(rng: random.Random, plan: FloorPlan, layout: Layout, words: Arena, w
                     walk.append(rng.choice(steps))
             if len(walk) > 1:
                 route = tuple(Pose(p[0], p[1], 0.0) for p in walk)
-        out[name] = Person(name, spec.gender, room.name, pose, "sitting" if name == sitting else "standing",
-                           gesture, route, arrives_at, name in present)
+        posture = Posture.SITTING if name == sitting else Posture.LYING if name == lying else Posture.STANDING
+        out[name] = Person(name, spec.gender, room.name, pose, posture, gesture, route, arrives_at, name in present,
+                           spec.clothes)
     return [out[n] for n in names if n in out]
 
 
 def _placements(layout: Layout) -> list[Piece]:
-    return [p for p in layout.pieces if p.kind.placement]
+    """The placements objects may start on and categories belong on (not the trash bin)."""
+    return [p for p in layout.pieces if p.kind.placement and not p.kind.trash_bin]
 
 
 def _capacity(piece: Piece) -> int:
@@ -289,6 +299,7 @@ def populate(rng: random.Random, plan: FloorPlan, layout: Layout, words: Arena) 
         location_category.setdefault(place, category)
     objects = _objects(rng, layout, words, defaults)
     names = ([r.name for r in plan.rooms] + [p.name for p in layout.pieces] + [o.name for o in objects]
-             + list(defaults) + [p.name for p in people] + [d.name for d in plan.doors] + list(words.gestures))
+             + [w for c in defaults for w in words.categories[c].words] + [p.name for p in people]
+             + [d.name for d in plan.doors])
     return Population(words, waiting, operator, defaults, location_category, objects, people,
                       _aliases(names, words))
