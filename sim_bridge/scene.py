@@ -18,6 +18,7 @@ import pybullet as pb
 from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_direction, wall_segments
 from world_model import placing
 from world_model.arena import Arena, Location, ObjectSpec, PersonSpec, Pose2D
+from world_model.attributes import Colour, Gesture, parse_value
 from world_model.camera import PERSON_BODY_RADIUS
 from world_model.geometry import Point, contains
 
@@ -201,7 +202,7 @@ class Scene:
         body_len = height - 0.24 - 2 * PERSON_RADIUS
         body_col = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=PERSON_RADIUS, height=body_len, physicsClientId=c)
         body_vis = pb.createVisualShape(pb.GEOM_CAPSULE, radius=PERSON_RADIUS, length=body_len,
-                                        rgbaColor=_color_for("shirt" + name), physicsClientId=c)
+                                        rgbaColor=_clothes_colour(spec, name), physicsClientId=c)
         head_col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.11, physicsClientId=c)
         head_vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.11, rgbaColor=(0.95, 0.8, 0.65, 1.0), physicsClientId=c)
         arm_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(0.04, 0.04, 0.3), rgbaColor=(0.95, 0.8, 0.65, 1.0),
@@ -395,16 +396,29 @@ class Scene:
 def _gesture_arm(gesture: str | None, head_offset: float) -> tuple[tuple[float, float, float], tuple[float, ...]]:
     """Where the visual arm link of a gesturing person goes (relative to the body centre)."""
     shoulder = head_offset - 0.3
-    g = (gesture or "").replace(" ", "_")
-    if g in ("waving", "rising_right_arm"):
+    g = parse_value(Gesture, gesture or "")
+    if g in (Gesture.WAVING, Gesture.RAISING_RIGHT_ARM):
         return (0.0, -0.3, shoulder + 0.3), (0, 0, 0, 1)
-    if g == "rising_left_arm":
+    if g is Gesture.RAISING_LEFT_ARM:
         return (0.0, 0.3, shoulder + 0.3), (0, 0, 0, 1)
-    if g == "pointing_left":
+    if g is Gesture.POINTING_LEFT:
         return (0.0, 0.5, shoulder), pb.getQuaternionFromEuler((math.pi / 2, 0, 0))
-    if g == "pointing_right":
+    if g is Gesture.POINTING_RIGHT:
         return (0.0, -0.5, shoulder), pb.getQuaternionFromEuler((math.pi / 2, 0, 0))
     return (0.0, -0.26, shoulder - 0.3), (0, 0, 0, 1)
+
+
+#: How each clothes colour is drawn (the body's capsule is the garment).
+CLOTHES_RGBA: dict[Colour, tuple[float, float, float, float]] = {
+    Colour.BLUE: (0.15, 0.3, 0.8, 1.0), Colour.YELLOW: (0.95, 0.85, 0.15, 1.0), Colour.BLACK: (0.08, 0.08, 0.08, 1.0),
+    Colour.WHITE: (0.95, 0.95, 0.95, 1.0), Colour.RED: (0.85, 0.12, 0.1, 1.0), Colour.ORANGE: (0.95, 0.5, 0.1, 1.0),
+    Colour.GRAY: (0.5, 0.5, 0.5, 1.0),
+}
+
+
+def _clothes_colour(spec: PersonSpec, name: str) -> tuple[float, float, float, float]:
+    """The colour of a person's body: their clothes' colour, else a stable colour per name."""
+    return CLOTHES_RGBA[spec.clothes.colour] if spec.clothes is not None else _color_for("shirt" + name)
 
 
 def _color_for(name: str) -> tuple[float, float, float, float]:

@@ -70,7 +70,9 @@ class FindPeopleState(ActionState):
             if robot is not None:  # people face the robot that found them
                 import math
                 yaw = math.atan2(robot.y - det.y, robot.x - det.x)
-            attributes = {"gesture": det.gesture} if det.gesture else None
+            # perception says the gesture with spaces ("raising left arm"); beliefs hold the
+            # canonical value (`world_model.attributes.Gesture`: raising_left_arm)
+            attributes = {"gesture": "_".join(det.gesture.split())} if det.gesture.strip() else None
             try:
                 world.person_seen(who, Pose2D(det.x, det.y, yaw), now, room=det.room or None,
                                   attributes=attributes)

@@ -50,3 +50,16 @@ def test_the_operator_asked_for_by_name_is_found(rig: Rig) -> None:
     rig.fake.script["find_people"] = [seen(OPERATOR, "james")]
     state = _find(rig, name=OPERATOR)
     assert state.record.outcome == A.SUCCEEDED and state.found == OPERATOR
+
+
+def test_a_gesture_seen_is_believed_as_its_canonical_value(rig: Rig) -> None:
+    # perception says the value with spaces; the belief holds it as `Gesture` spells it
+    rig.fake.script["find_people"] = [succeed(detections=[
+        Detection(name="james", kind="person", x=1.0, y=1.0, room="living_room", gesture="raising left arm",
+                  face_visible=True, confidence=1.0)])]
+    rig.world.set_robot_pose(Pose2D(0.0, 1.0, 0.0), 1.0)
+    state = FindPeopleState(rig.ctx, gesture="raising_left_arm", room="living_room")
+    state.execute(smach.UserData())
+    assert state.record.outcome == A.SUCCEEDED and state.found == "james"
+    item = rig.world.item("james")
+    assert item is not None and item.attributes["gesture"] == "raising_left_arm"
