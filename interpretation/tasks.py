@@ -22,7 +22,7 @@ class TaskFormatError(ValueError):
     """A task list text or JSON that does not have the contract's form."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Task:
     """One high-level task: what to do (action_type) with which params, at which step."""
 
@@ -85,10 +85,7 @@ class TaskList(Sequence[Task]):
     def of(cls, pairs: Iterable[tuple[str, Sequence[str]]], plan: str = DEFAULT_PLAN) -> TaskList:
         """Build from ``(action_type, params)`` pairs, numbering the steps."""
         return cls(
-            tuple(
-                Task(action_type=a, params=tuple(p), step=i, plan=plan)
-                for i, (a, p) in enumerate(pairs, start=1)
-            )
+            tuple(Task(a, tuple(p), i, plan) for i, (a, p) in enumerate(pairs, start=1))
         )
 
     @classmethod
