@@ -98,14 +98,13 @@ objects:
   remote_control: {category: gadgets, kind: known, shape: box, size: [0.18, 0.05, 0.03], start: media_console, mass: 0.15}
   earbuds_case: {category: gadgets, kind: alike, shape: box, size: [0.06, 0.05, 0.03], mass: 0.05}
 
-gestures: [waving, raising right arm, pointing to the left, clapping]
 
 people:
   amara:   {gender: female, room: lounge, pose: [0.6, 8.2, 0.0], posture: sitting}
   bastian: {gender: male, room: lounge, pose: [3.3, 8.1, -1.5708], gesture: waving}
   keiko:   {gender: female, room: lounge, pose: [4.4, 4.5, 3.1416], route: [[4.4, 4.5], [2.2, 5.6]]}
   ines:    {gender: female, room: lounge, pose: [3.6, 6.0, 3.1416], present: false}
-  chiara:  {gender: female, room: kitchen, pose: [10.0, 5.4, 1.5708], gesture: pointing to the left}
+  chiara:  {gender: female, room: kitchen, pose: [10.0, 5.4, 1.5708], gesture: pointing left}
   dmitri:  {gender: male, room: kitchen, pose: [8.0, 8.4, 0.0], arrives_at: 60.0}
   elif:    {gender: female, room: bedroom, pose: [1.0, 0.6, 0.0], posture: lying}
   florian: {gender: male, room: bedroom, pose: [3.2, 3.4, 3.1416], present: false}
