@@ -186,3 +186,13 @@ def test_the_official_generators_data_files_list_the_arenas_words(tmp_path: Path
     objects = (tmp_path / "objects/objects.md").read_text(encoding="utf-8")
     assert objects.count("# Class ") == len(leipzig.categories)
     assert all(f"| {o} |" in objects for o in leipzig.objects)
+
+
+def test_the_lexicons_values_are_the_worlds() -> None:
+    from interpretation.vocabulary import Lexicon
+    from world_model.attributes import Colour, Comparison, Garment, Gesture, Posture
+
+    lex = Lexicon.load()
+    for table, values in ((lex.gestures, Gesture), (lex.postures, Posture), (lex.colours, Colour),
+                          (lex.garments, Garment), (lex.comparisons, Comparison)):
+        assert set(table) == {v.value for v in values}
