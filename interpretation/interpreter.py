@@ -263,8 +263,8 @@ class Interpreter:
 
     def _check_pronouns(self, clause: Clause, match: Match) -> None:
         """"her" / "him" must fit the gender of the named person they stand for (the arena's)."""
-        for slot in match.template.params:
-            if not slot.refers or slot.name not in match.bindings:
+        for slot in match.template.referring:
+            if slot.name not in match.bindings:
                 continue
             word = match.bindings[slot.name]
             gender = self.vocabulary.genders.get(word)

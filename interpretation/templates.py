@@ -122,6 +122,11 @@ class Template:
         return out
 
     @functools.cached_property
+    def referring(self) -> tuple[Slot, ...]:
+        """The slots a pronoun fills ("it", "them"), standing for an earlier clause's value."""
+        return tuple(slot for slot in self.params if slot.refers)
+
+    @functools.cached_property
     def _compiled(self) -> tuple[tuple[str, tuple[tuple[int, str], ...]], ...]:
         """The conceptual dependency's params as (kind, slot or word), read once."""
         return tuple((action_type, tuple(_param_kind(p) for p in params))
