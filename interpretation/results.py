@@ -29,7 +29,7 @@ class ClauseReading:
                 "absorbed": self.absorbed}
 
 
-@dataclass(frozen=True)
+@dataclass
 class InterpretationResult:
     """A command understood: its task list, and the tokens, syntax and templates behind it.
 
@@ -37,6 +37,8 @@ class InterpretationResult:
     ``score`` is the lowest clause score (the weakest part of the reading).
     ``structure`` names the 2024-2026 command set's structure and follow-ups the clauses are
     ("takeObjFromPlcmt+deliverObjToMe"; empty when a clause is none of them).
+    Not frozen (a frozen dataclass's eleven fields cost 4 us a command to set); treat it as
+    a value all the same.
     ``low_confidence`` is set when the task list comes from the trained-parser
     fallback rather than the grammar: the executor must always confirm it.
     """
