@@ -21,6 +21,11 @@ class Clause:
     """The tokens of one action of the command (no ``seq`` or ``det`` tokens)."""
 
     tokens: tuple[Token, ...]
+    verb: Token | None = None  # the clause's first verb (`clauses` knows it; else looked up)
+
+    def __post_init__(self) -> None:
+        if self.verb is None:
+            object.__setattr__(self, "verb", next((t for t in self.tokens if t.tag == "vrb"), None))
 
     @property
     def text(self) -> str:
@@ -29,15 +34,12 @@ class Clause:
 
     @property
     def has_verb(self) -> bool:
-        return any(t.tag == "vrb" for t in self.tokens)
+        return self.verb is not None
 
     @property
     def verb_classes(self) -> frozenset[str]:
         """The verb classes of the clause's first verb (empty without a verb)."""
-        for t in self.tokens:
-            if t.tag == "vrb":
-                return t.verbs
-        return frozenset()
+        return self.verb.verbs if self.verb is not None else frozenset()
 
 
 def syntax_tags(tokens: list[Token]) -> list[str]:
@@ -54,18 +56,22 @@ def clauses(tokens: list[Token]) -> list[Clause]:
     """Cut the token stream into clauses at ``seq`` tokens and before every verb."""
     out: list[Clause] = []
     current: list[Token] = []
+    verb: Token | None = None
     for tok in tokens:
-        if tok.tag == "det":
+        tag = tok.tag
+        if tag == "det":
             continue
-        if tok.tag == "seq":
+        if tag == "seq":
             if current:
-                out.append(Clause(tuple(current)))
-                current = []
+                out.append(Clause(tuple(current), verb))
+                current, verb = [], None
             continue
-        if tok.tag == "vrb" and any(t.tag == "vrb" for t in current):
-            out.append(Clause(tuple(current)))
-            current = []
+        if tag == "vrb":
+            if verb is not None:
+                out.append(Clause(tuple(current), verb))
+                current = []
+            verb = tok
         current.append(tok)
     if current:
-        out.append(Clause(tuple(current)))
+        out.append(Clause(tuple(current), verb))
     return out
