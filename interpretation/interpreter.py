@@ -158,26 +158,25 @@ class Interpreter:
                            f"{MAX_CLAUSES} at a time.")
         context: dict[str, ContextValue] = {}
         outcomes: list[_ClauseOutcome] = []
-        readings: list[ClauseReading] = []
         for index, clause in enumerate(parts):
             try:
                 outcome = self._read_clause(index, clause, context)
             except _Failure as failure:
-                failure.readings = readings
+                failure.readings = [ClauseReading(c.text, o.match.template.name, o.match.score)
+                                    for c, o in zip(parts, outcomes, strict=False)]
                 raise
             for cv in outcome.match.context_used:
                 if cv.clause == index - 1 and outcomes[cv.clause].match.template.absorbable:
                     outcomes[cv.clause].absorbed = True
             outcomes.append(outcome)
-            readings.append(ClauseReading(clause.text, outcome.match.template.name,
-                                          outcome.match.score))
             for key, slot in outcome.match.template.provides:
                 value = outcome.match.bindings.get(slot)
                 if value is not None:
-                    context[key] = ContextValue(value, outcome.match.types.get(slot, frozenset()),
-                                                index)
-        readings = [ClauseReading(r.text, r.template, r.score, o.absorbed)
-                    for r, o in zip(readings, outcomes, strict=True)]
+                    types = outcome.match.types.get(slot, frozenset())
+                    context[key] = ContextValue(value, types, index, (
+                        key, types, value if value in self._slot_words else ""))
+        readings = [ClauseReading(c.text, o.match.template.name, o.match.score, o.absorbed)
+                    for c, o in zip(parts, outcomes, strict=True)]
         pairs = [task for o in outcomes if not o.absorbed for task in o.tasks]
         task_list = TaskList.of(pairs)
         return InterpretationResult(
@@ -280,7 +279,7 @@ class Interpreter:
         words = self._slot_words
         return (tuple(t.shape or (t.tag, t.types, t.verbs, bool(t.attrs), t.word if t.word in words else "")
                       for t in toks),
-                tuple((k, cv.types, cv.word if cv.word in words else "")
+                tuple(cv.shape or (k, cv.types, cv.word if cv.word in words else "")
                       for k, cv in context.items()))
 
     # -- reasons a person can act on ------------------------------------------------

@@ -75,6 +75,7 @@ class ContextValue:
     word: str
     types: frozenset[str]
     clause: int
+    shape: tuple[Any, ...] = field(default=(), compare=False, repr=False)  # (key, types, word?): the interpreter's
 
 
 @dataclass(frozen=True)
