@@ -3,14 +3,13 @@ bin, and the comparisons of objects (`world_model.attributes`, `ARENA_FORMAT.md`
 
 from __future__ import annotations
 
-import copy
 from dataclasses import dataclass
 from typing import Any
 
 import pytest
-import yaml
 
-from world_model.arena import Arena, ArenaError, parse_arena
+from tests.world_model import two_rooms
+from world_model.arena import Arena
 from world_model.attributes import (
     Clothes,
     Colour,
@@ -26,44 +25,26 @@ from world_model.attributes import (
 )
 from world_model.world import WorldModel
 
-#: Two rooms side by side, the entrance in the west wall; a shelf and a table in the east room.
-BASE: dict[str, Any] = {
-    "rooms": {
-        "west": {"outline": [[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]], "stand_pose": [1.0, 1.5, 0.0]},
-        "east": {"outline": [[4.0, 0.0], [8.0, 0.0], [8.0, 3.0], [4.0, 3.0]], "stand_pose": [6.5, 1.5, 0.0]},
-    },
-    "doors": {
-        "front": {"between": ["west", "outside"], "center": [0.0, 1.5], "width": 1.0, "entrance": True},
-        "inner": {"between": ["west", "east"], "center": [4.0, 1.5], "width": 1.0},
-    },
-    "robot": {"start": [-1.0, 1.5, 0.0], "entrance_door": "front", "waiting_pose": [1.0, 2.2]},
-    "operator": {"pose": [1.0, 0.6]},
-    "locations": {
-        "shelf": {"room": "east", "center": [7.7, 1.5], "size": [0.4, 1.0], "height": 0.8,
-                  "stand_pose": [6.9, 1.5, 0.0], "placement": True},
-        "bin": {"room": "west", "center": [3.7, 2.7], "size": [0.35, 0.35], "height": 0.5,
-                "stand_pose": [3.0, 2.3, 0.5], "placement": True},
-    },
-    "categories": {"drinks": {"default_location": "shelf"}},
-    "objects": {"cup": {"category": "drinks", "size": [0.08, 0.08, 0.1], "start": "shelf"}},
-    "people": {"ada": {"gender": "female", "room": "east", "pose": [5.5, 2.3]}},
-}
+#: `TWO_ROOMS` with a bin by the west wall, drinks for things and a person.
+BASE: dict[str, Any] = two_rooms.home(
+    locations={**two_rooms.TWO_ROOMS["locations"],
+               "bin": {"room": "west", "center": [3.7, 2.7], "size": [0.35, 0.35], "height": 0.5,
+                       "stand_pose": [3.0, 2.3, 0.5], "placement": True}},
+    categories={"drinks": {"default_location": "shelf"}},
+    objects={"cup": {"category": "drinks", "size": [0.08, 0.08, 0.1], "start": "shelf"}},
+    people={"ada": {"gender": "female", "room": "east", "pose": [5.5, 2.3]}},
+)
 
 
 def home(**changes: Any) -> dict[str, Any]:
-    data = copy.deepcopy(BASE)
-    data.update(copy.deepcopy(changes))
-    return data
+    return two_rooms.home(BASE, **changes)
 
 
 def load(data: dict[str, Any]) -> Arena:
-    return parse_arena(yaml.safe_dump(data), "attributes.yaml")
+    return two_rooms.load(data, "attributes.yaml")
 
 
-def problems(data: dict[str, Any]) -> list[str]:
-    with pytest.raises(ArenaError) as info:
-        load(data)
-    return info.value.problems
+problems = two_rooms.problems
 
 
 def with_ada(**fields: Any) -> dict[str, Any]:

@@ -6,7 +6,6 @@ aliases)."""
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import math
 from pathlib import Path
@@ -15,48 +14,26 @@ from typing import Any
 import pytest
 import yaml
 
-from world_model.arena import Arena, ArenaError, arena_problems, load_arena, parse_arena
+from tests.world_model import two_rooms
+from world_model.arena import Arena, arena_problems, load_arena
 
 REPO = Path(__file__).resolve().parents[2]
 LAKEVIEW = REPO / "docs" / "arenas" / "lakeview_house.yaml"
 FORMAT = REPO / "world_model" / "ARENA_FORMAT.md"
 
-#: Two rooms side by side (west 0-4 m, east 4-8 m, 3 m deep), the entrance in the west wall.
-BASE: dict[str, Any] = {
-    "rooms": {
-        "west": {"outline": [[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]], "stand_pose": [1.0, 1.5, 0.0]},
-        "east": {"outline": [[4.0, 0.0], [8.0, 0.0], [8.0, 3.0], [4.0, 3.0]], "stand_pose": [6.5, 1.5, 0.0]},
-    },
-    "doors": {
-        "front": {"between": ["west", "outside"], "center": [0.0, 1.5], "width": 1.0, "entrance": True},
-        "inner": {"between": ["west", "east"], "center": [4.0, 1.5], "width": 1.0},
-    },
-    "robot": {"start": [-1.0, 1.5, 0.0], "entrance_door": "front", "waiting_pose": [1.0, 2.2]},
-    "operator": {"pose": [1.0, 0.6]},
-    "locations": {
-        "shelf": {"room": "east", "center": [7.7, 1.5], "size": [0.4, 1.0], "height": 0.8,
-                  "stand_pose": [6.9, 1.5, 0.0], "placement": True},
-    },
-    "categories": {"things": {"default_location": "shelf"}},
-    "objects": {"cup": {"category": "things", "size": [0.08, 0.08, 0.1], "start": "shelf"}},
-}
+BASE = two_rooms.TWO_ROOMS
 
 
 def home(**sections: Any) -> dict[str, Any]:
     """A copy of `BASE` with whole sections replaced."""
-    data = copy.deepcopy(BASE)
-    data.update(copy.deepcopy(sections))
-    return data
+    return two_rooms.home(BASE, **sections)
 
 
 def load(data: dict[str, Any]) -> Arena:
-    return parse_arena(yaml.safe_dump(data), "findings.yaml")
+    return two_rooms.load(data, "findings.yaml")
 
 
-def problems(data: dict[str, Any]) -> list[str]:
-    with pytest.raises(ArenaError) as info:
-        load(data)
-    return info.value.problems
+problems = two_rooms.problems
 
 
 def with_inner_door(wall_x: float, door_y: float, width: float) -> dict[str, Any]:
