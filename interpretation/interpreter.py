@@ -18,8 +18,8 @@ from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
-from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet, features
-from .tokens import Token, Tokenizer
+from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet
+from .tokens import Token, Tokenizer, reading_shape
 from .vocabulary import NOUN_TYPES, Lexicon, Vocabulary, display
 
 MAX_CHARS = 1000
@@ -96,9 +96,6 @@ class Interpreter:
         self._candidates: dict[frozenset[str], list[Template]] = {}
         self._slot_words = self.templates.slot_words
         self.tokenizer = Tokenizer(self.vocabulary, self._slot_words)
-        # (verb classes, clause features) -> the templates that may fit: clauses that differ
-        # only in their arena names share an entry
-        self._fitting: dict[tuple[frozenset[str], frozenset[str]], list[Template]] = {}
         self._readings: dict[tuple[Any, ...], Match] = {}  # clause shape -> how one was read
 
     # -- public -----------------------------------------------------------------
@@ -172,9 +169,8 @@ class Interpreter:
             for key, slot in outcome.match.template.provides:
                 value = outcome.match.bindings.get(slot)
                 if value is not None:
-                    types = outcome.match.types.get(slot, frozenset())
-                    context[key] = ContextValue(value, types, index, (
-                        key, types, value if value in self._slot_words else ""))
+                    context[key] = ContextValue(value, outcome.match.types.get(slot, frozenset()),
+                                                index)
         readings = [ClauseReading(c.text, o.match.template.name, o.match.score, o.absorbed)
                     for c, o in zip(parts, outcomes, strict=True)]
         pairs = [task for o in outcomes if not o.absorbed for task in o.tasks]
@@ -217,25 +213,19 @@ class Interpreter:
             if tasks is not None:
                 self._check_pronouns(clause, m)
                 return _ClauseOutcome(m, tasks)
-        key = (clause.verb_classes, features(toks, self._slot_words))
-        fitting = self._fitting.get(key)
-        if fitting is None:
-            fitting = [t for t in candidates if t.may_fit(key[1])]
-            if len(self._fitting) < 10_000:
-                self._fitting[key] = fitting
         matches: list[Match] = []
-        for template in fitting:
+        misses: list[Miss] = []
+        for template in candidates:
             found = self.templates.match(template, toks, context)
             if isinstance(found, Match):
                 matches.append(found)
+            else:
+                misses.append(found)
         best: Match | None = None
         for m in matches:
             if best is None or (m.score, m.weight) > (best.score, best.weight):
                 best = m
         if best is None or best.score < self.templates.threshold:
-            # every template again, for how far each got: the reason names what was missing
-            misses = [miss for t in candidates
-                      if isinstance(miss := self.templates.match(t, toks, context), Miss)]
             raise _Failure(self._diagnose(clause, context, best, misses))
         if best.unused:
             # a named word the reading leaves out would be a shorter task list than was asked
@@ -277,10 +267,8 @@ class Interpreter:
         types, verb classes, description and (for the words templates name) word; and the
         context's keys and types. Two clauses of one shape are read by the same template."""
         words = self._slot_words
-        return (tuple(t.shape or (t.tag, t.types, t.verbs, bool(t.attrs), t.word if t.word in words else "")
-                      for t in toks),
-                tuple(cv.shape or (k, cv.types, cv.word if cv.word in words else "")
-                      for k, cv in context.items()))
+        return (tuple(t.shape or reading_shape(t, words) for t in toks),
+                tuple((k, cv.types, cv.word if cv.word in words else "") for k, cv in context.items()))
 
     # -- reasons a person can act on ------------------------------------------------
 

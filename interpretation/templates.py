@@ -75,7 +75,6 @@ class ContextValue:
     word: str
     types: frozenset[str]
     clause: int
-    shape: tuple[Any, ...] = field(default=(), compare=False, repr=False)  # (key, types, word?): the interpreter's
 
 
 @dataclass(frozen=True)
@@ -89,15 +88,9 @@ class Template:
     provides: tuple[tuple[str, str], ...] = ()
     absorbable: bool = False
     verb_classes: frozenset[str] = frozenset()
-    needs: tuple[frozenset[str], ...] = ()  # per required said slot: the token features that fit it
     structure: Any = None  # the 2024 structure name (or a map, see templates.yaml) ...
     follow_up: Any = None  # ... and the follow-up name it is after an earlier clause
     joins: str | None = None
-
-    def may_fit(self, features: frozenset[str]) -> bool:
-        """False when the clause has no token for a slot it must say (see `features`): it
-        cannot match, and only an error message needs to know how far it got."""
-        return all(not features.isdisjoint(need) for need in self.needs)
 
     def tasks(self, bindings: Mapping[str, str], attrs: Mapping[str, tuple[str, ...]] | None = None,
               ) -> list[tuple[str, tuple[str, ...]]] | None:
@@ -206,7 +199,8 @@ class TemplateSet:
 
     @property
     def slot_words(self) -> frozenset[str]:
-        """Every word a template's slot asks for or refuses by word (see `features`)."""
+        """Every word a template's slot asks for or refuses by word (a reading depends on
+        these words, not on the arena's names: `tokens.reading_shape`)."""
         return frozenset(w for t in self.templates for slot in t.params
                          for w in slot.words | slot.not_words)
 
@@ -330,34 +324,6 @@ def _param_kind(p: str) -> tuple[int, str]:
     return _LITERAL, p
 
 
-def features(tokens: Iterable[Token], words: frozenset[str]) -> frozenset[str]:
-    """What a clause's tokens offer a template's slots: tags, tag:type pairs, and those of its
-    words that some slot asks for by word (``words``; so clauses that differ only in their
-    arena names offer the same)."""
-    out: set[str] = set()
-    for tok in tokens:
-        out.add(tok.tag)
-        if tok.word in words:
-            out.add("w:" + tok.word)
-        for t in tok.types:
-            out.add(f"{tok.tag}:{t}")
-    return frozenset(out)
-
-
-def _needs(slots: Iterable[Slot]) -> tuple[frozenset[str], ...]:
-    out = []
-    for slot in slots:
-        if slot.optional or slot.syntax == "context" or slot.context:
-            continue
-        if slot.words:
-            out.append(frozenset("w:" + w for w in slot.words))
-        elif slot.types:
-            out.append(frozenset(f"{slot.syntax}:{t}" for t in slot.types))
-        else:
-            out.append(frozenset([slot.syntax]))
-    return tuple(out)
-
-
 def _frozen(value: Any) -> frozenset[str]:
     if value is None:
         return frozenset()
@@ -413,7 +379,6 @@ def _template(raw: Any, path: Path | str) -> Template:
         provides=provides,
         absorbable=bool(raw.get("absorbable", False)),
         verb_classes=verb_classes,
-        needs=_needs(slots),
         structure=raw.get("structure"),
         follow_up=raw.get("follow_up"),
         joins=None if raw.get("joins") is None else str(raw["joins"]),

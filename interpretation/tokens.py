@@ -40,7 +40,7 @@ class Token:
     verbs: frozenset[str] = frozenset()
     corrected: str | None = None
     attrs: tuple[str, ...] = ()  # a described person's description (see `vocabulary.Entry`)
-    # what the interpreter's reading depends on (see `Interpreter`), set by the tokenizer
+    # `reading_shape`, set by the tokenizer once for each token it reuses
     shape: tuple[Any, ...] | None = field(default=None, compare=False, repr=False)
 
     def to_dict(self) -> dict[str, object]:
@@ -55,6 +55,14 @@ class Token:
         if self.attrs:
             out["attrs"] = list(self.attrs)
         return out
+
+
+def reading_shape(token: Token, words: frozenset[str]) -> tuple[Any, ...]:
+    """What a reading depends on in a token, its arena name left out: tag, types, verb
+    classes, whether it carries a description, and its word when ``words`` (the templates')
+    has it. Clauses whose tokens have the same shapes are read alike (see `Interpreter`)."""
+    return (token.tag, token.types, token.verbs, bool(token.attrs),
+            token.word if token.word in words else "")
 
 
 def _damerau1(a: str, b: str) -> bool:
@@ -141,8 +149,7 @@ class Tokenizer:
     def _remember(self, key: object, token: Token) -> Token:
         """The token with its shape, kept: tokens are immutable, so one is reused for every
         command that says the same words (bounded, so new words cannot grow it without end)."""
-        token = replace(token, shape=(token.tag, token.types, token.verbs, bool(token.attrs),
-                                      token.word if token.word in self._shape_words else ""))
+        token = replace(token, shape=reading_shape(token, self._shape_words))
         if len(self._tokens) < self.MAX_CACHED:
             self._tokens[key] = token
         return token

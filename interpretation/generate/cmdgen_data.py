@@ -13,27 +13,21 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-
-def _say(name: str) -> str:
-    return name.replace("_", " ")
-
-
-def _form(spec: Any, form: str, name: str) -> str:
-    return "_".join(str(getattr(spec, form, None) or name).lower().replace("_", " ").split())
+from ..vocabulary import display
 
 
 def cmdgen_files(arena: Any) -> dict[str, str]:
     """The four files' paths (relative) and texts."""
-    names = ["| Names |", "|-------|"] + [f"| {_say(n).title()} |" for n in sorted(arena.people)]
-    rooms = ["| Room names |", "|------------|"] + [f"| {_say(r)} |" for r in sorted(arena.rooms)]
+    names = ["| Names |", "|-------|"] + [f"| {display(n).title()} |" for n in sorted(arena.people)]
+    rooms = ["| Room names |", "|------------|"] + [f"| {display(r)} |" for r in sorted(arena.rooms)]
     locations = ["| Location ID | Name | Category |", "|---|---|---|"]
     for i, (name, loc) in enumerate(sorted(arena.locations.items()), start=1):
         mark = " (p)" if loc.is_placement else ""
-        category = _say(getattr(loc, "category", None) or "")
-        locations.append(f"| {i} | {_say(name)}{mark} | {category} |")
+        category = display(getattr(loc, "category", None) or "")
+        locations.append(f"| {i} | {display(name)}{mark} | {category} |")
     objects: list[str] = []
     for cat, spec in sorted(arena.categories.items()):
-        objects += [f"# Class {_form(spec, 'plural', cat)} ({_form(spec, 'singular', cat)})", "",
+        objects += [f"# Class {spec.plural} ({spec.singular})", "",
                     "| Objectname |", "|------------|"]
         objects += [f"| {o} |" for o, obj in sorted(arena.objects.items()) if obj.category == cat]
         objects.append("")

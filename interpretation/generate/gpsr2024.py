@@ -20,7 +20,7 @@ from typing import Any
 from world_model import yamlfile
 
 from ..tasks import TaskList
-from ..vocabulary import DATA_DIR, Lexicon, canonical
+from ..vocabulary import DATA_DIR, Lexicon, canonical, display
 from .truth import TruthError
 
 COMMAND_SET_PATH = DATA_DIR / "gpsr2024" / "command_set.yaml"
@@ -122,14 +122,14 @@ class SlotWords:
         lex = lexicon or Lexicon.load()
         self.command_set = command_set
         self.trash_bin: str | None = getattr(arena, "trash_bin", None)
-        say = _say
+        say = display
         rooms = [Filler(say(n), (n,), "room") for n in sorted(arena.rooms)]
         locs = [Filler(say(n), (n,), "loc") for n in sorted(arena.locations)]
         plcmts = [Filler(say(n), (n,), "loc") for n in sorted(arena.placements)]
         objs = [Filler(say(n), (n,), "obj") for n in sorted(arena.objects)]
         cats = sorted(arena.categories.items())
-        cat_sing = [Filler(_form(spec, "singular", n), (n,), "cat") for n, spec in cats]
-        cat_plur = [Filler(_form(spec, "plural", n), (n,), "cat") for n, spec in cats]
+        cat_sing = [Filler(display(spec.singular), (n,), "cat") for n, spec in cats]
+        cat_plur = [Filler(display(spec.plural), (n,), "cat") for n, spec in cats]
         lists = command_set.lists
         gestures = [self._described(p, lex, "gestures") for p in lists["gesture_person"]]
         poses = [self._described(p, lex, "postures") for p in lists["pose_person"]]
@@ -179,19 +179,6 @@ class SlotWords:
 def _base(slot: str) -> str:
     """``loc2_or_room2`` -> ``loc_or_room``: a second place fills as the first."""
     return "_or_".join(p[:-1] if p.endswith("2") else p for p in slot.split("_or_"))
-
-
-def is_second(slot: str) -> bool:
-    """Whether a slot names another place than those said before (``plcmt2``)."""
-    return slot != _base(slot)
-
-
-def _say(name: str) -> str:
-    return name.replace("_", " ")
-
-
-def _form(spec: Any, form: str, name: str) -> str:
-    return " ".join(str(getattr(spec, form, None) or _say(name)).lower().replace("_", " ").split())
 
 
 def _value(lex: Lexicon, table: str, phrase: str) -> str:
