@@ -166,14 +166,19 @@ class Interpreter:
                 if cv.clause == index - 1 and outcomes[cv.clause].match.template.absorbable:
                     outcomes[cv.clause].absorbed = True
             outcomes.append(outcome)
-            for key, slot in outcome.match.template.provides:
+            provided = dict(outcome.match.template.provides)
+            for key, slot in provided.items():
                 value = outcome.match.bindings.get(slot)
                 if value is not None:
                     context[key] = ContextValue(value, outcome.match.types.get(slot, frozenset()),
                                                 index)
+                    for stale in self.templates.tied.get(key, ()):
+                        if stale not in provided:
+                            context.pop(stale, None)
         readings = [ClauseReading(c.text, o.match.template.name, o.match.score, o.absorbed)
                     for c, o in zip(parts, outcomes, strict=True)]
         pairs = [task for o in outcomes if not o.absorbed for task in o.tasks]
+        pairs[:0] = self.templates.ahead(pairs)
         task_list = TaskList.of(pairs)
         return InterpretationResult(
             text=text,

@@ -121,6 +121,10 @@ class Template:
         return tuple(slot for slot in self.params if slot.refers)
 
     @functools.cached_property
+    def referring_names(self) -> frozenset[str]:
+        return frozenset(slot.name for slot in self.referring)
+
+    @functools.cached_property
     def _compiled(self) -> tuple[tuple[str, tuple[tuple[int, str], ...]], ...]:
         """The conceptual dependency's params as (kind, slot or word), read once."""
         return tuple((action_type, tuple(_param_kind(p) for p in params))
@@ -182,6 +186,11 @@ class TemplateSet:
     templates: tuple[Template, ...]
     threshold: float
     leftover_weight: dict[str, float]
+    #: key -> keys that describe what it names (``person`` -> ``person_place``): a clause
+    #: providing the key without them makes their earlier values stale
+    tied: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    #: a param word -> the tasks a task list with it begins with (asking the operator)
+    first: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = field(default_factory=dict)
 
     @classmethod
     def load(cls, path: Path | str = TEMPLATES_PATH) -> TemplateSet:
@@ -195,6 +204,9 @@ class TemplateSet:
             templates=templates,
             threshold=float(data.get("threshold", 0.75)),
             leftover_weight={str(k): float(v) for k, v in data.get("leftover_weight", {}).items()},
+            tied={str(k): tuple(str(v) for v in vs) for k, vs in (data.get("tied") or {}).items()},
+            first={str(word): tuple((str(a), tuple(str(p) for p in ps)) for a, ps in tasks)
+                   for word, tasks in (data.get("first") or {}).items()},
         )
 
     @property
@@ -207,7 +219,14 @@ class TemplateSet:
     def unknown_action_types(self, known: Iterable[str]) -> list[str]:
         """The action types the templates produce that are not ``known`` (the catalogue's)."""
         names = set(known)
-        return sorted({a for t in self.templates for a, _ in t.conceptual_dependency if a not in names})
+        produced = {a for t in self.templates for a, _ in t.conceptual_dependency}
+        produced |= {a for tasks in self.first.values() for a, _ in tasks}
+        return sorted(produced - names)
+
+    def ahead(self, pairs: Iterable[tuple[str, tuple[str, ...]]]) -> list[tuple[str, tuple[str, ...]]]:
+        """The tasks a task list of these (action_type, params) begins with (``first``)."""
+        said = {p for _, params in pairs for p in params}
+        return [task for word, tasks in self.first.items() if word in said for task in tasks]
 
     def for_verbs(self, verb_classes: frozenset[str]) -> list[Template]:
         """The templates whose verb slot accepts one of these verb classes."""
@@ -250,7 +269,8 @@ class TemplateSet:
                         return Miss(template, slot, matched, bindings, "refers")
                     bindings[slot.name] = cv.word
                     types[slot.name] = cv.types
-                    context_used.append(cv)
+                    # a pronoun names what the earlier clause dealt with, it does not repeat
+                    # that clause's task: it is not an implicit argument (nothing absorbed)
                     trace.append((slot.name, slot.refers))
                 else:
                     bindings[slot.name] = tok.word
@@ -304,7 +324,8 @@ class TemplateSet:
                 cv = context[at]
                 bindings[name] = cv.word
                 types[name] = cv.types
-                context_used.append(cv)
+                if name not in like.template.referring_names:
+                    context_used.append(cv)
         unused = tuple(tokens[k] for k in like.unused_at)
         return Match(like.template, like.score, like.weight, bindings, types, context_used, attrs,
                      unused, like.trace, like.unused_at)

@@ -98,6 +98,8 @@ class Lexicon:
     comparisons: dict[str, tuple[str, ...]] = field(default_factory=dict)
     describe: Describe = Describe()
     trash: tuple[str, ...] = ()
+    places: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    unsaid: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     @classmethod
     def load(cls, path: Path | str = LEXICON_PATH) -> Lexicon:
@@ -126,6 +128,8 @@ class Lexicon:
             describe=Describe(**{str(k): tuple(str(p).lower() for p in v)
                                  for k, v in (data.get("describe") or {}).items()}),
             trash=tuple(str(p).lower() for p in data.get("trash", [])),
+            places=_phrase_table(data.get("places", {})),
+            unsaid=_phrase_table(data.get("unsaid", {})),
         )
 
     def value_of(self, table: str, phrase: str) -> str | None:
@@ -259,7 +263,8 @@ class Vocabulary:
         for phrase, classes in lex.verbs.items():
             self.add(phrase, canonical(phrase), "vrb", verbs=classes)
         for table, noun_type in ((lex.information, "information"), (lex.questions, "question"),
-                                 (lex.people, "person")):
+                                 (lex.people, "person"), (lex.places, "exit"),
+                                 (lex.unsaid, "unknown_room")):
             for word, phrases in table.items():
                 for phrase in phrases:
                     self.add(phrase, word, "noun", (noun_type,))

@@ -9,9 +9,14 @@
 # contains take: takefrom counts).
 #   when:     wildcard kinds that must occur in the rule's subtree
 #   when_text: words that must occur in the rule's subtree
+#   obfuscated: wildcard kinds that must be obfuscated in the subtree (`{name?}`)
+#   after:    the task rule right before must be one of these
 #   tasks:    [action_type, [params]]; params:
 #               $kind  the value of the first wildcard of that kind in the
-#                      subtree (room, placement, beacon, object, name)
+#                      subtree (room, placement, beacon, object, name);
+#                      $kind.2 the second. An obfuscated wildcard's value is
+#                      what the command says (an object's category, a
+#                      placement's room, `room`, `man` for "a person")
 #               $info  what is to be said: the subtree's words without its
 #                      verb rules ($vb...), lower case joined by '_'
 #               @key   a value an earlier task rule set (see `sets`)
@@ -21,6 +26,13 @@
 #             (going to a place, finding a person). When the task rule right
 #             after it uses a value it set, its own tasks are left out: the
 #             next rule's tasks already contain them.
+#
+# first: a marker word the command leaves unknown -> the tasks a task list
+# with that word among its params begins with (Category III "guide him to
+# the room": which room, the robot asks before it starts).
+first:
+  room: [[ask_operator, [room]]]
+
 task_rules:
   # --- 2015 Category II (the thesis grammar; text and SRGS share the names) ---
   goroom:
@@ -31,6 +43,9 @@ task_rules:
     - tasks: [[update_object_location, [$object, $placement]], [get_object, [$object, $placement]]]
       sets: {object: $object}
   deliver:
+    - when: [name, beacon]    # 2016: deliver it to {name} in the {beacon}
+      tasks: [[find_person_in_room, [$name, $beacon]], [handover_object, ["@object"]]]
+      sets: {person: $name}
     - when: [name]
       tasks: [[find_person_in_room, [$name, $room]], [handover_object, ["@object"]]]
     - when: [placement]
@@ -51,6 +66,8 @@ task_rules:
       sets: {person: man_call, person_place: $room}
       prepares: true
   follow:
+    - when: [name]            # 2016: follow {name} who is at the {beacon}
+      tasks: [[find_person_in_room, [$name, $beacon]], [follow_person, [$name]]]
     - when: [room]
       tasks: [[update_object_location, ["@person", "@person_place"]], [get_object, ["@person", $room]]]
     - tasks: [[update_object_location, ["@person", "@person_place"]], [get_object, ["@person"]]]
@@ -74,6 +91,9 @@ task_rules:
     - tasks: [[update_object_location, [$object, $placement]], [get_object, [$object, $placement]]]
       sets: {object: $object}
   take:
+    - when: [placement]       # 2016 Category II/III: take the {object} from the {placement}
+      tasks: [[update_object_location, [$object, $placement]], [get_object, [$object, $placement]]]
+      sets: {object: $object}
     - tasks: [[update_object_location, [$object, "@place"]], [get_object, [$object, "@place"]]]
       sets: {object: $object}
   place:
@@ -88,9 +108,80 @@ task_rules:
     - tasks: [[find_person_in_room, [$name, $beacon]]]
       sets: {person: $name, person_place: $beacon}
   findp:
+    - obfuscated: [name]      # 2016 Category III: find a person in the {beacon}
+      tasks: [[find_person_in_room, [$beacon]]]
+      sets: {person: man, person_place: $beacon}
+    - when: [beacon]          # 2016 Category II/III: find {name} in the {beacon}
+      tasks: [[find_person_in_room, [$name, $beacon]]]
+      sets: {person: $name, person_place: $beacon}
     - tasks: [[find_person_in_room, [$name, "@place"]]]
       sets: {person: $name, person_place: "@place"}
   answer:
     - tasks: [[wait_for_user_instruction, [a_question]]]
   speak:
     - tasks: [[wait_for_user_instruction, [$info]]]
+
+  # --- 2016 Leipzig Category II and III (rules Category I has too are above: take, findp,
+  # deliver, follow, place, answer, speak, goplace). Category III says some wildcards vaguer
+  # (`?`): the task list holds what was said, the executor finds out the rest. ---
+  findor:
+    - tasks: [[update_object_location, [$object, $room]], [get_object, [$object, $room]]]
+      sets: {object: $object}
+  moveobj:                    # place a {object} on the {placement}: fetch it first
+    - tasks: [[get_object, [$object]], [put_object_in_location, [$placement, $object]]]
+  deliverf:
+    - tasks: [[find_person_in_room, [$name, $beacon]], [handover_object, ["@object"]]]
+      sets: {person: $name}
+  deliverm:
+    - tasks: [[find_person_in_room, [$name, $beacon]], [handover_object, ["@object"]]]
+      sets: {person: $name}
+  findmp:
+    - tasks: [[find_person_in_room, [$name, $beacon]]]
+      sets: {person: $name, person_place: $beacon}
+  findfp:
+    - tasks: [[find_person_in_room, [$name, $beacon]]]
+      sets: {person: $name, person_place: $beacon}
+  findcp:
+    - tasks: [[find_person_in_room, [man, $room, $gesture]]]
+      sets: {person: man, person_place: $room}
+  # a named person in a room, then "follow her": the thesis's follow (update_object_location
+  # + get_object) replaces the find
+  findpr:
+    - tasks: [[find_person_in_room, [$name, $room]]]
+      sets: {person: $name, person_place: $room}
+      prepares: true
+  findmpr:
+    - tasks: [[find_person_in_room, [$name, $room]]]
+      sets: {person: $name, person_place: $room}
+      prepares: true
+  findfpr:
+    - tasks: [[find_person_in_room, [$name, $room]]]
+      sets: {person: $name, person_place: $room}
+      prepares: true
+  followm:
+    - after: [findpr, findmpr, findfpr]
+      tasks: [[update_object_location, ["@person", "@person_place"]], [get_object, ["@person"]]]
+    - tasks: [[follow_person, ["@person"]]]
+  followf:
+    - after: [findpr, findmpr, findfpr]
+      tasks: [[update_object_location, ["@person", "@person_place"]], [get_object, ["@person"]]]
+    - tasks: [[follow_person, ["@person"]]]
+  # guide {name} from the {beacon} to the ({room} | {beacon} | exit); `exit`: the way out
+  guide:
+    - when: [room]
+      tasks: [[find_person_in_room, [$name, $beacon]], [guide_person, [$name, $room]]]
+    - when_text: [exit]
+      tasks: [[find_person_in_room, [$name, $beacon]], [guide_person, [$name, exit]]]
+    - tasks: [[find_person_in_room, [$name, $beacon]], [guide_person, [$name, $beacon.2]]]
+  guidem:
+    - when: [room]
+      tasks: [[guide_person, ["@person", $room]]]
+    - when_text: [exit]
+      tasks: [[guide_person, ["@person", exit]]]
+    - tasks: [[guide_person, ["@person", $beacon]]]
+  guidef:
+    - when: [room]
+      tasks: [[guide_person, ["@person", $room]]]
+    - when_text: [exit]
+      tasks: [[guide_person, ["@person", exit]]]
+    - tasks: [[guide_person, ["@person", $beacon]]]

@@ -136,6 +136,14 @@ comparisons:
   heaviest: [heaviest]
   lightest: [lightest]
   thinnest: [thinnest]
+# Places every arena has without a name of its own (noun type "exit"): `exit` is the way
+# out of the home, through its entrance door ("guide him to the exit").
+places:
+  exit: [exit, the exit, way out, the way out]
+# Words that stand for a place the command leaves unsaid (2016 Category III, noun type
+# "unknown_room"): "guide him to the room" — which room, the robot must ask.
+unsaid:
+  room: [room]
 # Phrases that name the arena's trash bin (its `trash_bin: true` location).
 trash: [trash, trash bin, trash can, bin, garbage]
 

@@ -35,6 +35,7 @@
 #     match, its first key that holds: a slot name (that slot was said), `described` (a
 #     described person was said), `clothes` (described by clothes), a noun type of a said
 #     slot, `default`. `joins: NAME`: with the clause before, this one is the structure NAME.
+#     A pronoun (`refers`) is not an implicit argument: it absorbs nothing.
 #   absorbable: true for a clause that only prepares a later one (going to a
 #     place, finding a person): when the very next clause takes an implicit
 #     argument from it, its own tasks are dropped — the next clause's tasks
@@ -48,6 +49,15 @@
 # weight with different tasks is an ambiguity, hence an interpretation error.
 
 threshold: 0.75
+# what a provided key's companions are: a clause that provides `person` (a new person to deal
+# with) without saying where they are or how they were met leaves nothing of the person before
+tied:
+  person: [person_place, met]
+# a task list with one of these words among its params begins with these tasks: the command
+# left something unsaid that only the operator can tell (2016 Category III "guide him to the
+# room": the robot asks which room before it starts)
+first:
+  room: [[ask_operator, [room]]]
 leftover_weight: {unk: 1.0, noun: 1.0, vrb: 1.0, pron: 1.0, prep: 0.25}
 
 templates:
@@ -189,6 +199,7 @@ templates:
       - [find_person_in_room, [-Person-, -Place-, -Person+-]]
       - [handover_object, [-Object-]]
     follow_up: {described: deliverObjToPrsInRoom, default: deliverObjToNameAtBeac}
+    provides: {person: -Person-, met: -Person-}   # "..., and follow her": the one handed it
 
   - name: bring_me_object_from
     structure: bringMeObjFromPlcmt
@@ -233,7 +244,7 @@ templates:
       - [get_object, [-Object-]]
       - [find_person_in_room, [-Person-, -Place-, -Person+-]]
       - [handover_object, [-Object-]]
-    provides: {object: -Object-}
+    provides: {object: -Object-, person: -Person-, met: -Person-}
 
   - name: deliver_to_placement
     follow_up: placeObjOnPlcmt
@@ -246,6 +257,19 @@ templates:
          missing: where to put it}
     conceptual_dependency:
       - [put_object_in_location, [-Place-, -Object-]]
+
+  - name: move_object
+    description: put a named object (or one of a category) on a placement, fetching it first (2016 "place a coke on the bookcase")
+    params:
+      - {slot: Action_place, syntax: vrb, verbs: [deliver, place]}
+      - {slot: Object, syntax: noun, types: [object, category], says: object, missing: what to put there}
+      - {slot: On, syntax: prep, words: [on, onto, in, at, into]}
+      - {slot: Place, syntax: noun, types: [placement, room], says: placement,
+         missing: where to put it}
+    conceptual_dependency:
+      - [get_object, [-Object-]]
+      - [put_object_in_location, [-Place-, -Object-]]
+    provides: {object: -Object-}
 
   # --- the 2024-2026 command set (data/gpsr2024/command_set.yaml): people described by
   # gesture, posture or clothes, meeting, greeting, guiding, counting, comparing ---
@@ -323,7 +347,8 @@ templates:
       - {slot: Person, syntax: pron, words: [her, him, them], refers: person, says: person,
          missing: whom to guide}
       - {slot: To, syntax: prep, words: [to, into], optional: true}
-      - {slot: Destination, syntax: noun, types: [room, placement, beacon], says: place,
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon, exit, unknown_room],
+         says: place,
          missing: where to take them}
     conceptual_dependency:
       - [guide_person, [-Person-, -Destination-]]
@@ -484,7 +509,8 @@ templates:
       - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
          missing: where -Person- is}
       - {slot: To, syntax: prep, words: [to, into]}
-      - {slot: Destination, syntax: noun, types: [room, placement, beacon], says: place,
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon, exit, unknown_room],
+         says: place,
          missing: where to take -Person-}
     conceptual_dependency:
       - [find_person_in_room, [-Person-, -Place-]]
@@ -500,7 +526,8 @@ templates:
       - {slot: Place, syntax: noun, types: [room, beacon, placement], says: place,
          missing: where that person is}
       - {slot: To, syntax: prep, words: [to, into]}
-      - {slot: Destination, syntax: noun, types: [room, placement, beacon], says: place,
+      - {slot: Destination, syntax: noun, types: [room, placement, beacon, exit, unknown_room],
+         says: place,
          missing: where to take them}
     conceptual_dependency:
       - [find_person_in_room, [-Person-, -Place-, -Person+-]]

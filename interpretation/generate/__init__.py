@@ -11,6 +11,11 @@ with the generator's licence):
 - ``thesis``       the 2015 GPSR Category II grammar (the thesis's, Appendix A)
 - ``thesis-srgs``  the same grammar as the thesis printed it, in SRGS XML
 - ``2016-cat1``    the 2016 Leipzig Category I grammar
+- ``2016-cat2``    the 2016 Leipzig Category II grammar (finding objects in rooms, moving
+                   objects, gendered deliveries, "the {gesture} person", follow, guide)
+- ``2016-cat3``    the 2016 Leipzig Category III grammar: Category II with information hidden
+                   (``?``: an object said as its category, a placement as its room, a room as
+                   "room", a name as "a person") or wrong in the world (``meta:`` notes)
 - ``gpsr2024``     the 2024-2026 command set (``data/gpsr2024``: structures, not a grammar
                    file; see ``gpsr2024``); its lines are read back by ``match2024``
 - or a path to a grammar file (GPSRCmdGen text, or ``.grxml`` SRGS).
@@ -33,7 +38,12 @@ GRAMMARS: dict[str, tuple[Path, str | None]] = {
     "thesis": (DATA_DIR / "gpsrcmdgen" / "2015" / "Category2Grammar.txt", None),
     "thesis-srgs": (DATA_DIR / "grammar_thesis.grxml", "complex"),
     "2016-cat1": (DATA_DIR / "gpsrcmdgen" / "2016_leipzig" / "Category1Grammar.txt", None),
+    "2016-cat2": (DATA_DIR / "gpsrcmdgen" / "2016_leipzig" / "Category2Grammar.txt", None),
+    "2016-cat3": (DATA_DIR / "gpsrcmdgen" / "2016_leipzig" / "Category3Grammar.txt", None),
 }
+
+#: The ``meta:`` note that says the object named is not where the command says: not staged.
+OBJECT_NOT_THERE = "The object is not there"
 
 __all__ = [
     "GPSR2024", "GRAMMARS", "ExpansionError", "GeneratedCommand", "GrammarError", "TruthError",
@@ -52,6 +62,8 @@ class GeneratedCommand:
     people: dict[str, str]
     grammar: str
     index: int
+    #: the referee's notes of the derivation (``meta:``): what is wrong in the world
+    notes: tuple[str, ...] = ()
 
     @property
     def staging(self) -> Staging:
@@ -67,6 +79,7 @@ class GeneratedCommand:
             "objects": self.objects,
             "people": self.people,
             "derivation": self.derivation,
+            "notes": list(self.notes),
         }
 
 
@@ -95,10 +108,35 @@ def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
     for index in range(count):
         text, tree = expander.expand(rng)
         tasks = table.tasks_of(tree)
-        staging = staging_of(tasks, arena)
-        out.append(GeneratedCommand(text, tree, tasks, staging.objects, staging.people,
-                                    g.name, index))
+        # the world has what the command hides (the object a category stands for)
+        staging = staging_of(table.tasks_of(tree, hidden=True), arena)
+        objects = {o: p for o, p in staging.objects.items() if o not in _not_there(tree)}
+        out.append(GeneratedCommand(text, tree, tasks, objects, staging.people,
+                                    g.name, index, tuple(_notes(tree))))
     return out
+
+
+def _nodes(tree: dict[str, Any]) -> list[dict[str, Any]]:
+    out, stack = [], [tree]
+    while stack:
+        node = stack.pop()
+        out.append(node)
+        stack.extend(reversed(node.get("children", ())))
+    return out
+
+
+def _notes(tree: dict[str, Any]) -> list[str]:
+    return [str(n["meta"]) for n in _nodes(tree) if n.get("meta")]
+
+
+def _not_there(tree: dict[str, Any]) -> set[str]:
+    """Objects of a rule whose wildcard's note says the object is not there."""
+    gone: set[str] = set()
+    for node in _nodes(tree):
+        children = node.get("children", ())
+        if any(c.get("meta") == OBJECT_NOT_THERE for c in children):
+            gone.update(str(c.get("hidden", c["value"])) for c in _nodes(node) if c.get("wildcard") == "object")
+    return gone
 
 
 def _generate_2024(arena: Any, count: int, seed: int, structure: str | None) -> list[GeneratedCommand]:

@@ -1,8 +1,10 @@
-"""``python -m interpretation.generate --grammar thesis|thesis-srgs|2016-cat1|gpsr2024 --arena A
---count N --seed S [--structure NAME] [--out FILE]``: generated commands as JSONL (one object a
-line). ``--truth-of FILE [--arena A]``: each line of FILE (the 2024-2026 set's exact wording,
-this generator's or the official one's) read back by the strict matcher: its structure, fillers
-and truth task list, or why it matches no structure (exit status 1 when a line matched none).
+"""``python -m interpretation.generate --grammar thesis|thesis-srgs|2016-cat1|2016-cat2|2016-cat3|gpsr2024
+--arena A --count N --seed S [--structure NAME] [--out FILE]``: generated commands as JSONL (one
+object a line). ``--truth-of FILE [--grammar G] [--arena A]``: each line of FILE (a command in
+the exact wording of the grammar, ``gpsr2024`` by default: this generator's or the official
+one's) read back by a strict reader of its own (``match2024`` for the 2024-2026 set,
+``read_grammar`` for a grammar file): its structure and truth task list, or why it matches
+none (exit status 1 when a line matched none).
 ``--write-cmdgen-data DIR [--arena A]``: the arena's names, rooms, locations and objects as
 the official generator's data files (see ``cmdgen_data``), to draw its commands in that arena."""
 
@@ -12,14 +14,15 @@ import argparse
 import json
 import sys
 
-from . import GPSR2024, GRAMMARS, generate
+from . import GPSR2024, GRAMMARS, generate, grammar_by_name
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m interpretation.generate",
                                      description=__doc__)
-    parser.add_argument("--grammar", default="2016-cat1",
-                        help=f"{', '.join(GRAMMARS)}, {GPSR2024} or a grammar file")
+    parser.add_argument("--grammar", default=None,
+                        help=f"{', '.join(GRAMMARS)}, {GPSR2024} or a grammar file (default: "
+                             f"2016-cat1; with --truth-of {GPSR2024})")
     parser.add_argument("--arena", default="leipzig_2016",
                         help="a shipped arena's name or an arena file")
     parser.add_argument("--count", type=int, default=10)
@@ -34,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     from world_model.arena import ArenaError, load_arena
 
     if args.truth_of:
-        return _truth_of(args.truth_of, args.arena, args.out)
+        return _truth_of(args.truth_of, args.grammar or GPSR2024, args.arena, args.out)
     if args.write_cmdgen_data:
         from .cmdgen_data import write_cmdgen_data
 
@@ -47,7 +50,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     try:
         arena = load_arena(args.arena)
-        commands = generate(args.grammar, arena, args.count, args.seed, structure=args.structure)
+        commands = generate(args.grammar or "2016-cat1", arena, args.count, args.seed,
+                            structure=args.structure)
     except (ArenaError, ValueError, OSError) as exc:
         print(f"generate: {exc}", file=sys.stderr)
         return 2
@@ -61,17 +65,20 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _truth_of(path: str, arena_name: str, out_path: str | None) -> int:
+def _truth_of(path: str, grammar: str, arena_name: str, out_path: str | None) -> int:
     from world_model.arena import ArenaError, load_arena
 
+    from .grammar import GrammarError
     from .match2024 import Matcher, NoMatch
+    from .read_grammar import GrammarReader, NoReading
 
     try:
         arena = load_arena(arena_name)
-        matcher = Matcher(arena)
+        reader: Matcher | GrammarReader = (Matcher(arena) if grammar == GPSR2024
+                                           else GrammarReader(grammar_by_name(grammar), arena))
         with open(path, encoding="utf-8") as fh:
             lines = [line.strip() for line in fh if line.strip()]
-    except (ArenaError, ValueError, OSError) as exc:
+    except (ArenaError, GrammarError, ValueError, OSError) as exc:
         print(f"generate: {exc}", file=sys.stderr)
         return 2
     missed = 0
@@ -79,8 +86,8 @@ def _truth_of(path: str, arena_name: str, out_path: str | None) -> int:
     try:
         for line in lines:
             try:
-                record = matcher.read(line).to_dict()
-            except NoMatch as exc:
+                record = reader.read(line).to_dict()
+            except (NoMatch, NoReading) as exc:
                 missed += 1
                 record = {"ok": False, "text": line, "reason": str(exc)}
             out.write(json.dumps(record) + "\n")

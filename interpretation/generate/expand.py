@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..vocabulary import Lexicon
-from .grammar import Element, Grammar, Group, Literal, RuleRef, Wildcard
+from .grammar import Element, Grammar, Group, Literal, RuleRef, Wildcard, parse_wildcard
 
 MAX_DEPTH = 40
 
@@ -24,10 +24,18 @@ class ExpansionError(ValueError):
 
 @dataclass(frozen=True)
 class Word:
-    """One wildcard value: its canonical name and how it is said."""
+    """One wildcard value: its canonical name and how it is said; ``hidden`` is the value an
+    obfuscated wildcard stands for (the command says ``name``, the world has ``hidden``)."""
 
     name: str
     said: str
+    hidden: str = ""
+
+
+#: What an obfuscated person name is said as (``{name?}``), and its canonical word.
+SOMEONE = Word("man", "a person")
+#: What an obfuscated room is said as (``{room?}``): the word itself, which room is not said.
+SOME_ROOM = "room"
 
 
 def _display(name: str) -> str:
@@ -38,6 +46,7 @@ class ArenaWords:
     """The values each wildcard kind takes in an arena, in a stable order."""
 
     def __init__(self, arena: Any) -> None:
+        self.arena = arena
         self.rooms = sorted(arena.rooms)
         self.placements = sorted(arena.placements)
         self.beacons = sorted(arena.beacons)
@@ -78,6 +87,24 @@ class ArenaWords:
         if names2 is None:
             raise ExpansionError(f"unknown wildcard kind {{{kind}}}")
         return [Word(n, _display(n)) for n in names2]
+
+    def obfuscate(self, kind: str, word: Word) -> Word:
+        """The vaguer word an obfuscated wildcard says (the format specification's rules): an
+        object its category, a placement or a beacon its room, a room the word "room", a
+        person's name "a person". Kinds with nothing vaguer keep their word."""
+        arena = self.arena
+        vaguer: str | None = None
+        if kind == "object" and word.name in arena.objects:
+            vaguer = arena.objects[word.name].category or None
+        elif kind in ("placement", "beacon", "location") and word.name in arena.locations:
+            vaguer = arena.locations[word.name].room
+        elif kind == "room":
+            vaguer = SOME_ROOM
+        elif kind == "name":
+            return Word(SOMEONE.name, SOMEONE.said, word.name)
+        if not vaguer:
+            return word
+        return Word(vaguer, _display(vaguer), word.name)
 
 
 class Expander:
@@ -124,14 +151,28 @@ class Expander:
                     el.alternatives[index], rng, bound, pieces, depth + 1)})
             elif isinstance(el, Wildcard):
                 word = self._fill(el, rng, bound)
+                if el.obfuscated:
+                    word = self.words.obfuscate(el.kind, word)
                 pieces.append(word.said)
                 node: dict[str, Any] = {"wildcard": el.kind, "value": word.name}
                 if el.type:
                     node["type"] = el.type
                 if el.id:
                     node["id"] = el.id
+                if el.obfuscated:
+                    node["obfuscated"] = True
+                    node["hidden"] = word.hidden or word.name
+                if el.meta:
+                    node["meta"] = self._meta(el.meta, rng, bound)
                 out.append(node)
         return out
+
+    def _meta(self, note: str, rng: random.Random, bound: dict[tuple[str, str], Word]) -> str:
+        """A wildcard's note for the referee, its own wildcards filled ("Replace with {aobject}"
+        -> "Replace with bisquits")."""
+        def fill(m: re.Match[str]) -> str:
+            return self._fill(parse_wildcard(m.group(0)), rng, bound).said
+        return re.sub(r"\{[^{}]*\}", fill, note)
 
     def _fill(self, wildcard: Wildcard, rng: random.Random,
               bound: dict[tuple[str, str], Word]) -> Word:

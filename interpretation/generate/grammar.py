@@ -64,13 +64,16 @@ class RuleRef:
 @dataclass(frozen=True)
 class Wildcard:
     """A slot the arena's vocabulary fills: kind (room, placement, beacon, location, name,
-    object, category, gesture, question, void), optional type, id, obfuscation mark."""
+    object, category, gesture, question, void), optional type, id, obfuscation mark (``?``:
+    the command says something vaguer, see ``expand.obfuscate``) and the ``meta:`` note (for
+    the referee: "The object is not there")."""
 
     kind: str
     type: str | None = None
     id: str | None = None
     obfuscated: bool = False
     raw: str = ""
+    meta: str = ""
 
 
 @dataclass(frozen=True)
@@ -94,7 +97,8 @@ class Grammar:
 
 # --- GPSRCmdGen text format ---------------------------------------------------------
 
-_TOKEN = re.compile(r"\$\w+|\{[^}]*\}|\(|\)|\||[^\s$(){}|]+")
+# a wildcard may hold one nested wildcard in its note: {object meta:Replace with {aobject}}
+_TOKEN = re.compile(r"\$\w+|\{(?:[^{}]|\{[^{}]*\})*\}|\(|\)|\||[^\s$(){}|]+")
 
 
 def _strip_comments(text: str) -> str:
@@ -109,7 +113,8 @@ def _strip_comments(text: str) -> str:
 def parse_wildcard(body: str) -> Wildcard:
     """``{placement 1}``, ``{name female}``, ``{room 1 meta: ...}``, ``{kobject?}``."""
     inner = body.strip()[1:-1]
-    inner = inner.split("meta:", 1)[0].strip()
+    inner, _, meta = inner.partition("meta:")
+    inner = inner.strip()
     obfuscated = inner.endswith("?")
     inner = inner.rstrip("?").strip()
     parts = inner.split()
@@ -126,7 +131,7 @@ def parse_wildcard(body: str) -> Wildcard:
             kind = LOCATION_TYPES[p]
         else:
             wtype = p
-    return Wildcard(kind=kind, type=wtype, id=wid, obfuscated=obfuscated, raw=body)
+    return Wildcard(kind=kind, type=wtype, id=wid, obfuscated=obfuscated, raw=body, meta=meta.strip())
 
 
 def _parse_body(tokens: list[str], pos: int, closing: str | None) -> tuple[

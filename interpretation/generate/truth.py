@@ -31,16 +31,26 @@ class TruthError(ValueError):
 class _Case:
     when: tuple[str, ...]
     when_text: tuple[str, ...]
+    obfuscated: tuple[str, ...]
+    after: tuple[str, ...]
     tasks: tuple[tuple[str, tuple[str, ...]], ...]
     sets: tuple[tuple[str, str], ...]
     prepares: bool
 
+    def fits(self, wildcards: dict[str, list[dict[str, Any]]], said: set[str], previous: str | None) -> bool:
+        return (all(k in wildcards for k in self.when)
+                and all(w in said for w in self.when_text)
+                and all(any(n.get("obfuscated") for n in wildcards.get(k, ())) for k in self.obfuscated)
+                and (not self.after or previous in self.after))
+
 
 @dataclass
 class TruthTable:
-    """Task rule name -> cases, read from the mapping file."""
+    """Task rule name -> cases, read from the mapping file; ``first``: a marker word (a
+    param) -> the tasks a task list with it begins with (asking the operator)."""
 
     rules: dict[str, list[_Case]] = field(default_factory=dict)
+    first: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = field(default_factory=dict)
 
     @classmethod
     def load(cls, path: Path | str = TRUTH_PATH) -> TruthTable:
@@ -52,16 +62,22 @@ class TruthTable:
                 _Case(
                     when=tuple(c.get("when", ())),
                     when_text=tuple(c.get("when_text", ())),
+                    obfuscated=tuple(c.get("obfuscated", ())),
+                    after=tuple(c.get("after", ())),
                     tasks=tuple((str(a), tuple(str(p) for p in ps)) for a, ps in c["tasks"]),
                     sets=tuple((str(k), str(v)) for k, v in (c.get("sets") or {}).items()),
                     prepares=bool(c.get("prepares", False)),
                 )
                 for c in cases
             ]
-        return cls(rules)
+        first = {str(word): tuple((str(a), tuple(str(p) for p in ps)) for a, ps in tasks)
+                 for word, tasks in (data.get("first") or {}).items()}
+        return cls(rules, first)
 
-    def tasks_of(self, derivation: dict[str, Any]) -> TaskList:
-        """The task list a derivation means."""
+    def tasks_of(self, derivation: dict[str, Any], hidden: bool = False) -> TaskList:
+        """The task list a derivation means: what the command says (an obfuscated wildcard's
+        vaguer word), or with ``hidden`` what the world has (the value it stands for; for
+        staging)."""
         nodes = list(self._task_nodes(derivation))
         context: dict[str, tuple[str, int]] = {}
         produced: list[list[tuple[str, tuple[str, ...]]]] = []
@@ -69,24 +85,24 @@ class TruthTable:
         for index, node in enumerate(nodes):
             wildcards = _wildcards(node)
             said = set(_words(node, keep_verbs=True))
-            case = next(
-                (c for c in self.rules[node["rule"]]
-                 if all(k in wildcards for k in c.when) and all(w in said for w in c.when_text)),
-                None,
-            )
+            previous = nodes[index - 1]["rule"] if index else None
+            case = next((c for c in self.rules[node["rule"]] if c.fits(wildcards, said, previous)), None)
             if case is None:
                 raise TruthError(f"no case of {node['rule']} fits")
             used_from: set[int] = set()
 
-            def value(ref: str, node: dict[str, Any] = node, wildcards: dict[str, str] = wildcards,
+            def value(ref: str, node: dict[str, Any] = node, wildcards: dict[str, list[dict[str, Any]]] = wildcards,
                       used_from: set[int] = used_from) -> str:
                 if ref == "$info":
                     return canonical(" ".join(_words(node)))
                 if ref.startswith("$"):
-                    kind = ref[1:]
-                    if kind not in wildcards:
-                        raise TruthError(f"{node['rule']}: no {{{kind}}} in its derivation")
-                    return wildcards[kind]
+                    kind, _, nth = ref[1:].partition(".")
+                    found = wildcards.get(kind, [])
+                    position = int(nth or 1) - 1
+                    if position >= len(found):
+                        raise TruthError(f"{node['rule']}: no {{{kind}}} #{position + 1} in its derivation")
+                    chosen = found[position]
+                    return str(chosen.get("hidden", chosen["value"]) if hidden else chosen["value"])
                 if ref.startswith("@"):
                     key = ref[1:]
                     if key not in context:
@@ -104,7 +120,10 @@ class TruthTable:
             prepared.append(case.prepares)
             for key, ref in case.sets:
                 context[key] = (value(ref), index)
-        return TaskList.of(task for group in produced for task in group)
+        tasks = [task for group in produced for task in group]
+        said = set() if hidden else {p for _, ps in tasks for p in ps}
+        ahead = [t for word, first in self.first.items() if word in said for t in first]
+        return TaskList.of([*ahead, *tasks])
 
     def _task_nodes(self, node: dict[str, Any]) -> Any:
         if "rule" in node and node["rule"] in self.rules:
@@ -114,19 +133,16 @@ class TruthTable:
             yield from self._task_nodes(child)
 
 
-def _wildcards(node: dict[str, Any]) -> dict[str, str]:
-    """First value of each wildcard kind in a subtree (location kinds by what they name)."""
-    found: dict[str, str] = {}
+def _wildcards(node: dict[str, Any]) -> dict[str, list[dict[str, Any]]]:
+    """The wildcard nodes of a subtree by kind, in the order said."""
+    found: dict[str, list[dict[str, Any]]] = {}
     stack = [node]
-    order: list[dict[str, Any]] = []
     while stack:
         n = stack.pop()
-        order.append(n)
-        stack.extend(reversed(n.get("children", ())))
-    for n in order:
         kind = n.get("wildcard")
-        if kind and kind not in found:
-            found[kind] = n["value"]
+        if kind:
+            found.setdefault(kind, []).append(n)
+        stack.extend(reversed(n.get("children", ())))
     return found
 
 

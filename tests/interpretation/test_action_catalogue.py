@@ -54,9 +54,12 @@ def test_templates_and_ground_truth_name_only_catalogued_action_types() -> None:
     assert TemplateSet.load().unknown_action_types(names) == []
     truth = yaml.safe_load((DATA_DIR / "ground_truth.yaml").read_text(encoding="utf-8"))
     produced = {task[0] for cases in truth["task_rules"].values() for case in cases for task in case["tasks"]}
+    produced |= {task[0] for tasks in truth["first"].values() for task in tasks}
     assert produced <= names, produced - names
     # and every record is produced by some template (none is dead weight)
-    templated = {a for t in TemplateSet.load().templates for a, _ in t.conceptual_dependency}
+    templates = TemplateSet.load()
+    templated = {a for t in templates.templates for a, _ in t.conceptual_dependency}
+    templated |= {a for tasks in templates.first.values() for a, _ in tasks}
     assert templated == names
 
 
