@@ -12,6 +12,9 @@ reading pays: a blank English tokenizer and one lower-case PhraseMatcher over th
 names, built once (matcher_only_per_second). The two are timed in alternating blocks of
 100 commands, so a load that comes and goes weighs on both alike; gpsr2024_vs_matcher is
 their ratio (absolute rates move with the machine, the ratio much less).
+
+The 2016 Categories II and III (``cat23_...``: 2,000 commands of each grammar, the same arena)
+are timed apart too: their commands chain three tasks, with vaguer words in Category III.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import json
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
@@ -85,6 +89,29 @@ def time_2024(interpreter: Interpreter, arena: object, texts: list[str], rounds:
     }
 
 
+def time_set(interpreter: Interpreter, commands: list[Any], rounds: int, name: str) -> dict[str, Any]:
+    """Latency and exactness of one more set of generated commands (``name_...`` figures)."""
+    texts = [c.text for c in commands]
+    for text in texts[:200]:
+        interpreter.interpret(text)
+    latencies: list[float] = []
+    clock = time.perf_counter
+    start = clock()
+    for _ in range(rounds):
+        for text in texts:
+            t = clock()
+            interpreter.interpret(text)
+            latencies.append(clock() - t)
+    total = clock() - start
+    latencies.sort()
+    exact = sum(1 for c in commands
+                if (r := interpreter.interpret(c.text)).ok and r.tasks.compact() == c.tasks.compact())
+    return {f"{name}_commands_per_second": round(len(latencies) / total, 1),
+            f"{name}_p99_ms": round(percentile(latencies, 0.99) * 1000, 4),
+            f"{name}_max_ms": round(latencies[-1] * 1000, 4),
+            f"{name}_commands": len(texts), f"{name}_exact": exact}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--json", action="store_true")
@@ -134,10 +161,13 @@ def main() -> int:
     figures["gpsr2024_exact"] = sum(
         1 for c in commands_2024
         if (r := interpreter.interpret(c.text)).ok and r.tasks.compact() == c.tasks.compact())
+    commands_2016 = [c for g in ("2016-cat2", "2016-cat3") for c in generate(g, arena, args.count, seed=12345)]
+    figures.update(time_set(interpreter, commands_2016, args.rounds, "cat23"))
     if args.json:
         print(json.dumps(figures))
     else:
-        print("interpretation benchmark (one process, generated thesis + 2016 Cat I sets, "
+        print("interpretation benchmark (one process, generated thesis + 2016 Cat I sets; "
+              "cat23: 2016 Categories II and III; gpsr2024: the 2024-2026 set; "
               f"arena {arena.name})")
         for key, value in figures.items():
             print(f"  {key:<22} {value}")

@@ -23,6 +23,7 @@ HERE = Path(__file__).parent
 ARENAS = ["leipzig_2016", "harbour_flat", str(HERE / "arena_lakeside.yaml")]
 GRAMMARS = ["2016-cat2", "2016-cat3"]
 PER_STRUCTURE = 50
+NAMED_KINDS = ("object", "placement", "beacon", "room", "name", "gesture", "category")
 COUNT = 3600  # enough that each of the 33 structures below is drawn at least 50 times
 
 
@@ -60,6 +61,11 @@ def test_every_structure_is_understood_exactly(arena: Arena, arena_interpreter: 
         got = result.tasks.compact() if result.ok else result.reason
         if got != cmd.tasks.compact():
             wrong.append((cmd.text, got, cmd.tasks.compact()))
+        # every word the command names is among the task params ("a person" names no one)
+        params = {p for t in cmd.tasks for p in t.params}
+        named = {n["value"] for n in _nodes(cmd.derivation)
+                 if n.get("wildcard") in NAMED_KINDS and n["value"] != "man"}
+        assert named <= params, (cmd.text, named - params)
     assert not wrong, f"{len(wrong)} of {COUNT} wrong, e.g. {wrong[:3]}"
 
 
