@@ -48,6 +48,7 @@ from gpsr_smach.explain import (
     failure_sentence,
     plan_sentence,
     subtask_phrase,
+    task_verb,
 )
 from gpsr_smach.plan_context import (
     TASK_CANCELLED,
@@ -59,6 +60,7 @@ from gpsr_smach.plan_context import (
 )
 from gpsr_smach.recovery import ObjectSearch
 from gpsr_smach.subtasks import (
+    ASK_WHICH,
     BuildEnv,
     PlanKey,
     already_there,
@@ -67,10 +69,11 @@ from gpsr_smach.subtasks import (
     child_label,
     finish_transitions,
     initial_userdata,
-    kind_of,
+    knows_where,
     label_of,
 )
-from interpretation.actions import MEETING_ROLES, Catalogue, Role, default_catalogue, first_phrase
+from gpsr_smach.unsaid import category_of, chosen_object, is_marker, told_name
+from interpretation.actions import MEETING_ROLES, Catalogue, Role, param_kinds
 from states.action_state import STEP_KEY
 from states.attempts import AttemptBudget, expose_keys
 from states.errors import UnknownSkillError
@@ -168,7 +171,7 @@ class PlanCompiler:
         params = [str(p) for p in task.params]
         if task.action_type not in self.decomposition.variants:
             raise CompileError(f"I do not know how to do '{task.action_type}'")
-        found = self.decomposition.variant_for(task.action_type, params, lambda w: kind_of(self.arena, w))
+        found = self.decomposition.variant_for(task.action_type, params, param_kinds(self.arena))
         if found is None:
             raise CompileError(f"I do not know how to do '{task.action_type}' with {params or 'no params'}")
         return found
@@ -229,7 +232,7 @@ class PlanCompiler:
             containers.append(self._task_machine(task, subtasks, requires, plan, run, task_list,
                                                  holds_two=len(held_before[label]) >= len(Hand)))
             if self.lacking_skill(requires):
-                sentences.append(phrases.will_say_cannot(_task_verb(task, self.arena, self.catalogue)))
+                sentences.append(phrases.will_say_cannot(task_verb(task, self.arena, self.catalogue)))
             else:
                 sentences.extend(self._phrases(task, subtasks))
         with machine:
@@ -272,12 +275,16 @@ class PlanCompiler:
                       plan: PlanContext, run: TaskRun, tasks: Sequence[Any],
                       holds_two: bool = False) -> smach.StateMachine:
         arena, world, behaviours = self.arena, self.ctx.world, self.behaviours
-        env = BuildEnv(self.ctx, behaviours, plan, run, holds_two=holds_two)
+        env = BuildEnv(self.ctx, behaviours, plan, run, holds_two=holds_two, catalogue=self.catalogue)
         params = [str(p) for p in task.params]
         variant = self.variant(task)
         done_if, done = variant.bind_done(params), _Done()
-        verb = _task_verb(task, arena, self.catalogue)
+        verb = task_verb(task, arena, self.catalogue)
         lacking = self.lacking_skill(requires)
+        # the marker words (the room) the task needs the operator to have named before it
+        # runs; the task that asks provides them
+        asked = {s.arg(0) for s in subtasks if s.name == ASK_WHICH}
+        needs = [p for p in dict.fromkeys(params) if is_marker(arena, p) and p not in asked]
         names = _unique([label_of(arena, s) for s in subtasks])
         built = [build(env, s, label) for s, label in zip(subtasks, names, strict=True)]
         labels = [child_label(label, state) for label, state in built]
@@ -301,13 +308,19 @@ class PlanCompiler:
             return there is not None and there(NavTarget(place=canon(arena, place)))
 
         @smach.cb_interface(outcomes=["ok", "unmet", "done"] if done_if else ["ok", "unmet"],
-                            input_keys=[PlanKey.PERSON_FOUND], output_keys=[PlanKey.SEARCH])
+                            input_keys=[PlanKey.PERSON_FOUND, PlanKey.CHOSEN, PlanKey.TOLD],
+                            output_keys=[PlanKey.SEARCH])
         def check(ud: Any) -> str:
             run.reset()
             done.message = None
             ud[PlanKey.SEARCH] = ObjectSearch()  # where this task looks for its object: none yet
             if lacking:  # not a behaviour: without the skill there is nothing the task could do
                 run.fail("CHECK_PRECONDITIONS", Reason.INVALID_GOAL, phrases.lacks_skill(verb, lacking))
+                return "unmet"
+            unknown = next((m for m in needs if told_name(ud[PlanKey.TOLD], m) is None), None) if needs else None
+            if unknown is not None:  # nor is this: no place to go to
+                run.fail("CHECK_PRECONDITIONS", Reason.NOT_FOUND,
+                         f"I cannot {verb} because {phrases.unknown_marker(unknown)}")
                 return "unmet"
             if not behaviours.preconditions:
                 return "ok"
@@ -320,8 +333,12 @@ class PlanCompiler:
                 full = hands_full([display(arena, obj) for obj in world.robot.holding])
                 run.fail("CHECK_PRECONDITIONS", Reason.INVALID_GOAL, phrases.cannot_take(verb, full))
                 return "unmet"
-            held = canon(arena, requires.get("holding")) if requires.get("holding") else None
-            if held and held not in world.robot.holding:
+            # the object held: for a category word the one an earlier task chose (or one held)
+            word = requires.get("holding")
+            held = (chosen_object(world, ud[PlanKey.CHOSEN], word) if category_of(arena, word) else canon(arena, word)) \
+                if word else None
+            if word and (held is None or held not in world.robot.holding):
+                held = held or canon(arena, word)
                 run.fail("CHECK_PRECONDITIONS", Reason.NOT_HOLDING,
                          f"I cannot {verb} because I do not have the {display(arena, held)}")
                 return "unmet"
@@ -375,7 +392,7 @@ class PlanCompiler:
         out: list[str] = []
         params = [str(p) for p in task.params]
         for sub in subtasks:
-            if sub.name == "ask_for" and self.ctx.world.location_of(canon(self.arena, sub.arg(0))) is not None:
+            if sub.name == "ask_for" and knows_where(self.ctx.world, sub.arg(0), sub.arg(1)):
                 continue
             if sub.name == "go_to" and len(params) > 1:
                 continue  # the task before already went to the place the command named
@@ -418,15 +435,6 @@ def _record_outcome(_ud: Any, _terminal: Any, outcome: Any, run: TaskRun, done: 
             f"I could not {what}: {failure.message}" if failure.message else f"I could not {what}"
     else:
         run.reason, run.message = Reason.INTERNAL, "the task failed"
-
-
-def _task_verb(task: Any, arena: Any, catalogue: Catalogue | None = None) -> str:
-    """The task as the robot announces one it cannot do ("I cannot hand over the coke ..."):
-    the record's ``announce`` phrase, else "do this"."""
-    record = (catalogue or default_catalogue()).get(str(task.action_type))
-    params = [str(p) for p in task.params]
-    phrase = first_phrase(record.announce, params) if record is not None else None
-    return phrase.render(params, arena_words(arena)) if phrase is not None else "do this"
 
 
 def _descendants(container: Any) -> list[str]:

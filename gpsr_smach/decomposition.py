@@ -9,26 +9,22 @@ catalogue's, named here too for the executor's modules.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from gpsr_smach.errors import DecompositionError
 from interpretation.actions import (
+    COMMAND_POSITION,
+    PERSON_WORDS,
     Catalogue,
     CatalogueError,
+    KindOf,
     Subtask,
     Variant,
     default_catalogue,
     load_catalogue,
 )
-
-#: Param words that name a person without naming anyone in particular.
-PERSON_WORDS = frozenset({"man", "man_call", "person", "woman", "operator", "me"})
-COMMAND_POSITION = "current_loc"
-
-KindOf = Callable[[str], str]
-"""A param word -> its kind: person, object, place, current_loc or other."""
 
 __all__ = ["COMMAND_POSITION", "PERSON_WORDS", "Decomposition", "KindOf", "Subtask", "Variant"]
 

@@ -8,10 +8,18 @@ explanation ("First I will go to the kitchen table, then look for the coke there
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 from gpsr_smach import phrases
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
-from interpretation.actions import WordStyle
+from interpretation.actions import (
+    Catalogue,
+    WordStyle,
+    default_catalogue,
+    first_phrase,
+    is_marker,
+    param_kinds,
+)
 from world_model.arena import Arena
 from world_model.reasons import Reason
 
@@ -78,10 +86,31 @@ def _the(arena: Arena, word: str | None) -> str:
         return "the person calling me" if word == "man_call" else "the person"
     if word == COMMAND_POSITION:
         return "where you gave me the command"
+    if is_marker(arena, word):
+        return f"the {display(arena, word)} you name"
     canon = arena.resolve(word)
     if canon is not None and arena.kind_of(canon) == "person":
         return arena.display(canon).title()
     return f"the {display(arena, word)}"
+
+
+def task_verb(task: Any, arena: Arena, catalogue: Catalogue | None = None) -> str:
+    """The task as the robot announces one it cannot do ("I cannot hand over the coke ..."),
+    and names what a question is for: the record's ``announce`` phrase (chosen by the
+    params' kinds), else "do this"."""
+    record = (catalogue or default_catalogue()).get(str(task.action_type))
+    params = [str(p) for p in task.params]
+    phrase = first_phrase(record.announce, params, param_kinds(arena)) if record is not None else None
+    return phrase.render(params, arena_words(arena)) if phrase is not None else "do this"
+
+
+def _is_category(arena: Arena, word: str | None) -> bool:
+    return bool(word) and arena.kind_of(word or "") == "category"
+
+
+def _any(arena: Arena, word: str | None) -> str:
+    """ "any snacks" for a category, "the coke" for an object."""
+    return f"any {display(arena, word)}" if _is_category(arena, word) else _the(arena, word)
 
 
 def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) -> str | None:
@@ -93,7 +122,17 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
             return "go back to where you gave me the command"
         return f"go to {_the(arena, a1)}"
     if name == "go_to":
+        if _is_category(arena, a1):
+            return f"go to where {_the(arena, a1)} usually are"
         return f"go to where {_the(arena, a1)} is"
+    if name == "ask_which":
+        return f"ask you which {display(arena, a1)} you mean"
+    if name == "choose_placement":
+        return f"choose where in {_the(arena, a1)} to put it"
+    if name == "say_found":
+        return None
+    if name == "say_placed":
+        return "tell you where I put it"
     if name == "go_to_person":
         return "go to them" if a1 in PERSON_WORDS or not a1 else f"go to {_the(arena, a1)}"
     if name == "find-object":
@@ -103,16 +142,18 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
             return f"look for {'the person calling me' if a1 == 'man_call' else 'a person'}{doing}{where}"
         if a1 and arena.kind_of(a1) == "person":
             return f"look for {_the(arena, a1)}" + (f" in {_the(arena, a2)}" if a2 else "")
-        return f"look for {_the(arena, a1)} there"
+        return f"look for {_any(arena, a1)} there"
     if name == "find-object-man":
         who = "the person calling me" if a1 == "man_call" else (
             _the(arena, a1) if a1 not in PERSON_WORDS else "a person")
         to = f" to {_the(arena, a2)}" if a2 else ""
         return f"find {who} and follow them{to}"
     if name == "ask_for":
+        if _is_category(arena, a1):
+            return f"ask you where to find {_any(arena, a1)}"
         return f"ask you where {_the(arena, a1)} is"
     if name == "grab manipulator":
-        return f"pick up {_the(arena, a1)}"
+        return "pick up the first one I see" if _is_category(arena, a1) else f"pick up {_the(arena, a1)}"
     if name == "drop manipulator":
         if a2 in ("operator", "me"):
             return "give it to you"
@@ -120,6 +161,8 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
             return "hand it over"
         if a2 and arena.kind_of(a2) == "person":
             return f"hand it to {_the(arena, a2)}"
+        if a2 and arena.kind_of(a2) == "room":
+            return f"put it on a placement of {_the(arena, a2)}"
         return f"put it on {_the(arena, a2)}"
     if name == "user_instruction":
         return INSTRUCTIONS.get(a1 or "", f"say {display(arena, a1)}" if a1 else "say that I am ready")
@@ -154,18 +197,26 @@ def failure_phrase(arena: Arena, sub: Subtask, where: str | None = None) -> str:
     if name == "go_to_person":
         return "get to the person"
     if name == "find-object":
-        return f"find {'anybody' if a1 in PERSON_WORDS else _the(arena, a1)}{at}"
+        return f"find {'anybody' if a1 in PERSON_WORDS else _any(arena, a1)}{at}"
     if name == "find-object-man":
         return "find the person to follow" if not a2 else f"follow the person to {_the(arena, a2)}"
     if name == "ask_for":
-        return f"learn where {_the(arena, a1)} is"
+        return f"learn where to find {_any(arena, a1)}" if _is_category(arena, a1) else f"learn where {_the(arena, a1)} is"
+    if name == "ask_which":
+        return f"learn which {display(arena, a1)} you mean"
+    if name == "choose_placement":
+        return f"find a place in {_the(arena, a1)} to put it"
+    if name in ("say_found", "say_placed"):
+        return "tell you what I did"
     if name == "attend":
         return f"get close to {_the(arena, a1)}"
     if name in ("move manipulator", "grab manipulator"):
         return f"take {_the(arena, a1)}" if a1 not in ("person", "operator", "place") else "reach out my arm"
     if name == "drop manipulator":
-        return f"hand over {_the(arena, a1)}" if a2 in PERSON_WORDS or (
-            a2 and arena.kind_of(a2) == "person") else f"put {_the(arena, a1)} on {_the(arena, a2)}"
+        if a2 in PERSON_WORDS or (a2 and arena.kind_of(a2) == "person"):
+            return f"hand over {_the(arena, a1)}"
+        on = f"a placement of {_the(arena, a2)}" if a2 and arena.kind_of(a2) == "room" else _the(arena, a2)
+        return f"put {_the(arena, a1)} on {on}"
     if name == "user_instruction":
         return INSTRUCTIONS.get(a1 or "", "do what you asked")
     if name == "guide":

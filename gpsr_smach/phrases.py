@@ -123,6 +123,39 @@ def will_say_cannot(verb: str) -> str:
     return f"tell you that I cannot {verb} yet"
 
 
+# --------------------------------------------------------------------------- what the command left unsaid
+
+
+def which_do_you_mean(marker: str, purposes: list[str]) -> str:
+    """The question for a word the command left open ("the room"), naming what it is for:
+    "You asked me to guide Noah to the room. Which room do you mean?"."""
+    word = marker.replace("_", " ")
+    if not purposes:
+        return f"Which {word} do you mean?"
+    said = purposes[0] if len(purposes) == 1 else ", ".join(purposes[:-1]) + " and " + purposes[-1]
+    return f"You asked me to {said}. Which {word} do you mean?"
+
+
+def told(name: str) -> str:
+    """Said back once the operator named it."""
+    return f"The {name}, thank you."
+
+
+def unknown_marker(marker: str) -> str:
+    """Why a task that needs what the operator did not name cannot run."""
+    return f"I do not know which {marker.replace('_', ' ')} you mean"
+
+
+def found_one(obj: str) -> str:
+    """Said when a search for any object of a category chose one."""
+    return f"I found the {obj}. I will take it."
+
+
+def placed(obj: str, placement: str) -> str:
+    """Said after putting an object on the placement the robot chose in a room."""
+    return f"I put the {obj} on the {placement}."
+
+
 # --------------------------------------------------------------------------- people
 
 

@@ -15,15 +15,25 @@ import datetime as _dt
 import logging
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import smach_compat as smach
-from gpsr_smach import phrases
-from gpsr_smach.behaviours import Behaviours
+from gpsr_smach import phrases, unsaid
+from gpsr_smach.build_env import (
+    SUB_OUTCOMES,
+    BuildEnv,
+    PlanKey,
+    attempts,
+    canon,
+    chain,
+    child_label,
+    finish_transitions,
+    initial_userdata,
+    is_arena_person,
+)
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from gpsr_smach.errors import CompileError
-from gpsr_smach.plan_context import PlanContext, TaskRun
+from gpsr_smach.plan_context import TaskRun
 from gpsr_smach.recovery import (
     SEARCH_KEY,
     AskAgain,
@@ -33,72 +43,40 @@ from gpsr_smach.recovery import (
     placements_to_search,
     search_of,
 )
-from states.action_state import FAILURES, PREEMPTED, SUCCEEDED, ActionState, FromUserdata, from_key
-from states.attempts import AttemptBudget, Recovery, expose_keys
+from gpsr_smach.unsaid_subtasks import (
+    ASK_WHICH,
+    build_ask_which,
+    build_choose_placement,
+    build_say_found,
+    build_say_placed,
+    mapped,
+    object_arg,
+    place_arg,
+    placement_arg,
+)
+from states.action_state import FAILURES, PREEMPTED, FromUserdata, from_key
+from states.attempts import AttemptBudget, expose_keys
 from states.attend import AttendState
 from states.errors import GoalUnavailable
 from states.find_objects import FindObjectsState
-from states.find_people import PERSON_FOUND_KEY, PERSON_KEY, FindPeopleState
+from states.find_people import FindPeopleState
 from states.follow_person import FollowPersonState
 from states.grasp import GraspState
 from states.guide_person import GuidePersonState
-from states.listen import HEARD_KEY, ListenState
+from states.listen import ListenState
 from states.move_arm import MoveArmState
 from states.navigate import NavigateState, NavTarget
 from states.release import ReleaseState
 from states.say import SayState
-from states.skill_context import SkillContextProtocol
 from world_model.arena import Arena, Pose2D
 from world_model.arena.model import POSTURES
 from world_model.beliefs import OBJECT, STATUS_HELD
 from world_model.reasons import Reason
-from world_model.world import WorldModelError
+from world_model.world import WorldModel, WorldModelError
 
 log = logging.getLogger(__name__)
 
-#: Outcomes of the composite subtasks (small machines and checks).
-SUB_OUTCOMES = ["succeeded", "failed", "preempted"]
 ARRIVED = 0.35  # metres: the robot counts as already at a pose
-
-
-class PlanKey:
-    """The userdata keys of a plan: what one task hands the next. The plan machine holds
-    them (`initial_userdata`); each task's own keys (its step, its object search) live in
-    its container."""
-
-    PERSON = PERSON_KEY              # the person found last (a name or a track id)
-    PERSON_FOUND = PERSON_FOUND_KEY  # whether a person search of the plan succeeded
-    HEARD = HEARD_KEY                # the words heard last
-    ANSWER = "answer"                # what to tell: the answer to the question heard, what was learnt
-    COMMAND_POSE = "command_pose"    # where the command was given (Pose2D or None)
-    SEARCH = SEARCH_KEY              # the task's object search (`ObjectSearch`)
-
-
-def initial_userdata() -> dict[str, Any]:
-    """The plan-wide keys with their values before the first task."""
-    return {PlanKey.PERSON: "", PlanKey.PERSON_FOUND: False, PlanKey.HEARD: "", PlanKey.ANSWER: "",
-            PlanKey.COMMAND_POSE: None}
-
-
-@dataclass
-class BuildEnv:
-    """What a builder needs: the skills, the beliefs, the switches and the task's records."""
-
-    ctx: SkillContextProtocol
-    behaviours: Behaviours
-    plan: PlanContext
-    run: TaskRun
-    #: The plan expects the robot to hold two objects (one in each hand) when this task
-    #: starts: its release then says which hand let go.
-    holds_two: bool = False
-
-    @property
-    def arena(self) -> Arena:
-        return self.ctx.world.arena
-
-    @property
-    def budget(self) -> int:
-        return self.behaviours.budget
 
 
 #: The words a task says a person's posture with (a description: [man, place, posture]).
@@ -123,40 +101,6 @@ def kind_of(arena: Arena, word: str) -> str:
     if kind in ("room", "placement", "beacon", "door"):
         return "place"
     return "other"
-
-
-def canon(arena: Arena, word: str | None) -> str:
-    if not word:
-        return ""
-    return arena.resolve(word) or word
-
-
-def is_arena_person(arena: Arena, word: str | None) -> bool:
-    return bool(word) and arena.kind_of(word or "") == "person"
-
-
-def attempts(env: BuildEnv, leaf: ActionState, recovery: Recovery | None = None,
-             budget: Any = None) -> AttemptBudget:
-    """A skill call of the plan: ``leaf`` in its budget of attempts (the behaviours')."""
-    return AttemptBudget(leaf, env.budget if budget is None else budget, recovery)
-
-
-def child_label(label: str, state: smach.State) -> str:
-    """The label a subtask's state is added under: ``<LABEL>_ATTEMPTS`` for a skill call."""
-    return state.label if isinstance(state, AttemptBudget) else label
-
-
-def finish_transitions(state: smach.State, next_label: str, failed: str) -> dict[str, str]:
-    """succeeded -> next, preempted -> preempted, every other outcome -> ``failed``."""
-    out: dict[str, str] = {}
-    for outcome in state.get_registered_outcomes():
-        if outcome == SUCCEEDED:
-            out[outcome] = next_label
-        elif outcome == PREEMPTED:
-            out[outcome] = PREEMPTED
-        else:
-            out[outcome] = failed
-    return out
 
 
 # ---------------------------------------------------------------------------- navigation
@@ -188,7 +132,18 @@ def _navigate(env: BuildEnv, label: str, target: Any, output_keys: tuple[str, ..
 
 
 def build_go_to_place(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """go_to_place / go_to_placement PLACE: drive there; ``current_loc`` is where the command
+    was given, a marker word the place the operator named, and a room given to
+    go_to_placement the placement chosen in it (the room itself when none was)."""
     place = sub.arg(0)
+    if unsaid.is_marker(env.arena, place):
+        return _navigate(env, label, mapped(place_arg(env, place), lambda name: NavTarget(place=name)))
+    if sub.name == "go_to_placement" and canon(env.arena, place) in env.arena.rooms:
+        room = canon(env.arena, place)
+
+        def chosen(ud: Any) -> NavTarget:
+            return NavTarget(place=str((ud[PlanKey.CHOSEN] or {}).get(room) or room))
+        return _navigate(env, label, FromUserdata((PlanKey.CHOSEN,), chosen))
     if place == COMMAND_POSITION:
         def back(ud: Any) -> NavTarget:
             pose = ud[PlanKey.COMMAND_POSE]
@@ -204,11 +159,32 @@ def build_go_to_place(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     return _navigate(env, label, target)
 
 
+def _category_search(env: BuildEnv, category: str, place: str | None, search: ObjectSearch) -> str | None:
+    """Where a search for any object of ``category`` looks now: the task's search, filled
+    the first time with the placements of ``place`` (a room's each, the category's usual
+    one first), else of where its objects usually are (`unsaid.category_zone`; what the
+    operator said, when the robot had to ask, is already in the search)."""
+    if not search.candidates:
+        zone = canon(env.arena, place) if place else unsaid.category_zone(env.ctx.world, category)
+        if zone:
+            search.candidates, search.index = placements_to_search(env.arena, zone, category), 0
+    return search.current
+
+
 def build_go_to(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     """Go to where the object is believed to be (a placement; in a room: its likeliest one,
-    the first of the task's object search)."""
+    the first of the task's object search); for a category, to the first placement its
+    search will look at."""
     obj = canon(env.arena, sub.arg(0))
     world = env.ctx.world
+    category = unsaid.category_of(env.arena, obj)
+    if category is not None:
+        def first(search: ObjectSearch) -> NavTarget:
+            current = _category_search(env, category, sub.arg(1), search)
+            if current is None:
+                raise GoalUnavailable(Reason.NOT_FOUND, f"I do not know where to look for any {env.arena.display(obj)}")
+            return NavTarget(place=current)
+        return _navigate(env, label, search_of(first), output_keys=(SEARCH_KEY,))
 
     def target(search: ObjectSearch) -> NavTarget:
         zone = world.location_of(obj)
@@ -262,15 +238,19 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
     world = env.ctx.world
     name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
     gesture = gesture or ("waving" if who == "man_call" else "")
-    searched = canon(env.arena, place)
+    searched = place_arg(env, place)  # a marker: the place the operator named, read when it runs
+    last = [searched if isinstance(searched, str) else ""]  # the place of the last look, for the views
 
-    def where() -> str:
-        if searched in env.arena.rooms:
-            return searched
-        return str(world.robot.room or env.arena.room_of(searched) or "")
-    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=where, on_record=env.run.note, label=label,
+    def room_of(at: str) -> str:
+        last[0] = at
+        if at in env.arena.rooms:
+            return at
+        return str(world.robot.room or env.arena.room_of(at) or "")
+    room: Any = mapped(searched, room_of) if isinstance(searched, FromUserdata) else (lambda: room_of(searched))
+    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=room, on_record=env.run.note, label=label,
                             output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
-    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints, place=searched,
+    views = searched if isinstance(searched, str) else (lambda: last[0])
+    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints, place=views,
                                                  budget=env.budget))
 
 
@@ -293,8 +273,11 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         return _find_person(env, what, where, label, gesture=_gesture_of(description))
     obj = canon(env.arena, what)
     world = env.ctx.world
+    category = unsaid.category_of(env.arena, obj)
 
     def location(search: ObjectSearch) -> str:
+        if category is not None:  # any object of it, at the place said (each placement of a room)
+            return _category_search(env, category, where, search) or ""
         if search.current:
             return search.current
         zone = world.location_of(obj)
@@ -305,14 +288,22 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     def budget(search: ObjectSearch) -> int:  # a room search visits every placement, then the viewpoints
         return env.budget + max(0, len(search.candidates) - 1)
 
-    state = FindObjectsState(env.ctx, names=[obj], location=search_of(location), on_record=env.run.note,
-                             label=label, output_keys=(SEARCH_KEY,))
+    if category is not None:  # the first one seen is chosen: `PlanKey.CHOSEN`
+        state = FindObjectsState(env.ctx, category=category, location=search_of(location), on_record=env.run.note,
+                                 label=label, output_keys=(SEARCH_KEY, PlanKey.CHOSEN))
+    else:
+        state = FindObjectsState(env.ctx, names=[obj], location=search_of(location), on_record=env.run.note,
+                                 label=label, output_keys=(SEARCH_KEY,))
     return attempts(env, state, ObjectViewpoints(env.ctx, env.behaviours.viewpoints), budget=search_of(budget))
 
 
 def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """Align with a placement: the one named; for a room, the one chosen in it; for an
+    object, the placement of the task's search (else where it is believed)."""
     word = canon(env.arena, sub.arg(0))
     world = env.ctx.world
+    if word in env.arena.rooms:
+        return attempts(env, AttendState(env.ctx, placement_arg(env, word), on_record=env.run.note, label=label))
 
     def location(search: ObjectSearch) -> str:
         if word in env.arena.locations:
@@ -333,20 +324,22 @@ def build_move_manipulator(env: BuildEnv, sub: Subtask, label: str) -> smach.Sta
     what, where = sub.arg(0), sub.arg(1)
     common: dict[str, Any] = {"on_record": env.run.note, "label": label}
     if what == "place":
-        return attempts(env, MoveArmState(env.ctx, "place", location=canon(env.arena, where), **common))
+        return attempts(env, MoveArmState(env.ctx, "place", location=placement_arg(env, where), **common))
     if what in ("operator", "me"):
         return attempts(env, MoveArmState(env.ctx, "handover", person="operator", **common))
     if what in PERSON_WORDS or is_arena_person(env.arena, what):
         return attempts(env, MoveArmState(env.ctx, "handover", person=_person_arg(env, what), **common))
-    return attempts(env, MoveArmState(env.ctx, "reach", object_name=canon(env.arena, what), **common))
+    return attempts(env, MoveArmState(env.ctx, "reach", object_name=object_arg(env, what), **common))
 
 
 def build_grab(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
-    return attempts(env, GraspState(env.ctx, canon(env.arena, sub.arg(0)), on_record=env.run.note, label=label))
+    return attempts(env, GraspState(env.ctx, object_arg(env, sub.arg(0)), on_record=env.run.note, label=label))
 
 
 def build_drop(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
-    obj, to = canon(env.arena, sub.arg(0)), sub.arg(1)
+    """Release the object (for a category word: the one chosen) to the operator, to a person,
+    or on a placement (for a room: the one chosen in it)."""
+    obj, to = object_arg(env, sub.arg(0)), sub.arg(1)
     common: dict[str, Any] = {"on_record": env.run.note, "label": label}
     receiver: str | None = None  # who gets it, as the robot says it (None: it is put down)
     if to in ("operator", "me"):
@@ -355,7 +348,7 @@ def build_drop(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         leaf = ReleaseState(env.ctx, obj, person=_person_arg(env, to), **common)
         receiver = env.arena.display(canon(env.arena, to)).title() if is_arena_person(env.arena, to) else ""
     else:
-        leaf = ReleaseState(env.ctx, obj, location=canon(env.arena, to), **common)
+        leaf = ReleaseState(env.ctx, obj, location=placement_arg(env, to), **common)
     call = attempts(env, leaf)
     if not env.holds_two:
         return call
@@ -367,12 +360,10 @@ def _release_naming_the_hand(env: BuildEnv, call: AttemptBudget, leaf: ReleaseSt
     """The release, then (when the robot held two objects as it let go of one) the sentence
     that says which hand it was: "I put the soap down with my left hand." Only plans that
     expect two objects in hand get this state, so a one-object plan keeps its shape."""
-    thing = env.arena.display(leaf.object_name)
-
     def sentence() -> str:
         if leaf.hand is None or len(leaf.held_with) < 2:
             return ""
-        return phrases.released_with(thing, leaf.hand, receiver)
+        return phrases.released_with(env.arena.display(leaf.released), leaf.hand, receiver)
 
     say = SayState(env.ctx, sentence, skip_empty=True, label="SAY_HAND")
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
@@ -395,40 +386,30 @@ def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.Stat
     who, to = sub.arg(0), sub.arg(1)
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
     find = _find_person(env, who, None, "FIND_PERSON")
-    room = canon(env.arena, to) if to else ""
-    if room and room not in env.arena.rooms:
-        room = env.arena.room_of(room) or ""
+    def room_of(place: str) -> str:
+        return place if place in env.arena.rooms else env.arena.room_of(place) or ""
+    room = mapped(place_arg(env, to), room_of) if to else ""  # a marker: the room the operator named
     # following is one long call: a person lost is not found again by following again
     follow = FollowPersonState(env.ctx, person=from_key(PlanKey.PERSON), until_room=room,
                                on_record=env.run.note, label="FOLLOW_PERSON")
     approach = build_go_to_person(env, Subtask("go_to_person", (who,)), "GO_TO_PERSON")
-    _chain(sm, [(find.label, find), (child_label("GO_TO_PERSON", approach), approach), ("FOLLOW_PERSON", follow)])
+    chain(sm, [(find.label, find), (child_label("GO_TO_PERSON", approach), approach), ("FOLLOW_PERSON", follow)])
     return sm
-
-
-def _chain(sm: smach.StateMachine, states: list[tuple[str, smach.State]]) -> None:
-    """Add ``states`` to ``sm`` one after the other (on succeeded), any failure -> failed;
-    ``sm`` declares the keys they use."""
-    with sm:
-        for i, (label, state) in enumerate(states):
-            nxt = states[i + 1][0] if i + 1 < len(states) else "succeeded"
-            smach.StateMachine.add(label, state, transitions=finish_transitions(state, nxt, "failed"))
-    expose_keys(sm)
 
 
 def build_guide(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     """guide: ask the person found before (or the one named) to follow, then lead them to the
     place (the guide_person skill checks that they keep up). Guiding is one long call, as
     following is: a person who fell behind is not found again by guiding again."""
-    who, place = sub.arg(0), canon(env.arena, sub.arg(1))
+    who, place = sub.arg(0), place_arg(env, sub.arg(1))  # a marker: the room the operator named
     if not place:
         raise CompileError("a guide needs the place to lead the person to")
-    say = SayState(env.ctx, phrases.follow_me(env.arena.display(place)), on_record=env.run.note,
-                   label="SAY_FOLLOW_ME")
+    say = SayState(env.ctx, mapped(place, lambda name: phrases.follow_me(env.arena.display(name))),
+                   on_record=env.run.note, label="SAY_FOLLOW_ME")
     guide = GuidePersonState(env.ctx, place, person=_person_arg(env, who), on_record=env.run.note,
                              label="GUIDE_PERSON")
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    _chain(sm, [("SAY_FOLLOW_ME", say), ("GUIDE_PERSON", guide)])
+    chain(sm, [("SAY_FOLLOW_ME", say), ("GUIDE_PERSON", guide)])
     return sm
 
 
@@ -519,31 +500,48 @@ def _heard_place(arena: Arena, text: str) -> str | None:
     return min(found)[2] if found else None
 
 
+def knows_where(world: WorldModel, word: str | None, place: str | None = None) -> bool:
+    """Whether the robot knows where to look for ``word`` without asking: the beliefs place
+    the object (or it holds it); for a category, the task names the place or its objects
+    usually are somewhere (`unsaid.category_zone`)."""
+    obj = canon(world.arena, word)
+    category = unsaid.category_of(world.arena, obj)
+    if category is not None:
+        return bool(place) or unsaid.category_zone(world, category) is not None
+    if world.location_of(obj) is not None:
+        return True
+    item = world.item(obj)
+    return item is not None and item.status == STATUS_HELD
+
+
 def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     """ask_for: when the beliefs do not say where the object is, ask (say), listen, and
-    record the answer as told by the operator."""
+    record the answer as told by the operator. For a category (``ask_for CATEGORY PLACE?``)
+    nothing is believed of it: the place heard goes into the task's search."""
     obj = canon(env.arena, sub.arg(0))
     name = env.arena.display(obj)
     world, run = env.ctx.world, env.run
+    category = unsaid.category_of(env.arena, obj)
 
     @smach.cb_interface(outcomes=["known", "unknown", "failed"])
     def check(_ud: Any) -> str:
-        if world.location_of(obj) is not None:
-            return "known"
-        item = world.item(obj)
-        if item is not None and item.status == STATUS_HELD:
+        if knows_where(world, obj, sub.arg(1)):
             return "known"
         if not env.behaviours.ask_for:
             run.fail(label, Reason.NOT_FOUND, f"I do not know where the {name} is")
             return "failed"
         return "unknown"
 
-    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD])
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD, SEARCH_KEY],
+                        output_keys=[SEARCH_KEY])
     def understand(ud: Any) -> str:
         place = _heard_place(env.arena, str(ud[PlanKey.HEARD]))
         if place is None:
             run.fail(label, Reason.NOT_FOUND, f"I did not understand where the {name} is")
             return "failed"
+        if category is not None:
+            ud[SEARCH_KEY] = ObjectSearch(placements_to_search(env.arena, place, category))
+            return "succeeded"
         try:
             world.told_by_operator(obj, place, env.ctx.belief_time())
         except WorldModelError as exc:
@@ -552,7 +550,7 @@ def build_ask_for(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         return "succeeded"
 
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    question = f"Where is the {name}?"
+    question = f"Where can I find the {name}?" if category is not None else f"Where is the {name}?"
     ask = SayState(env.ctx, question, on_record=run.note, label="ASK")
     listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
                                        understood=lambda text: _heard_place(env.arena, text) is not None),
@@ -610,7 +608,7 @@ def build_user_instruction(env: BuildEnv, sub: Subtask, label: str) -> smach.Sta
                                        understood=lambda text: answer_question(env.arena, text) is not None),
                       again)
     reply = SayState(env.ctx, from_key(PlanKey.ANSWER), on_record=run.note, label="ANSWER")
-    _chain(sm, [("SAY_READY", ready), (listen.label, listen), ("THINK", smach.CBState(think)),
+    chain(sm, [("SAY_READY", ready), (listen.label, listen), ("THINK", smach.CBState(think)),
                 ("ANSWER", reply)])
     return sm
 
@@ -655,6 +653,11 @@ BUILDERS: dict[str, tuple[str, Builder]] = {
     "greet": ("GREET", build_greet),
     "learn_person_info": ("LEARN_PERSON_INFO", build_learn_person_info),
     "say_answer": ("SAY_ANSWER", build_say_answer),
+    # what the command left unsaid (`gpsr_smach.unsaid_subtasks`)
+    ASK_WHICH: ("ASK_WHICH", build_ask_which),
+    "choose_placement": ("CHOOSE_PLACEMENT", build_choose_placement),
+    "say_found": ("SAY_FOUND", build_say_found),
+    "say_placed": ("SAY_PLACED", build_say_placed),
 }
 
 
@@ -674,5 +677,6 @@ def build(env: BuildEnv, sub: Subtask, label: str | None = None) -> tuple[str, s
     return label, BUILDERS[sub.name][1](env, sub, label)
 
 
-__all__ = ["BUILDERS", "BuildEnv", "PlanKey", "POSTURE_WORDS", "QUESTION_WORDS", "build", "child_label",
-           "initial_userdata", "kind_of", "label_of", "finish_transitions", "FAILURES", "SUB_OUTCOMES"]
+__all__ = ["ASK_WHICH", "BUILDERS", "BuildEnv", "PlanKey", "POSTURE_WORDS", "QUESTION_WORDS", "build", "canon", "chain",
+           "child_label", "initial_userdata", "is_arena_person", "kind_of", "knows_where", "label_of",
+           "finish_transitions", "FAILURES", "SUB_OUTCOMES"]

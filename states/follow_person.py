@@ -19,16 +19,16 @@ class FollowPersonState(ActionState):
     they stop). Where the person was last seen goes into the beliefs; a person lost is so
     recorded."""
 
-    def __init__(self, ctx: SkillContextProtocol, person: Lazy[str] = "", until_room: str = "",
+    def __init__(self, ctx: SkillContextProtocol, person: Lazy[str] = "", until_room: Lazy[str] = "",
                  **kwargs: Any) -> None:
         super().__init__(ctx, "follow_person", **kwargs)
-        self.person, self.until_room = self.reads(person), until_room
+        self.person, self.until_room = self.reads(person), self.reads(until_room)
         self._who = ""
 
     def make_goal(self) -> Any:
         self._who = str(self.resolve(self.person) or "")
         return self.action.Goal(person=self._who if self.ctx.world.arena.resolve(self._who) else "",
-                                 until_room=self.until_room)
+                                 until_room=str(self.resolve(self.until_room) or ""))
 
     def on_success(self, result: Any) -> None:
         if not self._who:

@@ -16,7 +16,13 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from gpsr_smach import phrases
-from interpretation.actions import Catalogue, default_catalogue, first_phrase
+from interpretation.actions import (
+    Catalogue,
+    WordStyle,
+    default_catalogue,
+    first_phrase,
+    param_kinds,
+)
 from interpretation.requests import Request
 from interpretation.tasks import Task, TaskList
 from world_model import queries
@@ -84,16 +90,33 @@ def _plain(word: str, style: str) -> str:
     return _d(word).title() if style == "title" else _d(word)
 
 
-def explain_plan(tasks: TaskList | Sequence[Task], catalogue: Catalogue | None = None) -> str:
+def _placed(arena: Arena) -> WordStyle:
+    """A param in an explanation when the arena is known: as `_plain`, and "in the kitchen" /
+    "at the desk" for the ``place`` and ``from`` styles."""
+    def word(w: str, style: str) -> str:
+        if style in ("place", "from"):
+            room = (arena.resolve(w) or w) in arena.rooms
+            return f"{'in' if room else 'at' if style == 'place' else 'from'} the {_d(w)}"
+        return _plain(w, style)
+    return word
+
+
+def explain_plan(tasks: TaskList | Sequence[Task], catalogue: Catalogue | None = None,
+                 arena: Arena | None = None) -> str:
     """The plan in the robot's words, step by step: what each task will make it do (its
-    record's ``explain`` phrase; the action type's words for one without)."""
+    record's ``explain`` phrase; the action type's words for one without). With the arena,
+    phrases are chosen by the kinds of the params too (`interpretation.actions.param_kinds`:
+    "look for a snacks in the kitchen and take the first I find" for a category, "ask you
+    which room you mean before I start" for a marker); without it, by their count and words."""
     records = catalogue or default_catalogue()
+    kinds = param_kinds(arena) if arena is not None else None
+    words = _placed(arena) if arena is not None else _plain
     steps = []
     for t in tasks:
         record = records.get(t.action_type)
         params = list(t.params)
-        say = first_phrase(record.explain, params) if record is not None else None
-        phrase = say.render(params, _plain) if say is not None else \
+        say = first_phrase(record.explain, params, kinds) if record is not None else None
+        phrase = say.render(params, words) if say is not None else \
             f"{_d(t.action_type)} {' '.join(map(_d, t.params))}"
         steps.append(f"step {t.step}, I will {phrase}")
     if not steps:

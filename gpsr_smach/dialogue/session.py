@@ -310,7 +310,7 @@ class Confirm(_DialogueState):
                 d.attempts = 0
                 return "no"
             if isinstance(reply, Request) and reply.kind == "explain_plan":
-                explanation = open_challenge.explain_plan(d.pending.tasks)
+                explanation = open_challenge.explain_plan(d.pending.tasks, arena=d.world.arena)
                 d.emit("explain", explanation)
                 d.say(phrases.explained(explanation))
                 continue

@@ -46,7 +46,8 @@ class ObjectSearch:
 def placements_to_search(arena: Arena, zone: str | None, obj: str | None, hint: str | None = None) -> list[str]:
     """The placements where an object believed at ``zone`` may be: the zone itself when it
     is a placement; a room's placements, the ``hint`` (where the robot believed it before)
-    first, then its category's usual place."""
+    first, then its category's usual place. ``obj`` may be a category (any object of it is
+    searched for): its usual place comes first."""
     if not zone:
         return []
     if zone in arena.locations:
@@ -55,7 +56,8 @@ def placements_to_search(arena: Arena, zone: str | None, obj: str | None, hint: 
         return []
     here = [name for name, loc in arena.locations.items() if loc.room == zone and loc.is_placement]
     spec = arena.objects.get(obj or "")
-    usual = arena.categories[spec.category].default_location if spec and spec.category in arena.categories else None
+    category = spec.category if spec is not None else obj
+    usual = arena.categories[category].default_location if category in arena.categories else None
     for first in (usual, hint):
         if first in here:
             here.remove(first)

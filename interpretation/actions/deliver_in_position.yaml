@@ -17,6 +17,8 @@ decomposition:
 confirm:
   - "bring the {1} to you"
 explain:
+  - when: {first: category}
+    say: "hand the {1} I took to you"
   - "hand the {1} to you"
 announce:
   - "deliver the {1}"

@@ -10,7 +10,8 @@ forms:
     meaning: >-
       go to the place and find that person there (`person` is an arena name, or `man_call`: the
       person calling/waving), and approach them when a later task hands them something or talks
-      with them (`handover_object`, `wait_for_user_instruction`)
+      with them (`handover_object`, `wait_for_user_instruction`); the place `room` is the room the
+      operator named (`ask_operator [room]`)
   - params: "[man, place, gesture]"
     meaning: >-
       NEW (2024): as `[person, place]`, for a person making the gesture (`waving`,
@@ -75,7 +76,13 @@ explain:
     say: "tell you that I cannot find a person wearing a {3} {4} yet"
   - when: {count: 3}
     say: "look for a person who is {3} in the {2} and approach: I can see gestures, not postures yet"
+  - when: {count: 2, second: marker}
+    say: "look for {1:title} in the {2} you name and approach"
   - "look for {1:title} in the {2} and approach"
+  - when: {count: 1, first: room}
+    say: "look for anyone in the {1} and approach them"
+  - when: {count: 1, first: place}
+    say: "look for anyone at the {1} and approach them"
   - "look for a person in the {1} and approach"
 announce:
   - when: {count: 4}

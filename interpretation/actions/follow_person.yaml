@@ -6,8 +6,9 @@ forms:
   - params: "[person] / [person, place]"
     meaning: >-
       NEW (2024): follow the person found before (`man`, or their name) until they stop, or to
-      the place (its room). As the thesis follows with `get_object [person, place?]`: find them
-      in the room the robot is in, approach them, follow
+      the place (its room; `room`: the room the operator named, `ask_operator [room]`). As the
+      thesis follows with `get_object [person, place?]`: find them in the room the robot is in,
+      approach them, follow
 decomposition:
   - when: {count: [1, 2]}
     requires: {person_found: true}
@@ -25,6 +26,12 @@ confirm:
   - "follow {1:title} to the {2}"
   - "follow {1:title}"
 explain:
+  - when: {first_is: man, second: marker}
+    say: "follow the person to the {2} you name"
+  - when: {first_is: man_call, second: marker}
+    say: "follow the person to the {2} you name"
+  - when: {second: marker}
+    say: "follow {1:title} to the {2} you name"
   - when: {first_is: man}
     say: "follow the person to the {2}"
   - when: {first_is: man}

@@ -6,7 +6,8 @@ forms:
   - params: "[person, place]"
     meaning: >-
       NEW (2024): approach the person found before (`man`, or their name), ask them to follow,
-      and lead them to the place (the guide_person skill checks that they keep up)
+      and lead them to the place (the guide_person skill checks that they keep up); the place
+      `room` is the room the operator named when `ask_operator [room]` asked
 decomposition:
   - when: {count: 2}
     requires: {person_found: true}
@@ -20,6 +21,12 @@ confirm:
     say: "guide the calling person to the {2}"
   - "guide {1:title} to the {2}"
 explain:
+  - when: {first_is: man, second: marker}
+    say: "ask the person to follow me to the {2} you name"
+  - when: {first_is: man_call, second: marker}
+    say: "ask the person to follow me to the {2} you name"
+  - when: {second: marker}
+    say: "ask {1:title} to follow me to the {2} you name"
   - when: {first_is: man}
     say: "ask the person to follow me to the {2}"
   - when: {first_is: man_call}

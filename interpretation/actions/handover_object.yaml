@@ -14,6 +14,8 @@ decomposition:
 confirm:
   - "hand over the {1}"
 explain:
+  - when: {first: category}
+    say: "hand the {1} I took over"
   - "hand the {1} over"
 announce:
   - "hand over the {1}"

@@ -48,6 +48,8 @@ confirm:
   - when: {count: 2}
     say: "go where the {1} is, {2:place}"
 explain:
+  - when: {first: category}
+    say: "go to the {2}, where I expect to find some {1}"
   - "go to the {2}, where I expect the {1}"
   - "go where I expect the {1}"
 staging:

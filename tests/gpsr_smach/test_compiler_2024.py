@@ -78,8 +78,11 @@ PLANS = [
      [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS"], ["USER_INSTRUCTION"]]),
     ([("update_object_location", ["drinks", "bookcase"]), ("get_object", ["drinks", "bookcase"])],
      [["UPDATE_BELIEF", "GO_TO_PLACE_ATTEMPTS"],
-      ["ASK_FOR", "GO_TO_ATTEMPTS", "ATTEND_ATTEMPTS", "FIND_OBJECT_ATTEMPTS", "MOVE_ARM_ATTEMPTS",
+      ["ASK_FOR", "GO_TO_ATTEMPTS", "ATTEND_ATTEMPTS", "FIND_OBJECT_ATTEMPTS", "SAY_FOUND", "MOVE_ARM_ATTEMPTS",
        "GRASP_ATTEMPTS"]]),
+    # 2016 Category III: the room is asked before anything else (tests/gpsr_smach/test_unsaid.py)
+    ([("ask_operator", ["room"]), ("find_person_in_room", ["noah", "kitchen"]), ("guide_person", ["noah", "room"])],
+     [["ASK_WHICH"], ["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["GO_TO_PERSON_ATTEMPTS", "GUIDE"]]),
 ]
 
 
