@@ -8,7 +8,10 @@ The plan machine ``PLAN`` has one container per task, labelled by step and actio
   its two hands a third take is refused before it starts, unless an earlier task put one
   down; the robot has the skill the task needs: a task of a variant that requires a skill
   the robot lacks has no subtask states at all, and is always skipped, "I cannot count the
-  drinks on the bookcase yet: I have no skill to count objects"); unmet, the task is skipped
+  drinks on the bookcase yet: I have no skill to count objects"; a task whose param is a
+  marker word, ``room``, that the operator did not name when an earlier task asked: "I cannot
+  guide Noah to the room because I do not know which room you mean"; ``holding`` of a
+  category word is the object chosen for it); unmet, the task is skipped
   after ``ANNOUNCE_SKIP``. When the
   variant's goal already holds (``done_if``: the robot holds the object to fetch, is at the
   place to go to), the task ends ``succeeded`` at once, reason OK, with the record's message
@@ -22,8 +25,11 @@ The plan machine ``PLAN`` has one container per task, labelled by step and actio
   could not do and why, and the task ends ``failed``; the plan goes on with the next task.
 
 Plan data travels in userdata: the plan machine holds the plan-wide keys (`PlanKey`: the
-person found, the words heard, the answer, the command position), each task container its
-own (``step``, ``search``); every container declares the keys its children use.
+person found, the words heard, the answer, the command position, what was chosen for a
+category or a room, what the operator named for a marker), each task container its own
+(``step``, ``search``); every container declares the keys its children use. Variants are
+chosen by the params' kinds (`interpretation.actions.param_kinds`: ``category``, ``room``,
+``marker`` beside ``object``, ``place``, ...).
 
 Task outcomes: succeeded, failed, skipped, preempted. The plan ends ``succeeded`` when every
 task succeeded, ``failed`` otherwise, ``preempted`` when cancelled. A task's record (outcome,

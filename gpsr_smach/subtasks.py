@@ -5,8 +5,9 @@ recovery steps between attempts), or a small machine of them.
 Everything the robot needs to know at run time is read when the state runs, never fixed at
 compile time and never taken from the simulator: where an object is from the world model;
 what the plan learnt (the person found, the words heard, the answer, the task's object
-search, the command position) from the plan's userdata, through declared keys
-(`PlanKey`).
+search, the command position, the object chosen for a category, the placement chosen in a
+room, the room the operator named) from the plan's userdata, through declared keys
+(`PlanKey`; the last three: `gpsr_smach.unsaid_subtasks`).
 """
 
 from __future__ import annotations
@@ -239,18 +240,24 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
     name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
     gesture = gesture or ("waving" if who == "man_call" else "")
     searched = place_arg(env, place)  # a marker: the place the operator named, read when it runs
-    last = [searched if isinstance(searched, str) else ""]  # the place of the last look, for the views
+    fixed = searched if isinstance(searched, str) else ""
+    last = [fixed]  # the place of the last look, for the recovery's views
 
     def room_of(at: str) -> str:
         last[0] = at
         if at in env.arena.rooms:
             return at
         return str(world.robot.room or env.arena.room_of(at) or "")
-    room: Any = mapped(searched, room_of) if isinstance(searched, FromUserdata) else (lambda: room_of(searched))
-    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=room, on_record=env.run.note, label=label,
-                            output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
-    views = searched if isinstance(searched, str) else (lambda: last[0])
-    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints, place=views,
+
+    def room_here() -> str:
+        return room_of(fixed)
+
+    def views() -> str:
+        return last[0]
+    told = isinstance(searched, FromUserdata)
+    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=mapped(searched, room_of) if told else room_here,
+                            on_record=env.run.note, label=label, output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
+    return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints, place=views if told else fixed,
                                                  budget=env.budget))
 
 
