@@ -360,3 +360,12 @@ def test_ask_operator_is_confirmed_by_its_record() -> None:
     assert paraphrase(tasks(ASK_ROOM)).startswith("You want me to ask you which room you mean, ")
     record = default_catalogue()["ask_operator"]
     assert record.evaluation.skills == ("say", "listen", "say") and not record.staging
+
+
+def test_the_fake_runner_asks_then_finds_then_guides() -> None:
+    from gpsr_smach.evaluation.fake import FakeRunner
+    from gpsr_smach.evaluation.jobs import CommandJob
+    job = CommandJob(0, "guide noah from the kitchen to the room", tasks(ASK_ROOM).to_list())
+    record = FakeRunner("ideal", 1, recovery=True).run(job)
+    assert [a.skill for a in record.attempts if a.step == 1] == ["say", "listen", "say"]
+    assert record.outcome == "succeeded"
