@@ -32,6 +32,7 @@ from gpsr_smach.build_env import (
 from gpsr_smach.errors import CompileError
 from gpsr_smach.explain import task_verb
 from gpsr_smach.recovery import AskAgain
+from interpretation.actions import EXIT
 from states.action_state import FromUserdata
 from states.attempts import expose_keys
 from states.errors import GoalUnavailable
@@ -88,9 +89,12 @@ def placement_arg(env: BuildEnv, word: str | None) -> str | FromUserdata[str]:
 
 
 def place_arg(env: BuildEnv, word: str | None) -> str | FromUserdata[str]:
-    """A place to go to, search or lead to: the one the task names; for a marker word the one
+    """A place to go to, search or lead to: the one the task names (``exit``: the arena's
+    entrance door); for a marker word the one
     the operator named (INVALID_GOAL when they did not: the task's precondition skips it
     first, see the compiler)."""
+    if word == EXIT and env.arena.kind_of(word) is None:  # the way out: the entrance door
+        return env.arena.entrance_door
     if not unsaid.is_marker(env.arena, word):
         return canon(env.arena, word)
     marker = str(word)

@@ -33,11 +33,11 @@ from .catalogue import (
     load_record,
     parse_record,
 )
-from .kinds import COMMAND_POSITION, PERSON_WORDS, Marker, is_marker, param_kinds, word_kinds
+from .kinds import COMMAND_POSITION, EXIT, PERSON_WORDS, Marker, is_marker, param_kinds, word_kinds
 
 __all__ = [
     "ACTIONS_DIR", "STYLES", "ActionType", "Catalogue", "CatalogueError", "Evaluation", "Form", "KindOf", "MEETING_ROLES", "ONLY_IF",
     "Phrase", "Ref", "Role", "StagingRule", "Subtask", "Variant", "When", "WordStyle", "action_for",
     "default_catalogue", "first_phrase", "load_catalogue", "load_record", "parse_record",
-    "COMMAND_POSITION", "PERSON_WORDS", "Marker", "is_marker", "param_kinds", "word_kinds",
+    "COMMAND_POSITION", "EXIT", "PERSON_WORDS", "Marker", "is_marker", "param_kinds", "word_kinds",
 ]

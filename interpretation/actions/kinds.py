@@ -33,6 +33,8 @@ class Marker(enum.StrEnum):
 PERSON_WORDS = frozenset({"man", "man_call", "person", "woman", "operator", "me"})
 #: The param word for where the command was given ("bring it to me").
 COMMAND_POSITION = "current_loc"
+#: The param word for the way out of the home ("guide him to the exit"): its entrance door.
+EXIT = "exit"
 
 #: The umbrella kind of each arena noun type (`Arena.kind_of`).
 _UMBRELLA = {"room": "place", "placement": "place", "beacon": "place", "door": "place",
@@ -52,6 +54,8 @@ def word_kinds(arena: Arena, word: str) -> frozenset[str]:
         return frozenset({"person"})
     if word in _POSTURES:
         return frozenset({"posture"})
+    if word == EXIT and arena.kind_of(word) is None:
+        return frozenset({"place", "door"})
     kind = arena.kind_of(word)
     if kind is not None:
         return frozenset({_UMBRELLA.get(kind, "other"), kind})

@@ -207,7 +207,7 @@ templates:
     params:
       - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
       - {slot: Me, syntax: pron, words: [me]}
-      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to bring}
+      - {slot: Object, syntax: noun, types: [object, category], says: object, missing: what to bring}
       - {slot: From, syntax: prep, words: [from, on, in, at, off], optional: true}
       - {slot: Source, syntax: noun, types: [placement, room, beacon], context: place,
          says: placement, missing: where to take it from}
@@ -223,7 +223,7 @@ templates:
     params:
       - {slot: Action_deliver, syntax: vrb, verbs: [deliver]}
       - {slot: Me, syntax: pron, words: [me]}
-      - {slot: Object, syntax: noun, types: [object], says: object, missing: what to bring}
+      - {slot: Object, syntax: noun, types: [object, category], says: object, missing: what to bring}
     conceptual_dependency:
       - [get_object, [-Object-]]
       - [save_position, [current_loc]]
@@ -253,7 +253,7 @@ templates:
       - {slot: Action_place, syntax: vrb, verbs: [deliver, place]}
       - {slot: Object, syntax: pron, words: [it], refers: object, missing: what to put there}
       - {slot: On, syntax: prep, words: [to, on, onto, in, at, into], optional: true}
-      - {slot: Place, syntax: noun, types: [placement], says: placement,
+      - {slot: Place, syntax: noun, types: [placement, room], says: placement,
          missing: where to put it}
     conceptual_dependency:
       - [put_object_in_location, [-Place-, -Object-]]

@@ -369,3 +369,10 @@ def test_the_fake_runner_asks_then_finds_then_guides() -> None:
     record = FakeRunner("ideal", 1, recovery=True).run(job)
     assert [a.skill for a in record.attempts if a.step == 1] == ["say", "listen", "say"]
     assert record.outcome == "succeeded"
+
+
+def test_the_exit_is_the_arenas_entrance_door(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(tasks([("find_person_in_room", ["noah", "sink"]), ("guide_person", ["noah", "exit"])]))
+    guide, = of_type(plan, "STEP_2_GUIDE_PERSON", GuidePersonState)
+    assert guide.place == compiler.ctx.world.arena.entrance_door == "entrance"
+    assert param_kinds(compiler.ctx.world.arena)("exit") == {"place", "door"}
