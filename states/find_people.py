@@ -37,7 +37,11 @@ class FindPeopleState(ActionState):
 
     def make_goal(self) -> Any:
         self._room = str(self.resolve(self.room) or "")
-        return self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture, room=self._room)
+        goal = self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture, room=self._room)
+        # "him" or "her" after this search stands for the one it looks for: until an attempt
+        # finds them nobody is found, not the person an earlier search found
+        self.write(PERSON_FOUND_KEY, False)
+        return goal
 
     def _wanted(self, det: Any) -> bool:
         # "a person" is someone other than the operator who asked: the operator, who stands
@@ -84,3 +88,4 @@ class FindPeopleState(ActionState):
         if self.found is not None:
             self.write(PERSON_KEY, self.found)
             self.write(PERSON_FOUND_KEY, True)
+

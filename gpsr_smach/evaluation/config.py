@@ -12,7 +12,7 @@ from typing import Any
 from world_model.skills import DEFAULT_ATTEMPTS
 from world_model.thesis_rates import PROFILES
 
-GRAMMARS = ("thesis", "2016-cat1")
+GRAMMARS = ("thesis", "2016-cat1", "2016-cat2", "2016-cat3")
 RECOVERY_CHOICES = ("on", "off", "both")
 RUNNERS = ("ros", "fake")
 

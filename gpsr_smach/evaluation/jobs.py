@@ -22,6 +22,9 @@ class CommandJob:
     #: Ground-truth staging: object -> placement, person -> place.
     objects: dict[str, str] = field(default_factory=dict)
     people: dict[str, str] = field(default_factory=dict)
+    #: What the operator answers when the robot asks about a word the command left unsaid
+    #: (Category III: ``room`` -> the room meant).
+    answers: dict[str, str] = field(default_factory=dict)
 
 
 def generate_jobs(grammar: str, arena_name: str, count: int, seed: int) -> list[CommandJob]:
@@ -36,7 +39,7 @@ def generate_jobs(grammar: str, arena_name: str, count: int, seed: int) -> list[
     arena = load_arena(arena_name)
     return [
         CommandJob(index=cmd.index, text=cmd.text, tasks=cmd.tasks.to_list(),
-                   objects=dict(cmd.objects), people=dict(cmd.people))
+                   objects=dict(cmd.objects), people=dict(cmd.people), answers=dict(cmd.answers))
         for cmd in generate(grammar, arena, count, seed)
     ]
 

@@ -314,7 +314,7 @@ class RosWorker:
         before = self._robot_pose()
         how, result = self._call(self._stage, Stage.Request(
             reset=staged.reset, clear_faults=True, objects=list(staged.objects),
-            people=list(staged.people), robot_place=staged.robot_place))
+            people=list(staged.people), robot_place=staged.robot_place, scripts_yaml=staged.scripts_yaml))
         if how is not Wait.DONE:
             return how, ""
         # the world was changed behind the robot's back: it forgets the last command's beliefs

@@ -12,7 +12,10 @@ Two things the generator's facts leave open are settled here:
   same person on every run;
 - an object whose placement is full at the start gets room: the other objects
   standing there (and not named by the command) are taken out of the scene
-  (``clear``), which the worker asks for only after a "no room" answer.
+  (``clear``), which the worker asks for only after a "no room" answer;
+- what the command left unsaid and the robot asks about (Category III "guide him to
+  the room": which room) the operator answers as the referee would, with the room
+  meant (an operator rule of the command's ``answers``).
 """
 
 from __future__ import annotations
@@ -20,6 +23,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
+
+import yaml
 
 from .jobs import CommandJob
 
@@ -42,6 +47,8 @@ class StagingRequest:
     #: What could not be staged before asking the simulator (e.g. an object "in" a room
     #: without any placement).
     problems: tuple[str, ...] = ()
+    #: The operator's script for this command (scenario ``scripts:`` YAML), "" to keep.
+    scripts_yaml: str = ""
 
 
 def stand_in(placeholder: str, index: int, arena: Any, named: Iterable[str]) -> str | None:
@@ -101,7 +108,20 @@ def staging_for(job: CommandJob, arena: Any = None, clear: Iterable[str] = ()) -
         objects=cleared + tuple(objects),
         people=tuple(f"{name}={place}" for name, place in people.items()),
         problems=tuple(problems),
+        scripts_yaml=answer_script(job.answers, arena),
     )
+
+
+def answer_script(answers: dict[str, str], arena: Any = None) -> str:
+    """The operator's rules that answer "which room do you mean?" with the room meant (one
+    rule per word left unsaid), as scenario ``scripts:`` YAML; "" when there is nothing to
+    answer. The arena's defaults stay after these rules."""
+    if not answers:
+        return ""
+    display = getattr(arena, "display", None)
+    rules = [{"when_robot_says": f"which {word}", "reply": f"the {display(meant) if display else meant}"}
+             for word, meant in sorted(answers.items())]
+    return yaml.safe_dump({"operator": {"rules": rules}}, sort_keys=False)
 
 
 def crowding_objects(job: CommandJob, entities: Iterable[Any], arena: Any = None) -> list[str]:

@@ -24,7 +24,7 @@ with the generator's licence):
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -64,6 +64,9 @@ class GeneratedCommand:
     index: int
     #: the referee's notes of the derivation (``meta:``): what is wrong in the world
     notes: tuple[str, ...] = ()
+    #: what the operator answers when the robot asks about a word the command left unsaid
+    #: (``room`` -> the room meant: ``ask_operator [room]``)
+    answers: dict[str, str] = field(default_factory=dict)
 
     @property
     def staging(self) -> Staging:
@@ -80,6 +83,7 @@ class GeneratedCommand:
             "people": self.people,
             "derivation": self.derivation,
             "notes": list(self.notes),
+            "answers": dict(self.answers),
         }
 
 
@@ -111,8 +115,10 @@ def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
         # the world has what the command hides (the object a category stands for)
         staging = staging_of(table.tasks_of(tree, hidden=True), arena)
         objects = {o: p for o, p in staging.objects.items() if o not in _not_there(tree)}
+        answers = {str(n["value"]): str(n["hidden"]) for n in _nodes(tree)
+                   if n.get("obfuscated") and n["value"] in table.first}
         out.append(GeneratedCommand(text, tree, tasks, objects, staging.people,
-                                    g.name, index, tuple(_notes(tree))))
+                                    g.name, index, tuple(_notes(tree)), answers))
     return out
 
 

@@ -8,6 +8,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+import yaml
 
 from gpsr_smach.evaluation.cli import main
 from gpsr_smach.evaluation.config import parse_config
@@ -118,3 +119,20 @@ def test_python_module_entry_point(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert "recovery on: 2 commands" in proc.stdout
     assert (tmp_path / "report.md").exists()
+
+
+def test_the_operator_answers_what_the_command_left_unsaid() -> None:
+    """A Category III "guide him to the room": the staging gives the operator a rule that
+    answers "which room do you mean?" with the room meant (the generator's ``answers``)."""
+    from sim_bridge.scenario import parse_scripts
+    from world_model.arena import load_arena
+
+    arena = load_arena("leipzig_2016")
+    assert staging_for(CommandJob(0, "t", []), arena).scripts_yaml == ""
+    req = staging_for(CommandJob(0, "t", [], answers={"room": "living_room"}), arena)
+    scripts = yaml.safe_load(req.scripts_yaml)
+    assert scripts == {"operator": {"rules": [{"when_robot_says": "which room", "reply": "the living room"}]}}
+    assert set(parse_scripts(scripts)) == {"operator"}   # the simulator's Stage accepts it
+    from interpretation.generate import generate
+    asked = [c for c in generate("2016-cat3", arena, 200, seed=4) if c.tasks[0].action_type == "ask_operator"]
+    assert asked and all(c.answers["room"] in arena.rooms for c in asked)

@@ -96,6 +96,22 @@ def test_the_next_task_reads_the_person_found(rig: Rig) -> None:
     assert rig.fake.goals["release"][0].person == "anna"
 
 
+def test_a_failed_search_leaves_nobody_found_for_the_next_task(rig: Rig) -> None:
+    """"Find Anna, find the waving person, and follow him": when the second search finds
+    nobody, "him" is not Anna: the follow is skipped, not made to follow the wrong person."""
+    from tests.states.conftest import abort
+    rig.world.set_robot_pose(Pose2D(1.0, 1.0, 0.0), 1.0)
+    rig.fake.script["find_people"] = [anna_seen()] + [abort()] * 12
+    tasks = TaskList([Task(action_for(Role.FIND_PERSON), ("anna", "kitchen"), 1),
+                      Task(action_for(Role.FIND_PERSON), ("man", "kitchen", "waving"), 2),
+                      Task("follow_person", ("man",), 3)])
+    plan = PlanCompiler(rig.ctx).compile(tasks)
+    plan.execute(None)
+    assert [o["outcome"] for o in plan.outcomes()] == ["succeeded", "failed", "skipped"], plan.outcomes()
+    assert plan.userdata[PlanKey.PERSON_FOUND] is False
+    assert "follow_person" not in rig.fake.goals
+
+
 def test_every_attempt_of_a_plan_is_a_transition_event(rig: Rig) -> None:
     """What introspection and the trace get (`instrument`'s events): each attempt and each
     viewpoint change inside the search's ATTEMPTS container."""
