@@ -42,6 +42,23 @@ def _display(name: str) -> str:
     return name.replace("_", " ")
 
 
+def wildcard_node(el: Wildcard, value: str, obfuscated: bool = False,
+                  hidden: str | None = None) -> dict[str, Any]:
+    """A filled wildcard's node of a derivation (the generator's and the strict reader's):
+    its kind, the value said, type and id; an obfuscated one is marked, with the value it
+    stands for when that is known."""
+    node: dict[str, Any] = {"wildcard": el.kind, "value": value}
+    if el.type:
+        node["type"] = el.type
+    if el.id:
+        node["id"] = el.id
+    if obfuscated:
+        node["obfuscated"] = True
+        if hidden is not None:
+            node["hidden"] = hidden
+    return node
+
+
 class ArenaWords:
     """The values each wildcard kind takes in an arena, in a stable order."""
 
@@ -154,14 +171,7 @@ class Expander:
                 if el.obfuscated:
                     word = self.words.obfuscate(el.kind, word)
                 pieces.append(word.said)
-                node: dict[str, Any] = {"wildcard": el.kind, "value": word.name}
-                if el.type:
-                    node["type"] = el.type
-                if el.id:
-                    node["id"] = el.id
-                if el.obfuscated:
-                    node["obfuscated"] = True
-                    node["hidden"] = word.hidden or word.name
+                node = wildcard_node(el, word.name, el.obfuscated, word.hidden or word.name)
                 if el.meta:
                     node["meta"] = self._meta(el.meta, rng, bound)
                 out.append(node)

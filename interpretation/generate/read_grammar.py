@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..tasks import TaskList
-from .expand import ArenaWords, Word
+from .expand import ArenaWords, Word, wildcard_node
 from .grammar import Element, Grammar, Group, Literal, RuleRef, Wildcard
 from .truth import TruthError, TruthTable
 
@@ -157,13 +157,7 @@ class GrammarReader:
                 continue
             if key is not None and bound.get(key, cand.word.name) != cand.word.name:
                 continue
-            node: Tree = {"wildcard": el.kind, "value": cand.word.name}
-            if el.type:
-                node["type"] = el.type
-            if el.id:
-                node["id"] = el.id
-            if cand.vaguer:
-                node["obfuscated"] = True
+            node = wildcard_node(el, cand.word.name, cand.vaguer)
             yield at + n, node, ({**bound, key: cand.word.name} if key is not None else bound)
 
     def _fitting(self, el: Wildcard, first: str) -> list[_Candidate]:

@@ -19,6 +19,8 @@ from interpretation.generate.read_grammar import GrammarReader, NoReading
 from interpretation.interpreter import Interpreter
 from world_model.arena import Arena, load_arena
 
+from .conftest import misread
+
 HERE = Path(__file__).parent
 ARENAS = ["leipzig_2016", "harbour_flat", str(HERE / "arena_lakeside.yaml")]
 GRAMMARS = ["2016-cat2", "2016-cat3"]
@@ -55,17 +57,13 @@ def test_every_structure_is_understood_exactly(arena: Arena, arena_interpreter: 
     expected = 1 + len(rules["triple"]) + len(rules["doubler"]) + len(rules["doublel"])
     assert len(seen) == expected, sorted(seen)
     assert min(seen.values()) >= PER_STRUCTURE, seen.most_common()[-3:]
-    wrong = []
     for cmd in commands:
-        result = arena_interpreter.interpret(cmd.text)
-        got = result.tasks.compact() if result.ok else result.reason
-        if got != cmd.tasks.compact():
-            wrong.append((cmd.text, got, cmd.tasks.compact()))
         # every word the command names is among the task params ("a person" names no one)
         params = {p for t in cmd.tasks for p in t.params}
         named = {n["value"] for n in _nodes(cmd.derivation)
                  if n.get("wildcard") in NAMED_KINDS and n["value"] != "man"}
         assert named <= params, (cmd.text, named - params)
+    wrong = misread(arena_interpreter, commands)
     assert not wrong, f"{len(wrong)} of {COUNT} wrong, e.g. {wrong[:3]}"
 
 

@@ -9,7 +9,7 @@ from interpretation.generate import generate
 from interpretation.interpreter import Interpreter
 from world_model.arena import Arena, load_arena
 
-from .conftest import OTHER_ARENA
+from .conftest import OTHER_ARENA, misread
 
 SETS = [("thesis", 2000), ("2016-cat1", 2000), ("thesis-srgs", 300)]
 
@@ -27,12 +27,7 @@ def lakeside_interpreter(lakeside: Arena) -> Interpreter:
 def _check(interpreter: Interpreter, arena: Arena, grammar: str, count: int, seed: int) -> None:
     commands = generate(grammar, arena, count, seed)
     assert len(commands) == count
-    wrong = []
-    for cmd in commands:
-        result = interpreter.interpret(cmd.text)
-        got = result.tasks.compact() if result.ok else result.reason
-        if got != cmd.tasks.compact():
-            wrong.append((cmd.text, got, cmd.tasks.compact()))
+    wrong = misread(interpreter, commands)
     assert not wrong, f"{len(wrong)} of {count} wrong, e.g. {wrong[:3]}"
 
 
