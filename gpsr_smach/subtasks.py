@@ -42,6 +42,7 @@ from gpsr_smach.recovery import (
     ObjectViewpoints,
     PersonViewpoints,
     placements_to_search,
+    search_budget,
     search_of,
 )
 from gpsr_smach.unsaid_subtasks import (
@@ -257,8 +258,10 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
     told = isinstance(searched, FromUserdata)
     state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=mapped(searched, room_of) if told else room_here,
                             on_record=env.run.note, label=label, output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
+    # a room's search also covers the spots at its beacons: one more attempt each
+    budget = search_budget(env.arena, fixed, env.budget) if env.behaviours.viewpoints and fixed else env.budget
     return attempts(env, state, PersonViewpoints(env.ctx, env.behaviours.viewpoints, place=views if told else fixed,
-                                                 budget=env.budget))
+                                                 budget=budget), budget=budget)
 
 
 def _gesture_of(description: tuple[str, ...]) -> str:

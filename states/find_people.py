@@ -15,6 +15,7 @@ from typing import Any
 from states.action_state import ActionState, Lazy
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
+from world_model.beliefs import SEEN
 from world_model.reasons import Reason
 from world_model.world import OPERATOR, WorldModelError
 
@@ -22,6 +23,10 @@ log = logging.getLogger(__name__)
 
 #: Output keys: the person found (a name or a track id), and that one was.
 PERSON_KEY, PERSON_FOUND_KEY = "person", "person_found"
+#: A named person the robot saw this close (metres), this recently (sim seconds), is not
+#: searched for again: the robot is with them (it just handed them something, or talked to
+#: them), and at that distance their face is above the camera's view.
+WITH_PERSON_M, WITH_PERSON_S = 1.3, 60.0
 
 
 class FindPeopleState(ActionState):
@@ -42,6 +47,27 @@ class FindPeopleState(ActionState):
         # finds them nobody is found, not the person an earlier search found
         self.write(PERSON_FOUND_KEY, False)
         return goal
+
+    def skip(self) -> str | None:
+        """Succeed without looking when the named person was just seen within reach (the
+        robot stands with them) in the room searched, making the gesture searched for."""
+        who = str(self.resolve(self.name) or "")
+        world = self.ctx.world
+        item = world.item(who) if who and who != OPERATOR else None
+        robot = world.robot.pose
+        if (item is None or robot is None or item.pose is None or not item.known
+                or item.provenance.source != SEEN or item.provenance.time is None):
+            return None
+        room = str(self.resolve(self.room) or "")
+        if (robot.distance_to(item.pose) > WITH_PERSON_M
+                or self.ctx.belief_time() - item.provenance.time > WITH_PERSON_S
+                or (room and item.room and item.room != room)
+                or (self.gesture and item.attributes.get("gesture") != self.gesture)):
+            return None
+        self.found = item.name
+        self.write(PERSON_KEY, item.name)
+        self.write(PERSON_FOUND_KEY, True)
+        return f"I am with {world.arena.display(item.name).title()}"
 
     def _wanted(self, det: Any) -> bool:
         # "a person" is someone other than the operator who asked: the operator, who stands

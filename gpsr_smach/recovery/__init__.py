@@ -15,7 +15,7 @@ from gpsr_smach.recovery.objects import (
     placements_to_search,
     search_of,
 )
-from gpsr_smach.recovery.people import PersonViewpoints
+from gpsr_smach.recovery.people import PersonViewpoints, search_budget
 
-__all__ = ["SEARCH_KEY", "AskAgain", "ObjectSearch", "ObjectViewpoints", "PersonViewpoints", "is_free_spot",
+__all__ = ["SEARCH_KEY", "AskAgain", "ObjectSearch", "ObjectViewpoints", "PersonViewpoints", "search_budget", "is_free_spot",
            "lateral_steps", "other_sides", "placements_to_search", "search_of"]

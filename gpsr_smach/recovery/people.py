@@ -66,7 +66,8 @@ class ViewStep:
 def watched_spots(arena: Arena, place: str) -> tuple[Watched, ...]:
     """The spots a search at ``place`` must see: where a person plausibly stands there (at a
     piece with none, anywhere in its room); in a room also the arena's people's own spots
-    there (a person named in their own room is staged there)."""
+    there (a person named in their own room is staged there) and the spots at its beacons
+    (where people are met: "find Mason in the corridor" when he is at the cabinet)."""
     name = arena.resolve(place) or place
     spots = standing.spots_at(arena, name)
     room = name if name in arena.rooms else arena.locations[name].room if name in arena.locations else ""
@@ -76,7 +77,21 @@ def watched_spots(arena: Arena, place: str) -> tuple[Watched, ...]:
     if name in arena.rooms:
         out += [Watched(p.pose, camera.FACE_HEIGHT.get(p.posture, camera.FACE_HEIGHT["standing"]))
                 for p in arena.people.values() if p.room == name]
+        out += [Watched(p) for beacon in room_beacons(arena, name) for p in standing.spots_at(arena, beacon)]
     return tuple(out)
+
+
+def room_beacons(arena: Arena, room: str) -> list[str]:
+    """The beacons of a room, by name."""
+    return sorted(n for n, loc in arena.beacons.items() if loc.room == room)
+
+
+def search_budget(arena: Arena, place: str, budget: int = DEFAULT_ATTEMPTS) -> int:
+    """The attempts of a people search at ``place``: ``budget``, and in a room one more per
+    beacon of the room (its spots are searched too, as a room's object search visits each
+    placement)."""
+    name = arena.resolve(place) or place
+    return budget + (len(room_beacons(arena, name)) if name in arena.rooms else 0)
 
 
 def _covers(arena: Arena, view: camera.View, spots: tuple[Watched, ...]) -> int:

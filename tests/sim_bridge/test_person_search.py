@@ -44,15 +44,16 @@ def home(request: pytest.FixtureRequest) -> Iterator[Simulation]:
     sim.close()
 
 
-def search_for(sim: Simulation, person: str, place: str) -> tuple[int | None, int | None]:
+def search_for(sim: Simulation, person: str, place: str, budget: int = search.DEFAULT_ATTEMPTS
+               ) -> tuple[int | None, int | None]:
     """Search ``place`` for ``person`` as the executor does (drive to the place, look ahead,
     then the planned views in turn): the look that found them and the first look the camera
     model says shows their face (None: none did, none does)."""
     arena = sim.arena
     start = search.search_start(arena, place, None)
     assert start is not None
-    plan = search.plan_views(arena, place, start)
-    looks = search.search_looks(arena, place, start)
+    plan = search.plan_views(arena, place, start, budget)
+    looks = search.search_looks(arena, place, start, budget)
     spot = sim.scene.people[person].pose
     predicted = next((i for i, view in enumerate(looks) if camera.scan_sees_face(arena, view, spot)), None)
     for i, view in enumerate(looks):
@@ -66,11 +67,12 @@ def search_for(sim: Simulation, person: str, place: str) -> tuple[int | None, in
     return None, predicted
 
 
-def stage_and_search(sim: Simulation, person: str, place: str, at: str | None = None) -> None:
+def stage_and_search(sim: Simulation, person: str, place: str, at: str | None = None,
+                     budget: int = search.DEFAULT_ATTEMPTS) -> None:
     problems = sim.stage(Staging(robot="waiting_pose", people={person: at or place}))
     assert not problems
     spot = sim.scene.people[person].pose
-    found, predicted = search_for(sim, person, place)
+    found, predicted = search_for(sim, person, place, budget)
     where = f"{sim.arena.name}: {person} at {place} ({spot.x:.2f}, {spot.y:.2f}, {spot.yaw:.2f})"
     assert predicted is not None, f"{where}: no planned view shows them"
     assert found is not None and found <= predicted, f"{where}: found at look {found}, expected by {predicted}"
@@ -126,6 +128,15 @@ def test_a_staged_person_stands_at_a_plausible_spot_by_person_and_place(leipzig:
 @pytest.mark.parametrize("beacon", sorted(load_arena("leipzig_2016").beacons))
 def test_a_person_staged_at_a_leipzig_beacon_is_found(leipzig: Simulation, beacon: str) -> None:
     stage_and_search(leipzig, a_stranger(leipzig.arena, beacon), beacon)
+
+
+@pytest.mark.parametrize("beacon", sorted(load_arena("leipzig_2016").beacons))
+def test_a_person_at_a_beacon_is_found_by_a_search_of_its_room(leipzig: Simulation, beacon: str) -> None:
+    """Category III "find Mason in the corridor" when he is at the cabinet: a room's search
+    covers the spots at its beacons, with one more attempt per beacon."""
+    room = leipzig.arena.locations[beacon].room
+    stage_and_search(leipzig, a_stranger(leipzig.arena, beacon), room, at=beacon,
+                     budget=search.search_budget(leipzig.arena, room))
 
 
 @pytest.mark.parametrize("beacon", ["sink", "tv_stand"])
