@@ -20,6 +20,7 @@ from sim_bridge.robot import (
 )
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult, Walker
+from world_model import standing
 from world_model.arena import Pose2D
 from world_model.geometry import Point, distance_to_polygon, segment_distance
 from world_model.reasons import Reason
@@ -408,6 +409,8 @@ def guide_person(sim: Sim, ctx: SkillContext, person: str = "", place: str = "",
     with sim.lock:
         sim.walkers.pop(name, None)
         arrived = math.dist(sim.scene.people[name].pose.point, sim.robot.base_pose()[:2]) <= 1.6
+    if drive.status == "done" and arrived:
+        _step_out_of_the_way(sim, ctx, name)
     if drive.status == "done":
         return SkillResult(arrived, Reason.OK if arrived else Reason.TIMEOUT,
                            f"guided {sim.arena.display(name)} to {place}" if arrived
@@ -418,6 +421,34 @@ def guide_person(sim: Sim, ctx: SkillContext, person: str = "", place: str = "",
         return SkillResult.fail(Reason.BLOCKED, f"stopped on the way to {place}", person_arrived=arrived)
     reason, text = _reason_of(drive.status)
     return SkillResult.fail(reason, f"guiding {text}", person_arrived=arrived)
+
+
+#: Sim seconds a guided person takes at most to step out of the way once they arrived.
+STEP_ASIDE_S = 15.0
+
+
+def _step_out_of_the_way(sim: Sim, ctx: SkillContext, name: str) -> None:
+    """A guided person stops a metre behind the robot; where that is in everyone's way (a
+    doorway, a passage the robot needs) they walk on to the nearest spot of the robot's room
+    where a person plausibly stands and the ways stay open, as a person led somewhere would."""
+    with sim.lock:
+        here = sim.scene.people[name].pose.point
+        arena = sim.arena
+        if not standing.in_door_opening(arena, here) and standing.keeps_ways_open(arena, here):
+            return
+        room = sim.room_at(sim.robot.base_pose()[:2])
+        others = [st.pose.point for n, st in sim.scene.people.items() if n != name and st.present(sim.now)]
+        spots = sorted(standing.spots_at(arena, room) if room else (), key=lambda p: math.dist(p.point, here))
+        spot = next((p for p in spots if all(math.dist(p.point, o) >= standing.PEOPLE_GAP for o in others)
+                     and standing.keeps_ways_open(arena, p.point)), None)
+        path = sim.person_path(name, spot.point) if spot is not None else None
+        if spot is None or not path:
+            return
+        walker = Walker(name, path, final_yaw=spot.yaw)
+        sim.walkers[name] = walker
+    sim.wait_until(lambda: walker.done, STEP_ASIDE_S, ctx)
+    with sim.lock:
+        sim.walkers.pop(name, None)
 
 
 def wait_for_door(sim: Sim, ctx: SkillContext, door: str = "", timeout: float = 0.0) -> SkillResult:
