@@ -8,8 +8,9 @@ Two things the generator's facts leave open are settled here:
 
 - an unnamed person ("a person": ``man``; "the calling person": ``man_call``)
   is played by one of the arena's people not named in the command — a waving
-  one for the calling person — chosen by the command's index, so it is the
-  same person on every run;
+  one for the calling person, one making the gesture for "the waving person"
+  (when the arena has one) — chosen by the command's index, so it is the same
+  person on every run;
 - an object whose placement is full at the start gets room: the other objects
   standing there (and not named by the command) are taken out of the scene
   (``clear``), which the worker asks for only after a "no room" answer;
@@ -25,6 +26,9 @@ from dataclasses import dataclass
 from typing import Any
 
 import yaml
+
+from interpretation.actions import Role, action_for
+from world_model.attributes import Gesture
 
 from .jobs import CommandJob
 
@@ -51,15 +55,30 @@ class StagingRequest:
     scripts_yaml: str = ""
 
 
-def stand_in(placeholder: str, index: int, arena: Any, named: Iterable[str]) -> str | None:
-    """The arena person who plays an unnamed person of command ``index``, or None."""
+def stand_in(placeholder: str, index: int, arena: Any, named: Iterable[str],
+             gesture: str | None = None) -> str | None:
+    """The arena person who plays an unnamed person of command ``index`` (one making the
+    gesture the command describes them by, when the arena has one), or None."""
     taken = set(named)
     people = getattr(arena, "people", {}) or {}
     pool = sorted(n for n in people if n not in taken)
-    if placeholder == CALLING_PERSON:
-        waving = [n for n in pool if getattr(people[n], "gesture", None) == "waving"]
-        pool = waving or pool
+    wanted = Gesture.WAVING if placeholder == CALLING_PERSON else gesture
+    if wanted:
+        making = [n for n in pool if getattr(people[n], "gesture", None) == wanted]
+        pool = making or pool
     return pool[index % len(pool)] if pool else None
+
+
+def gesture_sought(job: CommandJob) -> str | None:
+    """The gesture the command's unnamed person is looked for by ("the waving person":
+    ``find_person_in_room [man, kitchen, waving]``), or None."""
+    gestures = {g.value for g in Gesture}
+    for task in job.tasks:
+        params = task.get("params", [])
+        if (task.get("action_type") == action_for(Role.FIND_PERSON) and len(params) == 3
+                and params[0] == UNNAMED_PERSON and params[2] in gestures):
+            return str(params[2])
+    return None
 
 
 def placement_in(obj: str, place: str, arena: Any) -> str | None:
@@ -89,7 +108,7 @@ def staging_for(job: CommandJob, arena: Any = None, clear: Iterable[str] = ()) -
     named = [p for p in job.people if p not in (UNNAMED_PERSON, CALLING_PERSON)]
     for person, place in sorted(job.people.items()):
         if person in (UNNAMED_PERSON, CALLING_PERSON) and arena is not None:
-            actor = stand_in(person, job.index, arena, named + list(people))
+            actor = stand_in(person, job.index, arena, named + list(people), gesture_sought(job))
             if actor is None:
                 continue
             person = actor

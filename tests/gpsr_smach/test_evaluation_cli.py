@@ -136,3 +136,14 @@ def test_the_operator_answers_what_the_command_left_unsaid() -> None:
     from interpretation.generate import generate
     asked = [c for c in generate("2016-cat3", arena, 200, seed=4) if c.tasks[0].action_type == "ask_operator"]
     assert asked and all(c.answers["room"] in arena.rooms for c in asked)
+
+
+def test_the_person_described_by_a_gesture_is_played_by_one_making_it() -> None:
+    from world_model.arena import load_arena
+
+    arena = load_arena("leipzig_2016")
+    for gesture in ("raising_left_arm", "pointing_right", "waving"):
+        job = CommandJob(5, "t", [{"action_type": "find_person_in_room", "params": ["man", "kitchen", gesture]}],
+                         people={"man": "kitchen"})
+        actor, place = staging_for(job, arena).people[0].split("=")
+        assert place == "kitchen" and arena.people[actor].gesture == gesture
