@@ -499,14 +499,8 @@ def build_say_answer(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 def _heard_place(arena: Arena, text: str) -> str | None:
     """The place named in an answer ("it is on the desk" -> desk), placements first."""
-    words = re.findall(r"[a-z0-9']+", text.lower())
-    found: list[tuple[int, int, str]] = []
-    for n in (3, 2, 1):
-        for i in range(len(words) - n + 1):
-            canon_ = arena.resolve(" ".join(words[i:i + n]))
-            kind = arena.kind_of(canon_) if canon_ else None
-            if canon_ and kind in ("placement", "beacon", "room"):
-                found.append((0 if kind != "room" else 1, i, canon_))
+    found = [(kind == "room", at, name) for name, kind, at in unsaid.names_said(arena, text)
+             if kind in ("placement", "beacon", "room")]
     return min(found)[2] if found else None
 
 

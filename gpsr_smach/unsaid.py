@@ -20,7 +20,7 @@ from world_model.arena import Arena
 from world_model.world import WorldModel
 
 __all__ = ["Marker", "category_of", "category_zone", "chosen_object", "heard_name", "is_marker",
-           "placement_for", "told_name"]
+           "names_said", "placement_for", "told_name"]
 
 
 def category_of(arena: Arena, word: str | None) -> str | None:
@@ -89,13 +89,21 @@ def told_name(told: Mapping[str, str] | None, word: str | None) -> str | None:
     return str(name) if name else None
 
 
-def heard_name(arena: Arena, text: str, kind: str) -> str | None:
-    """The arena name of noun type ``kind`` (``room``: see `Marker`) said in ``text``, the
-    longest wording first ("the living room" -> living_room); None when none is said."""
+def names_said(arena: Arena, text: str) -> list[tuple[str, str, int]]:
+    """The arena names said in ``text`` as (name, noun type, word position), the longest
+    wording first ("the living room": living_room before any one-word name in it)."""
     words = re.findall(r"[a-z0-9']+", text.lower())
+    found: list[tuple[str, str, int]] = []
     for n in (3, 2, 1):
         for i in range(len(words) - n + 1):
             name = arena.resolve(" ".join(words[i:i + n]))
-            if name is not None and arena.kind_of(name) == kind:
-                return name
-    return None
+            kind = arena.kind_of(name) if name is not None else None
+            if name is not None and kind is not None:
+                found.append((name, kind, i))
+    return found
+
+
+def heard_name(arena: Arena, text: str, kind: str) -> str | None:
+    """The arena name of noun type ``kind`` (``room``: see `Marker`) said in ``text``, the
+    longest wording first ("the living room" -> living_room); None when none is said."""
+    return next((name for name, said, _ in names_said(arena, text) if said == kind), None)

@@ -33,7 +33,7 @@ from gpsr_smach.errors import CompileError
 from gpsr_smach.explain import task_verb
 from gpsr_smach.recovery import AskAgain
 from interpretation.actions import EXIT
-from states.action_state import FromUserdata
+from states.action_state import FromUserdata, resolve
 from states.attempts import expose_keys
 from states.errors import GoalUnavailable
 from states.listen import ListenState
@@ -90,9 +90,8 @@ def placement_arg(env: BuildEnv, word: str | None) -> str | FromUserdata[str]:
 
 def place_arg(env: BuildEnv, word: str | None) -> str | FromUserdata[str]:
     """A place to go to, search or lead to: the one the task names (``exit``: the arena's
-    entrance door); for a marker word the one
-    the operator named (INVALID_GOAL when they did not: the task's precondition skips it
-    first, see the compiler)."""
+    entrance door); for a marker word the one the operator named (INVALID_GOAL when they did
+    not: the task's precondition skips it first, see the compiler)."""
     if word == EXIT and env.arena.kind_of(word) is None:  # the way out: the entrance door
         return env.arena.entrance_door
     if not unsaid.is_marker(env.arena, word):
@@ -193,9 +192,7 @@ def build_say_placed(env: BuildEnv, sub: Any, label: str) -> smach.State:
     obj, place = object_arg(env, sub.arg(0)), placement_arg(env, sub.arg(1))
 
     def sentence(ud: Any) -> str:
-        thing = obj.read(ud) if isinstance(obj, FromUserdata) else obj
-        where = place.read(ud) if isinstance(place, FromUserdata) else place
-        return phrases.placed(env.arena.display(thing), env.arena.display(where))
+        return phrases.placed(env.arena.display(resolve(obj, ud)), env.arena.display(resolve(place, ud)))
     keys: Sequence[str] = tuple(dict.fromkeys([*getattr(obj, "keys", ()), *getattr(place, "keys", ())]))
     return SayState(env.ctx, FromUserdata(tuple(keys), sentence), on_record=env.run.note, label=label)
 

@@ -64,9 +64,7 @@ class FindPeopleState(ActionState):
                 or (room and item.room and item.room != room)
                 or (self.gesture and item.attributes.get("gesture") != self.gesture)):
             return None
-        self.found = item.name
-        self.write(PERSON_KEY, item.name)
-        self.write(PERSON_FOUND_KEY, True)
+        self._found(item.name)
         return f"I am with {world.arena.display(item.name).title()}"
 
     def _wanted(self, det: Any) -> bool:
@@ -112,6 +110,10 @@ class FindPeopleState(ActionState):
             if self.found is None and self._wanted(det):
                 self.found = who
         if self.found is not None:
-            self.write(PERSON_KEY, self.found)
-            self.write(PERSON_FOUND_KEY, True)
+            self._found(self.found)
 
+    def _found(self, who: str) -> None:
+        """``who`` is the person this search was for: the plan's person found."""
+        self.found = who
+        self.write(PERSON_KEY, who)
+        self.write(PERSON_FOUND_KEY, True)

@@ -17,5 +17,5 @@ from gpsr_smach.recovery.objects import (
 )
 from gpsr_smach.recovery.people import PersonViewpoints, search_budget
 
-__all__ = ["SEARCH_KEY", "AskAgain", "ObjectSearch", "ObjectViewpoints", "PersonViewpoints", "search_budget", "is_free_spot",
-           "lateral_steps", "other_sides", "placements_to_search", "search_of"]
+__all__ = ["SEARCH_KEY", "AskAgain", "ObjectSearch", "ObjectViewpoints", "PersonViewpoints", "is_free_spot",
+           "lateral_steps", "other_sides", "placements_to_search", "search_budget", "search_of"]

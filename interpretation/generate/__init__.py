@@ -32,7 +32,7 @@ from ..tasks import TaskList
 from ..vocabulary import DATA_DIR
 from .expand import Expander, ExpansionError
 from .grammar import Grammar, GrammarError, load_grammar
-from .truth import Staging, TruthError, TruthTable, staging_of
+from .truth import Staging, TruthError, TruthTable, staging_of, walk
 
 GRAMMARS: dict[str, tuple[Path, str | None]] = {
     "thesis": (DATA_DIR / "gpsrcmdgen" / "2015" / "Category2Grammar.txt", None),
@@ -114,34 +114,22 @@ def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
         tasks = table.tasks_of(tree)
         # the world has what the command hides (the object a category stands for)
         staging = staging_of(table.tasks_of(tree, hidden=True), arena)
-        objects = {o: p for o, p in staging.objects.items() if o not in _not_there(tree)}
-        answers = {str(n["value"]): str(n["hidden"]) for n in _nodes(tree)
+        gone = _not_there(tree)
+        objects = {o: p for o, p in staging.objects.items() if o not in gone}
+        answers = {str(n["value"]): str(n["hidden"]) for n in walk(tree)
                    if n.get("obfuscated") and n["value"] in table.first}
+        notes = tuple(str(n["meta"]) for n in walk(tree) if n.get("meta"))
         out.append(GeneratedCommand(text, tree, tasks, objects, staging.people,
-                                    g.name, index, tuple(_notes(tree)), answers))
+                                    g.name, index, notes, answers))
     return out
-
-
-def _nodes(tree: dict[str, Any]) -> list[dict[str, Any]]:
-    out, stack = [], [tree]
-    while stack:
-        node = stack.pop()
-        out.append(node)
-        stack.extend(reversed(node.get("children", ())))
-    return out
-
-
-def _notes(tree: dict[str, Any]) -> list[str]:
-    return [str(n["meta"]) for n in _nodes(tree) if n.get("meta")]
 
 
 def _not_there(tree: dict[str, Any]) -> set[str]:
     """Objects of a rule whose wildcard's note says the object is not there."""
     gone: set[str] = set()
-    for node in _nodes(tree):
-        children = node.get("children", ())
-        if any(c.get("meta") == OBJECT_NOT_THERE for c in children):
-            gone.update(str(c.get("hidden", c["value"])) for c in _nodes(node) if c.get("wildcard") == "object")
+    for node in walk(tree):
+        if any(c.get("meta") == OBJECT_NOT_THERE for c in node.get("children", ())):
+            gone.update(str(c.get("hidden", c["value"])) for c in walk(node) if c.get("wildcard") == "object")
     return gone
 
 

@@ -8,6 +8,7 @@ object is on which placement, which person is at which place.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -133,16 +134,22 @@ class TruthTable:
             yield from self._task_nodes(child)
 
 
+def walk(tree: dict[str, Any]) -> Iterator[dict[str, Any]]:
+    """Every node of a derivation, depth first, in the order said."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        stack.extend(reversed(node.get("children", ())))
+
+
 def _wildcards(node: dict[str, Any]) -> dict[str, list[dict[str, Any]]]:
     """The wildcard nodes of a subtree by kind, in the order said."""
     found: dict[str, list[dict[str, Any]]] = {}
-    stack = [node]
-    while stack:
-        n = stack.pop()
+    for n in walk(node):
         kind = n.get("wildcard")
         if kind:
             found.setdefault(kind, []).append(n)
-        stack.extend(reversed(n.get("children", ())))
     return found
 
 

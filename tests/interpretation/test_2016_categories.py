@@ -16,6 +16,7 @@ import pytest
 
 from interpretation.generate import generate, grammar_by_name
 from interpretation.generate.read_grammar import GrammarReader, NoReading
+from interpretation.generate.truth import walk
 from interpretation.interpreter import Interpreter
 from world_model.arena import Arena, load_arena
 
@@ -60,7 +61,7 @@ def test_every_structure_is_understood_exactly(arena: Arena, arena_interpreter: 
     for cmd in commands:
         # every word the command names is among the task params ("a person" names no one)
         params = {p for t in cmd.tasks for p in t.params}
-        named = {n["value"] for n in _nodes(cmd.derivation)
+        named = {n["value"] for n in walk(cmd.derivation)
                  if n.get("wildcard") in NAMED_KINDS and n["value"] != "man"}
         assert named <= params, (cmd.text, named - params)
     wrong = misread(arena_interpreter, commands)
@@ -76,7 +77,7 @@ def test_the_strict_reader_gives_the_generators_truth(arena: Arena, grammar: str
 
 def test_category_3_says_things_vaguer(leipzig: Arena) -> None:
     commands = generate("2016-cat3", leipzig, 1500, seed=3)
-    hidden = [n for c in commands for n in _nodes(c.derivation) if n.get("obfuscated")]
+    hidden = [n for c in commands for n in walk(c.derivation) if n.get("obfuscated")]
     kinds = {n["wildcard"] for n in hidden}
     assert kinds == {"object", "placement", "beacon", "room", "name"}
     for node in hidden:
@@ -141,9 +142,9 @@ def test_meta_notes_and_the_object_that_is_not_there(leipzig: Arena) -> None:
     gone = [c for c in commands if "The object is not there" in c.notes]
     assert gone
     for cmd in gone:
-        rules = [n for n in _nodes(cmd.derivation)
+        rules = [n for n in walk(cmd.derivation)
                  if any(c.get("meta") == "The object is not there" for c in n.get("children", ()))]
-        absent = {c["value"] for rule in rules for c in _nodes(rule) if c.get("wildcard") == "object"}
+        absent = {c["value"] for rule in rules for c in walk(rule) if c.get("wildcard") == "object"}
         assert absent and not absent & set(cmd.objects), cmd.text
 
 
@@ -158,12 +159,3 @@ def test_truth_of_reads_a_file_of_2016_lines(tmp_path: Path, leipzig: Arena) -> 
     assert run.returncode == 1  # one line matched nothing
     assert [r["ok"] for r in records] == [True] * 5 + [False]
     assert "matches no command" in records[-1]["reason"]
-
-
-def _nodes(tree: dict[str, Any]) -> list[dict[str, Any]]:
-    out, stack = [], [tree]
-    while stack:
-        node = stack.pop()
-        out.append(node)
-        stack.extend(node.get("children", ()))
-    return out
