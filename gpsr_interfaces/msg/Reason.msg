@@ -15,6 +15,8 @@ string TIMEOUT=TIMEOUT          # the skill ran out of its time budget (sim time
 string INVALID_GOAL=INVALID_GOAL  # the goal is malformed or names something of the wrong kind
 string INTERNAL=INTERNAL        # the server failed for a reason of its own
 string BUSY=BUSY                # the server (or executor) already runs a goal and rejects this one
+string PERSON_LAGGING=PERSON_LAGGING  # a guided person fell too far behind the robot (they still walk)
+string PERSON_STOPPED=PERSON_STOPPED  # a guided person stopped walking and stays behind
 string PLAN_STOPPED=PLAN_STOPPED  # never sent by a skill: a task of a plan that never ran because the plan stopped before it
 
 # The code itself, when a reason is sent on its own.

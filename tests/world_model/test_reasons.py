@@ -20,7 +20,7 @@ SKIPPED_DIRS = {"tests", ".venv", "build", "install", "log", ".git", "traces", "
 #: BUSY are common English words too, so the issue leaves them out of the count).
 FAILURE_CODES = frozenset({
     "NOT_FOUND", "UNREACHABLE", "BLOCKED", "NOT_HOLDING", "OUT_OF_REACH", "SLIPPED",
-    "NO_SPEECH", "NOT_UNDERSTOOD", "INVALID_GOAL", "PLAN_STOPPED",
+    "NO_SPEECH", "NOT_UNDERSTOOD", "INVALID_GOAL", "PLAN_STOPPED", "PERSON_LAGGING", "PERSON_STOPPED",
 })
 
 _CONSTANT = re.compile(r"^\s*string\s+(\w+)\s*=\s*(\S+)")
