@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from sim_bridge.bodies import HEAD_FRONT_AREA, HEAD_LINKS
 from sim_bridge.scene import Scene
 from world_model.camera import FACE_RANGE, FACE_TURN_LIMIT, FOV_DEG, HEIGHT, OBJECT_RANGE, WIDTH
 
@@ -34,11 +35,27 @@ PERSON_MIN_PIXELS = 40
 
 @dataclass
 class Frame:
-    """One rendered camera frame: RGB (H x W x 3, uint8) and the segmentation mask."""
+    """One rendered camera frame: RGB (H x W x 3, uint8), the segmentation mask (body and
+    link per pixel, `pixel_counts`), the depth along the optical axis in metres (H x W) and
+    the view and projection matrices (pybullet's, 16 floats, column-major) it was drawn with,
+    so `points` can put pixels back into the map."""
 
     rgb: np.ndarray
     mask: np.ndarray
     eye: tuple[float, float, float]
+    depth: np.ndarray
+    view: tuple[float, ...]
+    proj: tuple[float, ...]
+
+    def points(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """The map points (N x 3) the pixels at ``rows``, ``cols`` show (from the depth)."""
+        f = focal_pixels()
+        d = self.depth[rows, cols]
+        h, w = self.depth.shape
+        eye_space = np.stack([(cols + 0.5 - w / 2.0) / f * d, -(rows + 0.5 - h / 2.0) / f * d, -d,
+                              np.ones_like(d)])
+        to_map = np.linalg.inv(np.asarray(self.view, dtype=float).reshape(4, 4).T)
+        return (to_map @ eye_space)[:3].T
 
 
 @dataclass
@@ -63,12 +80,14 @@ def render(client: int, eye: tuple[float, float, float], target: tuple[float, fl
     """Render the camera headless with TinyRenderer: RGB and the segmentation mask."""
     view = pb.computeViewMatrix(eye, target, up, physicsClientId=client)
     proj = pb.computeProjectionMatrixFOV(FOV_DEG, WIDTH / HEIGHT, NEAR, FAR, physicsClientId=client)
-    _, _, rgba, _, seg = pb.getCameraImage(
+    _, _, rgba, buffer, seg = pb.getCameraImage(
         WIDTH, HEIGHT, view, proj, renderer=pb.ER_TINY_RENDERER,
         flags=pb.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX, shadow=0, physicsClientId=client)
     rgb = np.asarray(rgba, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3].copy()
     mask = np.asarray(seg, dtype=np.int64).reshape(HEIGHT, WIDTH)
-    return Frame(rgb, mask, eye)
+    z = np.asarray(buffer, dtype=float).reshape(HEIGHT, WIDTH)
+    depth = FAR * NEAR / (FAR - (FAR - NEAR) * z)
+    return Frame(rgb, mask, eye, depth, tuple(view), tuple(proj))
 
 
 def pixel_counts(mask: np.ndarray) -> dict[tuple[int, int], int]:
@@ -115,8 +134,8 @@ def analyse(frame: Frame, scene: Scene, now: float) -> list[Seen]:
                 continue
             head = st.head_point()
             d = math.dist(frame.eye, head)
-            expected_head = math.pi * 0.11 * 0.11 * f * f / max(d * d, 1e-6)
-            head_share = links.get(0, 0) / max(expected_head, 1.0)
+            expected_head = HEAD_FRONT_AREA * f * f / max(d * d, 1e-6)
+            head_share = sum(links.get(k, 0) for k in HEAD_LINKS) / max(expected_head, 1.0)
             to_camera = math.atan2(ey - st.pose.y, ex - st.pose.x)
             facing = abs((to_camera - st.pose.yaw + math.pi) % (2 * math.pi) - math.pi) < FACE_TURN_LIMIT
             face = head_share >= 0.4 and facing and d <= FACE_RANGE

@@ -1,5 +1,6 @@
 """The home in pybullet, built from an arena: floor, walls with door gaps, door panels,
-furniture boxes, objects as simple shapes on their placements, people as capsules.
+furniture boxes, objects as simple shapes on their placements, people as posed, dressed
+kinematic bodies of boxes (`sim_bridge.bodies`).
 
 The scene owns the bodies and knows which body is which thing (`Scene.things`), where objects
 stand and who holds them. It does not step physics and does not move the robot: the
@@ -11,14 +12,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import pybullet as pb
 
+from sim_bridge import bodies
 from sim_bridge.planner import WALL_THICKNESS, Obstacle, wall_direction, wall_segments
 from world_model import placing
 from world_model.arena import Arena, Location, ObjectSpec, PersonSpec, Pose2D
-from world_model.attributes import Colour, Gesture, parse_value
+from world_model.attributes import Clothes, Colour, Garment, Gesture, Posture, parse_value
 from world_model.camera import PERSON_BODY_RADIUS
 from world_model.geometry import Point, contains
 
@@ -79,32 +81,35 @@ class DoorState:
 
 @dataclass
 class PersonState:
-    """A person in the scene: where they stand, what they do, whether they are there yet."""
+    """A person in the scene: where they stand, what they do, whether they are there yet.
+    `posture`, `gesture` and `clothes` are the scene's truth (what the body shows), for the
+    truth service and tests: perception judges the pixels (`sim_bridge.person_perception`)."""
 
     name: str
     body: int
     spec: PersonSpec
     pose: Pose2D
-    posture: str
-    gesture: str | None
+    posture: Posture
+    gesture: Gesture | None
     present_from: float | None  # sim time they appear (None: present now)
     absent: bool = False
     route: tuple[Pose2D, ...] = ()
     holding: list[str] = field(default_factory=list)
+    clothes: Clothes | None = None
+    kind: str = "person"
 
     @property
     def height(self) -> float:
-        return 1.25 if self.posture == "sitting" else 1.72
+        return bodies.height(Posture(self.posture))
 
     def present(self, now: float) -> bool:
         return not self.absent and (self.present_from is None or now >= self.present_from)
 
     def hand_point(self) -> tuple[float, float, float]:
-        c, s = math.cos(self.pose.yaw), math.sin(self.pose.yaw)
-        return (self.pose.x + 0.35 * c, self.pose.y + 0.35 * s, 0.9 if self.posture == "standing" else 0.7)
+        return bodies.hand_point(self.pose, Posture(self.posture), _gesture(self.gesture))
 
     def head_point(self) -> tuple[float, float, float]:
-        return (self.pose.x, self.pose.y, self.height - 0.12)
+        return bodies.head_point(self.pose, Posture(self.posture))
 
 
 FAR_AWAY = (100.0, 100.0)
@@ -123,6 +128,10 @@ class Scene:
         self.doors: dict[str, DoorState] = {}
         self.obstacles: dict[str, tuple[int, Obstacle]] = {}
         self.held_by_person: dict[str, tuple[str, int]] = {}  # object -> (person, constraint)
+        self.body_shapes = bodies.BodyShapes(client)
+        #: What each person's body shows (their `PersonState` says the same unless changed).
+        self.looks: dict[str, bodies.Look] = {}
+        self._now = 0.0  # the sim time of the last update (whether a re-posed person is shown)
         #: Whether one of the robot's hands holds an object (set by the simulation, which owns
         #: the robot): a held object stands on no placement, even while a hand is over one.
         self.held_by_robot: Callable[[str], bool] = lambda name: False
@@ -196,32 +205,69 @@ class Scene:
         return body
 
     def _add_person(self, name: str, spec: PersonSpec, kind: str = "person") -> None:
-        c = self.client
-        posture = spec.posture if spec.posture in ("standing", "sitting") else "standing"
-        height = 1.25 if posture == "sitting" else 1.72
-        body_len = height - 0.24 - 2 * PERSON_RADIUS
-        body_col = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=PERSON_RADIUS, height=body_len, physicsClientId=c)
-        body_vis = pb.createVisualShape(pb.GEOM_CAPSULE, radius=PERSON_RADIUS, length=body_len,
-                                        rgbaColor=_clothes_colour(spec, name), physicsClientId=c)
-        head_col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.11, physicsClientId=c)
-        head_vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=0.11, rgbaColor=(0.95, 0.8, 0.65, 1.0), physicsClientId=c)
-        arm_vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=(0.04, 0.04, 0.3), rgbaColor=(0.95, 0.8, 0.65, 1.0),
-                                       physicsClientId=c)
-        center_z = (height - 0.24) / 2
-        arm_pos, arm_orn = _gesture_arm(spec.gesture, height - center_z)
-        body = pb.createMultiBody(
-            0, body_col, body_vis, basePosition=(*FAR_AWAY, center_z),
-            linkMasses=[0.0, 0.0], linkCollisionShapeIndices=[head_col, -1], linkVisualShapeIndices=[head_vis, arm_vis],
-            linkPositions=[(0.0, 0.0, height - 0.12 - center_z), arm_pos],
-            linkOrientations=[(0, 0, 0, 1), arm_orn],
-            linkInertialFramePositions=[(0, 0, 0), (0, 0, 0)], linkInertialFrameOrientations=[(0, 0, 0, 1)] * 2,
-            linkParentIndices=[0, 0], linkJointTypes=[pb.JOINT_FIXED, pb.JOINT_FIXED],
-            linkJointAxis=[(0, 0, 1), (0, 0, 1)], physicsClientId=c)
-        self.things[body] = Thing(kind, name)
-        state = PersonState(name, body, spec, spec.pose, posture, spec.gesture, spec.arrives_at,
-                            absent=not spec.present, route=spec.route)
+        state = PersonState(name, -1, spec, spec.pose, Posture(spec.posture), _gesture(spec.gesture), spec.arrives_at,
+                            absent=not spec.present, route=spec.route, clothes=spec.clothes, kind=kind)
         self.people[name] = state
-        self.pose_person(name, spec.pose)
+        self._build_person(state, bodies.Look(state.posture, state.gesture, spec.clothes))
+
+    def _build_person(self, st: PersonState, look: bodies.Look) -> None:
+        """(Re)build a person's body in the look's clothes, posture and gesture, and pose it."""
+        if st.body >= 0:
+            self.things.pop(st.body, None)
+            pb.removeBody(st.body, physicsClientId=self.client)
+        garment = look.clothes.garment if look.clothes is not None else NEUTRAL_GARMENT
+        st.body = bodies.build(self.body_shapes, _clothes_colour(look.clothes, st.name), garment)
+        self.things[st.body] = Thing(st.kind, st.name)
+        self._pose_body(st, look)
+
+    def _pose_body(self, st: PersonState, look: bodies.Look) -> None:
+        self.looks[st.name] = look
+        bodies.set_legs(self.client, st.body, look.posture)
+        bodies.set_arms(self.client, st.body, look.gesture)
+        self.pose_person(st.name, st.pose)
+
+    def set_person_looks(self, name: str, posture: Posture | str | None = None, gesture: Gesture | str | None = None,
+                         clothes: Clothes | None = None) -> None:
+        """Re-pose or re-dress a person now: a posture, a gesture ("" or "none": arms down) or
+        clothes; None keeps what they have. The body shows it and the person's `posture`,
+        `gesture` and `clothes` say it. New clothes rebuild the body (a new body id in
+        `things`; what they hold is handed back to the new body)."""
+        st = self.people[name]
+        old = self.looks[name]
+        look = old
+        if posture is not None:
+            value = parse_value(Posture, str(posture))
+            if value is None:
+                raise ValueError(f"no posture {posture!r}")
+            look = replace(look, posture=value)
+        if gesture is not None:
+            wanted = parse_value(Gesture, str(gesture))
+            if wanted is None and str(gesture).strip().lower() not in ("", "none"):
+                raise ValueError(f"no gesture {gesture!r}")
+            look = replace(look, gesture=wanted)
+        if clothes is not None:
+            look = replace(look, clothes=clothes)
+        st.posture, st.gesture, st.clothes = look.posture, look.gesture, look.clothes
+        if look.clothes != old.clothes:
+            held = list(st.holding)
+            for obj in held:
+                self.release_from_person(obj)
+            self._build_person(st, look)
+            for obj in held:
+                self.give_to_person(obj, name)
+        else:
+            self._pose_body(st, look)
+        if not st.present(self._now):
+            self.hide_person(name)
+
+    def animate(self, now: float) -> None:
+        """Move what moves by itself for a frame at sim time ``now`` (a waving forearm); called
+        before rendering only, so physics steps never pay for it."""
+        self._now = now
+        for name, look in self.looks.items():
+            st = self.people[name]
+            if look.gesture is Gesture.WAVING and st.present(now):
+                bodies.set_arms(self.client, st.body, Gesture.WAVING, bodies.wave_angle(now, _phase(name)))
 
     # ------------------------------------------------------------------ objects
     def object_pose(self, name: str) -> tuple[tuple[float, float, float], float]:
@@ -313,9 +359,8 @@ class Scene:
     def pose_person(self, name: str, pose: Pose2D) -> None:
         st = self.people[name]
         st.pose = pose
-        height = st.height
-        z = (height - 0.24) / 2
-        pb.resetBasePositionAndOrientation(st.body, (pose.x, pose.y, z), quat_yaw(pose.yaw), physicsClientId=self.client)
+        look = self.looks[name]
+        bodies.place(self.client, st.body, pose, look.posture, look.gesture)
 
     def hide_person(self, name: str) -> None:
         st = self.people[name]
@@ -325,6 +370,7 @@ class Scene:
 
     def update_people(self, now: float) -> None:
         """Show the people who are present, hide the others."""
+        self._now = now
         for name, st in self.people.items():
             pos, _ = pb.getBasePositionAndOrientation(st.body, physicsClientId=self.client)
             shown = pos[2] > -1.0
@@ -393,22 +439,16 @@ class Scene:
         return [ob for _, ob in self.obstacles.values() if ob.polygon or ob.radius > 0]
 
 
-def _gesture_arm(gesture: str | None, head_offset: float) -> tuple[tuple[float, float, float], tuple[float, ...]]:
-    """Where the visual arm link of a gesturing person goes (relative to the body centre)."""
-    shoulder = head_offset - 0.3
-    g = parse_value(Gesture, gesture or "")
-    if g in (Gesture.WAVING, Gesture.RAISING_RIGHT_ARM):
-        return (0.0, -0.3, shoulder + 0.3), (0, 0, 0, 1)
-    if g is Gesture.RAISING_LEFT_ARM:
-        return (0.0, 0.3, shoulder + 0.3), (0, 0, 0, 1)
-    if g is Gesture.POINTING_LEFT:
-        return (0.0, 0.5, shoulder), pb.getQuaternionFromEuler((math.pi / 2, 0, 0))
-    if g is Gesture.POINTING_RIGHT:
-        return (0.0, -0.5, shoulder), pb.getQuaternionFromEuler((math.pi / 2, 0, 0))
-    return (0.0, -0.26, shoulder - 0.3), (0, 0, 0, 1)
+def _gesture(gesture: str | None) -> Gesture | None:
+    return parse_value(Gesture, gesture or "")
 
 
-#: How each clothes colour is drawn (the body's capsule is the garment).
+def _phase(name: str) -> float:
+    """A stable phase per person, so people wave out of step."""
+    return (sum(ord(ch) for ch in name) % 17) / 17.0 * 2.0 * math.pi
+
+
+#: How each clothes colour is drawn (the garment's links: torso, sleeves, tails, collar).
 CLOTHES_RGBA: dict[Colour, tuple[float, float, float, float]] = {
     Colour.BLUE: (0.15, 0.3, 0.8, 1.0), Colour.YELLOW: (0.95, 0.85, 0.15, 1.0), Colour.BLACK: (0.08, 0.08, 0.08, 1.0),
     Colour.WHITE: (0.95, 0.95, 0.95, 1.0), Colour.RED: (0.85, 0.12, 0.1, 1.0), Colour.ORANGE: (0.95, 0.5, 0.1, 1.0),
@@ -416,9 +456,13 @@ CLOTHES_RGBA: dict[Colour, tuple[float, float, float, float]] = {
 }
 
 
-def _clothes_colour(spec: PersonSpec, name: str) -> tuple[float, float, float, float]:
-    """The colour of a person's body: their clothes' colour, else a stable colour per name."""
-    return CLOTHES_RGBA[spec.clothes.colour] if spec.clothes is not None else _color_for("shirt" + name)
+#: What a person without clothes in the arena wears (in a stable colour per name).
+NEUTRAL_GARMENT = Garment.T_SHIRT
+
+
+def _clothes_colour(clothes: Clothes | None, name: str) -> tuple[float, float, float, float]:
+    """The colour of a person's garment: their clothes' colour, else a stable colour per name."""
+    return CLOTHES_RGBA[clothes.colour] if clothes is not None else _color_for("shirt" + name)
 
 
 def _color_for(name: str) -> tuple[float, float, float, float]:

@@ -210,6 +210,7 @@ class Simulation:
     # ------------------------------------------------------------------ perception
     def render(self) -> perception.Frame:
         with self.lock:
+            self.scene.animate(self.now)  # a waving arm moves with sim time, set per frame only
             eye, target, up = self.robot.camera_pose()
             frame = perception.render(self.client, eye, target, up)
         for cb in self.on_frame:

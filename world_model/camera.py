@@ -50,8 +50,9 @@ CAMERA_HEIGHT = 1.34
 CAMERA_BEHIND = 0.1
 #: How far the head pans either way (the simulated robot's joint limit).
 PAN_LIMIT = 2.6
-#: Height of a person's face (the centre of the head) by posture, and the head's radius.
-FACE_HEIGHT = {"standing": 1.6, "sitting": 1.13}
+#: Height of a person's face (the centre of the head) by posture (a lying person lies with the
+#: head at their spot, `sim_bridge.bodies`), and the head's radius.
+FACE_HEIGHT = {"standing": 1.6, "sitting": 1.13, "lying": 0.45}
 HEAD_RADIUS = 0.11
 
 #: Margins of the geometric test over the renderer's rules, so that a robot stopping a little

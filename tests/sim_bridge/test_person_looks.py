@@ -1,35 +1,96 @@
-"""How the simulator shows a person's gesture and clothes (`sim_bridge.scene`), and what its
-perception says of the gesture: the canonical value with spaces ("raising right arm")."""
+"""How the simulator shows a person's posture, gesture and clothes (`sim_bridge.bodies`,
+`sim_bridge.scene`), and what its perception says of the gesture: the canonical value with
+spaces ("raising right arm")."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from sim_bridge import skills
-from sim_bridge.scene import CLOTHES_RGBA, _clothes_colour, _gesture_arm
+import pybullet as pb
+
+from sim_bridge import bodies, skills
+from sim_bridge.scene import CLOTHES_RGBA, _clothes_colour
 from sim_bridge.simulation import Simulation
 from sim_bridge.skill_io import SkillContext
-from world_model.arena import load_arena
-from world_model.attributes import Colour, Gesture
+from world_model import camera
+from world_model.arena import Pose2D, load_arena
+from world_model.attributes import Clothes, Colour, Garment, Gesture, Posture
 
 
-def test_every_gesture_poses_an_arm_and_an_unknown_one_none() -> None:
-    hanging = _gesture_arm(None, 0.5)
-    poses = {g: _gesture_arm(g, 0.5) for g in Gesture}
+def test_every_gesture_poses_the_arms_its_own_way() -> None:
+    hanging = bodies.arm_angles(None)
+    poses = {g: bodies.arm_angles(g) for g in Gesture}
     assert all(pose != hanging for pose in poses.values())
-    # an arm up on the right (waving, raising the right arm), on the left, or pointing either way
-    assert poses[Gesture.WAVING] == poses[Gesture.RAISING_RIGHT_ARM]
-    assert len({poses[g] for g in Gesture if g is not Gesture.WAVING}) == 4
-    assert poses[Gesture.RAISING_LEFT_ARM][0][1] > 0 > poses[Gesture.RAISING_RIGHT_ARM][0][1]   # +y: the left
-    assert _gesture_arm("raising left arm", 0.5) == poses[Gesture.RAISING_LEFT_ARM]   # written either way
-    assert _gesture_arm("rising_left_arm", 0.5) == hanging   # the 2016 wording is no value
+    assert len({tuple(p.items()) for p in poses.values()}) == len(Gesture)
+    # the left arm turns out to the person's left (+y) with positive angles, the right with negative
+    assert poses[Gesture.RAISING_LEFT_ARM][bodies.LEFT_UPPER] > 0 > poses[Gesture.RAISING_RIGHT_ARM][bodies.RIGHT_UPPER]
+    assert poses[Gesture.POINTING_LEFT][bodies.RIGHT_UPPER] == 0.0
+    # a waving forearm swings with sim time; nothing else does
+    a, b = bodies.arm_angles(Gesture.WAVING, bodies.wave_angle(0.0, 0.0)), \
+        bodies.arm_angles(Gesture.WAVING, bodies.wave_angle(0.3, 0.0))
+    assert a[bodies.RIGHT_FORE] != b[bodies.RIGHT_FORE] and a[bodies.RIGHT_UPPER] == b[bodies.RIGHT_UPPER]
 
 
-def test_the_body_wears_the_clothes_colour() -> None:
+def test_the_garment_wears_the_clothes_colour_and_people_without_clothes_a_stable_one() -> None:
     arena = load_arena("harbour_flat")
     assert set(CLOTHES_RGBA) == set(Colour)
-    assert _clothes_colour(arena.people["oskar"], "oskar") == CLOTHES_RGBA[Colour.BLUE]
-    assert _clothes_colour(arena.people["ingrid"], "ingrid") != _clothes_colour(arena.people["ingrid"], "another")
+    assert set(bodies.CUTS) == set(Garment) and len(set(bodies.CUTS.values())) == len(Garment)
+    assert _clothes_colour(arena.people["oskar"].clothes, "oskar") == CLOTHES_RGBA[Colour.BLUE]
+    assert _clothes_colour(None, "ingrid") == _clothes_colour(None, "ingrid") != _clothes_colour(None, "another")
+
+
+def test_every_body_has_the_same_links_in_the_documented_order() -> None:
+    sim = Simulation(load_arena("harbour_flat"), profile="ideal", seed=1)
+    try:
+        scene = sim.scene
+        parents = {bodies.LEFT_FORE: bodies.LEFT_UPPER, bodies.LEFT_SLEEVE: bodies.LEFT_FORE,
+                   bodies.RIGHT_SLEEVE: bodies.RIGHT_FORE, bodies.LEFT_SHIN: bodies.LEFT_THIGH,
+                   bodies.LEFT_TAIL: bodies.LEFT_THIGH, bodies.RIGHT_TAIL: bodies.RIGHT_THIGH,
+                   bodies.COLLAR: -1, bodies.OPEN_FRONT: -1, bodies.HAIR: -1}
+        for st in scene.people.values():
+            assert pb.getNumJoints(st.body, physicsClientId=sim.client) == 16
+            for link, parent in parents.items():
+                assert pb.getJointInfo(st.body, link, physicsClientId=sim.client)[16] == parent
+            assert pb.getDynamicsInfo(st.body, -1, physicsClientId=sim.client)[0] == 0.0   # kinematic
+    finally:
+        sim.close()
+
+
+def test_head_and_hands_follow_the_posture_and_faces_are_where_the_camera_model_says() -> None:
+    sim = Simulation(load_arena("harbour_flat"), profile="ideal", seed=1)
+    try:
+        scene = sim.scene
+        scene.people["ingrid"].absent = False   # not in the scene at the start
+        scene.update_people(sim.now)
+        scene.pose_person("ingrid", Pose2D(1.0, 1.7, 0.5))
+        heights = {}
+        for posture in Posture:
+            scene.set_person_looks("ingrid", posture=posture)
+            st = scene.people["ingrid"]
+            assert st.posture is posture
+            head = st.head_point()
+            assert head[:2] == (1.0, 1.7) and head[2] == camera.FACE_HEIGHT[posture.value]
+            face = pb.getLinkState(st.body, bodies.FACE, computeForwardKinematics=True, physicsClientId=sim.client)[4]
+            assert abs(face[0] - 1.0) < 0.01 and abs(face[1] - 1.7) < 0.01 and abs(face[2] - head[2]) < 0.01
+            heights[posture] = st.height
+            assert st.hand_point()[2] < st.height
+        assert heights[Posture.STANDING] > heights[Posture.SITTING] > heights[Posture.LYING]
+    finally:
+        sim.close()
+
+
+def test_new_clothes_rebuild_the_body_and_keep_the_maps_right() -> None:
+    sim = Simulation(load_arena("harbour_flat"), profile="ideal", seed=1)
+    try:
+        scene = sim.scene
+        st = scene.people["oskar"]
+        old = st.body
+        scene.set_person_looks("oskar", clothes=Clothes(Colour.RED, Garment.COAT), gesture="none")
+        assert st.clothes == Clothes(Colour.RED, Garment.COAT) and st.gesture is None
+        assert scene.things[st.body].name == "oskar" and (old == st.body or old not in scene.things)
+        assert sum(1 for t in scene.things.values() if t.name == "oskar") == 1
+    finally:
+        sim.close()
 
 
 def test_a_gesture_is_found_and_said_with_spaces() -> None:

@@ -71,6 +71,10 @@ def stage_and_search(sim: Simulation, person: str, place: str, at: str | None = 
                      budget: int = search.DEFAULT_ATTEMPTS) -> None:
     problems = sim.stage(Staging(robot="waiting_pose", people={person: at or place}))
     assert not problems
+    # the search plans its views for a standing face at a beacon's spots: a person lying (the
+    # body lies with the head 0.45 m up, `sim_bridge.bodies`) stands up for this test
+    if sim.scene.people[person].posture == "lying":
+        sim.scene.set_person_looks(person, posture="standing")
     spot = sim.scene.people[person].pose
     found, predicted = search_for(sim, person, place, budget)
     where = f"{sim.arena.name}: {person} at {place} ({spot.x:.2f}, {spot.y:.2f}, {spot.yaw:.2f})"
