@@ -29,6 +29,8 @@ PERSON = "person"
 LOCATION = "location"
 ROOM = "room"
 ROBOT = "robot"
+#: A count record: what the robot counted at one place (`WorldModel.counted`).
+COUNT = "count"
 
 
 
@@ -119,14 +121,41 @@ def _frozen(mapping: Mapping[str, str] | None = None) -> Mapping[str, str]:
 
 
 @dataclass(frozen=True)
+class AttributeEvidence:
+    """The evidence for one attribute of an item (a person's posture, gesture, colour,
+    garment, learnt name): where it came from, and for a judgement from an image whether the
+    person faced the camera (`from_front`; None when no image judged it). From behind, the
+    colour and garment of the top may be misjudged (a jacket's open front does not show)."""
+
+    provenance: Provenance
+    from_front: bool | None = None
+
+
+def _frozen_evidence(mapping: Mapping[str, AttributeEvidence] | None = None) -> Mapping[str, AttributeEvidence]:
+    return MappingProxyType(dict(mapping or {}))
+
+
+@dataclass(frozen=True)
+class Counted:
+    """One thing a count record counted: its name ("" when not recognised), where it was
+    (map frame, metres) and when it was last seen there."""
+
+    name: str
+    x: float
+    y: float
+    time: float | None = None
+
+
+@dataclass(frozen=True)
 class Item:
     """One thing the robot believes in, in the thesis's template.
 
     - type: object, person, location, room (or robot)
     - name: canonical arena name (or a track id for an unidentified person)
     - status: unknown, expected, seen, held, given, missing, lost
-    - attributes: category, kind, gender, posture, gesture ... (text; a person's posture and
-      gesture only once seen, never from the arena's scene defaults)
+    - attributes: category, kind, gender, posture, gesture, colour, garment, name ... (text;
+      a person's posture, gesture and clothes only once seen, never from the arena's scene
+      defaults; a count record's kind of thing counted and its filters)
     - pose: believed pose in the arena frame, if known
     - grasp: how it is held when the robot holds it: the hand ("left", "right"), or
       "gripper" when the grasp named no hand; else None
@@ -137,6 +166,10 @@ class Item:
     - provenance: the evidence for the current belief
     - last_known: the belief given up most recently (after "not found" or "lost")
     - doubt: why the belief is contradicted, if it is
+    - evidence: the evidence per attribute, where it differs from the item's (a person's
+      posture, gesture and clothes each judged at some look, from the front or behind; the
+      name learnt)
+    - members: what a count record counted, one each (`num` is how many)
     """
 
     type: str
@@ -152,10 +185,16 @@ class Item:
     provenance: Provenance = Provenance(PRIOR)
     last_known: LastKnown | None = None
     doubt: str | None = None
+    evidence: Mapping[str, AttributeEvidence] = field(default_factory=_frozen_evidence)
+    members: tuple[Counted, ...] = ()
 
     def __post_init__(self) -> None:
         if not isinstance(self.attributes, MappingProxyType):
             object.__setattr__(self, "attributes", _frozen(self.attributes))
+        if not isinstance(self.evidence, MappingProxyType):
+            object.__setattr__(self, "evidence", _frozen_evidence(self.evidence))
+        if not isinstance(self.members, tuple):
+            object.__setattr__(self, "members", tuple(self.members))
 
     @property
     def known(self) -> bool:
@@ -200,6 +239,72 @@ class RobotState:
     def hands_full(self) -> bool:
         """Whether every hand holds something (a take needs a free hand)."""
         return len(self.holding) >= len(Hand)
+
+
+#: What a count record counted (its ``counted`` attribute).
+COUNTED_OBJECTS = "objects"
+COUNTED_PEOPLE = "people"
+#: The attributes a person is described by (and a people count filtered by), in the order
+#: they are said.
+PERSON_ATTRIBUTES = ("posture", "gesture", "colour", "garment")
+#: The attributes that describe a person's clothes: from behind they may be misjudged.
+CLOTHES_ATTRIBUTES = ("colour", "garment")
+
+
+@dataclass(frozen=True)
+class Counting:
+    """What a count was of: objects (of ``category``, "" for any) on a placement, or people
+    (in ``posture``, making ``gesture``, wearing ``colour`` ``garment``; each "" for any) in a
+    room. Values are canonical (`world_model.attributes`); ``key`` names the count record."""
+
+    kind: str  # COUNTED_OBJECTS | COUNTED_PEOPLE
+    category: str = ""
+    posture: str = ""
+    gesture: str = ""
+    colour: str = ""
+    garment: str = ""
+
+    @classmethod
+    def objects(cls, category: str = "") -> Counting:
+        return cls(COUNTED_OBJECTS, category=category)
+
+    @classmethod
+    def people(cls, posture: str = "", gesture: str = "", colour: str = "", garment: str = "") -> Counting:
+        return cls(COUNTED_PEOPLE, posture=posture, gesture=gesture, colour=colour, garment=garment)
+
+    @property
+    def filters(self) -> dict[str, str]:
+        """The person attributes a people count asked for (none for objects)."""
+        if self.kind != COUNTED_PEOPLE:
+            return {}
+        return {key: getattr(self, key) for key in PERSON_ATTRIBUTES if getattr(self, key)}
+
+    @property
+    def key(self) -> str:
+        """"drinks", "objects", "people", "people/posture=sitting/colour=red"."""
+        if self.kind == COUNTED_OBJECTS:
+            return self.category or COUNTED_OBJECTS
+        return "/".join([COUNTED_PEOPLE, *(f"{k}={v}" for k, v in self.filters.items())])
+
+    def to_attributes(self) -> dict[str, str]:
+        """The count record's attributes that say what it counted."""
+        out = {"counted": self.kind}
+        if self.kind == COUNTED_OBJECTS and self.category:
+            out["category"] = self.category
+        out.update(self.filters)
+        return out
+
+    @classmethod
+    def from_attributes(cls, attributes: Mapping[str, str]) -> Counting:
+        """The inverse of `to_attributes`."""
+        if attributes.get("counted") == COUNTED_PEOPLE:
+            return cls.people(**{k: attributes.get(k, "") for k in PERSON_ATTRIBUTES})
+        return cls.objects(attributes.get("category", ""))
+
+
+def count_name(place: str, what: Counting) -> str:
+    """The name of the count record of ``what`` at ``place``: "count:bookcase:drinks"."""
+    return f"{COUNT}:{place}:{what.key}"
 
 
 @dataclass(frozen=True)
@@ -261,11 +366,15 @@ def item_to_dict(item: Item) -> dict[str, Any]:
             "zone": last.zone, "room": last.room, "pose": pose_to_dict(last.pose),
             "provenance": provenance_to_dict(last.provenance)},
         "doubt": item.doubt,
+        "evidence": {key: {"provenance": provenance_to_dict(e.provenance), "from_front": e.from_front}
+                     for key, e in item.evidence.items()},
+        "members": [{"name": m.name, "x": m.x, "y": m.y, "time": m.time} for m in item.members],
     }
 
 
 def item_from_dict(d: Mapping[str, Any]) -> Item:
-    """The inverse of `item_to_dict`."""
+    """The inverse of `item_to_dict` (an item journaled before attributes had their own
+    evidence and counts their members has neither)."""
     poss = d.get("possession")
     last = d.get("last_known")
     return Item(
@@ -277,6 +386,10 @@ def item_from_dict(d: Mapping[str, Any]) -> Item:
             last.get("zone"), last.get("room"), pose_from_dict(last.get("pose")),
             provenance_from_dict(last["provenance"])),
         doubt=d.get("doubt"),
+        evidence={key: AttributeEvidence(provenance_from_dict(e["provenance"]), e.get("from_front"))
+                  for key, e in (d.get("evidence") or {}).items()},
+        members=tuple(Counted(str(m["name"]), float(m["x"]), float(m["y"]), m.get("time"))
+                      for m in (d.get("members") or ())),
     )
 
 

@@ -9,17 +9,23 @@ All questions read only the `WorldModel`; none changes it.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from world_model.arena import Arena, Pose2D
+from world_model.arena import Arena, ObjectSpec, Pose2D
+from world_model.attributes import Comparison, extreme_object
 from world_model.beliefs import (
     ACTED,
+    CLOTHES_ATTRIBUTES,
+    COUNTED_OBJECTS,
+    COUNTED_PEOPLE,
     HELD_BY_PERSON,
     HELD_BY_ROBOT,
     LOST,
     NOT_FOUND,
     OBJECT,
     PERSON,
+    PERSON_ATTRIBUTES,
     PRIOR,
     SEEN,
     STATUS_EXPECTED,
@@ -29,6 +35,7 @@ from world_model.beliefs import (
     STATUS_MISSING,
     STATUS_SEEN,
     TOLD,
+    Counting,
     Item,
     Perception,
     Provenance,
@@ -62,6 +69,65 @@ def _the(arena: Arena, name: str) -> str:
     if arena.resolve(name) is None:  # a person's track id ("person_1")
         return arena.display(name)
     return f"the {arena.display(name)}"
+
+
+def _named(model: WorldModel, name: str) -> bool:
+    """Whether a person is known by name (an arena person, or a name learnt), not a track id."""
+    if name in model.arena.people:
+        return True
+    item = model.item(name)
+    return item is not None and item.type == PERSON and "name" in item.attributes
+
+
+def _who(model: WorldModel, name: str) -> str:
+    """A person as spoken: their name ("Anna", a name learnt: "Jack"), or "a person I don't
+    know" for a track id; other things as `_the` says them."""
+    item = model.item(name)
+    if item is not None and item.type == PERSON:
+        return model.arena.display(item.name).title() if _named(model, item.name) else "a person I don't know"
+    return _the(model.arena, name)
+
+
+def _article(words: str) -> str:
+    return f"an {words}" if words[:1] in "aeiou" else f"a {words}"
+
+
+def _garment(garment: str, plural: bool = False) -> str:
+    said = garment.replace("_", "-") if garment == "t_shirt" else garment.replace("_", " ")
+    return said + "s" if plural else said
+
+
+def clothes_phrase(attributes: Mapping[str, str], plural: bool = False) -> str:
+    """What a person wears, as said: "a red jacket", "an orange t-shirt", "a red top", "a
+    jacket" ("red jackets" for several); "" when neither colour nor garment is known."""
+    colour, garment = attributes.get("colour", ""), attributes.get("garment", "")
+    if not colour and not garment:
+        return ""
+    words = " ".join(w for w in (colour.replace("_", " "), _garment(garment or "top", plural)) if w)
+    return words if plural else _article(words)
+
+
+def _doing(attributes: Mapping[str, str]) -> list[str]:
+    """A person's posture and gesture as said ("sitting", "raising left arm")."""
+    return [attributes[k].replace("_", " ") for k in ("posture", "gesture") if attributes.get(k)]
+
+
+def person_description(model: WorldModel, name: str) -> str:
+    """Who a person is and what the robot judged of them: "Anna, sitting and waving, wearing
+    a red jacket", "a person I don't know, standing"."""
+    item = model.item(name)
+    who = _who(model, name)
+    if item is None or item.type != PERSON:
+        return who
+    attrs = dict(item.attributes)
+    parts = [who]
+    doing = _doing(attrs)
+    if doing:
+        parts.append(" and ".join(doing))
+    wears = clothes_phrase(attrs)
+    if wears:
+        parts.append(f"wearing {wears}")
+    return ", ".join(parts)
 
 
 def _pronoun(model: WorldModel, name: str, subject: bool = True) -> str:
@@ -128,7 +194,7 @@ def where_is(model: WorldModel, name: str, now: float | None = None) -> WhereAns
     if item is None:
         return WhereAnswer(subject, False, None, None, None, None, None, None, None,
                            f"I don't know anything called {arena.display(subject)}.")
-    the = _the(arena, item.name)
+    the = _who(model, item.name) if item.type == PERSON and _named(model, item.name) else _the(arena, item.name)
     p = item.provenance
     age = _age(now, p)
     holder = item.possession.holder if item.possession and item.possession.kind != "placement" else None
@@ -227,10 +293,17 @@ def what_is_at(model: WorldModel, place: str) -> ContentsAnswer:
     return ContentsAnswer(canon, tuple(objects), tuple(people), tuple(confirmed), sentence)
 
 
-def _join(words: list[str]) -> str:
+def _join(words: list[str], comma: str = ",") -> str:
+    """"a, b and c" (with ``comma`` ";" when the words have commas of their own: "a, b; and c")."""
     if len(words) <= 1:
         return "".join(words)
-    return ", ".join(words[:-1]) + " and " + words[-1]
+    last = f"{comma} and " if comma != "," else " and "
+    return f"{comma} ".join(words[:-1]) + last + words[-1]
+
+
+def _judged(model: WorldModel, name: str) -> bool:
+    item = model.item(name)
+    return item is not None and any(item.attributes.get(k) for k in ("posture", "gesture", "colour", "garment"))
 
 
 # --------------------------------------------------------------------------- how many people
@@ -328,15 +401,16 @@ def describe_what_you_see(model: WorldModel, now: float | None = None) -> Descri
     if last is None:
         return DescriptionAnswer(None, (), (), "I have not looked at anything yet.")
     parts = [_the(arena, o) for o in last.objects]
-    named = [p for p in last.people if p in arena.people]
-    unnamed = [p for p in last.people if p not in arena.people]
-    parts += [_the(arena, p) for p in named]
-    if unnamed:
-        parts.append("a person I don't know" if len(unnamed) == 1 else f"{len(unnamed)} people I don't know")
+    # each person with what the robot judged of them; strangers it judged nothing of, together
+    described = [p for p in last.people if _named(model, p) or _judged(model, p)]
+    strangers = [p for p in last.people if p not in described]
+    parts += [person_description(model, p) for p in described]
+    if strangers:
+        parts.append("a person I don't know" if len(strangers) == 1 else f"{len(strangers)} people I don't know")
     where = f" {_at(arena, last.place)}" if last.place else ""
     when = describe_age(now - last.time)
     if parts:
-        sentence = f"When I looked{where} {when} I saw {_join(parts)}."
+        sentence = f"When I looked{where} {when} I saw {_join(parts, ';' if any(',' in x for x in parts) else ',')}."
     else:
         sentence = f"When I looked{where} {when} I saw nothing I know."
     if last.missing:
@@ -374,12 +448,18 @@ def about_person(model: WorldModel, name: str, now: float | None = None) -> Pers
     has = tuple(o.name for o in model.items(OBJECT)
                 if o.possession is not None and o.possession.kind == HELD_BY_PERSON
                 and o.possession.holder == item.name and o.status == STATUS_GIVEN)
-    display = _the(arena, item.name)
+    display = _who(model, item.name)
     pronoun = _pronoun(model, item.name).capitalize()
     facts = [where_is(model, item.name, now).sentence]
     extras = [attrs[k] for k in ("posture", "gesture") if k in attrs and item.status == STATUS_SEEN]
     if extras:
         facts.append(f"{pronoun} was {' and '.join(e.replace('_', ' ') for e in extras)}.")
+    wears = clothes_phrase(attrs)
+    if wears:
+        behind = any(item.evidence[k].from_front is False for k in CLOTHES_ATTRIBUTES if k in item.evidence)
+        facts.append(f"{pronoun} {'was' if pronoun != 'They' else 'were'} wearing {wears}"
+                     + (f", as far as I could tell from behind {_pronoun(model, item.name, subject=False)}."
+                        if behind else "."))
     if has:
         facts.append(f"{pronoun} has {_join([_the(arena, o) for o in has])}.")
     if "gender" in attrs and item.name in arena.people:
@@ -398,6 +478,26 @@ class UncertainBelief:
     name: str
     reason: str
     provenance: Provenance
+    attribute: str | None = None  # the attribute in doubt (a person's colour), None: the whole belief
+
+
+def _uncertain_attributes(item: Item, now: float, max_age: float, old_already: bool) -> list[UncertainBelief]:
+    """A person's attributes not to rely on: clothes judged only from behind, and (unless the
+    whole belief is already doubted) posture, gesture or clothes judged long ago."""
+    found: list[UncertainBelief] = []
+    behind = [k for k in CLOTHES_ATTRIBUTES if k in item.evidence and item.evidence[k].from_front is False]
+    if behind:
+        found.append(UncertainBelief(item.name, f"{' and '.join(behind)} judged only from behind",
+                                     item.evidence[behind[0]].provenance, attribute=behind[0]))
+    if old_already:
+        return found
+    for key in PERSON_ATTRIBUTES:
+        evidence = item.evidence.get(key)
+        age = _age(now, evidence.provenance) if evidence is not None else None
+        if evidence is not None and age is not None and age > max_age:
+            found.append(UncertainBelief(item.name, f"{key} judged {describe_age(age)}", evidence.provenance,
+                                         attribute=key))
+    return found
 
 
 @dataclass(frozen=True)
@@ -408,8 +508,8 @@ class UncertainAnswer:
 
 def uncertain(model: WorldModel, now: float | None = None, max_age: float = OLD_EVIDENCE,
               include_priors: bool = False) -> UncertainAnswer:
-    """Beliefs whose evidence is contradicted, old, lost, or (with `include_priors`) never checked."""
-    arena = model.arena
+    """Beliefs whose evidence is contradicted, old, lost, or (with `include_priors`) never
+    checked; and a person's attributes judged only from behind (clothes) or long ago."""
     now = model.now if now is None else now
     found: list[UncertainBelief] = []
     for item in model.items():
@@ -417,6 +517,7 @@ def uncertain(model: WorldModel, now: float | None = None, max_age: float = OLD_
             continue
         p = item.provenance
         age = _age(now, p)
+        flagged = len(found)
         if item.doubt:
             found.append(UncertainBelief(item.name, f"contradicted: {item.doubt}", p))
         elif item.status == STATUS_LOST or p.source == LOST:
@@ -425,9 +526,148 @@ def uncertain(model: WorldModel, now: float | None = None, max_age: float = OLD_
             found.append(UncertainBelief(item.name, f"evidence is old ({describe_age(age)})", p))
         elif include_priors and item.known and p.source == PRIOR:
             found.append(UncertainBelief(item.name, "never checked (prior from the arena file)", p))
+        if item.type == PERSON:
+            found += _uncertain_attributes(item, now, max_age, old_already=len(found) > flagged)
     if not found:
         sentence = "I am not unsure about anything I know."
     else:
-        lines = [f"{_the(arena, b.name)} ({b.reason})" for b in found]
+        lines = [f"{_who(model, b.name)} ({b.reason})" for b in found]
         sentence = f"I am unsure about {_join(lines)}."
     return UncertainAnswer(tuple(found), sentence)
+
+
+# --------------------------------------------------------------------------- what was counted
+
+
+@dataclass(frozen=True)
+class CountedAnswer:
+    """What the robot counted at a place (every look there merged; each thing once)."""
+
+    place: str
+    what: Counting
+    counted: bool
+    count: int
+    names: tuple[str, ...]
+    looks: int
+    provenance: Provenance | None
+    sentence: str
+
+
+def _counting(arena: Arena, what: Counting | str) -> Counting | None:
+    """A count's subject from a word: "" or "objects" for any object, "people" (or "person"),
+    a category word; None for a word that is neither."""
+    if isinstance(what, Counting):
+        return what
+    word = "_".join(what.strip().lower().split())
+    if word in ("", COUNTED_OBJECTS, "object", "things"):
+        return Counting.objects()
+    if word in (COUNTED_PEOPLE, "person", "persons"):
+        return Counting.people()
+    canon = arena.resolve(word)
+    return Counting.objects(canon) if canon in arena.categories else None
+
+
+def counted_noun(arena: Arena, what: Counting, n: int) -> str:
+    """What was counted, as said after the number: "drinks", "drink", "objects", "people
+    sitting", "people wearing red jackets", "person waving"."""
+    if what.kind == COUNTED_OBJECTS:
+        if not what.category:
+            return "object" if n == 1 else "objects"
+        category = arena.categories.get(what.category)
+        word = (category.singular if n == 1 else category.plural) if category else what.category
+        return arena.display(word)
+    words = ["person" if n == 1 else "people", *_doing(what.filters)]
+    wears = clothes_phrase(what.filters, plural=n != 1)
+    if wears:
+        words.append(f"wearing {wears}")
+    return " ".join(words)
+
+
+def count_at(model: WorldModel, place: str, what: Counting | str = "", now: float | None = None) -> CountedAnswer:
+    """How many of `what` (objects of a category, people matching a description) the robot
+    counted at `place`, over all its looks there: "I counted 3 drinks on the bookcase just now."."""
+    arena = model.arena
+    now = model.now if now is None else now
+    canon = arena.resolve(place)
+    subject = _counting(arena, what)
+    if canon not in arena.locations and canon not in arena.rooms:
+        subject = subject or Counting.objects()
+        return CountedAnswer(_name_of(arena, model, place), subject, False, 0, (), 0, None,
+                             f"I know no place called {arena.display(_name_of(arena, model, place))}.")
+    assert canon is not None
+    if subject is None:
+        return CountedAnswer(canon, Counting.objects(), False, 0, (), 0, None,
+                             f"I do not know what {arena.display(str(what))} are.")
+    item = model.count(canon, subject)
+    where = _at(arena, canon)
+    if item is None:
+        return CountedAnswer(canon, subject, False, 0, (), 0, None,
+                             f"I have not counted the {counted_noun(arena, subject, 2)} {where} yet.")
+    n = item.num
+    number = "no" if n == 0 else str(n)
+    sentence = (f"I counted {number} {counted_noun(arena, subject, n)} {where} "
+                f"{describe_age(_age(now, item.provenance))}.")
+    names = tuple(m.name for m in item.members if m.name)
+    return CountedAnswer(canon, subject, True, n, names, int(item.attributes.get("views", "1")), item.provenance,
+                         sentence)
+
+
+# --------------------------------------------------------------------------- the biggest, the heaviest ...
+
+
+@dataclass(frozen=True)
+class ExtremeAnswer:
+    """Which object the robot saw at a place wins a comparison ("the heaviest drink")."""
+
+    place: str
+    comparison: str
+    category: str | None
+    looked: bool
+    candidates: tuple[str, ...]
+    winner: str | None
+    sentence: str
+
+
+def extreme_at(model: WorldModel, comparison: Comparison | str, place: str, category: str = "") -> ExtremeAnswer:
+    """The biggest, heaviest, thinnest ... of the objects (of `category`, "" for any) the robot
+    believes it saw on a placement (or in a room), judged by the arena's shapes, sizes and
+    masses (`attributes.extreme_object`): "The heaviest drink I saw on the bookcase is the
+    coke."; "I have not looked at the desk yet." when it never looked there."""
+    arena = model.arena
+    canon = arena.resolve(place)
+    word = str(comparison).strip().lower()
+    cat = arena.resolve(category) if category else None
+    if canon not in arena.locations and canon not in arena.rooms:
+        return ExtremeAnswer(_name_of(arena, model, place), word, cat, False, (), None,
+                             f"I know no place called {arena.display(_name_of(arena, model, place))}.")
+    assert canon is not None
+    try:
+        which = Comparison(word)
+    except ValueError:
+        return ExtremeAnswer(canon, word, cat, False, (), None, f"I cannot tell which is the {word}.")
+    if category and cat not in arena.categories:
+        return ExtremeAnswer(canon, which, None, False, (), None,
+                             f"I do not know what {arena.display(category)} are.")
+    noun = arena.display(arena.categories[cat].singular) if cat else "object"
+    nouns = arena.display(arena.categories[cat].plural) if cat else "objects"
+    where = _at(arena, canon)
+    if model.looked_at(canon) is None:
+        return ExtremeAnswer(canon, which, cat, False, (), None,
+                             f"I have not looked {'at' if canon in arena.locations else 'in'} the "
+                             f"{arena.display(canon)} yet.")
+    is_room = canon in arena.rooms
+    specs: list[ObjectSpec] = []
+    for item in model.items(OBJECT):
+        here = item.zone == canon or (is_room and item.room == canon)
+        spec = arena.objects.get(item.name)
+        if here and item.status == STATUS_SEEN and spec is not None and (cat is None or spec.category == cat):
+            specs.append(spec)
+    best = extreme_object(which, specs)
+    candidates = tuple(sorted(s.name for s in specs))
+    if best is None:
+        return ExtremeAnswer(canon, which, cat, True, (), None, f"I saw no {nouns} {where}.")
+    if len(specs) == 1:
+        sentence = f"The only {noun} I saw {where} is {_the(arena, best.name)}."
+    else:
+        sentence = f"The {which} {noun} I saw {where} is {_the(arena, best.name)}."
+    return ExtremeAnswer(canon, which, cat, True, candidates, best.name, sentence)

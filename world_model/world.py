@@ -26,6 +26,9 @@ from typing import Any, TypeVar, cast
 from world_model.arena import Arena, Pose2D
 from world_model.beliefs import (
     ACTED,
+    CLOTHES_ATTRIBUTES,
+    COUNT,
+    COUNTED_PEOPLE,
     FORGOTTEN,
     HELD_BY_PERSON,
     HELD_BY_ROBOT,
@@ -35,6 +38,7 @@ from world_model.beliefs import (
     OBJECT,
     ON_PLACEMENT,
     PERSON,
+    PERSON_ATTRIBUTES,
     PRIOR,
     RESTORED,
     ROOM,
@@ -47,13 +51,17 @@ from world_model.beliefs import (
     STATUS_SEEN,
     STATUS_UNKNOWN,
     TOLD,
+    AttributeEvidence,
     BeliefEvent,
+    Counted,
+    Counting,
     Item,
     LastKnown,
     Perception,
     Possession,
     Provenance,
     RobotState,
+    count_name,
 )
 from world_model.hands import Hand
 
@@ -65,6 +73,11 @@ COMMAND_POSITION = "current_loc"
 ROBOT_ITEM = "robot"
 #: The name the operator (the person who gives the commands) goes by in beliefs and detections.
 OPERATOR = "operator"
+
+#: Two things counted at one place (by different looks) within this distance (metres) are one,
+#: unless their names differ: an object, and a person (who stands less still).
+SAME_OBJECT_M = 0.3
+SAME_PERSON_M = 0.5
 
 Subscriber = Callable[[BeliefEvent], None]
 
@@ -86,6 +99,13 @@ def _keeps_clock_on_error(method: F) -> F:
                 self._now = before
                 raise
     return cast(F, wrapper)
+
+def _same_thing(a: Counted, b: Counted, radius: float) -> bool:
+    """Whether two things counted are one: the same name, or (one unnamed) within `radius`."""
+    if a.name and b.name:
+        return a.name == b.name
+    return math.hypot(a.x - b.x, a.y - b.y) <= radius
+
 
 class WorldModelError(ValueError):
     """An update or lookup named nothing the model knows, or made no sense; nothing changed."""
@@ -431,9 +451,14 @@ class WorldModel:
     @_keeps_clock_on_error
     def person_seen(self, name: str, pose: Pose2D | None, time: float, room: str | None = None,
                     by_skill: str = "find_people", robot_pose: Pose2D | None = None,
-                    attributes: Mapping[str, str] | None = None) -> Item:
+                    attributes: Mapping[str, str] | None = None, from_front: bool | None = None) -> Item:
         """Perception saw a person (a known name, or a track id for someone not recognised) at
-        `pose` in `room` (derived from the pose when not given)."""
+        `pose` in `room` (derived from the pose when not given).
+
+        `attributes` are what the look judged of them (posture, gesture, colour, garment; ""
+        for not judged), each believed with its own evidence: this look, and whether the
+        person faced the camera (`from_front`). Clothes judged from behind do not replace
+        other clothes judged from the front (from behind they may be misjudged)."""
         with self._lock:
             self._advance(time)
             who = self._person_name(name)
@@ -446,13 +471,98 @@ class WorldModel:
                 room = canon_room
             before = self._items.get(who)
             base = before or Item(PERSON, who, attributes={"identified": "no"})
-            merged = dict(base.attributes)
-            merged.update(attributes or {})
             rpose = self._robot_pose(robot_pose)
+            seen = Provenance(SEEN, time, by_skill, rpose)
+            merged, evidence = self._judged(base, attributes or {}, seen, from_front)
             after = base.evolve(status=STATUS_SEEN, pose=pose, zone=room, room=room, attributes=merged,
-                                doubt=None, provenance=Provenance(SEEN, time, by_skill, rpose))
+                                evidence=evidence, doubt=None, provenance=seen)
             self._record_perception(time, by_skill, rpose, room, person=who)
             return self._set("person_seen", after, time)
+
+    @staticmethod
+    def _judged(base: Item, attributes: Mapping[str, str], seen: Provenance,
+                from_front: bool | None) -> tuple[dict[str, str], dict[str, AttributeEvidence]]:
+        """A person's attributes and their evidence after one look judged `attributes`."""
+        merged, evidence = dict(base.attributes), dict(base.evidence)
+        for key, value in attributes.items():
+            if key in PERSON_ATTRIBUTES:
+                value = "_".join(str(value).strip().lower().split())
+            if not value:
+                continue  # not judged: what the robot believed stays
+            old = evidence.get(key)
+            front = from_front
+            if key in CLOTHES_ATTRIBUTES and old is not None and old.from_front:
+                if merged.get(key) == value:
+                    front = True  # seen so from the front before, and now again
+                elif from_front is False:
+                    continue
+            merged[key] = value
+            evidence[key] = AttributeEvidence(seen, front)
+        return merged, evidence
+
+    @_keeps_clock_on_error
+    def person_named(self, track: str, name: str, time: float, by_skill: str = "learn_person",
+                     robot_pose: Pose2D | None = None) -> Item:
+        """The person seen as `track` (a track id: someone not recognised) told the robot their
+        name, `name`: from now on they are that person. The track's sightings merge into the
+        named person's belief (the newer sighting; each attribute with the newer evidence),
+        the track is forgotten, and what referred to it (an object handed to them, a count,
+        the last look) refers to the name. The name's evidence is the person's word (told)."""
+        with self._lock:
+            self._advance(time)
+            who = self._person_name(name)
+            if who == OPERATOR:
+                raise WorldModelError("the operator is known already")
+            seen_as = self._person_name(track) if track.strip() else who
+            if seen_as != who and seen_as in self.arena.people:
+                raise WorldModelError(f"'{track}' is a person I know, not someone to name")
+            rpose = self._robot_pose(robot_pose)
+            told = Provenance(TOLD, time, by_skill, rpose,
+                              note=f"seen as {seen_as}" if seen_as != who else "told by the person")
+            named = self._items.get(who) or Item(PERSON, who, provenance=told)
+            tracked = self._items.get(seen_as) if seen_as != who else None
+            if seen_as != who and tracked is None:
+                raise WorldModelError(f"I have seen nobody as '{track}'")
+            after = named
+            if tracked is not None:
+                if tracked.type != PERSON:
+                    raise WorldModelError(f"'{track}' is no person")
+                newer = (tracked.provenance.time or 0.0) >= (named.provenance.time or 0.0) or not named.known
+                if newer:
+                    after = named.evolve(status=tracked.status, pose=tracked.pose, zone=tracked.zone,
+                                         room=tracked.room, provenance=tracked.provenance, doubt=tracked.doubt,
+                                         last_known=tracked.last_known or named.last_known)
+                attributes, evidence = dict(named.attributes), dict(named.evidence)
+                for key, value in tracked.attributes.items():
+                    mine, theirs = evidence.get(key), tracked.evidence.get(key)
+                    if key not in attributes or (theirs is not None and (
+                            mine is None or (theirs.provenance.time or 0.0) >= (mine.provenance.time or 0.0))):
+                        attributes[key] = value
+                        if theirs is not None:
+                            evidence[key] = theirs
+                after = after.evolve(attributes=attributes, evidence=evidence)
+            attributes = {k: v for k, v in after.attributes.items() if k != "identified"}
+            attributes["name"] = who
+            after = after.evolve(attributes=attributes, evidence={**after.evidence, "name": AttributeEvidence(told)})
+            result = self._set("person_named", after, time)
+            if tracked is not None:
+                self._drop("person_named", seen_as, time)
+                self._rename_person(seen_as, who, time)
+            return result
+
+    def _rename_person(self, old: str, new: str, time: float) -> None:
+        """What referred to the person seen as `old` now refers to `new`."""
+        for item in list(self._items.values()):
+            if item.possession is not None and item.possession.kind == HELD_BY_PERSON \
+                    and item.possession.holder == old:
+                self._set("person_named", item.evolve(possession=Possession(HELD_BY_PERSON, new)), time)
+            elif item.type == COUNT and any(m.name == old for m in item.members):
+                members = tuple(replace(m, name=new) if m.name == old else m for m in item.members)
+                self._set("person_named", item.evolve(members=members), time)
+        last = self._last_perception
+        if last is not None and old in last.people:
+            people = tuple(dict.fromkeys(new if p == old else p for p in last.people))
+            self._last_perception = replace(last, people=people)
 
     @_keeps_clock_on_error
     def person_lost(self, name: str, time: float, by_skill: str = "follow") -> Item:
@@ -467,6 +577,60 @@ class WorldModel:
                                 last_known=LastKnown(item.zone, item.room, item.pose, item.provenance),
                                 provenance=Provenance(LOST, time, by_skill, self._robot.pose))
             return self._set("person_lost", after, time)
+
+    # ------------------------------------------------------------------ updates: counts
+
+    def _counting(self, what: Counting) -> Counting:
+        """`what` with canonical values (a category word resolved to its category)."""
+        if what.kind == COUNTED_PEOPLE:
+            return Counting.people(**{k: "_".join(v.strip().lower().split()) for k, v in what.filters.items()})
+        if not what.category:
+            return Counting.objects()
+        category = self.arena.resolve(what.category)
+        if category not in self.arena.categories:
+            raise WorldModelError(f"I know no category of objects called '{what.category}'")
+        return Counting.objects(category)
+
+    @_keeps_clock_on_error
+    def counted(self, place: str, what: Counting, seen: Iterable[Counted], time: float,
+                by_skill: str = "count_objects", robot_pose: Pose2D | None = None) -> Item:
+        """One look at `place` (a placement, or a room for people) counted `seen`, what `what`
+        says. Looks from several viewpoints merge by position into one count record per
+        (place, what): a thing within `SAME_OBJECT_M` (objects) or `SAME_PERSON_M` (people) of
+        one counted before is that one, unless both have names and they differ; so the
+        record's `num` is the total over the looks, each thing once."""
+        with self._lock:
+            self._advance(time)
+            canon, room = self._place(place)
+            what = self._counting(what)
+            name = count_name(canon, what)
+            before = self._items.get(name)
+            radius = SAME_PERSON_M if what.kind == COUNTED_PEOPLE else SAME_OBJECT_M
+            members = list(before.members) if before is not None else []
+            matched: set[int] = set()
+            for thing in seen:
+                thing = replace(thing, time=time if thing.time is None else thing.time)
+                same = [i for i, m in enumerate(members) if i not in matched and _same_thing(m, thing, radius)]
+                if same:
+                    i = min(same, key=lambda k: math.hypot(members[k].x - thing.x, members[k].y - thing.y))
+                    members[i] = replace(thing, name=thing.name or members[i].name)
+                else:
+                    i = len(members)
+                    members.append(thing)
+                matched.add(i)
+            views = int(before.attributes.get("views", "0")) + 1 if before is not None else 1
+            rpose = self._robot_pose(robot_pose)
+            after = Item(COUNT, name, STATUS_SEEN, {**what.to_attributes(), "views": str(views)}, zone=canon,
+                         room=room, num=len(members), members=tuple(members),
+                         provenance=Provenance(SEEN, time, by_skill, rpose,
+                                               note=f"{views} look{'s' if views != 1 else ''}"))
+            self._record_perception(time, by_skill, rpose, canon)
+            for m in members:
+                if m.name and m.time == time:
+                    self._record_perception(time, by_skill, rpose, canon,
+                                            obj=m.name if what.kind != COUNTED_PEOPLE else None,
+                                            person=m.name if what.kind == COUNTED_PEOPLE else None)
+            return self._set("counted", after, time)
 
     # ------------------------------------------------------------------ updates: the robot
 
@@ -526,6 +690,52 @@ class WorldModel:
         """All items, or those of one type, in a stable order."""
         with self._lock:
             return [i for i in self._items.values() if type is None or i.type == type]
+
+    def count(self, place: str, what: Counting) -> Item | None:
+        """The count record of `what` at `place` (all looks merged), or None: never counted."""
+        with self._lock:
+            try:
+                canon, _room = self._place(place)
+                return self._items.get(count_name(canon, self._counting(what)))
+            except WorldModelError:
+                return None
+
+    def counts(self, place: str | None = None) -> list[Item]:
+        """Every count record, or those of one place."""
+        with self._lock:
+            canon = self.arena.resolve(place) if place is not None else None
+            return [i for i in self._items.values() if i.type == COUNT and (place is None or i.zone == canon)]
+
+    def looked_at(self, place: str) -> Provenance | None:
+        """The latest evidence that the robot looked at `place` (a placement or room): a count
+        there, an object seen there (then or before it moved) or looked for and not seen there,
+        the last look; None when it never looked."""
+        with self._lock:
+            canon = self.arena.resolve(place)
+            found: list[Provenance] = []
+            for item in self._items.values():
+                p, last = item.provenance, item.last_known
+                if item.type == COUNT and item.zone == canon:
+                    found.append(p)
+                elif item.type == OBJECT:
+                    if p.source == SEEN and item.zone == canon:
+                        found.append(p)
+                    elif p.source == NOT_FOUND and p.note == f"looked at {canon}":
+                        found.append(p)
+                    if last is not None and last.provenance.source == SEEN and last.zone == canon:
+                        found.append(last.provenance)
+            perception = self._last_perception
+            if perception is not None and perception.place == canon:
+                found.append(Provenance(SEEN, perception.time, perception.by, perception.robot_pose))
+            return max(found, key=lambda p: p.time or 0.0, default=None)
+
+    def new_track(self, prefix: str = "person") -> str:
+        """A track id no belief has yet ("person_3"), for someone seen but not recognised."""
+        with self._lock:
+            n = 1
+            while f"{prefix}_{n}" in self._items:
+                n += 1
+            return f"{prefix}_{n}"
 
     def pose_of(self, name: str) -> Pose2D | None:
         """Believed pose of a person, object, location or room ("current_loc": the remembered
