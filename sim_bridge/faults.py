@@ -16,11 +16,18 @@ from typing import Any
 from world_model import thesis_rates
 
 #: Skill kinds of the thesis's table 5-14 (the rows of `world_model.thesis_rates`).
-RATE_KINDS = thesis_rates.SKILL_ROWS
+TABLE_KINDS = thesis_rates.SKILL_ROWS
+#: Attribute kinds of describing people (gesture, posture, clothes recognition): a miss drops
+#: that attribute of the people a look judges, for that attempt.
+ATTRIBUTE_KINDS = thesis_rates.ATTRIBUTE_ROWS
+#: Every kind a profile gives a rate for.
+RATE_KINDS = TABLE_KINDS + ATTRIBUTE_KINDS
 
 #: Per-attempt success rates: table 5-14's successes per 100 attempts, in the lab's simulator
 #: (thesis_sim) and on the real robot Justina (thesis_real); ideal: every attempt succeeds.
-PROFILES: dict[str, dict[str, float]] = {p: thesis_rates.row_rates(p) for p in thesis_rates.PROFILES}
+#: The attribute kinds take the face-recognition row's rates (`thesis_rates.attribute_rates`).
+PROFILES: dict[str, dict[str, float]] = {p: thesis_rates.row_rates(p) | thesis_rates.attribute_rates(p)
+                                         for p in thesis_rates.PROFILES}
 
 FAULT_KEYS = ("profile", "rates", "fail_attempts", "object_absent", "object_hidden", "person_absent_until",
               "path_blocked", "grasp_slips", "localisation_drift", "door_opens_at")

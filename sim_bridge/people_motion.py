@@ -32,6 +32,21 @@ class Walker:
     trail: list[Point] = field(default_factory=list)
     done: bool = False
     final_yaw: float | None = None  # turn to this on arrival
+    speed: float = WALK_SPEED
+    #: sim seconds of walking after which the person stops (None: walks on)
+    stops_after: float | None = None
+    walked_for: float = 0.0
+    stopped: bool = False
+
+
+@dataclass
+class GuideStyle:
+    """How a person walks when the robot guides them (a staging's `pace` and `stops_after`):
+    their speed, and how many sim seconds of guiding are left before they stop (once: a
+    stopped person walks along again when the next guide asks them, and does not stop again)."""
+
+    pace: float = WALK_SPEED
+    stops_after: float | None = None
 
 
 @dataclass
@@ -44,15 +59,23 @@ class PeopleMotion:
     static_grid: OccupancyGrid
     walkers: dict[str, Walker] = field(default_factory=dict)
     looks_left: dict[str, int] = field(default_factory=dict)
+    #: person -> how they walk when guided (staged); people without one walk as they always did
+    guide_styles: dict[str, GuideStyle] = field(default_factory=dict)
 
     def room_at(self, point: Point) -> str:
         return self.arena.room_at(point) or ""
 
     def step(self, robot: Robot, dt: float) -> None:
         """Every walker moves on by one physics step of `dt`."""
-        step = WALK_SPEED * dt
         for name, w in list(self.walkers.items()):
             st = self.scene.people[name]
+            if w.stopped:
+                continue
+            w.walked_for += dt
+            if w.stops_after is not None and w.walked_for >= w.stops_after:
+                w.stopped = True
+                continue
+            step = w.speed * dt
             x, y = st.pose.x, st.pose.y
             if w.follow_robot:
                 rx, ry, _ = robot.base_pose()

@@ -15,6 +15,7 @@ import yaml
 
 from sim_bridge.faults import FaultError, Faults
 from sim_bridge.operator import OPERATOR, Script, ScriptError
+from sim_bridge.person_staging import PersonStaging, PersonStagingError, parse_item, parse_person
 from world_model import yamlfile
 from world_model.arena import Arena
 
@@ -27,12 +28,23 @@ class ScenarioError(ValueError):
 
 @dataclass
 class Staging:
-    """How to set the world up: reset first, then objects on places, people at places."""
+    """How to set the world up: reset first, then objects on places, people at places.
+
+    `people` maps a person to a `PersonStaging` (where, and how they look, whether the robot
+    knows them, how they walk when guided); a place string given instead is read as one
+    (`sim_bridge.person_staging.parse_person`: "kitchen", "kitchen;posture=sitting")."""
 
     reset: bool = True
     objects: dict[str, str] = field(default_factory=dict)  # object -> placement | "robot" | "absent" | person
-    people: dict[str, str] = field(default_factory=dict)  # person -> place | "absent"
+    people: dict[str, PersonStaging | str] = field(default_factory=dict)  # person -> place | "absent" | staging
     robot: str = ""  # a place name or "x,y,yaw"; "" keeps the arena's start
+
+    def __post_init__(self) -> None:
+        self.people = {name: entry for name, entry in self.person_stagings().items()}
+
+    def person_stagings(self) -> dict[str, PersonStaging]:
+        """Each person's staging (strings read as `PersonStaging`)."""
+        return {name: parse_person(value, f"staging.people.{name}") for name, value in self.people.items()}
 
     @staticmethod
     def parse(raw: Any, where: str = "staging") -> Staging:
@@ -46,8 +58,9 @@ class Staging:
         robot = raw.get("robot", "")
         if isinstance(robot, list | tuple):
             robot = ",".join(str(float(v)) for v in robot)
+        people = _people(raw.get("people"), f"{where}.people")
         return Staging(bool(raw.get("reset", True)), _pairs(raw.get("objects"), f"{where}.objects"),
-                       _pairs(raw.get("people"), f"{where}.people"), str(robot or ""))
+                       {name: entry for name, entry in people.items()}, str(robot or ""))
 
 
 @dataclass
@@ -147,10 +160,11 @@ def check_names(scenario: Scenario, arena: Arena) -> None:
         if where not in arena.locations and where not in ("robot", "absent") and where not in arena.people \
                 and where != OPERATOR:
             problems.append(f"staging.objects.{obj}: unknown placement or holder {where!r}")
-    for person, where in scenario.staging.people.items():
+    for person, entry in scenario.staging.person_stagings().items():
+        where = entry.at
         if person not in arena.people:
             problems.append(f"staging.people: unknown person {person!r}")
-        if where != "absent" and where not in places and not _is_pose(where):
+        if where not in ("absent", "") and where not in places and not _is_pose(where):
             problems.append(f"staging.people.{person}: unknown place {where!r}")
     if scenario.staging.robot and scenario.staging.robot not in places and not _is_pose(scenario.staging.robot):
         problems.append(f"staging.robot: unknown place {scenario.staging.robot!r}")
@@ -197,6 +211,20 @@ def _pairs(raw: Any, where: str) -> dict[str, str]:
             k, v = item.split("=", 1)
             out[k.strip()] = v.strip()
         return out
+    raise ScenarioError(f"{where}: expected a mapping or a list of 'name=place'")
+
+
+def _people(raw: Any, where: str) -> dict[str, PersonStaging]:
+    """A mapping name -> place or {at: place, ...}, or a list of "name=place[;key=value...]"."""
+    if raw is None:
+        return {}
+    try:
+        if isinstance(raw, dict):
+            return {str(k): parse_person(v, f"{where}.{k}") for k, v in raw.items()}
+        if isinstance(raw, list):
+            return dict(parse_item(item, where) for item in raw)
+    except PersonStagingError as exc:
+        raise ScenarioError(str(exc)) from None
     raise ScenarioError(f"{where}: expected a mapping or a list of 'name=place'")
 
 

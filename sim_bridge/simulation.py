@@ -21,6 +21,7 @@ import pybullet as pb
 from sim_bridge import fault_effects, motions, occupancy, perception, places, staging, truth
 from sim_bridge.clock import SimClock
 from sim_bridge.conversation import LISTEN_MEMORY, SPEECH_WORDS_PER_SECOND, Conversation, hear
+from sim_bridge.faces import FaceMemory
 from sim_bridge.faults import Faults
 from sim_bridge.forwarding import Forward
 from sim_bridge.localisation import Localisation
@@ -78,6 +79,8 @@ class Simulation:
         self.localisation = Localisation()
         self.known_obstacles: set[str] = set()
         self.conversation = Conversation()
+        #: whose faces the robot recognises, by what name (reset to the arena's by `reset`)
+        self.faces = FaceMemory()
         self.on_frame: list[Callable[[perception.Frame], None]] = []
         self._truth_grid: OccupancyGrid | None = None
         self._last_slow = -1.0

@@ -37,6 +37,7 @@ from gpsr_interfaces.srv import GetGroundTruth, Stage  # type: ignore[attr-defin
 from sim_bridge.faults import FaultError
 from sim_bridge.operator import Utterance
 from sim_bridge.perception import Frame
+from sim_bridge.person_staging import parse_item
 from sim_bridge.scenario import Scenario, ScenarioError, Staging, load_scenario, resolve_arena_path
 from sim_bridge.simulation import Simulation
 from sim_bridge.skills.servers import make_servers
@@ -138,7 +139,8 @@ class SimulatorNode(Node):
         for e in self.sim.ground_truth():
             if wanted and e["name"] not in wanted:
                 continue
-            response.entities.append(EntityState(**e))
+            fields = EntityState.get_fields_and_field_types()  # truth may say more than the message holds
+            response.entities.append(EntityState(**{k: v for k, v in e.items() if k in fields}))
         with self.sim.lock:
             response.robot_holding = robot_holding(self.sim.robot)
         response.sim_time = self.sim.now
@@ -147,7 +149,8 @@ class SimulatorNode(Node):
     def _stage(self, request: Any, response: Any) -> Any:
         try:
             staging = Staging(reset=request.reset,
-                              objects=_pairs(request.objects), people=_pairs(request.people),
+                              objects=_pairs(request.objects),
+                              people={n: e for n, e in (parse_item(i) for i in request.people)},
                               robot=request.robot_place)
             faults = yamlfile.safe_load(request.faults_yaml) if request.faults_yaml.strip() else None
             scripts = yamlfile.safe_load(request.scripts_yaml) if request.scripts_yaml.strip() else None

@@ -14,6 +14,9 @@ from typing import TYPE_CHECKING, Any
 
 import pybullet as pb
 
+from sim_bridge import bodies
+from sim_bridge.people_motion import GuideStyle
+from sim_bridge.person_staging import PersonStaging
 from sim_bridge.robot import ARM_EXTEND, ARM_LIFT, HEAD_PAN, HEAD_TILT, NAMED_ARM_POSES
 from sim_bridge.scenario import Staging
 from sim_bridge.scene import PERSON_RADIUS
@@ -40,6 +43,8 @@ def reset(sim: Simulation) -> None:
         sim.localisation.clear()
         sim.known_obstacles.clear()
         sim.walkers.clear()
+        sim.people_motion.guide_styles.clear()
+        sim.faces.reset(sim.arena)
         for name in sim.scene.objects:
             sim.scene.remove_object(name)
         for name, spec in sim.arena.objects.items():
@@ -49,6 +54,7 @@ def reset(sim: Simulation) -> None:
             st.absent = not st.spec.present
             st.present_from = None if st.spec.arrives_at is None else sim.epoch + st.spec.arrives_at
             st.route = st.spec.route
+            _restore_looks(sim, name)
             sim.scene.pose_person(name, st.spec.pose)
         sim.scene.update_people(sim.now)
         for name, door in sim.scene.doors.items():
@@ -79,8 +85,8 @@ def stage(sim: Simulation, staging: Staging, faults: dict[str, Any] | None = Non
             sim.reset()
         for obj, where in staging.objects.items():
             problems += _stage_object(sim, obj, where)
-        for person, where in staging.people.items():
-            problems += _stage_person(sim, person, where)
+        for person, entry in staging.person_stagings().items():
+            problems += _stage_person(sim, person, entry)
         if faults:
             sim.faults.apply(faults)
             sim.apply_faults()
@@ -181,21 +187,50 @@ def _stage_object(sim: Simulation, obj: str, where: str) -> list[str]:
     return []
 
 
-def _stage_person(sim: Simulation, person: str, where: str) -> list[str]:
+def _stage_person(sim: Simulation, person: str, entry: PersonStaging) -> list[str]:
+    """Put a person at a place (`at`; "" keeps them where they are), then how they look,
+    whether the robot knows their face, how they walk when guided."""
     name = sim.arena.resolve(person)
     if name is None or name not in sim.scene.people:
         return [f"people: unknown person {person!r}"]
     st = sim.scene.people[name]
     sim.walkers.pop(name, None)
+    where = entry.at
     if where == "absent":
         st.absent = True
         sim.scene.update_people(sim.now)
-        return []
-    pose = sim.person_spot(name, where)
-    if pose is None:
-        return [f"people.{person}: unknown place {where!r}"]
-    st.absent = False
-    st.present_from = None
-    sim.scene.pose_person(name, pose)
+    elif where:
+        pose = sim.person_spot(name, where)
+        if pose is None:
+            return [f"people.{person}: unknown place {where!r}"]
+        st.absent = False
+        st.present_from = None
+        sim.scene.pose_person(name, pose)
+    if entry.posture is not None or entry.gesture is not None or entry.clothes is not None:
+        sim.scene.set_person_looks(name, posture=entry.posture, gesture=entry.gesture, clothes=entry.clothes)
+    if entry.known is True:
+        sim.faces.learn(name, name)
+    elif entry.known is False:
+        sim.faces.forget(name)
+    if entry.guided_style:
+        old = sim.people_motion.guide_styles.get(name, GuideStyle())
+        sim.people_motion.guide_styles[name] = GuideStyle(
+            entry.pace if entry.pace is not None else old.pace,
+            entry.stops_after if entry.stops_after is not None else old.stops_after)
     sim.scene.update_people(sim.now)
     return []
+
+
+def _restore_looks(sim: Simulation, name: str) -> None:
+    """The person back in the arena's posture, gesture and clothes (a staging may have
+    changed them); nothing is touched when they already look so."""
+    st = sim.scene.people[name]
+    spec = st.spec
+    if (st.posture, st.gesture, st.clothes) == (spec.posture, spec.gesture, spec.clothes):
+        return
+    sim.scene.set_person_looks(name, posture=spec.posture, gesture=spec.gesture or "",
+                               clothes=spec.clothes)
+    if st.clothes != spec.clothes:  # staged clothes on a person the arena dresses in none:
+        # set_person_looks keeps clothes given as None, so the body is rebuilt in none
+        st.clothes = None
+        sim.scene._build_person(st, bodies.Look(st.posture, st.gesture, None))

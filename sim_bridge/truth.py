@@ -20,7 +20,10 @@ from world_model.hands import Hand
 def ground_truth(scene: Scene, robot: Robot, now: float, room_at: Callable[[Point], str]) -> list[dict[str, Any]]:
     """Where everything really is: one record per object in the scene, present person and
     the robot (name, kind, x, y, z, yaw, room, location, held_by, hand); an object in one of
-    the robot's hands names that hand, the robot's record names what each hand holds."""
+    the robot's hands names that hand, the robot's record names what each hand holds. A
+    person's record also says what their body shows: posture, gesture ("" for none) and
+    clothes ("red jacket", "" for none), the truth perception is tested against (the
+    ground-truth service's EntityState has no fields for them: the node leaves them out)."""
     out: list[dict[str, Any]] = []
     for name in scene.objects:
         if not scene.object_in_scene(name):
@@ -35,7 +38,8 @@ def ground_truth(scene: Scene, robot: Robot, now: float, room_at: Callable[[Poin
             continue
         out.append(dict(name=name, kind="operator" if name == OPERATOR else "person", x=st.pose.x,
                         y=st.pose.y, z=0.0, yaw=st.pose.yaw, room=room_at(st.pose.point), location="",
-                        held_by=""))
+                        held_by="", posture=str(st.posture), gesture=str(st.gesture or ""),
+                        clothes=f"{st.clothes.colour} {st.clothes.garment}" if st.clothes is not None else ""))
     x, y, yaw = robot.base_pose()
     holding = robot.holding()
     out.append(dict(name="robot", kind="robot", x=x, y=y, z=0.0, yaw=yaw, room=room_at((x, y)),

@@ -67,6 +67,14 @@ SKILL_RECORDS: tuple[SkillRecord, ...] = (
                 long=True),
     SkillRecord("wait_for_door", "WaitForDoor", "states.wait_for_door.WaitForDoorState",
                 "sim_bridge.skills.navigation.wait_for_door", long=True),
+    SkillRecord("describe_person", "DescribePerson", "states.describe_person.DescribePersonState",
+                "sim_bridge.skills.describing.describe_person"),
+    SkillRecord("learn_person", "LearnPerson", "states.learn_person.LearnPersonState",
+                "sim_bridge.skills.describing.learn_person"),
+    SkillRecord("count_objects", "CountObjects", "states.count_objects.CountObjectsState",
+                "sim_bridge.skills.counting.count_objects"),
+    SkillRecord("count_people", "CountPeople", "states.count_people.CountPeopleState",
+                "sim_bridge.skills.counting.count_people"),
 )
 
 #: The records by skill name, in the table's order.

@@ -6,6 +6,12 @@ source of the success rates of the fault profiles: the simulator draws its fault
 `row_rates` (keyed by the table's rows, the kinds its skills draw for), the evaluation's
 fake runner from `per_attempt_rates` (keyed by skill name), and the evaluation's reports
 put their figures next to the table's rows.
+
+Telling a person's gesture, posture and clothes apart has no row in table 5-14: the thesis
+measures no such recognition. Their fault kinds (`ATTRIBUTE_ROWS`, a miss drops that one
+attribute of a person for the attempt) take the face-recognition row's rates, the nearest
+the table has (`attribute_rates`); those figures are this project's assumption, not the
+thesis's.
 """
 
 from __future__ import annotations
@@ -36,6 +42,11 @@ ROW_OF_SKILL: Mapping[str, str] = MappingProxyType({
     "release": "place_object",
     "listen": "speech_recognition",
 })
+
+#: Fault kinds of describing people, which table 5-14 has no row for: each takes the rates of
+#: `ATTRIBUTE_SOURCE_ROW` (an assumption, see the module's docstring).
+ATTRIBUTE_ROWS: tuple[str, ...] = ("gesture_recognition", "posture_recognition", "clothes_recognition")
+ATTRIBUTE_SOURCE_ROW = "face_recognition"
 
 IDEAL = "ideal"
 THESIS_SIM = "thesis_sim"
@@ -106,3 +117,10 @@ def per_attempt_rates(profile: str) -> dict[str, float]:
     by skill name (``{"navigate": 0.8, ...}``); skills without a row always succeed."""
     rates = row_rates(profile)
     return {skill: rates[row] for skill, row in ROW_OF_SKILL.items()}
+
+
+def attribute_rates(profile: str) -> dict[str, float]:
+    """A profile's per-attempt success rate of each of `ATTRIBUTE_ROWS`: the rate of the
+    face-recognition row (table 5-14 has no row for them; 1.0 for `IDEAL`)."""
+    rate = row_rates(profile)[ATTRIBUTE_SOURCE_ROW]
+    return {row: rate for row in ATTRIBUTE_ROWS}

@@ -7,7 +7,9 @@ the base along the path in sim time; what the base really hits decides BLOCKED.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 from sim_bridge.robot import (
     ANGULAR_SPEED,
@@ -53,9 +55,12 @@ class Drive:
 
 
 def drive_to(sim: Sim, ctx: SkillContext, goal: Point, final_yaw: float | None, tolerance: float,
-             timeout: float, exclude_people: tuple[str, ...] = ()) -> Drive:
+             timeout: float, exclude_people: tuple[str, ...] = (),
+             watch: Callable[[BaseMotion], dict[str, Any]] | None = None) -> Drive:
     """Plan from the believed pose to goal and drive there. Status: "done", "unreachable",
-    "blocked", "cancelled", "timeout" or "wall_timeout"."""
+    "blocked", "cancelled", "timeout" or "wall_timeout". `watch`, if given, is called with
+    the motion every half sim second: what it returns joins the feedback, and a status it
+    sets on the motion (other than "running") stops the drive with that status."""
     with sim.lock:
         belief = sim.believed_pose()
         grid = sim.planning_grid(exclude_people)
@@ -90,7 +95,7 @@ def drive_to(sim: Sim, ctx: SkillContext, goal: Point, final_yaw: float | None, 
         truth = [(x - ox, y - oy) for x, y in waypoints]
         motion = BaseMotion(waypoints=truth, final_yaw=final_yaw, reverse_ok=True)
 
-    def feedback() -> dict[str, float]:
+    def feedback() -> dict[str, Any]:
         b = sim.believed_pose()
         left = motion.waypoints
         rem = 0.0
@@ -98,7 +103,10 @@ def drive_to(sim: Sim, ctx: SkillContext, goal: Point, final_yaw: float | None, 
         for p in left:
             rem += math.dist(here, p)
             here = p
-        return {"x": b.x, "y": b.y, "yaw": b.yaw, "distance_remaining": rem}
+        out: dict[str, Any] = {"x": b.x, "y": b.y, "yaw": b.yaw, "distance_remaining": rem}
+        if watch is not None:
+            out.update(watch(motion))
+        return out
 
     status = sim.run_motion(motion, timeout, ctx, feedback=feedback)
     if status == "blocked":
@@ -226,8 +234,9 @@ def _nearest_on_polygon(poly: tuple[Point, ...], p: Point) -> Point:
     return best[1]
 
 
-def _person_near(sim: Sim, person: str) -> tuple[str | None, str]:
-    """The person to follow/guide: by name, or the nearest present person; must be near."""
+def _person_near(sim: Sim, person: str, reach: float = NEAR_PERSON) -> tuple[str | None, str]:
+    """The person to follow/guide: by name, or the nearest present person; must be within
+    `reach` metres."""
     x, y, _ = sim.robot.base_pose()
     candidates = []
     for name, st in sim.scene.people.items():
@@ -239,7 +248,7 @@ def _person_near(sim: Sim, person: str) -> tuple[str | None, str]:
     if not candidates:
         return None, f"{person or 'nobody'} is not here"
     d, name = min(candidates)
-    if d > NEAR_PERSON:
+    if d > reach:
         return None, f"{sim.arena.display(name)} is not near me ({d:.1f} m away)"
     return name, ""
 
@@ -388,39 +397,115 @@ def _follow_result(sim: Sim, result: SkillResult, name: str) -> SkillResult:
     return result
 
 
+#: A guided person further behind the robot than this (metres) is lagging.
+LAG_DISTANCE = 3.0
+#: A guided person who stopped walking and is this far behind (metres) stays behind.
+STOPPED_BEHIND = 2.0
+FOLLOWING, LAGGING, STOPPED = "following", "lagging", "stopped"
+
+
 def guide_person(sim: Sim, ctx: SkillContext, person: str = "", place: str = "", timeout: float = 0.0) -> SkillResult:
-    """Drive to a place with the person walking behind the robot."""
+    """Drive to a place with the person walking behind the robot.
+
+    The feedback says how the person keeps up (`person_state`: following, lagging more than
+    `LAG_DISTANCE` behind, stopped; `person_distance`). A person staged with a guide style
+    (`pace`, `stops_after`) walks at their pace and may stop: the guide then ends with
+    PERSON_LAGGING once they are more than `LAG_DISTANCE` behind (they walk on up to where
+    the robot stopped), or PERSON_STOPPED once they stopped and stay `STOPPED_BEHIND`
+    behind; the next guide asks them along again. Others walk as they always did."""
     timeout = timeout or DEFAULT_TIMEOUT
     with sim.lock:
-        name, why = _person_near(sim, sim.arena.resolve(person) or person if person else "")
+        wanted = sim.arena.resolve(person) or person if person else ""
+        # a lagging person still walking up behind the robot is asked along from further off
+        reach = 2 * LAG_DISTANCE if wanted in sim.walkers and wanted in sim.people_motion.guide_styles else NEAR_PERSON
+        name, why = _person_near(sim, wanted, reach)
         if name is None:
-            return SkillResult.fail(Reason.NOT_FOUND, why, person_arrived=False)
+            return SkillResult.fail(Reason.NOT_FOUND, why, person_arrived=False, person_state="",
+                                    person_distance=0.0)
         pose, why = sim.resolve_place(place)
         if pose is None:
-            return SkillResult.fail(why, f"I know no place called {place!r}" if why == Reason.NOT_FOUND
-                                    else f"{place!r} is not a place", person_arrived=False)
+            return _guide_result(sim, SkillResult.fail(why, f"I know no place called {place!r}"
+                                                       if why == Reason.NOT_FOUND else f"{place!r} is not a place",
+                                                       person_arrived=False), name, None)
+        style = sim.people_motion.guide_styles.get(name)
         walker = Walker(name, follow_robot=True, keep=1.0)
+        if style is not None:
+            walker.speed, walker.stops_after = style.pace, style.stops_after
         sim.walkers[name] = walker
+        # a person who starts further back than LAG_DISTANCE lags once they fall back further
+        lag_limit = max(LAG_DISTANCE, _person_state(sim, name, None)[1] + 1.0)
+
+    def watch(motion: BaseMotion) -> dict[str, Any]:
+        state, distance = _person_state(sim, name, walker)
+        if style is not None and state == STOPPED and distance > STOPPED_BEHIND:
+            motion.status = "person_stopped"
+        elif style is not None and state == LAGGING and distance > lag_limit:
+            motion.status = "person_lagging"
+        return {"person_state": state, "person_distance": distance}
+
     final_yaw = None if math.isnan(pose.yaw) else pose.yaw
-    drive = drive_to(sim, ctx, pose.point, final_yaw, DEFAULT_TOLERANCE, timeout, exclude_people=(name,))
+    drive = drive_to(sim, ctx, pose.point, final_yaw, DEFAULT_TOLERANCE, timeout, exclude_people=(name,),
+                     watch=watch)
     if drive.status == "done":
-        sim.wait_until(lambda: math.dist(sim.scene.people[name].pose.point, sim.robot.base_pose()[:2]) <= 1.3,
-                       10.0, ctx)
+        # a person walking at their own pace gets the time their pace needs to come up
+        wait = 10.0 if style is None else max(10.0, LAG_DISTANCE / style.pace + 2.0)
+        sim.wait_until(lambda: math.dist(sim.scene.people[name].pose.point, sim.robot.base_pose()[:2]) <= 1.3
+                       or walker.stopped, wait, ctx)
     with sim.lock:
         sim.walkers.pop(name, None)
         arrived = math.dist(sim.scene.people[name].pose.point, sim.robot.base_pose()[:2]) <= 1.6
+        if style is not None:  # stopped once: walks on when asked again; else the guiding time counts
+            style.stops_after = None if walker.stopped or style.stops_after is None else \
+                max(0.0, style.stops_after - walker.walked_for)
+        if drive.status == "person_lagging":
+            _walk_up_behind(sim, name, walker)
     if drive.status == "done" and arrived:
         _step_out_of_the_way(sim, ctx, name)
+    who = sim.arena.display(name)
+    if drive.status == "done" and arrived:
+        return _guide_result(sim, SkillResult.ok(f"guided {who} to {place}", person_arrived=True), name, walker)
+    if drive.status == "person_stopped" or (drive.status == "done" and style is not None and walker.stopped):
+        return _guide_result(sim, SkillResult.fail(Reason.PERSON_STOPPED, f"{who} stopped walking behind me",
+                                                   person_arrived=False), name, walker)
+    if drive.status == "person_lagging" or (drive.status == "done" and style is not None):
+        return _guide_result(sim, SkillResult.fail(Reason.PERSON_LAGGING, f"{who} fell too far behind me",
+                                                   person_arrived=False), name, walker)
     if drive.status == "done":
-        return SkillResult(arrived, Reason.OK if arrived else Reason.TIMEOUT,
-                           f"guided {sim.arena.display(name)} to {place}" if arrived
-                           else f"{sim.arena.display(name)} did not keep up", {"person_arrived": arrived})
+        return _guide_result(sim, SkillResult.fail(Reason.TIMEOUT, f"{who} did not keep up", person_arrived=False),
+                             name, walker)
     if drive.status == "unreachable":
-        return SkillResult.fail(Reason.UNREACHABLE, f"cannot reach {place}: {drive.message}", person_arrived=arrived)
-    if drive.status == "blocked":
-        return SkillResult.fail(Reason.BLOCKED, f"stopped on the way to {place}", person_arrived=arrived)
-    reason, text = _reason_of(drive.status)
-    return SkillResult.fail(reason, f"guiding {text}", person_arrived=arrived)
+        result = SkillResult.fail(Reason.UNREACHABLE, f"cannot reach {place}: {drive.message}", person_arrived=arrived)
+    elif drive.status == "blocked":
+        result = SkillResult.fail(Reason.BLOCKED, f"stopped on the way to {place}", person_arrived=arrived)
+    else:
+        reason, text = _reason_of(drive.status)
+        result = SkillResult.fail(reason, f"guiding {text}", person_arrived=arrived)
+    return _guide_result(sim, result, name, walker)
+
+
+def _person_state(sim: Sim, name: str, walker: Walker | None) -> tuple[str, float]:
+    """How a guided person keeps up: following, lagging (over `LAG_DISTANCE` behind) or
+    stopped, and how far from the robot they are."""
+    distance = math.dist(sim.scene.people[name].pose.point, sim.robot.base_pose()[:2])
+    if walker is not None and walker.stopped:
+        return STOPPED, distance
+    return (LAGGING if distance > LAG_DISTANCE else FOLLOWING), distance
+
+
+def _guide_result(sim: Sim, result: SkillResult, name: str, walker: Walker | None) -> SkillResult:
+    with sim.lock:
+        state, distance = _person_state(sim, name, walker)
+    result.data.update(person_state=state, person_distance=distance)
+    return result
+
+
+def _walk_up_behind(sim: Sim, name: str, walker: Walker) -> None:
+    """A lagging person still walks: on along the robot's trail, up to a metre behind where
+    the robot stopped."""
+    rx, ry, _ = sim.robot.base_pose()
+    trail = [p for p in walker.waypoints if math.dist(p, (rx, ry)) > walker.keep]
+    if trail:
+        sim.walkers[name] = Walker(name, trail, speed=walker.speed)
 
 
 #: Sim seconds a guided person takes at most to step out of the way once they arrived.

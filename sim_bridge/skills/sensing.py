@@ -1,8 +1,8 @@
 """Head and perception skills: look, find objects, find people.
 
 Finding renders the head camera (every frame goes to the `on_frame` listeners, so the node
-publishes it) and decides from the segmentation mask; perception faults drop what would have
-been recognised, per attempt.
+publishes it) and decides from the segmentation mask; people are judged from their pixels
+(`skills.people_sight`); perception faults drop what would have been recognised, per attempt.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from sim_bridge import perception
 from sim_bridge.robot import HEAD_PAN, HEAD_TILT, PAN_LIMITS, TILT_LIMITS, JointMotion
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult
+from sim_bridge.skills import people_sight as sight
 from sim_bridge.skills.navigation import _reason_of
 from world_model.camera import PEOPLE_SCAN, PEOPLE_TILT
 from world_model.reasons import Reason
@@ -43,11 +44,7 @@ def look(sim: Sim, ctx: SkillContext, pan: float = 0.0, tilt: float = 0.0, use_t
     return SkillResult.ok("head at the limit of its range" if clipped else "looking", pan=now_pan, tilt=now_tilt)
 
 
-def _in_belief_frame(sim: Sim, x: float, y: float) -> tuple[float, float]:
-    """A point seen from the robot, where the robot's map puts it: seen relative to the robot,
-    so shifted by localisation's error (goals sent back are read in that frame too)."""
-    ox, oy = sim.belief_error()
-    return x + ox, y + oy
+_in_belief_frame = sight.in_belief_frame
 
 
 def _object_detection(sim: Sim, seen: perception.Seen) -> dict[str, Any]:
@@ -56,7 +53,7 @@ def _object_detection(sim: Sim, seen: perception.Seen) -> dict[str, Any]:
     bx, by = _in_belief_frame(sim, x, y)
     return dict(name=seen.name, kind="object", category=spec.category, x=bx, y=by, z=z,
                 location=sim.scene.location_of(seen.name) or "", room=sim.room_at((x, y)), gesture="",
-                face_visible=False, pixel_count=seen.pixels,
+                posture="", colour="", garment="", from_front=False, face_visible=False, pixel_count=seen.pixels,
                 confidence=round(seen.share * (0.9 if spec.kind == "known" else 0.7), 3))
 
 
@@ -108,74 +105,64 @@ def find_objects(sim: Sim, ctx: SkillContext, names: list[str] | None = None, ca
     return SkillResult.fail(Reason.NOT_FOUND, f"I do not see {what}", detections=detections)
 
 
-def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", room: str = "",
-                timeout: float = 0.0) -> SkillResult:
-    """Render up to three head pans and report the people seen; names only where faces show.
-    Each call is one look of the person_absent_until {looks: N} fault."""
+def find_people(sim: Sim, ctx: SkillContext, name: str = "", gesture: str = "", posture: str = "", colour: str = "",
+                garment: str = "", room: str = "", timeout: float = 0.0) -> SkillResult:
+    """Render up to three head pans and report the people seen, judged from the pixels
+    (`skills.people_sight`); names only where faces show and are known. Each call is one look
+    of the person_absent_until {looks: N} fault."""
     try:
-        return _find_people(sim, ctx, name, gesture, room)
+        return _find_people(sim, ctx, name, gesture, posture, colour, garment, room)
     finally:
         sim.note_look()
 
 
-def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, room: str) -> SkillResult:
+def _find_people(sim: Sim, ctx: SkillContext, name: str, gesture: str, posture: str, colour: str, garment: str,
+                 room: str) -> SkillResult:
     who = ""
     if name:
-        who = sim.arena.resolve(name) or ("operator" if name == "operator" else "")
-        if not who or (who not in sim.scene.people):
+        who = sim.arena.resolve(name) or name
+        if who not in sim.scene.people and who not in sim.faces.names.values():
             return SkillResult.fail(Reason.NOT_FOUND, f"I do not know a person called {name!r}", detections=[])
-    want_gesture = gesture.replace("_", " ").strip().lower()
+    try:
+        wanted = sight.Wanted.parse(gesture, posture, colour, garment)
+    except sight.BadAttribute as exc:
+        return SkillResult.fail(Reason.INVALID_GOAL, str(exc), detections=[])
     # the room searched: people seen through a door in another room are reported, but they are
     # not who the search is for (and do not end the scan)
     in_room = sim.arena.resolve(room) if room else ""
     if in_room and in_room not in sim.arena.rooms:
         in_room = ""
+    misses = sight.Misses.draw(sim)
     with sim.lock:
-        unrecognised = sim.faults.attempt_fails("face_recognition")
         base_pan = sim.robot.joint(HEAD_PAN)
-    detections: dict[str, dict[str, Any]] = {}
-    frames = 0
+    sightings: dict[str, sight.Sighting] = {}
+    frames = [0]
+
+    def detections() -> list[dict[str, Any]]:
+        return [sight.detection(sim, sg, misses) for sg in sightings.values()]
 
     def matches(d: dict[str, Any]) -> bool:
         # a face-recognition fault misses every face this look: nobody is recognised, and a
-        # search for "a person" finds none; a gesture shows without a face
-        if unrecognised and not want_gesture:
+        # search for "a person" finds none; a gesture, posture or clothes show without a face
+        if misses.face and not wanted.any:
             return False
-        return ((not who or d["name"] == who) and (not want_gesture or d["gesture"] == want_gesture)
-                and (not in_room or d["room"] == in_room))
+        return (not who or d["name"] == who) and wanted.matches(d) and (not in_room or d["room"] == in_room)
 
-    for offset in PEOPLE_SCAN:
-        status = _point_head(sim, ctx, base_pan + offset, PEOPLE_TILT)
-        if status not in ("done",):
-            reason, text = _reason_of(status)
-            return SkillResult.fail(reason, f"looking around {text}", detections=list(detections.values()))
-        frame = sim.render()
-        frames += 1
-        ctx.feedback({"frames_rendered": frames})
-        with sim.lock:
-            for s in perception.analyse(frame, sim.scene, sim.now):
-                if s.kind not in ("person", "operator"):
-                    continue
-                st = sim.scene.people[s.name]
-                face = s.face_visible and not unrecognised
-                bx, by = _in_belief_frame(sim, st.pose.x, st.pose.y)
-                d = dict(name=s.name if face else "", kind="person", category="", x=bx, y=by,
-                         z=s.position[2], location="", room=sim.room_at(st.pose.point),
-                         gesture=(st.gesture or "").replace("_", " "), face_visible=face, pixel_count=s.pixels,
-                         confidence=round(0.5 + 0.5 * s.share, 3) if face else 0.5)
-                prev = detections.get(s.name)
-                if prev is None or (face and not prev["face_visible"]):
-                    detections[s.name] = d
-        if any(matches(d) for d in detections.values()):
-            break
-    found = [d for d in detections.values() if matches(d)]
-    ordered = sorted(detections.values(), key=lambda d: d["pixel_count"], reverse=True)
+    status = sight.scan(sim, ctx, [(base_pan + offset, PEOPLE_TILT) for offset in PEOPLE_SCAN],
+                        lambda pan, tilt: _point_head(sim, ctx, pan, tilt), sightings, frames,
+                        done=lambda: any(matches(d) for d in detections()))
+    seen = detections()
+    ordered = sorted(seen, key=lambda d: d["pixel_count"], reverse=True)
+    if status != "ok":
+        reason, text = _reason_of(status)
+        return SkillResult.fail(reason, f"looking around {text}", detections=ordered)
+    found = [d for d in ordered if matches(d)]
     if found:
         names = ", ".join(sim.arena.display(d["name"]) if d["name"] else "someone" for d in found)
         return SkillResult.ok(f"I see {names}", detections=ordered)
     what = sim.arena.display(who) if who else "anybody"
-    if want_gesture:
-        what += f" {want_gesture}"
+    if wanted.any:
+        what += f" {wanted.words()}"
     if in_room:
         what += f" in the {sim.arena.display(in_room)}"
     return SkillResult.fail(Reason.NOT_FOUND, f"I do not see {what}", detections=ordered)

@@ -314,9 +314,9 @@ def test_detections_are_where_the_robots_map_puts_them(arena):
         seen = run(sim, "find_people", room="living_room")
         assert seen.data["detections"], seen.message
         truths = [(p.pose.x, p.pose.y) for p in sim.scene.people.values()]
-        for d in seen.data["detections"]:  # each one is a person's true spot, shifted
-            assert any(math.isclose(d["x"] - ox, x, abs_tol=1e-6) and math.isclose(d["y"] - oy, y, abs_tol=1e-6)
-                       for x, y in truths), (d, ox, oy)
+        for d in seen.data["detections"]:  # each one is near a person's true spot (judged from
+            # depth: the centre of the body's visible points), shifted
+            assert any(math.hypot(d["x"] - ox - x, d["y"] - oy - y) < 0.35 for x, y in truths), (d, ox, oy)
     finally:
         sim.close()
 

@@ -292,7 +292,7 @@ class _Loader:
 
     def person(self, entry: str, body: Mapping[str, Any]) -> PersonSpec | None:
         self.unknown_keys(body, entry, {"gender", "room", "pose", "posture", "gesture", "clothes", "route",
-                                        "arrives_at", "present"})
+                                        "arrives_at", "present", "known"})
         gender = self.field(body, entry, "gender", one_of(GENDERS), required=True)
         room = self.field(body, entry, "room", as_name, required=True)
         pose = self.field(body, entry, "pose", as_pose, required=True)
@@ -303,10 +303,12 @@ class _Loader:
         route = self.field(body, entry, "route", as_pose_list, default=no_route)
         arrives_at = self.field(body, entry, "arrives_at", as_non_negative, default=None)
         present = self.field(body, entry, "present", as_bool, default=True)
+        known = self.field(body, entry, "known", as_bool, default=True)
         if gender is None or room is None or pose is None:
             return None
         return PersonSpec(_entry_name(entry), gender, room, pose, posture or Posture.STANDING, gesture,
-                          route or (), arrives_at, bool(present), clothes)
+                          route or (), arrives_at, bool(present), clothes,
+                          bool(known))
 
     def questions(self, raw: Any) -> tuple[Question, ...]:
         if not isinstance(raw, list):

@@ -145,7 +145,8 @@ class PersonSpec:
     """A person of the arena: gender (for "her"/"him"), the room and spot they stand at,
     posture, gesture and clothes, an optional walking route, and when they arrive (None: there
     from the start). `present` false means the person is known by name but not in the scene at
-    the start (a scenario's staging puts them somewhere).
+    the start (a scenario's staging puts them somewhere). `known` false means the robot has
+    not met them: it does not recognise their face (until it learns it, `learn_person`).
 
     Posture, gesture and clothes are scene defaults: what the simulator shows. The world model
     does not believe them until the robot has seen them (its priors hold only the gender)."""
@@ -160,6 +161,7 @@ class PersonSpec:
     arrives_at: float | None = None
     present: bool = True
     clothes: Clothes | None = None
+    known: bool = True
 
 
 @dataclass(frozen=True)
