@@ -12,6 +12,8 @@ from typing import Any
 
 from gpsr_smach import phrases
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
+from gpsr_smach.descriptions import description_of, people_words
+from gpsr_smach.errors import CompileError
 from interpretation.actions import (
     Catalogue,
     WordStyle,
@@ -138,8 +140,9 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
     if name == "find-object":
         if a1 in PERSON_WORDS:
             where = f" in {_the(arena, a2)}" if a2 else ""
-            doing = f" {display(arena, sub.arg(2))}" if sub.arg(2) else ""  # a gesture
-            return f"look for {'the person calling me' if a1 == 'man_call' else 'a person'}{doing}{where}"
+            if a1 == "man_call":
+                return f"look for the person calling me{where}"
+            return f"look for a {_described(sub.args[2:])}{where}"
         if a1 and arena.kind_of(a1) == "person":
             return f"look for {_the(arena, a1)}" + (f" in {_the(arena, a2)}" if a2 else "")
         return f"look for {_any(arena, a1)} there"
@@ -171,9 +174,32 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
         return f"guide {who} to {_the(arena, a2)}"
     if name == "greet":
         return "greet them" if a1 in PERSON_WORDS or not a1 else f"greet {_the(arena, a1)}"
+    if name == "find-to-meet":
+        return f"look for {_the(arena, a1)}" + (f" in {_the(arena, a2)}" if a2 else "")
+    if name == "get_to_know":
+        return "ask their name and remember their face"
+    if name == "count-objects":
+        what = display(arena, sub.arg(1)) if sub.arg(1) else "objects"
+        return f"count the {what} on {_the(arena, a1)}"
+    if name == "count-people":
+        return f"count the {people_words(description_of(tuple(a for a in sub.args[1:] if a)))[1]} there"
+    if name == "compare-objects":
+        return f"find the {display(arena, a1)} of them"
     if name == "say_answer":
-        return f"tell their {display(arena, a1)}" if a1 else "tell what I learnt"
+        return ANSWERS.get(a1 or "", f"tell their {display(arena, a1)}" if a1 else "tell what I learnt")
     return None
+
+
+#: What a ``say_answer`` tells, by its word (else "tell their name", "tell their pose").
+ANSWERS = {"count": "tell you how many", "comparison": "tell you which one it is"}
+
+
+def _described(words: Sequence[str | None]) -> str:
+    """ "person", "person who is lying", "person wearing a red jacket" for a find's words."""
+    try:
+        return people_words(description_of(tuple(w for w in words if w)))[0]
+    except CompileError:
+        return "person"
 
 
 def plan_sentence(phrases: Sequence[str]) -> str:
@@ -225,6 +251,16 @@ def failure_phrase(arena: Arena, sub: Subtask, where: str | None = None) -> str:
         return "greet the person"
     if name == "learn_person_info":
         return f"learn the person's {display(arena, a1)}"
+    if name == "find-to-meet":
+        return f"find {_the(arena, a1)}{at}"
+    if name == "get_to_know":
+        return f"get to know {_the(arena, a1)}"
+    if name == "count-objects":
+        return f"count the {display(arena, a2) if a2 else 'objects'} on {_the(arena, a1)}"
+    if name == "count-people":
+        return f"count the people{at}"
+    if name == "compare-objects":
+        return f"find the {display(arena, a1)} object on {_the(arena, a2)}"
     if name == "say_answer":
         return "tell what I learnt"
     return "do it"

@@ -172,6 +172,15 @@ def greeting(name: str, facts: Mapping[str, str]) -> str:
         ". Nice to meet you."
 
 
+def ask_name(facts: Mapping[str, str]) -> str:
+    """What the robot asks a person it gets to know."""
+    return f"Hello, my name is {facts.get('name', 'a service robot')}. What is your name?"
+
+
+def nice_to_meet(name: str) -> str:
+    return f"Nice to meet you, {name}. I will remember your face."
+
+
 #: How a gesture value is said in a sentence ("The person in the kitchen is ...").
 GESTURE_WORDS: dict[str, str] = {
     "waving": "waving", "raising_left_arm": "raising their left arm", "rising_left_arm": "raising their left arm",
@@ -191,7 +200,20 @@ def person_gesture(where: str, gesture: str) -> str:
     return f"The person {where} is {GESTURE_WORDS.get(value, gesture.replace('_', ' '))}."
 
 
-# --------------------------------------------------------------------------- two hands
+def person_posture(where: str, posture: str) -> str:
+    """What the robot tells of the posture it judged ("" when it could not judge one)."""
+    if not posture.strip():
+        return f"I could not see how the person {where} holds themselves."
+    return f"The person {where} is {posture.replace('_', ' ')}."
+
+
+def counted(count: int, one: str, many: str, where: str) -> str:
+    """The count the robot tells: "I counted 3 drinks on the bookcase." ``one`` and ``many``
+    say what was counted ("drink"/"drinks", "person who is sitting"/"people who are
+    sitting"), ``where`` is "on the bookcase" / "in the kitchen"."""
+    if count == 0:
+        return f"I did not see any {many} {where}."
+    return f"I counted one {one} {where}." if count == 1 else f"I counted {count} {many} {where}."
 
 
 def released_with(thing: str, hand: str, to: str | None = None) -> str:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import datetime as _dt
 import logging
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import smach_compat as smach
@@ -34,6 +34,14 @@ from gpsr_smach.build_env import (
 )
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from gpsr_smach.errors import CompileError
+from gpsr_smach.people_subtasks import (
+    build_compare_objects,
+    build_count_objects,
+    build_count_people,
+    build_get_to_know,
+    description_of,
+    meets_by_face,
+)
 from gpsr_smach.plan_context import TaskRun
 from gpsr_smach.recovery import (
     SEARCH_KEY,
@@ -233,13 +241,15 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 
 def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
-                 gesture: str = "") -> AttemptBudget:
+                 description: Mapping[str, str] | None = None) -> AttemptBudget:
     """Find a person at ``place`` (a room, or a piece: searched in its room; None: the room
-    the robot is in), making ``gesture`` if given; the retries look from the views that cover
-    that place."""
+    the robot is in), of the ``description`` if given (gesture, posture, colour, garment:
+    `people_subtasks.description_of`); the retries look from the views that cover that place."""
     world = env.ctx.world
     name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
-    gesture = gesture or ("waving" if who == "man_call" else "")
+    described = dict(description or {})
+    if who == "man_call":
+        described.setdefault("gesture", "waving")
     searched = place_arg(env, place)  # a marker: the place the operator named, read when it runs
     fixed = searched if isinstance(searched, str) else ""
     last = [fixed]  # the place of the last look, for the recovery's views
@@ -256,7 +266,7 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
     def views() -> str:
         return last[0]
     told = isinstance(searched, FromUserdata)
-    state = FindPeopleState(env.ctx, name=name, gesture=gesture, room=mapped(searched, room_of) if told else room_here,
+    state = FindPeopleState(env.ctx, name=name, **described, room=mapped(searched, room_of) if told else room_here,
                             on_record=env.run.note, label=label, output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
     # a room's search also covers the spots at its beacons: one more attempt each
     budget = search_budget(env.arena, fixed, env.budget) if env.behaviours.viewpoints and fixed else env.budget
@@ -264,23 +274,10 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
                                                  budget=budget), budget=budget)
 
 
-def _gesture_of(description: tuple[str, ...]) -> str:
-    """The gesture a person is looked for by (``find-object man place DESCRIPTION``): the find
-    skill sees gestures only; a posture or clothes (colour, garment) it cannot see, and a
-    record must not ask for them (its variant requires the skill that can)."""
-    if not description:
-        return ""
-    if len(description) == 1 and description[0] not in POSTURE_WORDS:
-        return description[0]
-    raise CompileError(f"I cannot look for a person by {' '.join(description).replace('_', ' ')}: "
-                       "I can only see gestures")
-
-
 def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     what, where = sub.arg(0), sub.arg(1)
     if what in PERSON_WORDS or is_arena_person(env.arena, what):
-        description = tuple(a for a in sub.args[2:] if a)
-        return _find_person(env, what, where, label, gesture=_gesture_of(description))
+        return _find_person(env, what, where, label, description_of(tuple(a for a in sub.args[2:] if a)))
     obj = canon(env.arena, what)
     world = env.ctx.world
     category = unsaid.category_of(env.arena, obj)
@@ -305,6 +302,13 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
         state = FindObjectsState(env.ctx, names=[obj], location=search_of(location), on_record=env.run.note,
                                  label=label, output_keys=(SEARCH_KEY,))
     return attempts(env, state, ObjectViewpoints(env.ctx, env.behaviours.viewpoints), budget=search_of(budget))
+
+
+def build_find_to_meet(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
+    """find-to-meet NAME PLACE: find the person the robot is to get to know: by face when it
+    knows theirs, else anyone at the place (the name is asked next: ``get_to_know``)."""
+    who = sub.arg(0) if meets_by_face(env.arena, sub.arg(0)) else "man"
+    return _find_person(env, who, sub.arg(1), label)
 
 
 def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
@@ -439,7 +443,7 @@ def build_greet(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 
 #: What the robot can learn about a person from what its find saw (tell_person_info).
-SEEN_INFO = frozenset({"name", "gesture"})
+SEEN_INFO = frozenset({"name", "gesture", "pose"})
 
 
 def _seen_person(run: TaskRun, arena: Arena, who: str, room: str) -> Any:
@@ -459,7 +463,7 @@ def _seen_person(run: TaskRun, arena: Arena, who: str, room: str) -> Any:
 
 def build_learn_person_info(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     """learn_person_info INFO PLACE: what this task's find saw of the person it found: their
-    name (recognised by face) or their gesture, into the plan's answer for a later
+    name (recognised by face), their pose (posture) or their gesture, into the plan's answer for a later
     ``say_answer``. What it did not see it does not make up: the subtask fails, saying so."""
     info, place = sub.arg(0) or "", canon(env.arena, sub.arg(1))
     arena, run = env.arena, env.run
@@ -487,7 +491,10 @@ def build_learn_person_info(env: BuildEnv, sub: Subtask, label: str) -> smach.St
         if seen is None:
             run.fail(label, Reason.NOT_FOUND, "I did not see the person well enough")
             return "failed"
-        ud[PlanKey.ANSWER] = phrases.person_gesture(where, str(getattr(seen, "gesture", "") or ""))
+        if info == "pose":
+            ud[PlanKey.ANSWER] = phrases.person_posture(where, str(getattr(seen, "posture", "") or ""))
+        else:
+            ud[PlanKey.ANSWER] = phrases.person_gesture(where, str(getattr(seen, "gesture", "") or ""))
         return "succeeded"
     return smach.CBState(learn)
 
@@ -646,6 +653,11 @@ BUILDERS: dict[str, tuple[str, Builder]] = {
     "go_to_person": ("GO_TO_PERSON", build_go_to_person),
     "find-object": ("FIND_OBJECT", build_find_object),
     "find-object-man": ("FIND_AND_FOLLOW", build_find_and_follow),
+    "find-to-meet": ("FIND_PERSON", build_find_to_meet),
+    "get_to_know": ("GET_TO_KNOW", build_get_to_know),
+    "count-objects": ("COUNT_OBJECTS", build_count_objects),
+    "count-people": ("COUNT_PEOPLE", build_count_people),
+    "compare-objects": ("COMPARE_OBJECTS", build_compare_objects),
     "attend": ("ATTEND", build_attend),
     "ask_for": ("ASK_FOR", build_ask_for),
     "move manipulator": ("MOVE_ARM", build_move_manipulator),

@@ -5,7 +5,7 @@ A rule is data: `{when_robot_says: REGEX, reply: TEXT}` (or `silent: true`), opt
 defaults (unless `defaults: false`). A reply may use `{group}` of the regex's named groups,
 `{next_command}` (the operator's next command), `{last}` (what the speaker said last),
 `{question}` (the person's question) and `{name}`. A reply that needs `{next_command}` when no
-command is left is silent. A found person who asked a question checks the next thing the robot
+command is left is silent. A person asked their name says it ("my name is anna"). A found person who asked a question checks the next thing the robot
 says against the answer and says whether it was right.
 
 Every listener within its hearing range tries its rules; the nearest one with a match speaks,
@@ -62,6 +62,8 @@ READY = (r"((i am|i'm) ready(?! for (a|your|the) question)|ready for (a|your|the
          r"what can i do for you|how can i help|"
          r"give me (a|your|the next) command|tell me (a|your|the next) command|waiting for (a|your) command)")
 REPEAT = r"(please repeat|could you repeat|say (it|that) again|i did not understand|i didn't understand)"
+#: Asked their name, a person says it (the operator is never asked: the robot knows them).
+NAME = r"(what is your name|what's your name|who are you|may i (know|have) your name|tell me your name)"
 ASK = r"(your question|ask me|what (do you|would you) (want|like) to (ask|know)|do you have a question)"
 
 DEFAULT_OPERATOR_RULES = [
@@ -71,6 +73,7 @@ DEFAULT_OPERATOR_RULES = [
     Rule(re.compile(ASK, re.IGNORECASE), "{question}", within=PERSON_HEARING_RANGE),
 ]
 DEFAULT_PERSON_RULES = [
+    Rule(re.compile(NAME, re.IGNORECASE), "my name is {name}"),
     Rule(re.compile(ASK, re.IGNORECASE), "{question}"),
     Rule(re.compile(REPEAT, re.IGNORECASE), "{last}"),
 ]

@@ -5,33 +5,36 @@ from: new
 forms:
   - params: "[category, placement] / [placement]"
     meaning: >-
-      NEW (2024): count the objects (of the category) on the placement and tell the operator.
-      The robot has no counting skill yet: the task is skipped, announced ("I cannot count the
-      drinks on the bookcase yet: I have no skill to count objects"); it never says a number
-      it did not count
+      NEW (2024): go to the placement, count the objects (of the category) on it from what the
+      camera sees (the head looks along its top; what two views show counts once), come back
+      and tell the operator the number; without the count_objects skill the task is skipped,
+      announced, and never says a number it did not count
 decomposition:
-  # with the skill, it goes and looks, then counts (its subtask comes with the skill)
   - when: {count: 2}
     requires: {skill: count_objects}
     subtasks:
       - [go_to_placement, $2]
-      - [attend, $2]
+      - [count-objects, $2, $1]
+      - [go_to_place, current_loc]
+      - [say_answer, count]
   - when: {count: 1}
     requires: {skill: count_objects}
     subtasks:
       - [go_to_placement, $1]
-      - [attend, $1]
+      - [count-objects, $1]
+      - [go_to_place, current_loc]
+      - [say_answer, count]
 confirm:
   - when: {count: 2}
     say: "count the {1} on the {2}"
   - "count the objects on the {1}"
 explain:
   - when: {count: 2}
-    say: "tell you that I cannot count the {1} on the {2} yet"
-  - "tell you that I cannot count the objects on the {1} yet"
+    say: "go to the {2}, count the {1} on it, come back and tell you how many"
+  - "go to the {1}, count the objects on it, come back and tell you how many"
 announce:
   - when: {count: 2}
     say: "count the {1} on the {2}"
   - "count the objects on the {1}"
 evaluation:
-  skills: [navigate, find_objects, count_objects, say]
+  skills: [navigate, count_objects, navigate, say]

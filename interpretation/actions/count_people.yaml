@@ -5,16 +5,18 @@ from: new
 forms:
   - params: "[room] / [room, gesture] / [room, posture] / [room, colour, garment]"
     meaning: >-
-      NEW (2024): count the people in the room (making the gesture, in the posture, wearing the
-      clothes) and tell the operator. The robot has no counting skill yet: the task is skipped,
-      announced ("I cannot count the people who are sitting in the kitchen yet: I have no
-      skill to count people"); it never says a number it did not count
+      NEW (2024): go to the room, count the people in it (making the gesture, in the posture,
+      wearing the clothes) from what the camera sees as the head looks round (a person two
+      views show counts once), come back and tell the operator the number; without the
+      count_people skill the task is skipped, announced, and never says a number it did not count
 decomposition:
-  # with the skill, it goes and looks, then counts (its subtask comes with the skill)
   - when: {count: [1, 2, 3]}
     requires: {skill: count_people}
     subtasks:
       - [go_to_place, $1]
+      - [count-people, $1, $2, $3]
+      - [go_to_place, current_loc]
+      - [say_answer, count]
 confirm:
   - when: {count: 1}
     say: "count the people {1:place}"
@@ -26,10 +28,10 @@ confirm:
     say: "count the people {2} {1:place}"
 explain:
   - when: {count: 1}
-    say: "tell you that I cannot count the people in the {1} yet"
+    say: "go to the {1}, count the people there, come back and tell you how many"
   - when: {count: 3}
-    say: "tell you that I cannot count the people wearing {2} {3}s in the {1} yet"
-  - "tell you that I cannot count the people who are {2} in the {1} yet"
+    say: "go to the {1}, count the people wearing {2} {3}s there, come back and tell you how many"
+  - "go to the {1}, count the people who are {2} there, come back and tell you how many"
 announce:
   - when: {count: 1}
     say: "count the people {1:place}"
@@ -37,4 +39,4 @@ announce:
     say: "count the people wearing {2} {3}s {1:place}"
   - "count the people who are {2} {1:place}"
 evaluation:
-  skills: [navigate, find_people, count_people, say]
+  skills: [navigate, count_people, navigate, say]

@@ -20,9 +20,7 @@ forms:
   - params: "[man, place, posture] / [man, place, colour, garment]"
     meaning: >-
       NEW (2024): a person in the posture (`standing`, `sitting`, `lying`) or wearing the clothes
-      (`red`, `jacket`). The robot cannot perceive postures or clothes yet: the task is skipped,
-      announced ("I cannot find a lying person in the office yet: I have no skill to recognise
-      postures"), and so is a later task that needs the person found
+      (`red`, `jacket`): the person search judges them from what the camera sees
 decomposition:
   - when: {count: 1}
     subtasks:
@@ -35,19 +33,12 @@ decomposition:
       - [find-object, $1, $2]
       # the thesis stops here; a person who is to receive something, or to be heard, must be approached
       - {subtask: [go_to_person, $1], only_if: meets}
-  - when: {count: 3, third: posture}
-    requires: {skill: recognise_postures}  # none yet: skipped
+  - when: {count: 3}                       # a gesture or a posture: the person search looks for it
     subtasks:
       - [go_to_place, $2]
       - [find-object, $1, $2, $3]
       - {subtask: [go_to_person, $1], only_if: meets}
-  - when: {count: 3}                       # a gesture: the person search looks for it
-    subtasks:
-      - [go_to_place, $2]
-      - [find-object, $1, $2, $3]
-      - {subtask: [go_to_person, $1], only_if: meets}
-  - when: {count: 4}
-    requires: {skill: recognise_clothes}   # none yet: skipped
+  - when: {count: 4}                       # clothes: colour and garment
     subtasks:
       - [go_to_place, $2]
       - [find-object, $1, $2, $3, $4]
@@ -73,9 +64,11 @@ confirm:
     say: "find a person wearing a {3} {4} {2:place}"
 explain:
   - when: {count: 4}
-    say: "tell you that I cannot find a person wearing a {3} {4} yet"
+    say: "look for a person wearing a {3} {4} in the {2}"
+  - when: {count: 3, third: posture}
+    say: "look for a {3} person in the {2}"
   - when: {count: 3}
-    say: "look for a person who is {3} in the {2} and approach: I can see gestures, not postures yet"
+    say: "look for a person who is {3} in the {2}"
   - when: {count: 2, second: marker}
     say: "look for {1:title} in the {2} you name and approach"
   - "look for {1:title} in the {2} and approach"

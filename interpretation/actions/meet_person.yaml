@@ -5,20 +5,20 @@ from: new
 forms:
   - params: "[person, place]"
     meaning: >-
-      NEW (2024): go to the place, find that named person there and approach them, as
-      `find_person_in_room [person, place]` does. Getting to know them (learning a new face,
-      asking the name of someone it does not know) needs skills the robot does not have yet:
-      it finds people it already knows by face
+      NEW (2024): go to the place, find the person there (by face when the robot knows them,
+      else anyone there), approach them, ask their name and, when it is the one named, remember
+      their face under it (the learn_person skill), so that later tasks recognise them
 decomposition:
   - when: {count: 2}
     subtasks:
       - [go_to_place, $2]
-      - [find-object, $1, $2]
-      - [go_to_person, $1]
+      - [find-to-meet, $1, $2]
+      - [go_to_person, man]              # the one found: by name, or a track id
+      - [get_to_know, $1]
 confirm:
   - "meet {1:title} {2:place}"
 explain:
-  - "look for {1:title} in the {2} and approach them"
+  - "look for {1:title} in the {2}, ask their name and remember their face"
 announce:
   - "meet {1:person} {2:place}"
 staging:
@@ -26,4 +26,4 @@ staging:
     person: $1
     at: $2
 evaluation:
-  skills: [navigate, find_people, navigate]
+  skills: [navigate, find_people, navigate, say, listen, learn_person]

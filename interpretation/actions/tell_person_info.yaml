@@ -6,20 +6,13 @@ forms:
   - params: "[info, place]"
     meaning: >-
       NEW (2024): go to the place, find a person there and learn their `name` (recognised by
-      face) or `gesture` (what the person search saw), come back and tell the operator; a name
-      or gesture not seen is not made up: the task fails, saying so. Their `pose` the robot
-      cannot perceive yet: the task is skipped, announced ("I cannot tell the pose of the person
-      at the desk yet: I have no skill to recognise postures")
+      face), `pose` or `gesture` (what the person search judged from the camera), come back and
+      tell the operator; what was not seen is not made up: the task fails, saying so
   - params: "[info, place, place2]"
     meaning: >-
       NEW (2024): as above, then find the person at place2, approach them and tell them
 decomposition:
-  - when: {first_is: pose}
-    requires: {skill: recognise_postures}  # none yet: skipped
-    subtasks:
-      - [go_to_place, $2]
-      - [find-object, man, $2]
-  - when: {count: 2}                       # name, gesture
+  - when: {count: 2}                       # name, pose, gesture
     subtasks:
       - [go_to_place, $2]
       - [find-object, man, $2]
@@ -40,8 +33,6 @@ confirm:
     say: "tell the {1} of the person {2:place} to the person {3:place}"
   - "tell you the {1} of the person {2:place}"
 explain:
-  - when: {first_is: pose}
-    say: "tell you that I cannot tell a person's pose yet"
   - when: {count: 3}
     say: "go to the {2}, learn the {1} of the person there, then go to the {3} and tell the person there"
   - "go to the {2}, learn the {1} of the person there, come back and tell you"

@@ -1,6 +1,7 @@
 """The 2024 action types compile: each one's plan shape, the described person's find, the
-guide and greet builders, what a person search saw told back, the quiz, and the `skill`
-precondition that skips (and announces) a task the robot has no skill for."""
+guide and greet builders, what a person search saw told back, counting and comparing told
+from what the count saw, getting to know a person, the quiz, and the `skill` precondition
+that skips (and announces) a task the robot has no skill for."""
 
 from __future__ import annotations
 
@@ -41,6 +42,10 @@ def children(plan: Any, label: str) -> list[str]:
 
 
 SKIPPED: list[str] = []  # a task the robot has no skill for has no subtask states
+#: A count goes and counts, comes back and tells; a comparison counts first, then compares.
+COUNT_OBJECTS = ["GO_TO_PLACEMENT_ATTEMPTS", "COUNT_OBJECTS", "GO_TO_PLACE_ATTEMPTS", "SAY_ANSWER"]
+COUNT_PEOPLE = ["GO_TO_PLACE_ATTEMPTS", "COUNT_PEOPLE", "GO_TO_PLACE_2_ATTEMPTS", "SAY_ANSWER"]
+COMPARE = ["GO_TO_PLACEMENT_ATTEMPTS", "COUNT_OBJECTS", "COMPARE_OBJECTS", "GO_TO_PLACE_ATTEMPTS", "SAY_ANSWER"]
 
 # one task list per 2024 structure that brings a new action type (or a changed one), and the
 # subtask states of each task
@@ -54,26 +59,28 @@ PLANS = [
     ([("find_person_in_room", ["anna", "kitchen"]), ("greet_person", ["anna"])],
      [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["GO_TO_PERSON_ATTEMPTS", "GREET"]]),
     ([("meet_person", ["anna", "kitchen"]), ("find_person_in_room", ["anna", "bedroom"])],
-     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS"],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS", "GET_TO_KNOW"],
       ["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"]]),
-    ([("count_objects", ["drinks", "bookcase"])], [SKIPPED]),
-    ([("count_objects", ["bookcase"])], [SKIPPED]),
-    ([("count_people", ["kitchen"])], [SKIPPED]),
-    ([("count_people", ["kitchen", "sitting"])], [SKIPPED]),
-    ([("count_people", ["kitchen", "red", "t_shirt"])], [SKIPPED]),
+    ([("count_objects", ["drinks", "bookcase"])], [COUNT_OBJECTS]),
+    ([("count_objects", ["bookcase"])], [COUNT_OBJECTS]),
+    ([("count_people", ["kitchen"])], [COUNT_PEOPLE]),
+    ([("count_people", ["kitchen", "sitting"])], [COUNT_PEOPLE]),
+    ([("count_people", ["kitchen", "red", "t_shirt"])], [COUNT_PEOPLE]),
     ([("tell_person_info", ["name", "desk"])],
      [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
        "SAY_ANSWER"]]),
     ([("tell_person_info", ["gesture", "desk", "bar"])],
      [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
        "FIND_PERSON_2_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS", "SAY_ANSWER"]]),
-    ([("tell_person_info", ["pose", "desk"])], [SKIPPED]),
-    ([("tell_extreme_object", ["heaviest", "desk"])], [SKIPPED]),
-    ([("tell_extreme_object", ["biggest", "bookcase", "drinks"])], [SKIPPED]),
+    ([("tell_person_info", ["pose", "desk"])],
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
+       "SAY_ANSWER"]]),
+    ([("tell_extreme_object", ["heaviest", "desk"])], [COMPARE]),
+    ([("tell_extreme_object", ["biggest", "bookcase", "drinks"])], [COMPARE]),
     ([("find_person_in_room", ["man", "office", "lying"]), ("greet_person", ["man"])],
-     [SKIPPED, ["GO_TO_PERSON_ATTEMPTS", "GREET"]]),
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["GO_TO_PERSON_ATTEMPTS", "GREET"]]),
     ([("find_person_in_room", ["man", "kitchen", "red", "jacket"]), ("guide_person", ["man", "bedroom"])],
-     [SKIPPED, ["GO_TO_PERSON_ATTEMPTS", "GUIDE"]]),
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS"], ["GO_TO_PERSON_ATTEMPTS", "GUIDE"]]),
     ([("find_person_in_room", ["man", "kitchen", "waving"]), ("wait_for_user_instruction", ["quiz"])],
      [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS"], ["USER_INSTRUCTION"]]),
     ([("update_object_location", ["drinks", "bookcase"]), ("get_object", ["drinks", "bookcase"])],
@@ -103,47 +110,50 @@ def test_every_new_action_type_is_in_a_plan_above() -> None:
 # ---------------------------------------------------------------------------- requires: {skill}
 
 
-def test_a_task_without_its_skill_is_skipped_and_says_why(compiler: PlanCompiler) -> None:
+class NoCountingContext(FakeContext):
+    """A skill context whose robot cannot count (its skills lack count_objects and count_people)."""
+
+    def action_type(self, skill: str) -> Any:
+        if skill in ("count_objects", "count_people"):
+            raise KeyError(skill)
+        return super().action_type(skill)
+
+
+def test_a_task_without_its_skill_is_skipped_and_says_why() -> None:
+    compiler = PlanCompiler(NoCountingContext(WorldModel(load_arena("leipzig_2016"))))  # type: ignore[arg-type]
     plan = compiler.compile(tasks(("count_objects", ["drinks", "bookcase"])))
-    assert plan.explanation == "I will tell you that I cannot count the drinks on the bookcase yet."
     assert check(plan, "STEP_1_COUNT_OBJECTS") == "unmet"
+    assert children(plan, "STEP_1_COUNT_OBJECTS") == []
     failure = plan.context.runs[1].failure
     assert failure is not None and (failure.label, failure.reason, failure.message) == (
         "CHECK_PRECONDITIONS", "INVALID_GOAL",
         "I cannot count the drinks on the bookcase yet: I have no skill to count objects")
     quiet = PlanCompiler(compiler.ctx, Behaviours(announce_failures=False))  # no say on the fake context
-    plan = quiet.compile(tasks(("find_person_in_room", ["man", "office", "lying"]), ("greet_person", ["man"])))
-    assert plan.machine.execute() == "failed"  # no skill runs: both are skipped
+    plan = quiet.compile(tasks(("count_people", ["kitchen", "sitting"])))
+    assert plan.machine.execute() == "failed"  # no skill runs: the task is skipped
     assert plan.outcomes() == [
-        {"step": 1, "action_type": "find_person_in_room", "outcome": "skipped", "reason": "INVALID_GOAL",
-         "message": "I cannot find a lying person in the office yet: I have no skill to recognise postures"},
-        {"step": 2, "action_type": "greet_person", "outcome": "skipped", "reason": "NOT_FOUND",
-         "message": "I cannot greet the person because I did not find the person"}]
+        {"step": 1, "action_type": "count_people", "outcome": "skipped", "reason": "INVALID_GOAL",
+         "message": "I cannot count the people who are sitting in the kitchen yet: I have no skill to count people"}]
 
 
-def test_a_missing_skill_is_not_a_behaviour(compiler: PlanCompiler) -> None:
+def test_a_missing_skill_is_not_a_behaviour() -> None:
     # recovery:=false switches the preconditions off; without the skill there is still nothing to do
-    off = PlanCompiler(compiler.ctx, Behaviours(preconditions=False))
+    ctx = NoCountingContext(WorldModel(load_arena("leipzig_2016")))
+    off = PlanCompiler(ctx, Behaviours(preconditions=False))  # type: ignore[arg-type]
     plan = off.compile(tasks(("tell_extreme_object", ["heaviest", "desk"])))
     assert children(plan, "STEP_1_TELL_EXTREME_OBJECT") == []
     assert check(plan, "STEP_1_TELL_EXTREME_OBJECT") == "unmet"
     failure = plan.context.runs[1].failure
     assert failure is not None and failure.message == \
-        "I cannot tell which is the heaviest object on the desk yet: I have no skill to compare objects"
+        "I cannot tell which is the heaviest object on the desk yet: I have no skill to count objects"
 
 
-class CountingContext(FakeContext):
-    """A skill context whose robot can count objects (a skill the registry will have)."""
-
-    def action_type(self, skill: str) -> Any:
-        return object() if skill == "count_objects" else super().action_type(skill)
-
-
-def test_with_the_skill_the_task_does_its_subtasks() -> None:
-    ctx = CountingContext(WorldModel(load_arena("leipzig_2016")))
-    plan = PlanCompiler(ctx).compile(tasks(("count_objects", ["drinks", "bookcase"])))  # type: ignore[arg-type]
-    assert children(plan, "STEP_1_COUNT_OBJECTS") == ["GO_TO_PLACEMENT_ATTEMPTS", "ATTEND_ATTEMPTS"]
+def test_with_the_skill_the_task_does_its_subtasks(compiler: PlanCompiler) -> None:
+    plan = compiler.compile(tasks(("count_objects", ["drinks", "bookcase"])))
+    assert children(plan, "STEP_1_COUNT_OBJECTS") == COUNT_OBJECTS
     assert check(plan, "STEP_1_COUNT_OBJECTS") == "ok"
+    assert plan.explanation == ("First I will go to the bookcase, then count the drinks on the bookcase, then go "
+                                "back to where you gave me the command, and finally tell you how many.")
 
 
 def test_a_skill_precondition_names_a_skill(tmp_path: Any) -> None:
@@ -155,12 +165,13 @@ def test_a_skill_precondition_names_a_skill(tmp_path: Any) -> None:
         load_catalogue(tmp_path)
 
 
-def test_the_fake_runner_skips_a_task_without_its_skill() -> None:
+def test_the_fake_runner_counts_with_the_count_skill() -> None:
     job = CommandJob(0, "count the drinks on the bookcase",
                      [{"plan": "user_speech", "action_type": "count_objects", "params": ["drinks", "bookcase"],
                        "step": 1}])
     record = FakeRunner("ideal", 1, recovery=True).run(job)
-    assert record.attempts == [] and record.outcome == "failed"
+    assert [a.skill for a in record.attempts] == ["navigate", "count_objects", "navigate", "say"]
+    assert record.outcome == "succeeded"
 
 
 # ---------------------------------------------------------------------------- the builders
@@ -186,12 +197,16 @@ def test_a_described_persons_gesture_is_looked_for(compiler: PlanCompiler) -> No
     assert kind_of(compiler.arena, "lying") == "posture" and kind_of(compiler.arena, "waving") == "other"
 
 
-def test_a_posture_is_never_passed_off_as_a_gesture(compiler: PlanCompiler) -> None:
+def test_a_described_persons_posture_and_clothes_are_looked_for(compiler: PlanCompiler) -> None:
     from gpsr_smach.errors import CompileError
-    with pytest.raises(CompileError, match="I can only see gestures"):
-        build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "sitting")))
-    with pytest.raises(CompileError, match="red jacket"):
-        build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "red", "jacket")))
+    _, sitting = build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "sitting")))
+    find = [s for s in leaves(sitting) if isinstance(s, FindPeopleState)]
+    assert [(f.posture, f.gesture, f.colour, f.garment) for f in find] == [("sitting", "", "", "")]
+    _, jacket = build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "red", "jacket")))
+    find = [s for s in leaves(jacket) if isinstance(s, FindPeopleState)]
+    assert [(f.posture, f.gesture, f.colour, f.garment) for f in find] == [("", "", "red", "jacket")]
+    with pytest.raises(CompileError, match="by tall"):
+        build(env_of(compiler), Subtask("find-object", ("man", "kitchen", "tall")))
 
 
 def test_the_guide_asks_to_be_followed_then_guides(compiler: PlanCompiler) -> None:
@@ -251,3 +266,82 @@ def test_a_quiz_is_answered_as_a_question(compiler: PlanCompiler) -> None:
     _, question = build(env_of(compiler), Subtask("user_instruction", ("a_question",)))
     assert list(quiz.get_children()) == list(question.get_children()) == \
         ["SAY_READY", "LISTEN_ATTEMPTS", "THINK", "ANSWER"]
+
+
+def counted(skill: str, *names: str) -> ActionRecord:
+    detections = [SimpleNamespace(name=n, kind="object" if skill == "count_objects" else "person") for n in names]
+    return ActionRecord(skill, "COUNT", outcome="succeeded", result=SimpleNamespace(count=len(names),
+                                                                                    detections=detections))
+
+
+def run_subtask(compiler: PlanCompiler, sub: Subtask, *records: ActionRecord) -> tuple[str, Any, TaskRun]:
+    """Build one subtask and run its last state (the one that reads the records)."""
+    env = env_of(compiler)
+    env.run.records.extend(records)
+    _, state = build(env, sub)
+    if isinstance(state, smach.StateMachine):  # the count: its skill call, then COUNTED
+        state = state.get_children()["COUNTED"]
+    ud = userdata(**{PlanKey.ANSWER: ""})
+    return str(state.execute(ud)), ud[PlanKey.ANSWER], env.run
+
+
+def test_a_count_is_told_from_what_the_count_saw(compiler: PlanCompiler) -> None:
+    assert run_subtask(compiler, Subtask("count-objects", ("bookcase", "drinks")),
+                       counted("count_objects", "coke", "beer", "milk"))[:2] == \
+        ("succeeded", "I counted 3 drinks on the bookcase.")
+    assert run_subtask(compiler, Subtask("count-objects", ("bookcase",)), counted("count_objects", "coke"))[:2] == \
+        ("succeeded", "I counted one object on the bookcase.")
+    assert run_subtask(compiler, Subtask("count-people", ("kitchen", "red", "jacket")),
+                       counted("count_people", "", ""))[:2] == \
+        ("succeeded", "I counted 2 people wearing red jackets in the kitchen.")
+    assert run_subtask(compiler, Subtask("count-people", ("kitchen", "sitting")), counted("count_people", ""))[:2] == \
+        ("succeeded", "I counted one person who is sitting in the kitchen.")
+    assert run_subtask(compiler, Subtask("count-people", ("kitchen",)), counted("count_people"))[:2] == \
+        ("succeeded", "I did not see any people in the kitchen.")
+    # no count ran to success: no number is made up
+    outcome, answer, run = run_subtask(compiler, Subtask("count-objects", ("bookcase",)))
+    assert (outcome, answer) == ("failed", "") and run.failure is not None and run.failure.reason == "NOT_FOUND"
+
+
+def test_the_comparison_is_over_the_objects_the_robot_saw_there(compiler: PlanCompiler) -> None:
+    from world_model.attributes import extreme_object
+    arena, world = compiler.arena, compiler.ctx.world
+    outcome, _, run = run_subtask(compiler, Subtask("compare-objects", ("heaviest", "bookcase", "drinks")))
+    assert outcome == "failed" and run.failure is not None and "not looked at the bookcase" in run.failure.message
+    drinks = [n for n in arena.categories["drinks"].objects][:3]
+    world.perceived("bookcase", 1.0, objects=drinks)
+    heaviest = extreme_object("heaviest", [arena.objects[n] for n in drinks])
+    assert heaviest is not None
+    outcome, answer, _ = run_subtask(compiler, Subtask("compare-objects", ("heaviest", "bookcase", "drinks")))
+    assert outcome == "succeeded" and answer.endswith(f"on the bookcase is the {arena.display(heaviest.name)}.")
+    assert answer.startswith("The heaviest drink I saw")
+
+
+def test_a_pose_is_told_from_what_the_find_judged(compiler: PlanCompiler) -> None:
+    env = env_of(compiler)
+    env.run.records.append(ActionRecord("find_people", "FIND_PERSON", outcome="succeeded", result=SimpleNamespace(
+        detections=[SimpleNamespace(name="", kind="person", gesture="", posture="lying", room="office")])))
+    _, state = build(env, Subtask("learn_person_info", ("pose", "desk")))
+    ud = userdata(**{PlanKey.PERSON: "person_1", PlanKey.ANSWER: ""})
+    assert state.execute(ud) == "succeeded" and ud[PlanKey.ANSWER] == "The person at the desk is lying."
+
+
+def test_getting_to_know_asks_listens_learns_and_checks_the_name(compiler: PlanCompiler) -> None:
+    label, state = build(env_of(compiler), Subtask("get_to_know", ("anna",)))
+    assert label == "GET_TO_KNOW"
+    assert list(state.get_children()) == ["ASK_NAME", "LISTEN_ATTEMPTS", "UNDERSTAND", "LEARN_PERSON_ATTEMPTS",
+                                          "IS_THE_ONE", "SAY_MET"]
+    understand, is_the_one = state.get_children()["UNDERSTAND"], state.get_children()["IS_THE_ONE"]
+    ud = userdata(**{PlanKey.HEARD: "my name is anna", PlanKey.PERSON: "person_1"})
+    assert understand.execute(ud) == "succeeded" and ud[PlanKey.PERSON] == "anna"
+    assert is_the_one.execute(ud) == "succeeded"
+    # someone else answered: remembered as who they are, but the task was to meet anna
+    env = env_of(compiler)
+    _, other = build(env, Subtask("get_to_know", ("anna",)))
+    ud = userdata(**{PlanKey.HEARD: "i am robin", PlanKey.PERSON: "person_1"})
+    assert other.get_children()["UNDERSTAND"].execute(ud) == "succeeded" and ud[PlanKey.PERSON] == "robin"
+    assert other.get_children()["IS_THE_ONE"].execute(ud) == "failed"
+    assert env.run.failure is not None and "not Anna" in env.run.failure.message
+    # a person the robot does not know by face is looked for as anyone, then asked
+    _, find = build(env_of(compiler), Subtask("find-to-meet", ("anna", "kitchen")))
+    assert [resolve(f.name, userdata()) for f in leaves(find) if isinstance(f, FindPeopleState)] == ["anna"]

@@ -1,0 +1,199 @@
+"""Subtask builders for what the robot learns by looking and asking: a person's description
+to search by, counts of objects and people, the comparison of the objects on a placement, and
+getting to know a person (their name asked, their face remembered).
+
+A count or a comparison is told later (`say_answer`): the builder writes the sentence to the
+plan's answer (`PlanKey.ANSWER`), from the count skill's result, never a number or an object
+the robot did not see.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import smach_compat as smach
+from gpsr_smach import phrases, unsaid
+from gpsr_smach.build_env import (
+    SUB_OUTCOMES,
+    BuildEnv,
+    PlanKey,
+    attempts,
+    canon,
+    child_label,
+    finish_transitions,
+)
+from gpsr_smach.descriptions import description_of, people_words
+from gpsr_smach.errors import CompileError
+from gpsr_smach.plan_context import TaskRun
+from gpsr_smach.recovery import AskAgain
+from states.action_state import from_key
+from states.attempts import expose_keys
+from states.count_objects import CountObjectsState
+from states.count_people import CountPeopleState
+from states.learn_person import LearnPersonState
+from states.listen import ListenState
+from states.say import SayState
+from world_model.arena import Arena
+from world_model.attributes import Comparison, parse_value
+from world_model.queries import extreme_at
+from world_model.reasons import Reason
+
+
+def _last_result(run: TaskRun, skill: str) -> Any:
+    """The result of this task's last successful call of ``skill``, or None."""
+    for record in reversed(run.records):
+        if record.skill == skill and record.succeeded and record.result is not None:
+            return record.result
+    return None
+
+
+def _answer_state(run: TaskRun, label: str, skill: str, sentence: Any) -> smach.State:
+    """A state that writes ``sentence(result)`` (None: fail, nothing seen) to the answer."""
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"], output_keys=[PlanKey.ANSWER])
+    def answer(ud: Any) -> str:
+        result = _last_result(run, skill)
+        text = sentence(result) if result is not None else None
+        if text is None:
+            run.fail(label, Reason.NOT_FOUND, "I did not see enough to tell you")
+            return "failed"
+        ud[PlanKey.ANSWER] = text
+        return "succeeded"
+    return smach.CBState(answer)
+
+
+def _then(call: smach.State, after_label: str, after: smach.State) -> smach.StateMachine:
+    """A skill call, then a state of the builder's; any failure -> failed."""
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    with sm:
+        smach.StateMachine.add(child_label(after_label, call), call,
+                               transitions=finish_transitions(call, after_label, "failed"))
+        smach.StateMachine.add(after_label, after, transitions=finish_transitions(after, "succeeded", "failed"))
+    expose_keys(sm)
+    return sm
+
+
+def _placement(arena: Arena, word: str | None) -> str:
+    name = canon(arena, word)
+    if name not in arena.locations:
+        raise CompileError(f"I can only count what stands on a placement, not the {arena.display(name or '?')}")
+    return name
+
+
+def _category(arena: Arena, word: str | None) -> str:
+    if not word:
+        return ""
+    name = unsaid.category_of(arena, word)
+    if name is None:
+        raise CompileError(f"I know no category called {word.replace('_', ' ')}")
+    return name
+
+
+def build_count_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:
+    """count-objects PLACEMENT CATEGORY?: count them (the skill looks along the top), and
+    write the sentence that tells the number to the plan's answer."""
+    arena = env.arena
+    placement, category = _placement(arena, sub.arg(0)), _category(arena, sub.arg(1))
+    where = f"on the {arena.display(placement)}"
+    one, many = ((arena.display(arena.categories[category].singular), arena.display(arena.categories[category].plural))
+                 if category else ("object", "objects"))
+    leaf = CountObjectsState(env.ctx, placement=placement, category=category, on_record=env.run.note, label=label)
+
+    def sentence(result: Any) -> str:
+        return phrases.counted(int(result.count), one, many, where)
+    return _then(attempts(env, leaf), "COUNTED", _answer_state(env.run, label, leaf.skill, sentence))
+
+
+def build_count_people(env: BuildEnv, sub: Any, label: str) -> smach.State:
+    """count-people ROOM DESCRIPTION...: count the people matching it as the head looks round,
+    and write the sentence that tells the number to the plan's answer."""
+    arena = env.arena
+    room = canon(arena, sub.arg(0))
+    if room not in arena.rooms:
+        raise CompileError(f"I can only count the people in a room, not at the {arena.display(room or '?')}")
+    description = description_of(tuple(a for a in sub.args[1:] if a))
+    leaf = CountPeopleState(env.ctx, room=room, on_record=env.run.note, label=label, **description)
+    one, many = people_words(description)
+    where = f"in the {arena.display(room)}"
+
+    def sentence(result: Any) -> str:
+        return phrases.counted(int(result.count), one, many, where)
+    return _then(attempts(env, leaf), "COUNTED", _answer_state(env.run, label, leaf.skill, sentence))
+
+
+def build_compare_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:
+    """compare-objects COMPARISON PLACEMENT CATEGORY?: which of the objects the robot saw on
+    the placement (its count just looked) wins the comparison, from the arena's sizes and
+    masses (`queries.extreme_at`); into the plan's answer. None seen: the task fails."""
+    arena, world = env.arena, env.ctx.world
+    which = parse_value(Comparison, sub.arg(0) or "")
+    if which is None:
+        raise CompileError(f"I cannot compare objects by {(sub.arg(0) or '?').replace('_', ' ')}")
+    placement, category = _placement(arena, sub.arg(1)), _category(arena, sub.arg(2))
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"], output_keys=[PlanKey.ANSWER])
+    def compare(ud: Any) -> str:
+        answer = extreme_at(world, which, placement, category)
+        if answer.winner is None:
+            env.run.fail(label, Reason.NOT_FOUND, answer.sentence.rstrip("."))
+            return "failed"
+        ud[PlanKey.ANSWER] = answer.sentence
+        return "succeeded"
+    return smach.CBState(compare)
+
+
+def meets_by_face(arena: Arena, who: str | None) -> bool:
+    """Whether the robot knows ``who``'s face (an arena person not marked unknown)."""
+    spec = arena.people.get(canon(arena, who) or "")
+    return spec is not None and bool(getattr(spec, "known", True))
+
+
+def build_get_to_know(env: BuildEnv, sub: Any, label: str) -> smach.State:
+    """get_to_know NAME: ask the person in front their name, listen (asking again when no
+    name is heard), remember their face under the name heard, and say so. A person who says
+    another name is remembered as who they are, and the task fails: it was not NAME."""
+    arena, run = env.arena, env.run
+    name = canon(arena, sub.arg(0))
+    if name not in arena.people:
+        raise CompileError(f"I can only get to know a person I know the name of, not {sub.arg(0)!r}")
+    question = phrases.ask_name(arena.robot_facts)
+
+    def heard(text: str) -> str | None:
+        return unsaid.heard_name(arena, text, "person")
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD], output_keys=[PlanKey.PERSON])
+    def understand(ud: Any) -> str:
+        said = heard(str(ud[PlanKey.HEARD]))
+        if said is None:
+            run.fail(label, Reason.NOT_UNDERSTOOD, "I did not understand the person's name")
+            return "failed"
+        ud[PlanKey.PERSON] = said
+        return "succeeded"
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.PERSON])
+    def is_the_one(ud: Any) -> str:
+        if ud[PlanKey.PERSON] == name:
+            return "succeeded"
+        run.fail(label, Reason.NOT_FOUND, f"the person here is {arena.display(str(ud[PlanKey.PERSON])).title()}, "
+                                          f"not {arena.display(name).title()}")
+        return "failed"
+
+    ask = SayState(env.ctx, question, on_record=run.note, label="ASK_NAME")
+    listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
+                                       understood=lambda text: heard(text) is not None),
+                      AskAgain(env.ctx, question, phrases.sorry_phrase))
+    learn = attempts(env, LearnPersonState(env.ctx, name=from_key(PlanKey.PERSON), on_record=run.note, label="LEARN_PERSON"))
+    nice = SayState(env.ctx, phrases.nice_to_meet(arena.display(name).title()), on_record=run.note, label="SAY_MET")
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    with sm:
+        smach.StateMachine.add("ASK_NAME", ask, transitions=finish_transitions(ask, listen.label, "failed"))
+        smach.StateMachine.add(listen.label, listen, transitions=finish_transitions(listen, "UNDERSTAND", "failed"))
+        smach.StateMachine.add("UNDERSTAND", smach.CBState(understand),
+                               transitions={"succeeded": learn.label, "failed": "failed"})
+        smach.StateMachine.add(learn.label, learn, transitions=finish_transitions(learn, "IS_THE_ONE", "failed"))
+        smach.StateMachine.add("IS_THE_ONE", smach.CBState(is_the_one),
+                               transitions={"succeeded": "SAY_MET", "failed": "failed"})
+        smach.StateMachine.add("SAY_MET", nice, transitions={o: "preempted" if o == "preempted" else "succeeded"
+                                                             for o in nice.get_registered_outcomes()})
+    expose_keys(sm)
+    return sm
