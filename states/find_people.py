@@ -1,10 +1,12 @@
-"""Find people: look for a person (anyone but the operator, a named one, or one making a
-gesture).
+"""Find people: look for a person (anyone but the operator, a named one, or one of a
+description: gesture, posture, clothes).
 
-People seen go into the beliefs with their pose (`WorldModel.person_seen`); the person the
-search was for is kept as `found` (a name, or a track id for someone not recognised) and
-written to the output keys ``person`` / ``person_found`` when the state declares them, so
-later states of the plan (approach, hand over) know whom to deal with.
+People seen go into the beliefs with their pose and what the look judged of them (posture,
+gesture, colour, garment, each with its evidence and whether it was judged from the front:
+`WorldModel.person_seen`); the person the search was for is kept as `found` (a name, or a
+track id for someone not recognised) and written to the output keys ``person`` /
+``person_found`` when the state declares them, so later states of the plan (approach, hand
+over) know whom to deal with.
 """
 
 from __future__ import annotations
@@ -13,8 +15,8 @@ import logging
 from typing import Any
 
 from states.action_state import ActionState, Lazy
+from states.people import canonical, judged, matches, standing_pose
 from states.skill_context import SkillContextProtocol
-from world_model.arena import Pose2D
 from world_model.beliefs import SEEN
 from world_model.reasons import Reason
 from world_model.world import OPERATOR, WorldModelError
@@ -30,19 +32,26 @@ WITH_PERSON_M, WITH_PERSON_S = 1.3, 60.0
 
 
 class FindPeopleState(ActionState):
-    """Look for ``name`` ("" for anyone) making ``gesture`` ("" for any) in ``room``."""
+    """Look for ``name`` ("" for anyone) making ``gesture``, in ``posture``, wearing ``colour``
+    ``garment`` (each "" for any) in ``room``."""
 
     def __init__(self, ctx: SkillContextProtocol, name: Lazy[str] = "", gesture: str = "",
-                 room: Lazy[str] = "", **kwargs: Any) -> None:
+                 room: Lazy[str] = "", posture: str = "", colour: str = "", garment: str = "",
+                 **kwargs: Any) -> None:
         super().__init__(ctx, "find_people", **kwargs)
         self.name, self.gesture, self.room = self.reads(name), gesture, self.reads(room)
+        self.posture, self.colour, self.garment = posture, colour, garment
+        #: What the person searched for looks like (canonical values; only those asked for).
+        self.description = {key: canonical(value) for key, value in
+                            (("gesture", gesture), ("posture", posture), ("colour", colour), ("garment", garment))
+                            if value}
         self.found: str | None = None
-        self._count = 0
         self._room = ""
 
     def make_goal(self) -> Any:
         self._room = str(self.resolve(self.room) or "")
-        goal = self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture, room=self._room)
+        goal = self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture,
+                                posture=self.posture, colour=self.colour, garment=self.garment, room=self._room)
         # "him" or "her" after this search stands for the one it looks for: until an attempt
         # finds them nobody is found, not the person an earlier search found
         self.write(PERSON_FOUND_KEY, False)
@@ -50,7 +59,7 @@ class FindPeopleState(ActionState):
 
     def skip(self) -> str | None:
         """Succeed without looking when the named person was just seen within reach (the
-        robot stands with them) in the room searched, making the gesture searched for."""
+        robot stands with them) in the room searched, as described."""
         who = str(self.resolve(self.name) or "")
         world = self.ctx.world
         item = world.item(who) if who and who != OPERATOR else None
@@ -62,7 +71,7 @@ class FindPeopleState(ActionState):
         if (robot.distance_to(item.pose) > WITH_PERSON_M
                 or self.ctx.belief_time() - item.provenance.time > WITH_PERSON_S
                 or (room and item.room and item.room != room)
-                or (self.gesture and item.attributes.get("gesture") != self.gesture)):
+                or any(item.attributes.get(key) != value for key, value in self.description.items())):
             return None
         self._found(item.name)
         return f"I am with {world.arena.display(item.name).title()}"
@@ -72,8 +81,7 @@ class FindPeopleState(ActionState):
         # by the robot at the start, would otherwise be found at once, and the one the
         # command means never looked for
         wanted = str(self.resolve(self.name) or "")
-        return (det.name == wanted if wanted else det.name != OPERATOR) and \
-            (not self.gesture or det.gesture.replace(" ", "_") == self.gesture.replace(" ", "_")) and \
+        return (det.name == wanted if wanted else det.name != OPERATOR) and matches(det, self.description) and \
             (not self._room or not det.room or det.room == self._room)
 
     def check_result(self, result: Any) -> tuple[str, str] | None:
@@ -89,21 +97,12 @@ class FindPeopleState(ActionState):
         for det in getattr(result, "detections", []) or []:
             if det.kind and det.kind != "person":
                 continue
-            who = det.name
-            if not who:
-                self._count += 1
-                who = f"person_{self._count}"
-            yaw = 0.0
-            robot = world.robot.pose
-            if robot is not None:  # people face the robot that found them
-                import math
-                yaw = math.atan2(robot.y - det.y, robot.x - det.x)
-            # perception says the gesture with spaces ("raising left arm"); beliefs hold the
-            # canonical value (`world_model.attributes.Gesture`: raising_left_arm)
-            attributes = {"gesture": "_".join(det.gesture.split())} if det.gesture.strip() else None
+            who = det.name or world.new_track()
+            attributes = judged(det)
             try:
-                world.person_seen(who, Pose2D(det.x, det.y, yaw), now, room=det.room or None,
-                                  attributes=attributes)
+                world.person_seen(who, standing_pose(world, det), now, room=det.room or None,
+                                  attributes=attributes or None,
+                                  from_front=bool(det.from_front) if attributes else None)
             except WorldModelError as exc:
                 log.warning("belief update person_seen(%s) refused: %s", who, exc)
                 continue

@@ -267,3 +267,16 @@ def test_the_extreme_object_of_those_seen_on_a_placement(world: WorldModel) -> N
     world.perceived("bar", 12.0)
     assert extreme_at(world, "biggest", "bar", category="food").sentence == "I saw no food on the bar."
     assert extreme_at(world, "tallest", "desk").sentence == "I cannot tell which is the tallest."
+
+
+def test_a_thing_counted_unnamed_is_the_named_one_seen_there_later(world: WorldModel) -> None:
+    world.counted("desk", Counting.objects(), [Counted("", 1.0, 1.0)], 10.0)
+    later = world.counted("desk", Counting.objects(), [Counted("soup", 1.0 + SAME_OBJECT_M / 2, 1.0)], 20.0)
+    assert later.num == 1 and later.members[0].name == "soup" and later.members[0].time == 20.0
+
+
+def test_a_new_track_is_one_no_belief_has(world: WorldModel) -> None:
+    assert world.new_track() == "person_1"
+    world.person_seen("person_1", KITCHEN_SPOT, 1.0)
+    world.person_seen("person_2", KITCHEN_SPOT, 1.0)
+    assert world.new_track() == "person_3"
