@@ -205,10 +205,13 @@ class Scene:
         return body
 
     def _add_person(self, name: str, spec: PersonSpec, kind: str = "person") -> None:
+        """A person of the arena; their body is built while they are in the scene (`update_people`)."""
         state = PersonState(name, -1, spec, spec.pose, Posture(spec.posture), _gesture(spec.gesture), spec.arrives_at,
                             absent=not spec.present, route=spec.route, clothes=spec.clothes, kind=kind)
         self.people[name] = state
-        self._build_person(state, bodies.Look(state.posture, state.gesture, spec.clothes))
+        self.looks[name] = bodies.Look(state.posture, state.gesture, spec.clothes)
+        if state.present(0.0):
+            self._build_person(state, self.looks[name])
 
     def _build_person(self, st: PersonState, look: bodies.Look) -> None:
         """(Re)build a person's body in the look's clothes, posture and gesture, and pose it."""
@@ -222,16 +225,17 @@ class Scene:
 
     def _pose_body(self, st: PersonState, look: bodies.Look) -> None:
         self.looks[st.name] = look
-        bodies.set_legs(self.client, st.body, look.posture)
-        bodies.set_arms(self.client, st.body, look.gesture)
-        self.pose_person(st.name, st.pose)
+        if st.body >= 0:
+            bodies.set_legs(self.client, st.body, look.posture)
+            bodies.set_arms(self.client, st.body, look.gesture)
+            bodies.place(self.client, st.body, st.pose, look.posture, look.gesture)
 
     def set_person_looks(self, name: str, posture: Posture | str | None = None, gesture: Gesture | str | None = None,
                          clothes: Clothes | None = None) -> None:
         """Re-pose or re-dress a person now: a posture, a gesture ("" or "none": arms down) or
-        clothes; None keeps what they have. The body shows it and the person's `posture`,
-        `gesture` and `clothes` say it. New clothes rebuild the body (a new body id in
-        `things`; what they hold is handed back to the new body)."""
+        clothes; None keeps what they have. The body shows it (now, or when they come into the
+        scene) and the person's `posture`, `gesture` and `clothes` say it. New clothes rebuild
+        the body (a new body id in `things`; what they hold is handed back to the new body)."""
         st = self.people[name]
         old = self.looks[name]
         look = old
@@ -248,7 +252,7 @@ class Scene:
         if clothes is not None:
             look = replace(look, clothes=clothes)
         st.posture, st.gesture, st.clothes = look.posture, look.gesture, look.clothes
-        if look.clothes != old.clothes:
+        if look.clothes != old.clothes and st.body >= 0:
             held = list(st.holding)
             for obj in held:
                 self.release_from_person(obj)
@@ -266,7 +270,7 @@ class Scene:
         self._now = now
         for name, look in self.looks.items():
             st = self.people[name]
-            if look.gesture is Gesture.WAVING and st.present(now):
+            if look.gesture is Gesture.WAVING and st.body >= 0:
                 bodies.set_arms(self.client, st.body, Gesture.WAVING, bodies.wave_angle(now, _phase(name)))
 
     # ------------------------------------------------------------------ objects
@@ -335,6 +339,8 @@ class Scene:
     def give_to_person(self, obj: str, person: str) -> None:
         """Put an object into a person's hand (a fixed constraint to the person's body)."""
         st = self.people[person]
+        if st.body < 0:
+            self._build_person(st, self.looks[person])
         hx, hy, hz = st.hand_point()
         body = self.objects[obj]
         self._activate(obj)
@@ -357,23 +363,41 @@ class Scene:
 
     # ------------------------------------------------------------------ people
     def pose_person(self, name: str, pose: Pose2D) -> None:
+        """Put a person on a spot (their body, if they are in the scene now)."""
         st = self.people[name]
         st.pose = pose
+        if st.body < 0:
+            if st.present(self._now):
+                self._build_person(st, self.looks[name])
+            return
         look = self.looks[name]
         bodies.place(self.client, st.body, pose, look.posture, look.gesture)
 
     def hide_person(self, name: str) -> None:
+        """Take a person out of the scene: their body goes (an articulated body costs every
+        physics step, asleep or not); one holding something is moved far away instead."""
         st = self.people[name]
-        idx = list(self.people).index(name)
-        pb.resetBasePositionAndOrientation(st.body, (FAR_AWAY[0] + idx, FAR_AWAY[1] + 5, -10.0), (0, 0, 0, 1),
-                                           physicsClientId=self.client)
+        if st.body < 0:
+            return
+        if st.holding:
+            idx = list(self.people).index(name)
+            pb.resetBasePositionAndOrientation(st.body, (FAR_AWAY[0] + idx, FAR_AWAY[1] + 5, -10.0), (0, 0, 0, 1),
+                                               physicsClientId=self.client)
+            return
+        self.things.pop(st.body, None)
+        pb.removeBody(st.body, physicsClientId=self.client)
+        st.body = -1
+
+    def shown(self, name: str) -> bool:
+        """Whether the person's body is in the scene (not away or far below)."""
+        st = self.people[name]
+        return st.body >= 0 and pb.getBasePositionAndOrientation(st.body, physicsClientId=self.client)[0][2] > -1.0
 
     def update_people(self, now: float) -> None:
         """Show the people who are present, hide the others."""
         self._now = now
         for name, st in self.people.items():
-            pos, _ = pb.getBasePositionAndOrientation(st.body, physicsClientId=self.client)
-            shown = pos[2] > -1.0
+            shown = self.shown(name)
             if st.present(now) and not shown:
                 self.pose_person(name, st.pose)
             elif not st.present(now) and shown:

@@ -47,7 +47,9 @@ def test_every_body_has_the_same_links_in_the_documented_order() -> None:
                    bodies.RIGHT_SLEEVE: bodies.RIGHT_FORE, bodies.LEFT_SHIN: bodies.LEFT_THIGH,
                    bodies.LEFT_TAIL: bodies.LEFT_THIGH, bodies.RIGHT_TAIL: bodies.RIGHT_THIGH,
                    bodies.COLLAR: -1, bodies.OPEN_FRONT: -1, bodies.HAIR: -1}
-        for st in scene.people.values():
+        shown = [st for st in scene.people.values() if st.body >= 0]
+        assert {st.name for st in shown} == {n for n, st in scene.people.items() if st.present(sim.now)}
+        for st in shown:   # only people in the scene have a body
             assert pb.getNumJoints(st.body, physicsClientId=sim.client) == 16
             for link, parent in parents.items():
                 assert pb.getJointInfo(st.body, link, physicsClientId=sim.client)[16] == parent

@@ -14,7 +14,7 @@ import pytest
 
 from sim_bridge import bodies
 from sim_bridge.person_perception import PersonLooks, combine, judge
-from sim_bridge.robot import HEAD_TILT
+from sim_bridge.robot import HEAD_PAN, HEAD_TILT
 from sim_bridge.simulation import Simulation
 from world_model.arena import Pose2D, load_arena
 from world_model.attributes import Clothes, Colour, Garment, Gesture, Posture
@@ -60,10 +60,15 @@ def look(sim: Simulation, body: int) -> PersonLooks:
     return seen
 
 
-def two_looks(sim: Simulation, body: int, apart: float = 0.3) -> PersonLooks:
+def two_looks(sim: Simulation, body: int, apart: float = 0.3, pan: float = 0.0) -> PersonLooks:
+    """Two frames ``apart`` sim seconds, the head turned by ``pan`` for the second, combined."""
     first = look(sim, body)
     sim.step(apart)
-    both = combine([first, look(sim, body)])
+    sim.robot.set_joint(HEAD_PAN, pan)
+    try:
+        both = combine([first, look(sim, body)])
+    finally:
+        sim.robot.set_joint(HEAD_PAN, 0.0)
     assert both is not None
     return both
 
@@ -77,6 +82,9 @@ def test_the_depth_puts_the_pixels_back_where_the_body_is(sim: Simulation) -> No
     head = sim.scene.people[WHO].head_point()
     # the face's front (0.1 m before the head's centre, towards the camera)
     assert np.allclose(np.median(face, axis=0), (head[0], head[1] + 0.1, head[2]), atol=0.03)
+    seen = judge(frame, body)
+    assert seen is not None and seen.head is not None
+    assert math.dist(seen.head, head) < 0.12 and math.dist(seen.position[:2], head[:2]) < 0.2
 
 
 @pytest.mark.parametrize("posture", list(Posture))
@@ -90,7 +98,16 @@ def test_each_gesture_is_judged(sim: Simulation, gesture: Gesture) -> None:
     body = show(sim, 2.5, gesture=gesture)
     assert look(sim, body).gesture is gesture
     assert two_looks(sim, body).gesture is gesture   # a raised arm that stays put is no wave
+    assert two_looks(sim, body, 0.4, pan=0.2).gesture is gesture   # seen from another angle neither
     assert look(sim, show(sim, 2.5, gesture=None)).gesture is None
+
+
+@pytest.mark.parametrize("posture", [Posture.SITTING, Posture.LYING])
+def test_gestures_are_judged_sitting_and_lying_too(sim: Simulation, posture: Posture) -> None:
+    for gesture in (None, *(g for g in Gesture if g is not Gesture.WAVING)):
+        seen = look(sim, show(sim, 2.8, posture=posture, gesture=gesture))
+        assert (seen.posture, seen.gesture) == (posture, gesture)
+    assert two_looks(sim, show(sim, 2.8, posture=posture, gesture=Gesture.WAVING)).gesture is Gesture.WAVING
 
 
 def test_waving_is_a_raised_hand_that_moves_between_frames(sim: Simulation) -> None:
@@ -99,7 +116,7 @@ def test_waving_is_a_raised_hand_that_moves_between_frames(sim: Simulation) -> N
     assert one.gesture is Gesture.RAISING_RIGHT_ARM   # one frame cannot tell a wave
     assert combine([one]) == one
     assert two_looks(sim, body, 0.3).gesture is Gesture.WAVING
-    assert two_looks(sim, body, 0.45).gesture is Gesture.WAVING
+    assert two_looks(sim, body, 0.45, pan=-0.15).gesture is Gesture.WAVING
 
 
 def test_the_waving_arm_moves_only_when_a_frame_is_rendered(sim: Simulation) -> None:
