@@ -33,8 +33,9 @@ gesture), points sideways (pointing_left/right: the person's own left is +y when
 +x), is raised above the head (raising_left/right_arm), or, waving, the right upper arm is
 held out and the forearm swings to and fro with sim time (`wave_angle`; `Scene.animate` sets
 it when a frame is rendered, so physics steps cost nothing). All masses are 0, only the
-torso has a collision shape and the body is put to sleep for good: it is never simulated
-(a sleeping multibody costs a physics step nothing; resetting its pose still moves it).
+torso has a collision shape and the body is put to sleep for good (resetting its pose still
+moves it): asleep, its links cost a physics step about a quarter of what they cost awake,
+and `Scene` keeps bodies only for the people in the scene.
 """
 
 from __future__ import annotations
@@ -280,7 +281,7 @@ def build(shapes: BodyShapes, colour: RGBA, garment: Garment) -> int:
         linkInertialFramePositions=[(0, 0, 0)] * n, linkInertialFrameOrientations=[(0, 0, 0, 1)] * n,
         linkParentIndices=[p for _, p, _ in links], linkJointTypes=joint_types, linkJointAxis=axes,
         physicsClientId=shapes.client)
-    # asleep for good: a multibody's links cost a step each even with no mass; resets still pose it
+    # asleep for good: a multibody's links cost every step even with no mass, asleep a quarter
     pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING | pb.ACTIVATION_STATE_SLEEP
                       | pb.ACTIVATION_STATE_DISABLE_WAKEUP, physicsClientId=shapes.client)
     return body
