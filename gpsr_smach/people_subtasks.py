@@ -142,12 +142,6 @@ def build_compare_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:
     return smach.CBState(compare)
 
 
-def meets_by_face(arena: Arena, who: str | None) -> bool:
-    """Whether the robot knows ``who``'s face (an arena person not marked unknown)."""
-    spec = arena.people.get(canon(arena, who) or "")
-    return spec is not None and bool(getattr(spec, "known", True))
-
-
 def build_get_to_know(env: BuildEnv, sub: Any, label: str) -> smach.State:
     """get_to_know NAME: ask the person in front their name, listen (asking again when no
     name is heard), remember their face under the name heard, and say so. A person who says

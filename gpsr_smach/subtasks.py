@@ -40,7 +40,6 @@ from gpsr_smach.people_subtasks import (
     build_count_people,
     build_get_to_know,
     description_of,
-    meets_by_face,
 )
 from gpsr_smach.plan_context import TaskRun
 from gpsr_smach.recovery import (
@@ -241,7 +240,7 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 
 def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
-                 description: Mapping[str, str] | None = None) -> AttemptBudget:
+                 description: Mapping[str, str] | None = None, stranger_too: bool = False) -> AttemptBudget:
     """Find a person at ``place`` (a room, or a piece: searched in its room; None: the room
     the robot is in), of the ``description`` if given (gesture, posture, colour, garment:
     `people_subtasks.description_of`); the retries look from the views that cover that place."""
@@ -266,7 +265,7 @@ def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
     def views() -> str:
         return last[0]
     told = isinstance(searched, FromUserdata)
-    state = FindPeopleState(env.ctx, name=name, **described, room=mapped(searched, room_of) if told else room_here,
+    state = FindPeopleState(env.ctx, name=name, **described, stranger_too=stranger_too, room=mapped(searched, room_of) if told else room_here,
                             on_record=env.run.note, label=label, output_keys=(PlanKey.PERSON, PlanKey.PERSON_FOUND))
     # a room's search also covers the spots at its beacons: one more attempt each
     budget = search_budget(env.arena, fixed, env.budget) if env.behaviours.viewpoints and fixed else env.budget
@@ -305,10 +304,9 @@ def build_find_object(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 
 def build_find_to_meet(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
-    """find-to-meet NAME PLACE: find the person the robot is to get to know: by face when it
-    knows theirs, else anyone at the place (the name is asked next: ``get_to_know``)."""
-    who = sub.arg(0) if meets_by_face(env.arena, sub.arg(0)) else "man"
-    return _find_person(env, who, sub.arg(1), label)
+    """find-to-meet NAME PLACE: find the person the robot is to get to know: them by face, or
+    anyone there whose face it does not recognise (the name is asked next: ``get_to_know``)."""
+    return _find_person(env, sub.arg(0), sub.arg(1), label, stranger_too=True)
 
 
 def build_attend(env: BuildEnv, sub: Subtask, label: str) -> smach.State:

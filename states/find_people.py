@@ -37,8 +37,11 @@ class FindPeopleState(ActionState):
 
     def __init__(self, ctx: SkillContextProtocol, name: Lazy[str] = "", gesture: str = "",
                  room: Lazy[str] = "", posture: str = "", colour: str = "", garment: str = "",
-                 **kwargs: Any) -> None:
+                 stranger_too: bool = False, **kwargs: Any) -> None:
         super().__init__(ctx, "find_people", **kwargs)
+        #: Also take someone whose face is in view but not recognised (who may be ``name``: a
+        #: person to get to know), the named one first when both are seen.
+        self.stranger_too = stranger_too
         self.name, self.gesture, self.room = self.reads(name), gesture, self.reads(room)
         self.posture, self.colour, self.garment = posture, colour, garment
         #: What the person searched for looks like (canonical values; only those asked for).
@@ -50,7 +53,8 @@ class FindPeopleState(ActionState):
 
     def make_goal(self) -> Any:
         self._room = str(self.resolve(self.room) or "")
-        goal = self.action.Goal(name=str(self.resolve(self.name) or ""), gesture=self.gesture,
+        goal = self.action.Goal(name="" if self.stranger_too else str(self.resolve(self.name) or ""),
+                                gesture=self.gesture,
                                 posture=self.posture, colour=self.colour, garment=self.garment, room=self._room)
         # "him" or "her" after this search stands for the one it looks for: until an attempt
         # finds them nobody is found, not the person an earlier search found
@@ -81,8 +85,10 @@ class FindPeopleState(ActionState):
         # by the robot at the start, would otherwise be found at once, and the one the
         # command means never looked for
         wanted = str(self.resolve(self.name) or "")
-        return (det.name == wanted if wanted else det.name != OPERATOR) and matches(det, self.description) and \
-            (not self._room or not det.room or det.room == self._room)
+        # a stranger: a face in view that the robot does not recognise (not just a back)
+        stranger = self.stranger_too and not det.name and bool(getattr(det, "face_visible", False))
+        who = (det.name == wanted or stranger) if wanted else det.name != OPERATOR
+        return who and matches(det, self.description) and (not self._room or not det.room or det.room == self._room)
 
     def check_result(self, result: Any) -> tuple[str, str] | None:
         people = [d for d in getattr(result, "detections", []) or [] if not d.kind or d.kind == "person"]
@@ -106,7 +112,7 @@ class FindPeopleState(ActionState):
             except WorldModelError as exc:
                 log.warning("belief update person_seen(%s) refused: %s", who, exc)
                 continue
-            if self.found is None and self._wanted(det):
+            if self._wanted(det) and (self.found is None or det.name):  # the named one before a stranger
                 self.found = who
         if self.found is not None:
             self._found(self.found)

@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from sim_bridge.robot import HEAD_PAN
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult
 from sim_bridge.skills import people_sight as sight
@@ -122,8 +121,9 @@ def _article(word: str) -> str:
 
 def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0.0) -> SkillResult:
     """Remember the face of the nearest person whose face is in view under `name`: the robot
-    recognises them by it from then on. Where no face shows ahead, the head tilts to the
-    people tilt and looks once more."""
+    recognises them by it from then on. The person is the one in front: the head looks
+    straight ahead where it is, then (no face yet) level ahead, at the people tilt, and up (a
+    person the robot stands close to has their face above a level view)."""
     canon = sim.arena.resolve(name) if name.strip() else None
     if not name.strip():
         return SkillResult.fail(Reason.INVALID_GOAL, "no name to remember the face by", person=_empty())
@@ -132,9 +132,9 @@ def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0
     found: dict[str, sight.Sighting] = {}
     with sim.lock:
         missed = sim.faults.attempt_fails("face_recognition")
-    for tilt in (None, PEOPLE_TILT):
+    for tilt in (None, 0.0, PEOPLE_TILT, LOOK_UP_TILT):
         if tilt is not None:
-            status = _point_head(sim, ctx, _head_pan(sim), tilt)
+            status = _point_head(sim, ctx, 0.0, tilt)
             if status != "done":
                 reason, text = _reason_of(status)
                 return SkillResult.fail(reason, f"pointing the head {text}", person=_empty())
@@ -154,6 +154,7 @@ def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0
     return SkillResult.ok(f"nice to meet you, {sim.arena.display(told)}: I will know your face", person=d)
 
 
-def _head_pan(sim: Sim) -> float:
-    with sim.lock:
-        return sim.robot.joint(HEAD_PAN)
+#: Head tilt (radians, negative: up) at which a standing person's face shows from a close stand.
+LOOK_UP_TILT = -0.35
+
+

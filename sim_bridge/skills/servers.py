@@ -37,8 +37,8 @@ def fill(msg: Any, data: dict[str, Any]) -> Any:
         if name not in data:
             continue
         value = data[name]
-        if "Detection" in kind:
-            value = [fill(Detection(), d) for d in value]
+        if "Detection" in kind:  # detections (a sequence), or the one person described or learnt
+            value = [fill(Detection(), d) for d in value] if kind.startswith("sequence") else fill(Detection(), value)
         elif kind in ("double", "float"):
             value = float(value)
         elif kind.startswith(("uint", "int")):

@@ -342,6 +342,13 @@ def test_getting_to_know_asks_listens_learns_and_checks_the_name(compiler: PlanC
     assert other.get_children()["UNDERSTAND"].execute(ud) == "succeeded" and ud[PlanKey.PERSON] == "robin"
     assert other.get_children()["IS_THE_ONE"].execute(ud) == "failed"
     assert env.run.failure is not None and "not Anna" in env.run.failure.message
-    # a person the robot does not know by face is looked for as anyone, then asked
+    # the one to meet is looked for by face, or as someone the robot does not recognise
     _, find = build(env_of(compiler), Subtask("find-to-meet", ("anna", "kitchen")))
-    assert [resolve(f.name, userdata()) for f in leaves(find) if isinstance(f, FindPeopleState)] == ["anna"]
+    finds = [f for f in leaves(find) if isinstance(f, FindPeopleState)]
+    assert [(resolve(f.name, userdata()), f.stranger_too) for f in finds] == [("anna", True)]
+    stranger, back, robin, anna = (SimpleNamespace(name=n, kind="person", room="kitchen", gesture="", posture="",
+                                                   colour="", garment="", face_visible=face)
+                                   for n, face in (("", True), ("", False), ("robin", True), ("anna", True)))
+    finds[0]._room = "kitchen"
+    assert finds[0]._wanted(stranger) and finds[0]._wanted(anna)
+    assert not finds[0]._wanted(robin) and not finds[0]._wanted(back)  # someone else; nobody's face

@@ -17,6 +17,7 @@ pytest.importorskip("rclpy")
 pytest.importorskip("pybullet")
 
 from gpsr_smach.evaluation.ros_worker import robot_moved  # noqa: E402
+from sim_bridge.person_staging import format_item, parse_person  # noqa: E402
 
 from .nodes import Node, report, running  # noqa: E402
 from .rosclient import ExecutorClient  # noqa: E402
@@ -35,7 +36,9 @@ def stage_request(stage: dict[str, Any]) -> dict[str, Any]:
     req: dict[str, Any] = {"reset": bool(stage.get("reset", True)), "clear_faults": bool(stage.get("clear_faults",
                                                                                                   True))}
     req["objects"] = [f"{k}={v}" for k, v in (stage.get("objects") or {}).items()]
-    req["people"] = [f"{k}={v}" for k, v in (stage.get("people") or {}).items()]
+    # a person's value is a place or a mapping with looks: the service's "name=place;key=value"
+    req["people"] = [format_item(str(k), parse_person(v, f"stage.people.{k}"))
+                     for k, v in (stage.get("people") or {}).items()]
     if stage.get("faults"):
         req["faults_yaml"] = yaml.safe_dump(stage["faults"])
     if stage.get("scripts"):

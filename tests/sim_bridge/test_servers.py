@@ -71,6 +71,24 @@ def test_look_and_find_people(sim):
     assert sim.call("find_people", name="emma").reason == "NOT_FOUND"
 
 
+def test_describe_learn_and_count_over_ros(sim):
+    # the results with one Detection (the person described or learnt) and with many
+    ok, msg = sim.stage(robot_place="kitchen", people=["anna=kitchen;posture=sitting;clothes=red jacket;known=false"])
+    assert ok, msg
+    assert sim.call("look", use_target=True, target_x=5.1, target_y=4.95, target_z=1.0).success
+    r = sim.call("find_people", posture="sitting")
+    assert r.success and any(d.posture == "sitting" and not d.name for d in r.detections), r.message
+    r = sim.call("describe_person")
+    assert r.success and r.person.kind == "person" and r.person.posture == "sitting" and r.person.name == "", \
+        r.message
+    r = sim.call("learn_person", name="anna")
+    assert r.success and r.person.name == "anna", r.message
+    assert any(d.name == "anna" for d in sim.call("find_people", name="anna").detections)
+    r = sim.call("count_people", room="kitchen", posture="sitting")
+    assert r.success and r.count == len(r.detections) >= 1
+    assert sim.call("count_objects", placement="garage").reason in ("NOT_FOUND", "INVALID_GOAL")
+
+
 def test_cancel_navigation(sim):
     ok, _ = sim.stage(robot_place="bed")
     assert ok
