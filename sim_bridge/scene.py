@@ -27,6 +27,8 @@ from world_model.geometry import Point, contains
 WALL_HEIGHT = 2.0
 #: A person's body radius (the camera model's: whom a person hides is drawn the same).
 PERSON_RADIUS = PERSON_BODY_RADIUS
+#: How far a wave goes on per rendered frame (seconds of its motion; about a seventh of a wave).
+FRAME_WAVE_S = 0.15
 #: Seconds a door panel takes to slide open.
 DOOR_OPENING_TIME = 1.0
 #: Rolling (and spinning) friction of an object on a top. Round things (shape `sphere`: fruit,
@@ -132,6 +134,7 @@ class Scene:
         #: What each person's body shows (their `PersonState` says the same unless changed).
         self.looks: dict[str, bodies.Look] = {}
         self._now = 0.0  # the sim time of the last update (whether a re-posed person is shown)
+        self._frames = 0  # frames rendered: the clock of a wave
         #: Whether one of the robot's hands holds an object (set by the simulation, which owns
         #: the robot): a held object stands on no placement, even while a hand is over one.
         self.held_by_robot: Callable[[str], bool] = lambda name: False
@@ -236,9 +239,7 @@ class Scene:
         clothes; None keeps what they have. The body shows it (now, or when they come into the
         scene) and the person's `posture`, `gesture` and `clothes` say it. New clothes rebuild
         the body (a new body id in `things`; what they hold is handed back to the new body)."""
-        st = self.people[name]
-        old = self.looks[name]
-        look = old
+        look = self.looks[name]
         if posture is not None:
             value = parse_value(Posture, str(posture))
             if value is None:
@@ -251,6 +252,20 @@ class Scene:
             look = replace(look, gesture=wanted)
         if clothes is not None:
             look = replace(look, clothes=clothes)
+        self._apply_look(name, look)
+
+    def restore_looks(self, name: str) -> None:
+        """The person back in the arena's posture, gesture and clothes (none included: a
+        staging may have dressed someone the arena leaves in the neutral look)."""
+        spec = self.people[name].spec
+        look = bodies.Look(spec.posture, spec.gesture, spec.clothes)
+        if look != self.looks[name]:
+            self._apply_look(name, look)
+
+    def _apply_look(self, name: str, look: bodies.Look) -> None:
+        """Show ``look`` on the person: re-posed, or rebuilt when the clothes change."""
+        st = self.people[name]
+        old = self.looks[name]
         st.posture, st.gesture, st.clothes = look.posture, look.gesture, look.clothes
         if look.clothes != old.clothes and st.body >= 0:
             held = list(st.holding)
@@ -264,14 +279,24 @@ class Scene:
         if not st.present(self._now):
             self.hide_person(name)
 
+    def restart_waves(self) -> None:
+        """Waves begin again (a staging reset), so a command's frames see what they saw in any
+        earlier run of the same seed."""
+        self._frames = 0
+
     def animate(self, now: float) -> None:
-        """Move what moves by itself for a frame at sim time ``now`` (a waving forearm); called
-        before rendering only, so physics steps never pay for it."""
+        """Move what moves by itself for the next frame (a waving forearm); called before
+        rendering only, so physics steps never pay for it. The wave goes on by `FRAME_WAVE_S`
+        of its motion per rendered frame rather than with sim time: between commands sim time
+        passes with the wall clock, and a wave read off it would make a seeded run depend on
+        the machine's speed."""
         self._now = now
+        self._frames += 1
         for name, look in self.looks.items():
             st = self.people[name]
             if look.gesture is Gesture.WAVING and st.body >= 0:
-                bodies.set_arms(self.client, st.body, Gesture.WAVING, bodies.wave_angle(now, _phase(name)))
+                bodies.set_arms(self.client, st.body, Gesture.WAVING,
+                                bodies.wave_angle(self._frames * FRAME_WAVE_S, _phase(name)))
 
     # ------------------------------------------------------------------ objects
     def object_pose(self, name: str) -> tuple[tuple[float, float, float], float]:

@@ -14,7 +14,6 @@ from typing import TYPE_CHECKING, Any
 
 import pybullet as pb
 
-from sim_bridge import bodies
 from sim_bridge.people_motion import GuideStyle
 from sim_bridge.person_staging import PersonStaging
 from sim_bridge.robot import ARM_EXTEND, ARM_LIFT, HEAD_PAN, HEAD_TILT, NAMED_ARM_POSES
@@ -54,8 +53,9 @@ def reset(sim: Simulation) -> None:
             st.absent = not st.spec.present
             st.present_from = None if st.spec.arrives_at is None else sim.epoch + st.spec.arrives_at
             st.route = st.spec.route
-            _restore_looks(sim, name)
+            sim.scene.restore_looks(name)
             sim.scene.pose_person(name, st.spec.pose)
+        sim.scene.restart_waves()
         sim.scene.update_people(sim.now)
         for name, door in sim.scene.doors.items():
             door_spec = sim.arena.doors[name]
@@ -221,16 +221,3 @@ def _stage_person(sim: Simulation, person: str, entry: PersonStaging) -> list[st
     return []
 
 
-def _restore_looks(sim: Simulation, name: str) -> None:
-    """The person back in the arena's posture, gesture and clothes (a staging may have
-    changed them); nothing is touched when they already look so."""
-    st = sim.scene.people[name]
-    spec = st.spec
-    if (st.posture, st.gesture, st.clothes) == (spec.posture, spec.gesture, spec.clothes):
-        return
-    sim.scene.set_person_looks(name, posture=spec.posture, gesture=spec.gesture or "",
-                               clothes=spec.clothes)
-    if st.clothes != spec.clothes:  # staged clothes on a person the arena dresses in none:
-        # set_person_looks keeps clothes given as None, so the body is rebuilt in none
-        st.clothes = None
-        sim.scene._build_person(st, bodies.Look(st.posture, st.gesture, None))
