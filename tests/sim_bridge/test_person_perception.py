@@ -15,6 +15,7 @@ import pytest
 from sim_bridge import bodies
 from sim_bridge.person_perception import PersonLooks, combine, judge
 from sim_bridge.robot import HEAD_PAN, HEAD_TILT
+from sim_bridge.scene import FRAME_WAVE_S, _phase
 from sim_bridge.simulation import Simulation
 from world_model.arena import Pose2D, load_arena
 from world_model.attributes import Clothes, Colour, Garment, Gesture, Posture
@@ -60,8 +61,21 @@ def look(sim: Simulation, body: int) -> PersonLooks:
     return seen
 
 
+def wave_near_the_top(sim: Simulation) -> None:
+    """Render on until the next two frames show a waving forearm well turned (a wave goes on
+    by `FRAME_WAVE_S` per rendered frame: two frames at the same swing cannot tell it)."""
+    phase = _phase(WHO)
+
+    def swing(frame: int) -> float:
+        return bodies.wave_angle(frame * FRAME_WAVE_S, phase)
+
+    while abs(swing(sim.scene._frames + 1) - swing(sim.scene._frames + 2)) < 0.4 * bodies.WAVE_SWING:
+        sim.render()
+
+
 def two_looks(sim: Simulation, body: int, apart: float = 0.3, pan: float = 0.0) -> PersonLooks:
     """Two frames ``apart`` sim seconds, the head turned by ``pan`` for the second, combined."""
+    wave_near_the_top(sim)
     first = look(sim, body)
     sim.step(apart)
     sim.robot.set_joint(HEAD_PAN, pan)
@@ -111,7 +125,7 @@ def test_gestures_are_judged_sitting_and_lying_too(sim: Simulation, posture: Pos
 
 
 def test_waving_is_a_raised_hand_that_moves_between_frames(sim: Simulation) -> None:
-    body = show(sim, 2.5, gesture=Gesture.WAVING)
+    body = show(sim, 3.0, gesture=Gesture.WAVING)   # nearer, the waving hand leaves the image's top
     one = look(sim, body)
     assert one.gesture is Gesture.RAISING_RIGHT_ARM   # one frame cannot tell a wave
     assert combine([one]) == one
