@@ -3,8 +3,10 @@ normal 240 Hz step, no rendering while driving), wall time of one find-objects c
 including rendering, and with six posed people 2-4 m in front of the robot (different
 postures, gestures and garments, one waving): the real-time factor of standing there and
 the wall time of one frame of people perception (render + `person_perception.judge` of every
-person in it). `--json` prints {"real_time_factor": ..., "perception_ms": ...,
-"people_real_time_factor": ..., "people_perception_ms": ..., "people_judged_right": ...}.
+person in it). `--json` prints {"drive_real_time_factor", "find_objects_ms",
+"people_real_time_factor", "people_perception_ms", "people_judged_right"} and the two the
+targets hold for, the worse of each pair: "real_time_factor" (>= 20) and "perception_ms"
+(<= 100).
 
 Runs the simulation in this process without ROS (the skills are the ones the servers run).
 """
@@ -105,16 +107,19 @@ def main() -> int:
             w0 = time.perf_counter()
             r = skills.SKILLS["find_objects"](sim, ctx, names=["coke"], location="kitchen_table")
             times.append(time.perf_counter() - w0)
-        figures = {"real_time_factor": round(sim_time / wall, 1),
-                   "perception_ms": round(statistics.median(times) * 1000.0, 1)}
+        figures = {"drive_real_time_factor": round(sim_time / wall, 1),
+                   "find_objects_ms": round(statistics.median(times) * 1000.0, 1)}
         figures.update(bench_people(sim, args.frames))
+        # the figures the targets hold for: the worse of driving and of six posed people in view
+        figures["real_time_factor"] = min(figures["drive_real_time_factor"], figures["people_real_time_factor"])
+        figures["perception_ms"] = max(figures["find_objects_ms"], figures["people_perception_ms"])
         if args.json:
             print(json.dumps(figures))
         else:
             print(f"{'figure':<34}{'value':>10}  target")
-            print(f"{'drive real-time factor':<34}{figures['real_time_factor']:>9.1f}x  >= 20x"
+            print(f"{'drive real-time factor':<34}{figures['drive_real_time_factor']:>9.1f}x  >= 20x"
                   f"   ({args.trips} trips, {distance:.1f} m, {sim_time:.1f} s sim in {wall:.2f} s wall)")
-            print(f"{'find_objects wall time (median)':<34}{figures['perception_ms']:>8.1f}ms  <= 100 ms"
+            print(f"{'find_objects wall time (median)':<34}{figures['find_objects_ms']:>8.1f}ms  <= 100 ms"
                   f"   ({args.finds} calls, 160x120 TinyRenderer)")
             print(f"{'six people real-time factor':<34}{figures['people_real_time_factor']:>9.1f}x  >= 20x"
                   "   (10 s sim standing, one waving)")
