@@ -23,7 +23,12 @@ from world_model.geometry import Point
 from world_model.reasons import Reason
 
 SPEECH_WORDS_PER_SECOND = 2.5
-LISTEN_MEMORY = 3.0  # sim seconds: what was said this long before listen starts is still heard
+#: Sim seconds: what was said this long before listen starts is still heard; so is what was
+#: said since the robot last finished speaking, up to `REPLY_MEMORY` back (its recogniser runs
+#: on after it spoke, however long its say skill took to report back: under load that took
+#: 10 s once, and the reply the operator gave meanwhile was lost).
+LISTEN_MEMORY = 3.0
+REPLY_MEMORY = 30.0
 
 
 def _operator_only() -> dict[str, Script]:
@@ -40,6 +45,8 @@ class Conversation:
     speech: list[Utterance] = field(default_factory=list)
     pending_speech: list[tuple[float, str, str]] = field(default_factory=list)
     on_speech: list[Callable[[Utterance], None]] = field(default_factory=list)
+    #: When the robot finished its last sentence (sim time).
+    robot_done_at: float = 0.0
 
     def say_out(self, u: Utterance) -> None:
         self.speech.append(u)
@@ -68,6 +75,7 @@ class Conversation:
         """The robot said `text` (finishing at end_time): the nearest present listener in
         hearing range whose script matches queues its reply."""
         self.say_out(Utterance(now, "robot", text, heard=True))
+        self.robot_done_at = end_time
         rx, ry = robot_at
         best: tuple[float, str, str, float] | None = None
         for speaker, script in self.scripts.items():
@@ -84,6 +92,10 @@ class Conversation:
             _, speaker, reply, delay = best
             self.scripts[speaker].last_said = reply
             self.queue(end_time + delay, speaker, reply)
+
+    def listen_since(self, now: float) -> float:
+        """From when a listen that starts ``now`` hears what was said (see `LISTEN_MEMORY`)."""
+        return min(now - LISTEN_MEMORY, max(self.robot_done_at, now - REPLY_MEMORY))
 
     def next_heard(self, since: float) -> Utterance | None:
         for u in self.speech:

@@ -4,7 +4,6 @@ listen (what is said to the robot next, or NO_SPEECH at the timeout)."""
 from __future__ import annotations
 
 from sim_bridge.simulation import (
-    LISTEN_MEMORY,
     SPEECH_WORDS_PER_SECOND,
     SkillContext,
     SkillResult,
@@ -36,7 +35,7 @@ def listen(sim: Sim, ctx: SkillContext, timeout: float = 0.0, expected: list[str
     """Wait for what someone says to the robot next."""
     timeout = timeout or DEFAULT_LISTEN_TIMEOUT
     with sim.lock:
-        since = sim.now - LISTEN_MEMORY
+        since = sim.conversation.listen_since(sim.now)
         start = sim.now
     found: list[Utterance] = []
     last = [start]

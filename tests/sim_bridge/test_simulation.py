@@ -147,6 +147,21 @@ def test_found_person_asks_and_checks(arena):
         sim.close()
 
 
+def test_a_reply_given_while_the_robot_was_slow_to_listen_is_heard(arena):
+    # the operator answers a second after the robot spoke; the robot listens only 10 s later
+    # (a say whose result came back late): the reply is still heard, an older one is not
+    sim = scenario_sim(arena, "sim_operator_dialogue")
+    try:
+        run(sim, "say", text="did you say bring the soup? say robot yes or robot no")
+        sim.step(10.0)
+        assert run(sim, "listen").data["text"] == "robot no"
+        run(sim, "say", text="did you say bring the soup? say robot yes or robot no")
+        sim.step(40.0)   # beyond the reply memory
+        assert run(sim, "listen", timeout=2.0).reason == "NO_SPEECH"
+    finally:
+        sim.close()
+
+
 def test_drift_to_the_wrong_room(arena):
     sim = scenario_sim(arena, "sim_lost_in_living_room")
     try:
