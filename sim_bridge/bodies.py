@@ -31,8 +31,8 @@ sees them from head to feet.
 Gestures turn the shoulders (and the elbows) in the body's frontal plane: an arm hangs (no
 gesture), points sideways (pointing_left/right: the person's own left is +y when they face
 +x), is raised above the head (raising_left/right_arm), or, waving, the right upper arm is
-held out and the forearm swings to and fro with sim time (`wave_angle`; `Scene.animate` sets
-it when a frame is rendered, so physics steps cost nothing). All masses are 0, only the
+held out and the forearm swings to and fro (`wave_angle`, on the frames' clock:
+`Scene.animate` sets it when a frame is rendered, so physics steps cost nothing). All masses are 0, only the
 torso has a collision shape and the body is put to sleep for good (resetting its pose still
 moves it): asleep, its links cost a physics step about a quarter of what they cost awake,
 and `Scene` keeps bodies only for the people in the scene.
@@ -173,7 +173,7 @@ def hand_point(pose: Pose2D, posture: Posture, gesture: Gesture | None = None) -
 
 
 def wave_angle(now: float, phase: float) -> float:
-    """The waving forearm's swing (radians) at sim time ``now``."""
+    """The waving forearm's swing (radians) ``now`` seconds into the wave."""
     return WAVE_SWING * math.sin(2.0 * math.pi * now / WAVE_PERIOD + phase)
 
 
