@@ -178,6 +178,8 @@ def subtask_phrase(arena: Arena, sub: Subtask, place_hint: str | None = None) ->
         return f"look for {_the(arena, a1)}" + (f" in {_the(arena, a2)}" if a2 else "")
     if name == "get_to_know":
         return "ask their name and remember their face"
+    if name == "ask_name":
+        return "ask their name if I do not know their face"
     if name == "count-objects":
         what = display(arena, sub.arg(1)) if sub.arg(1) else "objects"
         return f"count the {what} on {_the(arena, a1)}"
@@ -255,6 +257,8 @@ def failure_phrase(arena: Arena, sub: Subtask, where: str | None = None) -> str:
         return f"find {_the(arena, a1)}{at}"
     if name == "get_to_know":
         return f"get to know {_the(arena, a1)}"
+    if name == "ask_name":
+        return "learn the person's name"
     if name == "count-objects":
         return f"count the {display(arena, a2) if a2 else 'objects'} on {_the(arena, a1)}"
     if name == "count-people":

@@ -142,14 +142,14 @@ def build_compare_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:
     return smach.CBState(compare)
 
 
-def build_get_to_know(env: BuildEnv, sub: Any, label: str) -> smach.State:
-    """get_to_know NAME: ask the person in front their name, listen (asking again when no
-    name is heard), remember their face under the name heard, and say so. A person who says
-    another name is remembered as who they are, and the task fails: it was not NAME."""
+Added = list[tuple[str, smach.State, dict[str, str]]]  # label, state, transitions
+
+
+def _ask_and_learn(env: BuildEnv, label: str, first: Added, last: Added) -> smach.StateMachine:
+    """``first`` states (going on to "ASK_NAME"), then: ask the person in front their name,
+    listen (asking again when no name is heard), write the name heard to `PlanKey.PERSON`,
+    remember their face under it (learn_person), then the ``last`` states."""
     arena, run = env.arena, env.run
-    name = canon(arena, sub.arg(0))
-    if name not in arena.people:
-        raise CompileError(f"I can only get to know a person I know the name of, not {sub.arg(0)!r}")
     question = phrases.ask_name(arena.robot_facts)
 
     def heard(text: str) -> str | None:
@@ -164,6 +164,36 @@ def build_get_to_know(env: BuildEnv, sub: Any, label: str) -> smach.State:
         ud[PlanKey.PERSON] = said
         return "succeeded"
 
+    ask = SayState(env.ctx, question, on_record=run.note, label="ASK_NAME")
+    listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
+                                       understood=lambda text: heard(text) is not None),
+                      AskAgain(env.ctx, question, phrases.sorry_phrase))
+    learn = attempts(env, LearnPersonState(env.ctx, name=from_key(PlanKey.PERSON), on_record=run.note,
+                                           label="LEARN_PERSON"))
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    with sm:
+        for name, state, transitions in first:
+            smach.StateMachine.add(name, state, transitions=transitions)
+        smach.StateMachine.add("ASK_NAME", ask, transitions=finish_transitions(ask, listen.label, "failed"))
+        smach.StateMachine.add(listen.label, listen, transitions=finish_transitions(listen, "UNDERSTAND", "failed"))
+        smach.StateMachine.add("UNDERSTAND", smach.CBState(understand),
+                               transitions={"succeeded": learn.label, "failed": "failed"})
+        smach.StateMachine.add(learn.label, learn, transitions=finish_transitions(learn, last[0][0], "failed"))
+        for name, state, transitions in last:
+            smach.StateMachine.add(name, state, transitions=transitions)
+    expose_keys(sm)
+    return sm
+
+
+def build_get_to_know(env: BuildEnv, sub: Any, label: str) -> smach.State:
+    """get_to_know NAME: ask the person in front their name, listen, remember their face
+    under the name heard, and (when it is NAME) say so. A person who says another name is
+    remembered as who they are, and the task fails: it was not NAME."""
+    arena, run = env.arena, env.run
+    name = canon(arena, sub.arg(0))
+    if name not in arena.people:
+        raise CompileError(f"I can only get to know a person I know the name of, not {sub.arg(0)!r}")
+
     @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.PERSON])
     def is_the_one(ud: Any) -> str:
         if ud[PlanKey.PERSON] == name:
@@ -172,22 +202,33 @@ def build_get_to_know(env: BuildEnv, sub: Any, label: str) -> smach.State:
                                           f"not {arena.display(name).title()}")
         return "failed"
 
-    ask = SayState(env.ctx, question, on_record=run.note, label="ASK_NAME")
-    listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
-                                       understood=lambda text: heard(text) is not None),
-                      AskAgain(env.ctx, question, phrases.sorry_phrase))
-    learn = attempts(env, LearnPersonState(env.ctx, name=from_key(PlanKey.PERSON), on_record=run.note, label="LEARN_PERSON"))
     nice = SayState(env.ctx, phrases.nice_to_meet(arena.display(name).title()), on_record=run.note, label="SAY_MET")
-    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    with sm:
-        smach.StateMachine.add("ASK_NAME", ask, transitions=finish_transitions(ask, listen.label, "failed"))
-        smach.StateMachine.add(listen.label, listen, transitions=finish_transitions(listen, "UNDERSTAND", "failed"))
-        smach.StateMachine.add("UNDERSTAND", smach.CBState(understand),
-                               transitions={"succeeded": learn.label, "failed": "failed"})
-        smach.StateMachine.add(learn.label, learn, transitions=finish_transitions(learn, "IS_THE_ONE", "failed"))
-        smach.StateMachine.add("IS_THE_ONE", smach.CBState(is_the_one),
-                               transitions={"succeeded": "SAY_MET", "failed": "failed"})
-        smach.StateMachine.add("SAY_MET", nice, transitions={o: "preempted" if o == "preempted" else "succeeded"
-                                                             for o in nice.get_registered_outcomes()})
-    expose_keys(sm)
-    return sm
+    # met is met, whether or not it could be said
+    said = {o: "preempted" if o == "preempted" else "succeeded" for o in nice.get_registered_outcomes()}
+    return _ask_and_learn(env, label, [], [
+        ("IS_THE_ONE", smach.CBState(is_the_one), {"succeeded": "SAY_MET", "failed": "failed"}),
+        ("SAY_MET", nice, said)])
+
+
+def build_ask_name(env: BuildEnv, sub: Any, label: str) -> smach.State:
+    """ask_name PLACE: the name of the person found at the place, into the plan's answer ("The
+    person at the desk is Anna."): the name the face told, else the one they say when asked
+    (their face is remembered under it)."""
+    arena = env.arena
+    place = canon(arena, sub.arg(0))
+    where = f"{'in' if place in arena.rooms else 'at'} the {arena.display(place)}" if place else "here"
+
+    @smach.cb_interface(outcomes=["succeeded", "unknown"], input_keys=[PlanKey.PERSON], output_keys=[PlanKey.ANSWER])
+    def known(ud: Any) -> str:
+        who = str(ud[PlanKey.PERSON] or "")
+        if who not in arena.people:
+            return "unknown"
+        ud[PlanKey.ANSWER] = phrases.person_is_called(where, arena.display(who).title())
+        return "succeeded"
+
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.PERSON], output_keys=[PlanKey.ANSWER])
+    def told(ud: Any) -> str:
+        ud[PlanKey.ANSWER] = phrases.person_is_called(where, arena.display(str(ud[PlanKey.PERSON])).title())
+        return "succeeded"
+    return _ask_and_learn(env, label, [("KNOWN", smach.CBState(known), {"succeeded": "succeeded", "unknown": "ASK_NAME"})],
+                          [("TOLD", smach.CBState(told), {"succeeded": "succeeded", "failed": "failed"})])

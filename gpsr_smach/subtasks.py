@@ -35,6 +35,7 @@ from gpsr_smach.build_env import (
 from gpsr_smach.decomposition import COMMAND_POSITION, PERSON_WORDS, Subtask
 from gpsr_smach.errors import CompileError
 from gpsr_smach.people_subtasks import (
+    build_ask_name,
     build_compare_objects,
     build_count_objects,
     build_count_people,
@@ -653,6 +654,7 @@ BUILDERS: dict[str, tuple[str, Builder]] = {
     "find-object-man": ("FIND_AND_FOLLOW", build_find_and_follow),
     "find-to-meet": ("FIND_PERSON", build_find_to_meet),
     "get_to_know": ("GET_TO_KNOW", build_get_to_know),
+    "ask_name": ("ASK_NAME", build_ask_name),
     "count-objects": ("COUNT_OBJECTS", build_count_objects),
     "count-people": ("COUNT_PEOPLE", build_count_people),
     "compare-objects": ("COMPARE_OBJECTS", build_compare_objects),

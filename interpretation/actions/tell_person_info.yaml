@@ -6,13 +6,33 @@ forms:
   - params: "[info, place]"
     meaning: >-
       NEW (2024): go to the place, find a person there and learn their `name` (recognised by
-      face), `pose` or `gesture` (what the person search judged from the camera), come back and
-      tell the operator; what was not seen is not made up: the task fails, saying so
+      face, else asked: "What is your name?", and their face remembered), `pose` or `gesture`
+      (what the person search judged from the camera), come back and tell the operator; what
+      was not seen or heard is not made up: the task fails, saying so
   - params: "[info, place, place2]"
     meaning: >-
       NEW (2024): as above, then find the person at place2, approach them and tell them
 decomposition:
-  - when: {count: 2}                       # name, pose, gesture
+  # the name: by face, else asked (the face remembered); the person is approached to be asked
+  - when: {count: 2, first_is: name}
+    subtasks:
+      - [go_to_place, $2]
+      - [find-object, man, $2]
+      - [go_to_person, man]
+      - [ask_name, $2]
+      - [go_to_place, current_loc]
+      - [say_answer, $1]
+  - when: {count: 3, first_is: name}
+    subtasks:
+      - [go_to_place, $2]
+      - [find-object, man, $2]
+      - [go_to_person, man]
+      - [ask_name, $2]
+      - [go_to_place, $3]
+      - [find-object, man, $3]
+      - [go_to_person, man]
+      - [say_answer, $1]
+  - when: {count: 2}                       # pose, gesture
     subtasks:
       - [go_to_place, $2]
       - [find-object, man, $2]

@@ -67,8 +67,8 @@ PLANS = [
     ([("count_people", ["kitchen", "sitting"])], [COUNT_PEOPLE]),
     ([("count_people", ["kitchen", "red", "t_shirt"])], [COUNT_PEOPLE]),
     ([("tell_person_info", ["name", "desk"])],
-     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
-       "SAY_ANSWER"]]),
+     [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS", "ASK_NAME",
+       "GO_TO_PLACE_2_ATTEMPTS", "SAY_ANSWER"]]),
     ([("tell_person_info", ["gesture", "desk", "bar"])],
      [["GO_TO_PLACE_ATTEMPTS", "FIND_PERSON_ATTEMPTS", "LEARN_PERSON_INFO", "GO_TO_PLACE_2_ATTEMPTS",
        "FIND_PERSON_2_ATTEMPTS", "GO_TO_PERSON_ATTEMPTS", "SAY_ANSWER"]]),
@@ -352,3 +352,17 @@ def test_getting_to_know_asks_listens_learns_and_checks_the_name(compiler: PlanC
     finds[0]._room = "kitchen"
     assert finds[0]._wanted(stranger) and finds[0]._wanted(anna)
     assert not finds[0]._wanted(robin) and not finds[0]._wanted(back)  # someone else; nobody's face
+
+
+def test_a_name_is_told_from_the_face_or_asked(compiler: PlanCompiler) -> None:
+    label, state = build(env_of(compiler), Subtask("ask_name", ("desk",)))
+    assert label == "ASK_NAME"
+    assert list(state.get_children()) == ["KNOWN", "ASK_NAME", "LISTEN_ATTEMPTS", "UNDERSTAND",
+                                          "LEARN_PERSON_ATTEMPTS", "TOLD"]
+    known, told = state.get_children()["KNOWN"], state.get_children()["TOLD"]
+    ud = userdata(**{PlanKey.PERSON: "anna", PlanKey.ANSWER: ""})
+    assert known.execute(ud) == "succeeded" and ud[PlanKey.ANSWER] == "The person at the desk is Anna."
+    ud = userdata(**{PlanKey.PERSON: "person_1", PlanKey.ANSWER: "", PlanKey.HEARD: "i am robin"})
+    assert known.execute(ud) == "unknown"   # a face not recognised: asked
+    assert state.get_children()["UNDERSTAND"].execute(ud) == "succeeded" and ud[PlanKey.PERSON] == "robin"
+    assert told.execute(ud) == "succeeded" and ud[PlanKey.ANSWER] == "The person at the desk is Robin."
