@@ -12,6 +12,7 @@ from typing import Any
 
 from gpsr_smach.errors import CompileError
 from world_model.attributes import Colour, Garment, Gesture, Posture, parse_value
+from world_model.queries import clothes_phrase
 
 #: The parts of a person's description, each with the values that say it.
 DESCRIPTION_KINDS: tuple[tuple[str, Any], ...] = (
@@ -45,6 +46,6 @@ def people_words(description: Mapping[str, str]) -> tuple[str, str]:
     if states:
         one, many = f"{one} who is {states}", f"{many} who are {states}"
     if "garment" in description:
-        clothes = " ".join(description[k].replace("_", " ") for k in ("colour", "garment") if k in description)
-        one, many = f"{one} wearing a {clothes}", f"{many} wearing {clothes}s"
+        one, many = f"{one} wearing {clothes_phrase(description)}", \
+            f"{many} wearing {clothes_phrase(description, plural=True)}"
     return one, many

@@ -13,6 +13,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from gpsr_smach.outcomes import CommandOutcome, TaskOutcome
+from world_model.attributes import GESTURE_PHRASES, Gesture
 from world_model.reasons import Reason
 
 # --------------------------------------------------------------------------- said to the operator
@@ -183,9 +184,9 @@ def nice_to_meet(name: str) -> str:
 
 #: How a gesture value is said in a sentence ("The person in the kitchen is ...").
 GESTURE_WORDS: dict[str, str] = {
-    "waving": "waving", "raising_left_arm": "raising their left arm", "rising_left_arm": "raising their left arm",
-    "raising_right_arm": "raising their right arm", "rising_right_arm": "raising their right arm",
-    "pointing_left": "pointing to the left", "pointing_right": "pointing to the right"}
+    **{str(g): said for g, said in GESTURE_PHRASES.items()},
+    "rising_left_arm": GESTURE_PHRASES[Gesture.RAISING_LEFT_ARM],   # 2016's wording
+    "rising_right_arm": GESTURE_PHRASES[Gesture.RAISING_RIGHT_ARM]}
 
 
 def person_is_called(where: str, name: str) -> str:

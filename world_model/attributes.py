@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Protocol, TypeVar
 
-__all__ = ["Clothes", "Colour", "Comparison", "Garment", "Gesture", "Measured", "Posture", "comparison_key",
-           "extreme_object", "horizontal_width", "parse_value", "volume"]
+__all__ = ["GESTURE_PHRASES", "Clothes", "Colour", "Comparison", "Garment", "Gesture", "Measured", "Posture",
+           "comparison_key", "extreme_object", "horizontal_width", "parse_value", "volume"]
 
 
 class Posture(StrEnum):
@@ -40,6 +40,14 @@ class Gesture(StrEnum):
     RAISING_RIGHT_ARM = "raising_right_arm"
     POINTING_LEFT = "pointing_left"
     POINTING_RIGHT = "pointing_right"
+
+
+#: How the robot says a gesture in a sentence ("The person at the desk is raising their left
+#: arm."): its own words, one for each value, not the many wordings commands use.
+GESTURE_PHRASES: dict[Gesture, str] = {
+    Gesture.WAVING: "waving", Gesture.RAISING_LEFT_ARM: "raising their left arm",
+    Gesture.RAISING_RIGHT_ARM: "raising their right arm", Gesture.POINTING_LEFT: "pointing to the left",
+    Gesture.POINTING_RIGHT: "pointing to the right"}
 
 
 class Colour(StrEnum):

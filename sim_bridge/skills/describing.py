@@ -14,7 +14,9 @@ from sim_bridge.simulation import SkillContext, SkillResult
 from sim_bridge.skills import people_sight as sight
 from sim_bridge.skills.navigation import _reason_of
 from sim_bridge.skills.sensing import _point_head
+from world_model.attributes import GESTURE_PHRASES, Gesture, parse_value
 from world_model.camera import PEOPLE_TILT
+from world_model.queries import clothes_phrase
 from world_model.reasons import Reason
 
 #: How far (m) the person described may be from the point the goal names.
@@ -22,10 +24,8 @@ NEAR_POINT = 1.0
 #: The height (m) the head looks at to see a person at a point: between a sitting and a
 #: standing person's chest.
 LOOK_HEIGHT = 1.0
-#: Phrases of the gestures in a description.
-GESTURE_WORDS = {"waving": "waving", "raising left arm": "raising their left arm",
-                 "raising right arm": "raising their right arm", "pointing left": "pointing to the left",
-                 "pointing right": "pointing to the right"}
+#: Head tilt (radians, negative: up) at which a standing person's face shows from a close stand.
+LOOK_UP_TILT = -0.35
 
 
 def _empty() -> dict[str, Any]:
@@ -103,20 +103,13 @@ def describe(sim: Sim, d: dict[str, Any]) -> str:
     parts = [sim.arena.display(d["name"]) if d["name"] else "a person"]
     if d["posture"]:
         parts.append(d["posture"])
-    if d["gesture"]:
-        parts.append(GESTURE_WORDS.get(d["gesture"], d["gesture"]))
-    garment = d["garment"].replace("t_shirt", "t-shirt").replace("_", " ")
-    if d["colour"] and garment:
-        parts.append(f"wearing {_article(d['colour'])} {d['colour']} {garment}")
-    elif garment:
-        parts.append(f"wearing {_article(garment)} {garment}")
-    elif d["colour"]:
-        parts.append(f"wearing {d['colour']}")
+    gesture = parse_value(Gesture, d["gesture"])
+    if gesture is not None:
+        parts.append(GESTURE_PHRASES[gesture])
+    wears = clothes_phrase(d)
+    if wears:
+        parts.append(f"wearing {wears}")
     return ", ".join(parts)
-
-
-def _article(word: str) -> str:
-    return "an" if word[:1] in "aeiou" else "a"
 
 
 def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0.0) -> SkillResult:
@@ -152,9 +145,3 @@ def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0
         sim.faces.learn(person.person, told)
     d = sight.detection(sim, person, sight.Misses.draw(sim, faces=False))
     return SkillResult.ok(f"nice to meet you, {sim.arena.display(told)}: I will know your face", person=d)
-
-
-#: Head tilt (radians, negative: up) at which a standing person's face shows from a close stand.
-LOOK_UP_TILT = -0.35
-
-

@@ -44,13 +44,10 @@ def look(sim: Sim, ctx: SkillContext, pan: float = 0.0, tilt: float = 0.0, use_t
     return SkillResult.ok("head at the limit of its range" if clipped else "looking", pan=now_pan, tilt=now_tilt)
 
 
-_in_belief_frame = sight.in_belief_frame
-
-
 def _object_detection(sim: Sim, seen: perception.Seen) -> dict[str, Any]:
     spec = sim.arena.objects[seen.name]
     x, y, z = seen.position
-    bx, by = _in_belief_frame(sim, x, y)
+    bx, by = sight.in_belief_frame(sim, x, y)
     return dict(name=seen.name, kind="object", category=spec.category, x=bx, y=by, z=z,
                 location=sim.scene.location_of(seen.name) or "", room=sim.room_at((x, y)), gesture="",
                 posture="", colour="", garment="", from_front=False, face_visible=False, pixel_count=seen.pixels,
