@@ -3,12 +3,15 @@ to search by, counts of objects and people, the comparison of the objects on a p
 getting to know a person (their name asked, their face remembered).
 
 A count or a comparison is told later (`say_answer`): the builder writes the sentence to the
-plan's answer (`PlanKey.ANSWER`), from the count skill's result, never a number or an object
-the robot did not see.
+plan's answer (`PlanKey.ANSWER`), from what the count skill saw, never a number or an object
+the robot did not see. With the viewpoints on, a count also looks from other views of the
+place (`gpsr_smach.recovery.counting`) and tells the world model's merged count: each thing
+any view saw, once.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import smach_compat as smach
@@ -26,17 +29,33 @@ from gpsr_smach.descriptions import description_of, people_words
 from gpsr_smach.errors import CompileError
 from gpsr_smach.plan_context import TaskRun
 from gpsr_smach.recovery import AskAgain
-from states.action_state import from_key
+from gpsr_smach.recovery.counting import (
+    CHOOSE_VIEW,
+    COUNT_AGAIN,
+    DONE,
+    GO,
+    GO_TO_OTHER_VIEW,
+    ChooseView,
+    CountViews,
+    ViewPlan,
+    object_count_views,
+    people_count_views,
+)
+from states.action_state import PREEMPTED, from_key
 from states.attempts import expose_keys
 from states.count_objects import CountObjectsState
 from states.count_people import CountPeopleState
 from states.learn_person import LearnPersonState
 from states.listen import ListenState
+from states.navigate import NavigateState
 from states.say import SayState
 from world_model.arena import Arena
 from world_model.attributes import Comparison, parse_value
 from world_model.queries import extreme_at
 from world_model.reasons import Reason
+
+#: A count's leaf state.
+Count = CountObjectsState | CountPeopleState
 
 
 def _last_result(run: TaskRun, skill: str) -> Any:
@@ -47,19 +66,36 @@ def _last_result(run: TaskRun, skill: str) -> Any:
     return None
 
 
-def _answer_state(run: TaskRun, label: str, skill: str, sentence: Any) -> smach.State:
-    """A state that writes ``sentence(result)`` (None: fail, nothing seen) to the answer."""
+def _answer_state(run: TaskRun, label: str, skill: str, sentence: Any,
+                  number: Callable[[Any], int] | None = None) -> smach.State:
+    """A state that writes ``sentence(n)`` to the answer, ``n`` being ``number(result)`` of
+    the last successful call of ``skill`` (its ``count`` when no ``number`` is given); no such
+    call: fail, nothing seen."""
 
     @smach.cb_interface(outcomes=["succeeded", "failed"], output_keys=[PlanKey.ANSWER])
     def answer(ud: Any) -> str:
         result = _last_result(run, skill)
-        text = sentence(result) if result is not None else None
+        text = sentence((number or _result_count)(result)) if result is not None else None
         if text is None:
             run.fail(label, Reason.NOT_FOUND, "I did not see enough to tell you")
             return "failed"
         ud[PlanKey.ANSWER] = text
         return "succeeded"
     return smach.CBState(answer)
+
+
+def _result_count(result: Any) -> int:
+    return int(result.count)
+
+
+def _merged(leaves: Sequence[Count]) -> Callable[[Any], int]:
+    """The number a count tells: the world model's count record over every view the leaves
+    counted from (each leaf's ``count`` is that record's total after its look, so the last
+    look's is the largest), else the count skill's own number."""
+    def number(result: Any) -> int:
+        totals = [leaf.count for leaf in leaves if leaf.count is not None]
+        return max(totals) if totals else _result_count(result)
+    return number
 
 
 def _then(call: smach.State, after_label: str, after: smach.State) -> smach.StateMachine:
@@ -69,6 +105,37 @@ def _then(call: smach.State, after_label: str, after: smach.State) -> smach.Stat
         smach.StateMachine.add(child_label(after_label, call), call,
                                transitions=finish_transitions(call, after_label, "failed"))
         smach.StateMachine.add(after_label, after, transitions=finish_transitions(after, "succeeded", "failed"))
+    expose_keys(sm)
+    return sm
+
+
+def _count_from_views(env: BuildEnv, label: str, leaf: Callable[[str], Count], plan: ViewPlan,
+                      sentence: Callable[[int], str]) -> smach.StateMachine:
+    """A count, then (viewpoints on, a budget of more than one attempt) the count again from
+    up to budget - 1 other views of ``plan`` (`recovery.counting`), then COUNTED: the sentence
+    of the merged count into the plan's answer. ``leaf(label)`` makes one count leaf."""
+    first = leaf(label)
+    slots = env.budget - 1 if env.behaviours.viewpoints else 0
+    if slots <= 0:
+        return _then(attempts(env, first), "COUNTED",
+                     _answer_state(env.run, label, first.skill, sentence, _merged([first])))
+    again = leaf(COUNT_AGAIN)
+    views = CountViews(env.ctx, lambda robot: plan(robot, slots))
+    counted = _answer_state(env.run, label, first.skill, sentence, _merged([first, again]))
+    look = attempts(env, first)
+    go = attempts(env, NavigateState(env.ctx, views.target, label=GO_TO_OTHER_VIEW))
+    look_again = attempts(env, again)
+    sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
+    with sm:
+        smach.StateMachine.add(look.label, look, transitions=finish_transitions(look, CHOOSE_VIEW, "failed"))
+        smach.StateMachine.add(CHOOSE_VIEW, ChooseView(views),
+                               transitions={GO: go.label, DONE: "COUNTED", PREEMPTED: "preempted"})
+        # a view it cannot reach, or a look there that fails, leaves the count as it was
+        smach.StateMachine.add(go.label, go, transitions=finish_transitions(go, look_again.label, CHOOSE_VIEW))
+        smach.StateMachine.add(look_again.label, look_again,
+                               transitions=finish_transitions(look_again, CHOOSE_VIEW, CHOOSE_VIEW))
+        smach.StateMachine.add("COUNTED", counted, transitions=finish_transitions(counted, "succeeded", "failed"))
+    sm.register_start_cb(lambda *_: views.reset())
     expose_keys(sm)
     return sm
 
@@ -90,35 +157,43 @@ def _category(arena: Arena, word: str | None) -> str:
 
 
 def build_count_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:
-    """count-objects PLACEMENT CATEGORY?: count them (the skill looks along the top), and
-    write the sentence that tells the number to the plan's answer."""
+    """count-objects PLACEMENT CATEGORY?: count them (the skill looks along the top), with
+    the viewpoints also from a lateral step and another side of the placement, and write
+    the sentence that tells the merged number to the plan's answer."""
     arena = env.arena
     placement, category = _placement(arena, sub.arg(0)), _category(arena, sub.arg(1))
     where = f"on the {arena.display(placement)}"
     one, many = ((arena.display(arena.categories[category].singular), arena.display(arena.categories[category].plural))
                  if category else ("object", "objects"))
-    leaf = CountObjectsState(env.ctx, placement=placement, category=category, on_record=env.run.note, label=label)
 
-    def sentence(result: Any) -> str:
-        return phrases.counted(int(result.count), one, many, where)
-    return _then(attempts(env, leaf), "COUNTED", _answer_state(env.run, label, leaf.skill, sentence))
+    def leaf(name: str) -> Count:
+        return CountObjectsState(env.ctx, placement=placement, category=category, on_record=env.run.note, label=name)
+
+    def sentence(n: int) -> str:
+        return phrases.counted(n, one, many, where)
+    return _count_from_views(env, label, leaf, lambda _robot, slots: object_count_views(arena, placement, slots),
+                             sentence)
 
 
 def build_count_people(env: BuildEnv, sub: Any, label: str) -> smach.State:
     """count-people ROOM DESCRIPTION...: count the people matching it as the head looks round,
-    and write the sentence that tells the number to the plan's answer."""
+    with the viewpoints also from the other views of the room that see whom the first look
+    missed, and write the sentence that tells the merged number to the plan's answer."""
     arena = env.arena
     room = canon(arena, sub.arg(0))
     if room not in arena.rooms:
         raise CompileError(f"I can only count the people in a room, not at the {arena.display(room or '?')}")
     description = description_of(tuple(a for a in sub.args[1:] if a))
-    leaf = CountPeopleState(env.ctx, room=room, on_record=env.run.note, label=label, **description)
     one, many = people_words(description)
     where = f"in the {arena.display(room)}"
 
-    def sentence(result: Any) -> str:
-        return phrases.counted(int(result.count), one, many, where)
-    return _then(attempts(env, leaf), "COUNTED", _answer_state(env.run, label, leaf.skill, sentence))
+    def leaf(name: str) -> Count:
+        return CountPeopleState(env.ctx, room=room, on_record=env.run.note, label=name, **description)
+
+    def sentence(n: int) -> str:
+        return phrases.counted(n, one, many, where)
+    return _count_from_views(env, label, leaf, lambda robot, slots: people_count_views(arena, room, robot, slots),
+                             sentence)
 
 
 def build_compare_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:

@@ -279,6 +279,27 @@ def _greedy_walks(walks: tuple[tuple[camera.View, int], ...], missing: int, star
     return out
 
 
+def look_round_drives(arena: Arena, place: str, start: Pose2D, slots: int) -> list[ViewStep]:
+    """Up to ``slots`` drives (`GO_TO_VIEW` steps) after a look round from ``start`` (ahead and
+    after each head turn, as a count looks): the fewest that see the spots of ``place`` the
+    look round missed; when it missed none, the one other pose that sees the most spots, so
+    a second view can still show someone another person stood in front of."""
+    name = arena.resolve(place) or place
+    if slots <= 0 or (name not in arena.locations and name not in arena.rooms):
+        return []
+    views = _views(arena, name)
+    seen = 0
+    for pan in (0.0, *PERSON_HEAD_SIDES):
+        seen |= _covers(arena, camera.View(start, pan), views.spots)
+    missing = ((1 << len(views.spots)) - 1) & ~seen
+    drives = _cover_walks(views.walks, missing, start, slots) if missing else []
+    if drives:
+        return drives
+    away = [(v, m) for v, m in views.walks if v.pose.distance_to(start) > 2 * AT_PLACE]
+    best = min(away, key=lambda w: (-bin(w[1]).count("1"), w[0].pose.distance_to(start)), default=None)
+    return [ViewStep(GO_TO_VIEW, best[0])] if best is not None else []
+
+
 def search_looks(arena: Arena, place: str, start: Pose2D, budget: int = DEFAULT_ATTEMPTS) -> list[camera.View]:
     """Every look of a search at ``place``: the first from ``start`` (head ahead), then one
     from each view of `plan_views`."""

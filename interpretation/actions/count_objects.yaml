@@ -6,8 +6,9 @@ forms:
   - params: "[category, placement] / [placement]"
     meaning: >-
       NEW (2024): go to the placement, count the objects (of the category) on it from what the
-      camera sees (the head looks along its top; what two views show counts once), come back
-      and tell the operator the number; without the count_objects skill the task is skipped,
+      camera sees (the head looks along its top; with recovery on also from a lateral step and
+      another side of it; what two views show counts once), come back and tell the operator
+      the number; without the count_objects skill the task is skipped,
       announced, and never says a number it did not count
 decomposition:
   - when: {count: 2}

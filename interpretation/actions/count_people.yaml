@@ -6,7 +6,8 @@ forms:
   - params: "[room] / [room, gesture] / [room, posture] / [room, colour, garment]"
     meaning: >-
       NEW (2024): go to the room, count the people in it (making the gesture, in the posture,
-      wearing the clothes) from what the camera sees as the head looks round (a person two
+      wearing the clothes) from what the camera sees as the head looks round (with recovery on
+      also from other views of the room that see whom the first look missed; a person two
       views show counts once), come back and tell the operator the number; without the
       count_people skill the task is skipped, announced, and never says a number it did not count
 decomposition:
