@@ -165,6 +165,11 @@ def follow_me(place: str) -> str:
     return f"Please follow me to the {place}."
 
 
+def come_along(place: str) -> str:
+    """Said to a guided person who stopped or fell behind, before guiding them on."""
+    return f"Please come along with me to the {place}."
+
+
 def greeting(name: str, facts: Mapping[str, str]) -> str:
     """What the robot says to greet a person ("" for a name it does not know)."""
     me = facts.get("name", "a service robot")

@@ -46,6 +46,7 @@ from gpsr_smach.plan_context import TaskRun
 from gpsr_smach.recovery import (
     SEARCH_KEY,
     AskAgain,
+    ComeAlongAgain,
     ObjectSearch,
     ObjectViewpoints,
     PersonViewpoints,
@@ -412,8 +413,9 @@ def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.Stat
 
 def build_guide(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     """guide: ask the person found before (or the one named) to follow, then lead them to the
-    place (the guide_person skill checks that they keep up). Guiding is one long call, as
-    following is: a person who fell behind is not found again by guiding again."""
+    place (the guide_person skill checks that they keep up). With a budget of attempts, a
+    person who stopped or fell behind is gone back to and asked to come along again
+    (`recovery.ComeAlongAgain`), and guided on; without, the guide ends with that failure."""
     who, place = sub.arg(0), place_arg(env, sub.arg(1))  # a marker: the room the operator named
     if not place:
         raise CompileError("a guide needs the place to lead the person to")
@@ -422,7 +424,12 @@ def build_guide(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     guide = GuidePersonState(env.ctx, place, person=_person_arg(env, who), on_record=env.run.note,
                              label="GUIDE_PERSON")
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    chain(sm, [("SAY_FOLLOW_ME", say), ("GUIDE_PERSON", guide)])
+    if env.budget <= 1:
+        chain(sm, [("SAY_FOLLOW_ME", say), ("GUIDE_PERSON", guide)])
+        return sm
+    again = ComeAlongAgain(env.ctx, guide, mapped(place, lambda name: phrases.come_along(env.arena.display(name))))
+    call = attempts(env, guide, again, budget=again.budget(env.budget))
+    chain(sm, [("SAY_FOLLOW_ME", say), (call.label, call)])
     return sm
 
 

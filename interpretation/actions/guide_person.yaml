@@ -6,7 +6,9 @@ forms:
   - params: "[person, place]"
     meaning: >-
       NEW (2024): approach the person found before (`man`, or their name), ask them to follow,
-      and lead them to the place (the guide_person skill checks that they keep up); the place
+      and lead them to the place (the guide_person skill checks that they keep up; with
+      recovery on, a person who stops or falls behind is gone back to and asked to come along
+      again, within the attempts); the place
       `room` is the room the operator named when `ask_operator [room]` asked
 decomposition:
   - when: {count: 2}
