@@ -94,9 +94,11 @@ class CommandSummary:
     attempts: list[dict[str, Any]] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
-        """``{"text", "tasks", "outcomes", "outcome"}`` (and ``message``, ``attempts``)."""
+        """``{"text", "tasks", "outcomes", "outcome"}`` (and ``message``, ``attempts``, and the
+        plan shown: ``explanation``)."""
         return {"text": self.text, "tasks": self.tasks, "outcomes": self.outcomes,
-                "outcome": self.outcome, "message": self.message, "attempts": list(self.attempts)}
+                "outcome": self.outcome, "message": self.message, "attempts": list(self.attempts),
+                "explanation": self.explanation}
 
 
 class Executor:

@@ -10,7 +10,7 @@ from dataclasses import replace
 
 from .config import EvaluationConfig, parse_config, random_seed
 from .fake import FakeRunner
-from .jobs import arena_file, arena_label, generate_jobs
+from .jobs import arena_file, arena_label, generate_jobs, jobs_from_file
 from .outputs import write_outputs, write_sweep_outputs
 from .report import ArenaRun, SweepResult
 from .result import EvaluationResult, ModeResult
@@ -49,7 +49,11 @@ def run(config: EvaluationConfig, arena: str | None = None) -> EvaluationResult:
     itself, or for ``random:N`` the generated file under ``config.out``); the workers load
     that, the result keeps ``config`` as given."""
     loadable = arena if arena is not None else arena_file(config.arena, config.out)
-    jobs = generate_jobs(config.grammar, loadable, config.commands, config.seed)
+    if config.commands_file is not None:
+        jobs = jobs_from_file(config.commands_file, config.grammar, loadable)
+        config = replace(config, commands=len(jobs))
+    else:
+        jobs = generate_jobs(config.grammar, loadable, config.commands, config.seed)
     factory = make_factory(config if loadable == config.arena else replace(config, arena=loadable))
     modes = [run_mode(jobs, recovery, config.workers, factory, config.progress)
              for recovery in config.recovery_modes]

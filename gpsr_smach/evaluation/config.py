@@ -12,7 +12,7 @@ from typing import Any
 from world_model.skills import DEFAULT_ATTEMPTS
 from world_model.thesis_rates import PROFILES
 
-GRAMMARS = ("thesis", "2016-cat1", "2016-cat2", "2016-cat3")
+GRAMMARS = ("thesis", "2016-cat1", "2016-cat2", "2016-cat3", "gpsr2024")
 RECOVERY_CHOICES = ("on", "off", "both")
 RUNNERS = ("ros", "fake")
 
@@ -50,6 +50,9 @@ class EvaluationConfig:
     traces: bool = False
     #: ``--arenas``: run the same command set in each of these arenas (empty: just ``arena``).
     arenas: tuple[str, ...] = ()
+    #: ``--commands-file``: run these lines (the generators' wording, truth from the
+    #: grammar's strict reader) instead of generated commands; None: generate.
+    commands_file: Path | None = None
 
     @property
     def recovery_modes(self) -> tuple[bool, ...]:
@@ -59,8 +62,9 @@ class EvaluationConfig:
     def command_line(self) -> str:
         """The ``scripts/evaluate`` command that repeats this run (output folder included)."""
         where = f"--arenas {format_arena_list(self.arenas)}" if self.arenas else f"--arena {self.arena}"
+        source = f"--commands-file {self.commands_file}" if self.commands_file else f"--commands {self.commands}"
         parts = [
-            "scripts/evaluate", f"--commands {self.commands}", f"--grammar {self.grammar}",
+            "scripts/evaluate", source, f"--grammar {self.grammar}",
             where, f"--profile {self.profile}", f"--recovery {self.recovery}",
             f"--seed {self.seed}", f"--workers {self.workers}", f"--out {self.out}",
         ]
@@ -178,8 +182,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--commands", type=_positive_int, default=100, metavar="N",
                         help="how many generated commands (default 100)")
-    parser.add_argument("--grammar", choices=GRAMMARS, default="thesis",
-                        help="the generator's grammar (default thesis)")
+    parser.add_argument("--grammar", choices=GRAMMARS, default=None,
+                        help="the generator's grammar (default thesis; with --commands-file the "
+                             "grammar whose strict reader gives each line's truth, default gpsr2024)")
+    parser.add_argument("--commands-file", type=Path, default=None, metavar="FILE",
+                        help="run the commands of FILE (one a line, in the generators' wording, "
+                             "e.g. the official generator's) instead of generated ones: each "
+                             "line's truth comes from python -m interpretation.generate --truth-of")
     parser.add_argument("--arena", type=parse_arena, default=None, metavar="FILE",
                         help="an arena file, a shipped arena's name, or random:N (the home "
                              "python -m world_model.generate --seed N draws, kept in "
@@ -227,13 +236,17 @@ def parse_config(argv: list[str] | None = None) -> EvaluationConfig:
             domains = parse_domains(env) if env else DEFAULT_DOMAINS
         except argparse.ArgumentTypeError as exc:
             parser.error(f"GPSR_EVAL_DOMAINS: {exc}")
+    if args.commands_file is not None and args.arenas:
+        parser.error("--commands-file names one arena's words: use --arena, not --arenas")
     if args.arena is not None and args.arenas:
         parser.error("--arena and --arenas exclude each other (list the one arena in --arenas)")
     if domains[1] - domains[0] + 1 < args.workers and args.runner == "ros":
         parser.error(f"--workers {args.workers} needs as many ROS domain ids, "
                      f"--domains {domains[0]}-{domains[1]} has {domains[1] - domains[0] + 1}")
     return EvaluationConfig(
-        commands=args.commands, grammar=args.grammar, arena=args.arena or DEFAULT_ARENA,
+        commands=args.commands,
+        grammar=args.grammar or ("gpsr2024" if args.commands_file is not None else "thesis"),
+        arena=args.arena or DEFAULT_ARENA, commands_file=args.commands_file,
         arenas=args.arenas, profile=args.profile,
         recovery=args.recovery, seed=args.seed, workers=args.workers, out=args.out,
         command_timeout_s=args.command_timeout_s, domains=domains, runner=args.runner,

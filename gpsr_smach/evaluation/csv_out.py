@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..outcomes import TaskOutcome
 from .metrics import RunMetrics
+from .points import command_points
 from .records import CommandRecord
 from .thesis import SKILL_ROWS, ThesisRow
 
@@ -15,7 +16,7 @@ COMMAND_COLUMNS = (
     "index", "recovery", "worker", "text", "outcome", "reason", "message", "n_tasks",
     "tasks", "task_outcomes", "n_attempts", "n_failed_attempts", "attempts",
     "wall_s", "sim_s", "stage_wall_s", "staging_problem", "as_truth",
-    "tasks_json", "truth_tasks_json", "outcomes_json",
+    "solved", "verdict", "judged", "points", "tasks_json", "truth_tasks_json", "outcomes_json",
 )
 
 
@@ -46,6 +47,10 @@ def command_row(rec: CommandRecord) -> dict[str, object]:
         "stage_wall_s": f"{rec.stage_wall_s:.3f}",
         "staging_problem": rec.staging_problem,
         "as_truth": {None: "", True: "yes", False: "no"}[rec.interpreted_as_truth],
+        "solved": "yes" if rec.solved else "no",
+        "verdict": rec.verdict_reason,
+        "judged": "" if rec.judged is None else "; ".join(rec.judged) or "ok",
+        "points": command_points(rec).total,
         "tasks_json": json.dumps(rec.tasks),
         "truth_tasks_json": json.dumps(rec.truth_tasks),
         "outcomes_json": json.dumps(rec.summary.get("outcomes", [])),

@@ -22,7 +22,7 @@ from world_model.skills import DEFAULT_ATTEMPTS, SKILLS
 from world_model.thesis_rates import PROFILES, per_attempt_rates
 
 from .jobs import CommandJob
-from .records import CommandRecord, record_from_summary
+from .records import CommandRecord, record_from_summary, unmatched_record
 
 #: The skill calls of a task whose action type has no record.
 UNKNOWN_TASK_SKILLS: tuple[str, ...] = ("navigate",)
@@ -41,6 +41,8 @@ class FakeRunner:
     catalogue: Catalogue = field(default_factory=default_catalogue)
 
     def run(self, job: CommandJob) -> CommandRecord:
+        if job.unmatched:
+            return unmatched_record(job.index, self.recovery, job.text, job.unmatched, self.worker)
         rng = random.Random(f"{self.seed}/{job.index}")
         rates = per_attempt_rates(self.profile) if self.profile in PROFILES else {}
         budget = self.attempts_budget if self.recovery else 1

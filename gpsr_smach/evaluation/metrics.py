@@ -14,6 +14,7 @@ from typing import Any
 from world_model.thesis_rates import ROW_OF_SKILL
 
 from ..outcomes import CommandOutcome, TaskOutcome
+from .points import PointsSummary, summarise
 from .records import Attempt, CommandRecord
 from .thesis import SKILL_ROWS
 
@@ -83,12 +84,22 @@ class RunMetrics:
     staging_problems: int = 0
     #: Commands whose interpreted task list equals the generator's ground truth, of those known.
     interpreted_as_truth: Tally = field(default_factory=Tally)
+    #: Commands solved as a referee counts them (`CommandRecord.solved`), and why the others not.
+    solved: int = 0
+    verdict_reasons: Counter[str] = field(default_factory=Counter)
+    #: Commands the judge checked against the simulator's truth and the robot's words.
+    judged: int = 0
+    points: PointsSummary | None = None
     wall_s: float = 0.0
     sim_s: float = 0.0
 
     @property
     def command_success_rate(self) -> float | None:
         return self.command_outcomes[CommandOutcome.SUCCEEDED] / self.commands if self.commands else None
+
+    @property
+    def solved_rate(self) -> float | None:
+        return self.solved / self.commands if self.commands else None
 
     @property
     def task_total(self) -> int:
@@ -116,6 +127,11 @@ class RunMetrics:
             "commands_without_attempts": self.commands_without_attempts,
             "staging_problems": self.staging_problems,
             "interpreted_as_truth": self.interpreted_as_truth.to_dict(),
+            "solved": self.solved,
+            "solved_rate": self.solved_rate,
+            "judged": self.judged,
+            "verdict_reasons": dict(self.verdict_reasons.most_common()),
+            "points": self.points.to_dict() if self.points is not None else None,
             "wall_s": self.wall_s,
             "sim_s": self.sim_s,
         }
@@ -131,6 +147,10 @@ def aggregate(records: list[CommandRecord], recovery: bool) -> RunMetrics:
         m.sim_s += rec.sim_s
         if not rec.succeeded:
             m.command_failure_reasons[rec.reason] += 1
+        m.solved += rec.solved
+        m.judged += rec.judged is not None
+        if not rec.solved:
+            m.verdict_reasons[rec.verdict_reason] += 1
         for task in rec.outcomes:
             m.task_outcomes[task.outcome] += 1
             tally = m.tasks.setdefault(task.action_type, Tally())
@@ -152,4 +172,5 @@ def aggregate(records: list[CommandRecord], recovery: bool) -> RunMetrics:
             m.skills[row].add(attempt.success)
             if not attempt.success:
                 m.attempt_failure_reasons[f"{row}: {attempt.reason}"] += 1
+    m.points = summarise(records)
     return m

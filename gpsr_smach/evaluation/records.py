@@ -9,6 +9,7 @@ only these records, so it can be tested from synthetic summaries.
 
 from __future__ import annotations
 
+import enum
 import json
 from dataclasses import dataclass, field
 from typing import Any
@@ -22,6 +23,18 @@ COMMAND_OUTCOMES = tuple(CommandOutcome)
 
 #: Task outcomes of the command summary contract.
 TASK_OUTCOMES = tuple(TaskOutcome)
+
+
+class Judged(enum.StrEnum):
+    """Why the evaluation counts a command as not solved although the executor may say
+    otherwise (beside the task reasons of `world_model.reasons.Reason`)."""
+
+    #: the line matched no structure of the command set: nothing to stage or judge against
+    NO_TRUTH = "NO_TRUTH"
+    #: the executor's task list differs from the truth: the command was not understood
+    MISREAD = "MISREAD"
+    #: the executor reported success, but the simulator's truth or its words say otherwise
+    NOT_DONE = "NOT_DONE"
 
 
 @dataclass(frozen=True)
@@ -96,10 +109,32 @@ class CommandRecord:
     #: The generator's ground-truth task list (empty when unknown).
     truth_tasks: list[dict[str, Any]] = field(default_factory=list)
     summary: dict[str, Any] = field(default_factory=dict)
+    #: What the judge found wrong against the simulator's truth and the robot's words (None:
+    #: not judged, e.g. the run broke or the line had no truth).
+    judged: tuple[str, ...] | None = None
 
     @property
     def succeeded(self) -> bool:
+        """The executor reported success."""
         return self.outcome == CommandOutcome.SUCCEEDED
+
+    @property
+    def solved(self) -> bool:
+        """Solved as a referee counts it: reported success, the task list the truth's (when it
+        is known) and nothing the judge found wrong."""
+        return (self.succeeded and self.interpreted_as_truth is not False and not self.judged
+                and self.reason != Judged.NO_TRUTH)
+
+    @property
+    def verdict_reason(self) -> str:
+        """Why the command is not solved ("OK" when it is)."""
+        if self.solved:
+            return Reason.OK
+        if self.succeeded and self.interpreted_as_truth is False:
+            return Judged.MISREAD
+        if self.succeeded and self.judged:
+            return Judged.NOT_DONE
+        return self.reason
 
     @property
     def interpreted_as_truth(self) -> bool | None:
@@ -166,6 +201,12 @@ def broken_record(index: int, recovery: bool, text: str, tasks: list[dict[str, A
                          reason=reason, message=message, tasks=[], truth_tasks=list(tasks),
                          from_executor=False,
                          wall_s=wall_s, worker=worker, summary=summary)
+
+
+def unmatched_record(index: int, recovery: bool, text: str, why: str, worker: int = 0) -> CommandRecord:
+    """A record of a commands-file line no structure reads: not staged, not run, failed."""
+    return broken_record(index, recovery, text, [], Judged.NO_TRUTH,
+                         f"no structure of the command set reads this line: {why}", worker=worker)
 
 
 def parse_summary_json(text: str) -> dict[str, Any] | None:

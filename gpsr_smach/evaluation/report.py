@@ -7,7 +7,15 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from .config import EvaluationConfig, random_seed
-from .metrics import RunMetrics, Tally
+from .metrics import SKILL_TO_ROW, RunMetrics, Tally
+from .points import (
+    COMMANDS_PER_ROUND,
+    INTERLEAVING,
+    SHOWING_THE_PLAN,
+    SOLVING,
+    TIME_LIMIT_S,
+    UNDERSTANDING,
+)
 from .result import EvaluationResult
 from .thesis import SKILL_ROWS, ThesisRow
 
@@ -40,21 +48,48 @@ def skill_table(runs: list[RunMetrics], thesis: dict[str, ThesisRow]) -> list[st
         cells.append(f"{th.sim_success} / {th.sim_failure} ({_pct(th.sim_rate)})")
         cells.append(f"{th.real_success} / {th.real_failure} ({_pct(th.real_rate)})")
         lines.append(f"| {skill} | " + " | ".join(cells) + " |")
+    # the skills the thesis's table has no row for (the 2024 set's counting, learning faces,
+    # guiding; looking, speaking), beside it
+    for skill in sorted({s for r in runs for s in r.all_skills if s not in SKILL_TO_ROW}):
+        cells = [_tally(r.all_skills.get(skill, Tally())) for r in runs] + ["–", "–"]
+        lines.append(f"| {skill} (no row in the thesis) | " + " | ".join(cells) + " |")
     return lines + [""]
 
 
 def command_table(result: EvaluationResult) -> list[str]:
     lines = ["| recovery | commands | succeeded | failed | not understood | cancelled | "
-             "command success | task success | wall time | sim time |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "reported success | solved (judged) | task success | wall time | sim time |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for mode in result.modes:
         m = mode.metrics
         o = m.command_outcomes
         lines.append(
             f"| {'on' if m.recovery else 'off'} | {m.commands} | {o['succeeded']} | {o['failed']} | "
             f"{o['not_understood']} | {o['cancelled']} | {_pct(m.command_success_rate)} | "
-            f"{_pct(m.task_success_rate)} | {mode.wall_s:.0f} s | {m.sim_s:.0f} s |")
-    return lines + [""]
+            f"{_pct(m.solved_rate)} | {_pct(m.task_success_rate)} | {mode.wall_s:.0f} s | {m.sim_s:.0f} s |")
+    lines += ["", "Reported success is the executor's word; solved is the referee's: the task list "
+              "equal to the truth, and the simulator's truth and the robot's words showing every "
+              "task done (`judge.py`; a line of a commands file no structure reads is not solved).", ""]
+    return lines
+
+
+def points_table(runs: list[RunMetrics]) -> list[str]:
+    """The 2026 score sheet's figures (`points.py`)."""
+    lines = ["| recovery | understanding | showing the plan | solving | interleaving | total | "
+             "per command | per round of 3 | of the most possible | late |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in runs:
+        p = r.points
+        if p is None:
+            continue
+        lines.append(f"| {'on' if r.recovery else 'off'} | {p.understood} | {p.plan} | {p.solved} | 0 | "
+                     f"{p.total} | {p.per_command:.0f} | {p.per_round:.0f} | {_pct(p.of_most)} | {p.late} |")
+    return lines + ["", f"Per command {UNDERSTANDING} for understanding (the confirmation from a task list "
+                        f"equal to the truth), {SHOWING_THE_PLAN} for showing its plan, {SOLVING} for "
+                        f"solving it; rounds of {COMMANDS_PER_ROUND} commands within "
+                        f"{TIME_LIMIT_S / 60:.0f} simulated minutes (a command ending later earns "
+                        f"nothing: late); the {INTERLEAVING} for interleaving a round's commands is "
+                        "not claimed (they run one after the other).", ""]
 
 
 def task_table(runs: list[RunMetrics]) -> list[str]:
@@ -73,10 +108,13 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
     """The whole report as markdown text."""
     cfg = result.config
     runs = [m.metrics for m in result.modes]
+    source = (f"{cfg.commands} commands of `{cfg.commands_file}` (each line's truth from the "
+              f"`{cfg.grammar}` reader)" if cfg.commands_file else
+              f"{cfg.commands} commands of the `{cfg.grammar}` grammar")
     lines = [
         "# GPSR evaluation: table 5-14 in simulation", "",
         f"Command: `{cfg.command_line()}`", "",
-        f"{cfg.commands} commands of the `{cfg.grammar}` grammar on arena `{cfg.arena}`, "
+        f"{source} on arena `{cfg.arena}`, "
         f"fault profile `{cfg.profile}`, seed {cfg.seed}, {cfg.workers} worker(s), "
         f"runner `{cfg.runner}`, attempts budget {cfg.attempts}.", "",
     ]
@@ -93,6 +131,7 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
             lines += [f"Interpretation (recovery {'on' if r.recovery else 'off'}): {it.success} of "
                       f"{it.total} task lists equal the generator's ground truth "
                       f"({_pct(it.rate)}).", ""]
+    lines += ["## Points (2026 score sheet)", ""] + points_table(runs)
     lines += ["## Skill attempts (table 5-14's layout: successes / failures)", ""]
     lines += skill_table(runs, thesis)
     lines += ["The thesis counted 100 attempts per skill; we count every attempt the executor "
@@ -114,6 +153,8 @@ def render_report(result: EvaluationResult, thesis: dict[str, ThesisRow],
         tag = "on" if r.recovery else "off"
         lines += [f"### Recovery {tag}: commands (first failed task's reason)", ""]
         lines += _reasons(r.command_failure_reasons)
+        lines += [f"### Recovery {tag}: commands not solved (the judge's reason)", ""]
+        lines += _reasons(r.verdict_reasons)
         lines += [f"### Recovery {tag}: tasks", ""] + _reasons(r.task_failure_reasons)
         lines += [f"### Recovery {tag}: skill attempts", ""] + _reasons(r.attempt_failure_reasons)
     if charts:

@@ -29,7 +29,15 @@ from ..node.service_calls import call_again
 from .config import EvaluationConfig
 from .domains import DomainLease, claim_domain, preferred_domain
 from .jobs import CommandJob
-from .records import CommandRecord, broken_record, parse_summary_json, record_from_summary
+from .judge import Scene, SpeechLog, judge
+from .presumed import Presumed, presume
+from .records import (
+    CommandRecord,
+    broken_record,
+    parse_summary_json,
+    record_from_summary,
+    unmatched_record,
+)
 from .staging import StagingRequest, crowding_objects, staging_for
 
 use_local_ros_env()  # before rclpy is imported and initialised
@@ -37,10 +45,12 @@ use_local_ros_env()  # before rclpy is imported and initialised
 import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.task import Future  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from gpsr_interfaces.action import ExecuteCommand  # noqa: E402
 from gpsr_interfaces.srv import GetGroundTruth, Stage  # noqa: E402
+from sim_bridge.topics import ROBOT_SPEECH_TOPIC, speech_qos  # noqa: E402
 from states.action_client import GoalSafeActionClient  # noqa: E402
 from world_model.reasons import Reason  # noqa: E402
 
@@ -50,6 +60,9 @@ from ..tracing.executor_bridge import last_pose_belief  # noqa: E402
 SERVICE_TIMEOUT_S = 15.0
 ACCEPT_TIMEOUT_S = 10.0
 CANCEL_TIMEOUT_S = 5.0
+#: After a result, the robot's last words are awaited this long (wall seconds) at most: the
+#: speech topic and the action result travel apart.
+SPEECH_SETTLE_S = 0.3
 
 
 def robot_moved(before: tuple[float, float, float], after: tuple[float, float, float]) -> bool:
@@ -108,6 +121,7 @@ class RosWorker:
     _action: Any = None
     _stage: Any = None
     _truth: Any = None
+    speech: SpeechLog = field(default_factory=SpeechLog)
 
     # ------------------------------------------------------------ life cycle
     @property
@@ -162,6 +176,13 @@ class RosWorker:
         self._stage = self._node.create_client(Stage, "/gpsr/sim/stage")
         self._truth = self._node.create_client(GetGroundTruth, "/gpsr/sim/ground_truth")
         self._forget = self._node.create_client(Trigger, "/gpsr/executor/forget")
+        self._speech = self._node.create_subscription(String, ROBOT_SPEECH_TOPIC, self._on_speech, speech_qos())
+
+    def _on_speech(self, msg: Any) -> None:
+        try:
+            self.speech.lines.append(str(json.loads(msg.data).get("text", "")))
+        except (ValueError, AttributeError):
+            self.speech.lines.append(str(msg.data))
 
     def _stop_nodes(self) -> None:
         for node in reversed(self._nodes):
@@ -220,17 +241,24 @@ class RosWorker:
 
     # ------------------------------------------------------------ one command
     def run(self, job: CommandJob) -> CommandRecord:
+        if job.unmatched:  # nothing to stage or judge against: reported, counted as failed
+            return unmatched_record(job.index, self.recovery, job.text, job.unmatched, self.index)
         if not self._nodes_alive():
             try:
                 self.restart()
             except RuntimeError as exc:
                 return self._broken(job, Reason.INTERNAL, f"nodes could not restart: {exc}", 0.0)
         t0 = time.monotonic()
-        how, staging_problem = self._stage_world(job)
+        presumed = presume(job, self.arena) if self.arena is not None else Presumed(dict(job.objects))
+        how, staging_problem = self._stage_world(job, presumed)
         if how is not Wait.DONE:
             return self._fail_and_restart(job, how, "staging", time.monotonic() - t0)
-        sim_start = self._sim_time()
+        how, before = self._call(self._truth, GetGroundTruth.Request(names=[]))
+        if how is not Wait.DONE:
+            return self._fail_and_restart(job, how, "reading the staged truth", time.monotonic() - t0)
+        sim_start = float(before.sim_time)
         stage_wall = time.monotonic() - t0
+        said_from = self.speech.mark()
 
         t1 = time.monotonic()
         goal_future = self._action.send_goal_async(ExecuteCommand.Goal(text=job.text))
@@ -257,26 +285,38 @@ class RosWorker:
             return self._fail_and_restart(job, how, "running the command", time.monotonic() - t1)
         wall = time.monotonic() - t1
         result = result_future.result().result
-        sim_end = self._sim_time()
-        sim_s = (sim_end - sim_start) if sim_start is not None and sim_end is not None else 0.0
+        self._settle_speech()
+        how, after = self._call(self._truth, GetGroundTruth.Request(names=[]))
+        sim_s = float(after.sim_time) - sim_start if how is Wait.DONE else 0.0
         summary = parse_summary_json(result.summary_json) or _summary_from_result(job, result)
         summary.setdefault("text", job.text)
         record = record_from_summary(job.index, self.recovery, summary, wall_s=wall, sim_s=sim_s,
                                      stage_wall_s=stage_wall, worker=self.index)
         record.staging_problem = staging_problem
         record.truth_tasks = job.tasks
+        if how is Wait.DONE and self.arena is not None and job.tasks:
+            scene = Scene(before={e.name: e for e in before.entities}, after={e.name: e for e in after.entities},
+                          speech=self.speech.since(said_from))
+            record.judged = judge(job.tasks, record.succeeded, self.arena, presumed, scene).problems
         return record
 
-    def _stage_world(self, job: CommandJob) -> tuple[Wait, str]:
+    def _settle_speech(self) -> None:
+        """Spin a moment for the robot's last words (bounded by `SPEECH_SETTLE_S`)."""
+        deadline = time.monotonic() + SPEECH_SETTLE_S
+        while time.monotonic() < deadline:
+            self._executor.spin_once(timeout_sec=0.02)
+
+    def _stage_world(self, job: CommandJob, presumed: Presumed) -> tuple[Wait, str]:
         """Stage the command's world; on "no room" clear the crowded placements and retry once."""
-        request = staging_for(job, self.arena)
+        request = staging_for(job, self.arena, presumed=presumed if self.arena is not None else None)
         how, problem = self._call_stage(request)
         if how is Wait.DONE and "no room" in problem:
             how, truth = self._call(self._truth, GetGroundTruth.Request(names=[]))
             if how is not Wait.DONE:
                 return how, problem
-            crowd = crowding_objects(job, truth.entities, self.arena)
-            how, problem = self._call_stage(staging_for(job, self.arena, clear=crowd))
+            crowd = crowding_objects(job, truth.entities, self.arena, presumed)
+            how, problem = self._call_stage(staging_for(job, self.arena, clear=crowd,
+                                                        presumed=presumed if self.arena is not None else None))
         return how, "; ".join(p for p in (*request.problems, problem) if p)
 
     def _tag(self) -> str:

@@ -4,13 +4,10 @@ Before every command the world goes back to the arena's start and the objects
 and people the command names are put where the command says they are (the
 generator's staging facts), so a failure is the robot's, not a missing coke's.
 
-Two things the generator's facts leave open are settled here:
+What the generator's facts leave open (who plays an unnamed or described person, with which
+looks; which object stands for "a drink"; what a count finds) is settled by
+`presumed.presume`, from the truth task list. Two more things are settled here:
 
-- an unnamed person ("a person": ``man``; "the calling person": ``man_call``)
-  is played by one of the arena's people not named in the command — a waving
-  one for the calling person, one making the gesture for "the waving person"
-  (when the arena has one) — chosen by the command's index, so it is the same
-  person on every run;
 - an object whose placement is full at the start gets room: the other objects
   standing there (and not named by the command) are taken out of the scene
   (``clear``), which the worker asks for only after a "no room" answer;
@@ -27,14 +24,11 @@ from typing import Any
 
 import yaml
 
-from interpretation.actions import Role, action_for
-from world_model.attributes import Gesture
+from sim_bridge.person_staging import format_item
 
 from .jobs import CommandJob
+from .presumed import Presumed, presume
 
-#: The generator's placeholders for people it does not name.
-UNNAMED_PERSON = "man"
-CALLING_PERSON = "man_call"
 ROBOT_PLACE = "waiting_pose"
 
 
@@ -55,32 +49,6 @@ class StagingRequest:
     scripts_yaml: str = ""
 
 
-def stand_in(placeholder: str, index: int, arena: Any, named: Iterable[str],
-             gesture: str | None = None) -> str | None:
-    """The arena person who plays an unnamed person of command ``index`` (one making the
-    gesture the command describes them by, when the arena has one), or None."""
-    taken = set(named)
-    people = getattr(arena, "people", {}) or {}
-    pool = sorted(n for n in people if n not in taken)
-    wanted = Gesture.WAVING if placeholder == CALLING_PERSON else gesture
-    if wanted:
-        making = [n for n in pool if getattr(people[n], "gesture", None) == wanted]
-        pool = making or pool
-    return pool[index % len(pool)] if pool else None
-
-
-def gesture_sought(job: CommandJob) -> str | None:
-    """The gesture the command's unnamed person is looked for by ("the waving person":
-    ``find_person_in_room [man, kitchen, waving]``), or None."""
-    gestures = {g.value for g in Gesture}
-    for task in job.tasks:
-        params = task.get("params", [])
-        if (task.get("action_type") == action_for(Role.FIND_PERSON) and len(params) == 3
-                and params[0] == UNNAMED_PERSON and params[2] in gestures):
-            return str(params[2])
-    return None
-
-
 def placement_in(obj: str, place: str, arena: Any) -> str | None:
     """Where an object said to be at ``place`` stands: the placement itself, or, for a room,
     the object's category placement if it is in that room, else the room's first manipulable
@@ -99,24 +67,25 @@ def placement_in(obj: str, place: str, arena: Any) -> str | None:
     return in_room[0] if in_room else None
 
 
-def staging_for(job: CommandJob, arena: Any = None, clear: Iterable[str] = ()) -> StagingRequest:
-    """Reset, ``object=absent`` for ``clear``, ``object=placement`` and ``name=place`` entries.
+def staging_for(job: CommandJob, arena: Any = None, clear: Iterable[str] = (),
+                presumed: Presumed | None = None) -> StagingRequest:
+    """Reset, ``object=absent`` for ``clear``, ``object=placement`` and
+    ``name=place[;key=value...]`` entries (`presumed`: the world the truth presumes, worked
+    out from ``job`` and ``arena`` when not given).
 
-    Without an arena, unnamed people are passed on as the generator wrote them.
+    Without an arena, the people are passed on as the generator wrote them.
     """
-    people: dict[str, str] = {}
-    named = [p for p in job.people if p not in (UNNAMED_PERSON, CALLING_PERSON)]
-    for person, place in sorted(job.people.items()):
-        if person in (UNNAMED_PERSON, CALLING_PERSON) and arena is not None:
-            actor = stand_in(person, job.index, arena, named + list(people), gesture_sought(job))
-            if actor is None:
-                continue
-            person = actor
-        people[person] = place
-    cleared = tuple(f"{obj}=absent" for obj in sorted(set(clear)) if obj not in job.objects)
+    if arena is None:
+        people = tuple(f"{name}={place}" for name, place in sorted(job.people.items()))
+        wanted = dict(job.objects)
+    else:
+        presumed = presumed or presume(job, arena)
+        people = tuple(format_item(name, staged) for name, staged in sorted(presumed.people.items()))
+        wanted = presumed.objects
+    cleared = tuple(f"{obj}=absent" for obj in sorted(set(clear)) if obj not in wanted)
     objects: list[str] = []
     problems: list[str] = []
-    for obj, place in sorted(job.objects.items()):
+    for obj, place in sorted(wanted.items()):
         where = placement_in(obj, place, arena) if arena is not None else place
         if where is None:
             problems.append(f"objects.{obj}: no placement in room {place!r}, left where it was")
@@ -125,7 +94,7 @@ def staging_for(job: CommandJob, arena: Any = None, clear: Iterable[str] = ()) -
     return StagingRequest(
         reset=True,
         objects=cleared + tuple(objects),
-        people=tuple(f"{name}={place}" for name, place in people.items()),
+        people=people,
         problems=tuple(problems),
         scripts_yaml=answer_script(job.answers, arena),
     )
@@ -143,10 +112,13 @@ def answer_script(answers: dict[str, str], arena: Any = None) -> str:
     return yaml.safe_dump({"operator": {"rules": rules}}, sort_keys=False)
 
 
-def crowding_objects(job: CommandJob, entities: Iterable[Any], arena: Any = None) -> list[str]:
-    """Objects (from ground-truth entities) standing on a placement the command stages onto."""
+def crowding_objects(job: CommandJob, entities: Iterable[Any], arena: Any = None,
+                     presumed: Presumed | None = None) -> list[str]:
+    """Objects (from ground-truth entities) standing on a placement the command stages onto
+    (`presumed`'s objects when given, else the generator's)."""
+    wanted = presumed.objects if presumed is not None else job.objects
     targets = {placement_in(obj, place, arena) if arena is not None else place
-               for obj, place in job.objects.items()}
+               for obj, place in wanted.items()}
     return sorted(e.name for e in entities
                   if getattr(e, "kind", "") == "object" and getattr(e, "location", "") in targets
-                  and e.name not in job.objects)
+                  and e.name not in wanted)

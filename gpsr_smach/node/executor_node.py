@@ -315,6 +315,8 @@ class ExecutorNode(Node):
             d = event.data
             self.get_logger().info(f"{d.get('label')} ({d.get('skill')}) attempt {d.get('attempt')}: "
                                    f"{d.get('outcome')} {d.get('reason')} {d.get('message')}")
+        elif event.kind == "command" and event.name == "compiled" and event.data.get("explanation"):
+            self.get_logger().info(f"plan: {event.data['explanation']}")
         elif event.kind == "skill" and event.name == "speech":
             self.get_logger().info(f"{event.data.get('speaker')} said: {event.data.get('text')}")
 

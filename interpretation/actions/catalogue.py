@@ -295,6 +295,12 @@ class Evaluation:
 
     skills: tuple[str, ...] = ()
     release: str = "place"
+    #: What the evaluation stages so that such a task can succeed, by name (a kind of
+    #: ``gpsr_smach/evaluation/presumed.py``; "" for nothing beyond the generator's staging).
+    presumes: str = ""
+    #: How the evaluation judges such a task from the simulator's truth and what the robot
+    #: said, by name (a check of ``gpsr_smach/evaluation/judge.py``; "": its outcome only).
+    judge: str = ""
 
 
 @dataclass(frozen=True)
@@ -593,12 +599,16 @@ def _evaluation(path: Path, entry: Any) -> Evaluation:
     if entry is None:
         return Evaluation()
     where = f"{path}: evaluation"
-    if not isinstance(entry, dict) or set(entry) - {"skills", "release"}:
-        raise CatalogueError(f"{where}: a mapping of skills and release")
+    if not isinstance(entry, dict) or set(entry) - {"skills", "release", "presumes", "judge"}:
+        raise CatalogueError(f"{where}: a mapping of skills, release, presumes and judge")
     skills = entry.get("skills") or []
     if not isinstance(skills, list) or not all(isinstance(s, str) for s in skills):
         raise CatalogueError(f"{where}: `skills` is a list of skill names")
     release = str(entry.get("release", "place"))
     if release not in _RELEASE_MODES:
         raise CatalogueError(f"{where}: `release` is one of {sorted(_RELEASE_MODES)}")
-    return Evaluation(tuple(skills), release)
+    names = {key: entry.get(key, "") for key in ("presumes", "judge")}
+    for key, value in names.items():
+        if not isinstance(value, str):
+            raise CatalogueError(f"{where}: `{key}` is one name")
+    return Evaluation(tuple(skills), release, names["presumes"], names["judge"])

@@ -25,3 +25,4 @@ announce:
 evaluation:
   skills: [move_arm, release]
   release: handover
+  judge: object_delivered

@@ -96,3 +96,4 @@ staging:
     at: $2
 evaluation:
   skills: [navigate, find_people, navigate]
+  presumes: person_found

@@ -47,3 +47,5 @@ announce:
   - "follow {1:person}"
 evaluation:
   skills: [find_people, navigate, follow_person]
+  presumes: person_before
+  judge: person_followed

@@ -80,3 +80,4 @@ announce:
   - "get the {1}"
 evaluation:
   skills: [find_objects, attend, move_arm, grasp]
+  presumes: object_there

@@ -22,3 +22,4 @@ explain:
   - "go to the {1}"
 evaluation:
   skills: [navigate]
+  judge: robot_at

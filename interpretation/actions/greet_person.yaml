@@ -28,3 +28,5 @@ announce:
   - "greet {1:person}"
 evaluation:
   skills: [navigate, say]
+  presumes: person_before
+  judge: said_hello

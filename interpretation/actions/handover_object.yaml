@@ -22,3 +22,5 @@ announce:
 evaluation:
   skills: [move_arm, release]
   release: handover
+  presumes: person_before
+  judge: object_handed

@@ -27,3 +27,4 @@ staging:
     at: $2
 evaluation:
   skills: [navigate, find_people, navigate, say, listen, learn_person]
+  presumes: person_met

@@ -50,3 +50,4 @@ announce:
 evaluation:
   skills: [navigate, release]
   release: place
+  judge: object_placed

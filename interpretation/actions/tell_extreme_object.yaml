@@ -41,3 +41,5 @@ announce:
   - "tell which is the {1} object on the {2}"
 evaluation:
   skills: [navigate, count_objects, navigate, say]
+  presumes: objects_compared
+  judge: said_extreme

@@ -66,3 +66,5 @@ staging:
     at: $2
 evaluation:
   skills: [navigate, find_people, navigate, say]
+  presumes: person_asked_about
+  judge: said_person_info

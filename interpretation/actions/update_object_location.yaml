@@ -58,3 +58,4 @@ staging:
     at: $2
 evaluation:
   skills: [navigate]
+  presumes: object_there

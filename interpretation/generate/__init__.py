@@ -47,7 +47,7 @@ OBJECT_NOT_THERE = "The object is not there"
 
 __all__ = [
     "GPSR2024", "GRAMMARS", "ExpansionError", "GeneratedCommand", "GrammarError", "TruthError",
-    "generate", "grammar_by_name",
+    "generate", "grammar_by_name", "truth_reader",
 ]
 
 
@@ -122,6 +122,19 @@ def generate(grammar: str | Grammar, arena: Any, count: int, seed: int = 0,
         out.append(GeneratedCommand(text, tree, tasks, objects, staging.people,
                                     g.name, index, notes, answers))
     return out
+
+
+def truth_reader(grammar: str, arena: Any) -> Any:
+    """The strict reader of a grammar's lines (``--truth-of``): ``read(line)`` gives the line's
+    structure and truth task list (``.structure``, ``.tasks``), or raises ``ValueError`` saying
+    why it matches nothing: ``match2024`` for ``gpsr2024``, ``read_grammar`` for the others."""
+    if grammar == GPSR2024:
+        from .match2024 import Matcher
+
+        return Matcher(arena)
+    from .read_grammar import GrammarReader
+
+    return GrammarReader(grammar_by_name(grammar), arena)
 
 
 def _not_there(tree: dict[str, Any]) -> set[str]:

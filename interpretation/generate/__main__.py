@@ -14,7 +14,7 @@ import argparse
 import json
 import sys
 
-from . import GPSR2024, GRAMMARS, generate, grammar_by_name
+from . import GPSR2024, GRAMMARS, generate
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -68,14 +68,14 @@ def main(argv: list[str] | None = None) -> int:
 def _truth_of(path: str, grammar: str, arena_name: str, out_path: str | None) -> int:
     from world_model.arena import ArenaError, load_arena
 
+    from . import truth_reader
     from .grammar import GrammarError
-    from .match2024 import Matcher, NoMatch
-    from .read_grammar import GrammarReader, NoReading
+    from .match2024 import NoMatch
+    from .read_grammar import NoReading
 
     try:
         arena = load_arena(arena_name)
-        reader: Matcher | GrammarReader = (Matcher(arena) if grammar == GPSR2024
-                                           else GrammarReader(grammar_by_name(grammar), arena))
+        reader = truth_reader(grammar, arena)
         with open(path, encoding="utf-8") as fh:
             lines = [line.strip() for line in fh if line.strip()]
     except (ArenaError, GrammarError, ValueError, OSError) as exc:

@@ -14,6 +14,7 @@ from gpsr_smach.evaluation.cli import main
 from gpsr_smach.evaluation.config import parse_config
 from gpsr_smach.evaluation.jobs import CommandJob
 from gpsr_smach.evaluation.staging import crowding_objects, staging_for
+from sim_bridge.person_staging import parse_item
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -145,5 +146,6 @@ def test_the_person_described_by_a_gesture_is_played_by_one_making_it() -> None:
     for gesture in ("raising_left_arm", "pointing_right", "waving"):
         job = CommandJob(5, "t", [{"action_type": "find_person_in_room", "params": ["man", "kitchen", gesture]}],
                          people={"man": "kitchen"})
-        actor, place = staging_for(job, arena).people[0].split("=")
-        assert place == "kitchen" and arena.people[actor].gesture == gesture
+        actor, staged = parse_item(staging_for(job, arena).people[0])
+        # one who makes it already plays them, and is staged making it
+        assert staged.at == "kitchen" and arena.people[actor].gesture == gesture == staged.gesture
