@@ -69,6 +69,18 @@ class _Case:
         return [s.lower() for s in self.scene.speech if words in s.lower()]
 
 
+    def people_meant(self, person: str) -> set[str]:
+        """Who would do for a task's person: a named person themself; for a stand-in of a
+        described person ("the waving person in the kitchen") anyone who, before the command,
+        was in that place's room and fitted the description."""
+        if person not in self.presumed.described:
+            return {person} if person else set()
+        place, words = self.presumed.described[person]
+        room = _room(self.arena, place)
+        return {person} | {n for n, e in self.scene.before.items()
+                           if getattr(e, "kind", "") == "person" and e.room == room and _looks_match(e, words)}
+
+
 Check = Callable[[list[str], _Case], str | None]
 
 
@@ -122,9 +134,11 @@ def object_placed(params: list[str], case: _Case) -> str | None:
     if len(params) != 2:
         return None
     place, arena = params[0], case.arena
+    named = params[1] in arena.objects
     for name in _objects_meant(arena, params[1], case.scene):
         now, was = case.scene.after[name], case.scene.before.get(name)
-        moved = was is None or getattr(was, "location", "") != getattr(now, "location", "")
+        # of a category, the one the robot moved (one standing there already does not count)
+        moved = named or was is None or getattr(was, "location", "") != getattr(now, "location", "")
         there = (now.location == place if place in arena.locations
                  else now.room == _room(arena, place) and bool(now.location))
         if there and moved and not now.held_by:
@@ -144,7 +158,7 @@ def object_handed(params: list[str], case: _Case) -> str | None:
     """[object|category]: the person the task before found holds it."""
     person = case.presumed.actors.get(case.step, "")
     names = _objects_meant(case.arena, params[0], case.scene) if params else []
-    if person and any(case.scene.after[n].held_by == person for n in names):
+    if any(case.scene.after[n].held_by in case.people_meant(person) for n in names):
         return None
     holders = sorted({case.scene.after[n].held_by for n in names} - {""})
     return f"{person or 'the person'} does not hold it (held by: {', '.join(holders) or 'nobody'})"
@@ -156,22 +170,28 @@ def person_guided(params: list[str], case: _Case) -> str | None:
     if len(params) != 2 or not person:
         return None
     want = _room(case.arena, params[1])
+    for name in sorted(case.people_meant(person)):
+        was, now = case.scene.before.get(name), case.scene.after.get(name)
+        if now is not None and now.room == want and (name == person or getattr(was, "room", "") != want):
+            return None
     got = getattr(case.scene.after.get(person), "room", "")
-    return None if got == want else f"{person} is in {got or 'no room'!r}, not in {want!r}"
+    return f"{person} is in {got or 'no room'!r}, not in {want!r}"
 
 
 def person_followed(params: list[str], case: _Case) -> str | None:
     """[person, place?]: the robot (and the person) in the place's room; without a place the
     robot close to the person where they stopped."""
     person = case.presumed.actors.get(case.step, "")
-    robot, them = case.scene.after.get("robot"), case.scene.after.get(person)
-    if robot is None or them is None:
+    robot = case.scene.after.get("robot")
+    followed = [case.scene.after[n] for n in sorted(case.people_meant(person)) if n in case.scene.after]
+    if robot is None or not followed:
         return None
     if len(params) == 2:
         want = _room(case.arena, params[1])
-        rooms = (robot.room, them.room)
-        return None if rooms == (want, want) else f"robot and {person} are in {rooms}, not in {want!r}"
-    gap = ((robot.x - them.x) ** 2 + (robot.y - them.y) ** 2) ** 0.5
+        if robot.room == want and any(them.room == want for them in followed):
+            return None
+        return f"the robot is in {robot.room or 'no room'!r} and {person} in {followed[0].room!r}, not in {want!r}"
+    gap = min(((robot.x - t.x) ** 2 + (robot.y - t.y) ** 2) ** 0.5 for t in followed)
     return None if gap <= FOLLOW_NEAR else f"the robot ended {gap:.1f} m from {person}"
 
 

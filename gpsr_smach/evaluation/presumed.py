@@ -79,10 +79,21 @@ class Presumed:
     actors: dict[int, str] = field(default_factory=dict)
     #: task step -> the second person of a task (the one `tell_person_info` tells)
     told: dict[int, str] = field(default_factory=dict)
+    #: a stand-in for an unnamed person -> the place and the description words the command
+    #: gave (anyone else there who fits them would do as well: the judge accepts them too)
+    described: dict[str, tuple[str, tuple[str, ...]]] = field(default_factory=dict)
 
     def person_at(self, name: str, staging: PersonStaging) -> None:
         old = self.people.get(name)
         self.people[name] = staging if old is None else _merge(old, staging)
+
+    def standing_up(self, arena: Any) -> None:
+        """A person who lies in the arena (in their bed) and is staged elsewhere without a
+        posture said stands there: nobody lies on the floor by a cupboard to be met."""
+        for name, staged in self.people.items():
+            spec = arena.people.get(name)
+            if staged.posture is None and spec is not None and spec.posture == Posture.LYING:
+                self.people[name] = replace(staged, posture=Posture.STANDING)
 
 
 def _merge(old: PersonStaging, new: PersonStaging) -> PersonStaging:
@@ -143,6 +154,8 @@ def _person_found(params: list[str], step: int, cast: _Casting, presumed: Presum
         actor = cast.person(looks, waving=params[0] == CALLING_PERSON)
         if actor is not None and len(params) > 1:
             presumed.person_at(actor, looks.staging(params[1]))
+            words = tuple(params[2:]) or ((Gesture.WAVING.value,) if params[0] == CALLING_PERSON else ())
+            presumed.described[actor] = (params[1], words)
         return actor or ""
     if params and params[0] in arena.people:
         if len(params) > 1:
@@ -259,4 +272,5 @@ def presume(job: CommandJob, arena: Any, catalogue: Catalogue | None = None) -> 
             actor = cast.person(waving=placeholder == CALLING_PERSON)
             if actor is not None:
                 presumed.person_at(actor, PersonStaging(at=place))
+    presumed.standing_up(arena)
     return presumed

@@ -177,3 +177,27 @@ def test_a_line_without_truth_fails_in_the_fake_run(tmp_path: Path) -> None:
     records = sorted(result.modes[0].records, key=lambda r: r.index)
     assert result.config.commands == 2
     assert records[1].reason == Judged.NO_TRUTH and not records[1].solved
+
+
+def test_anyone_who_fits_the_description_will_do(arena: Arena) -> None:
+    """"Give it to the standing person in the office": another standing person there who got
+    it is as good as the stand-in; a sitting one is not."""
+    tasks = [task(1, "get_object", "coke", "desk"), task(2, "find_person_in_room", "man", "office", "standing"),
+             task(3, "handover_object", "coke")]
+    presumed = presume(CommandJob(0, "t", tasks, people={"man": "office"}), arena)
+    actor = presumed.actors[2]
+    before = [entity("coke", location="desk"), entity(actor, "person", room="office", posture="standing"),
+              entity("bystander", "person", room="office", posture="standing"),
+              entity("seated", "person", room="office", posture="sitting")]
+    after = lambda holder: [*before[1:], entity("coke", held_by=holder)]  # noqa: E731
+    scene = lambda holder: Scene({e.name: e for e in before}, {e.name: e for e in after(holder)})  # noqa: E731
+    assert judge(tasks, True, arena, presumed, scene("bystander")).solved
+    assert not judge(tasks, True, arena, presumed, scene("seated")).solved
+
+
+def test_a_person_lying_in_bed_stands_where_they_are_met(arena: Arena) -> None:
+    lying = next(n for n, p in arena.people.items() if p.posture == "lying")
+    presumed = presume(CommandJob(0, "t", [task(1, "meet_person", lying, "office")], people={lying: "office"}), arena)
+    assert presumed.people[lying].posture == "standing"
+    counted = presume(CommandJob(0, "t", [task(1, "count_people", "office", "lying")]), arena)
+    assert all(s.posture == "lying" for s in counted.people.values())
