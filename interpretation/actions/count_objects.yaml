@@ -39,3 +39,5 @@ announce:
   - "count the objects on the {1}"
 evaluation:
   skills: [navigate, count_objects, navigate, say]
+  presumes: objects_counted
+  judge: said_objects_count

@@ -41,3 +41,5 @@ announce:
   - "count the people who are {2} {1:place}"
 evaluation:
   skills: [navigate, count_people, navigate, say]
+  presumes: people_counted
+  judge: said_people_count

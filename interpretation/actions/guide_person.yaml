@@ -38,3 +38,5 @@ announce:
   - "guide {1:person} to the {2}"
 evaluation:
   skills: [navigate, say, guide_person]
+  presumes: person_before
+  judge: person_guided
