@@ -84,8 +84,21 @@ class _Case:
 Check = Callable[[list[str], _Case], str | None]
 
 
+#: A person or the robot taken to a door ("guide him to the exit") ends this close to it (m).
+AT_DOOR = 2.5
+
+
 def _room(arena: Any, place: str) -> str:
     return str(arena.room_of(place) or place)
+
+
+def _at(arena: Any, place: str, thing: Any) -> bool:
+    """Whether a truth entity is at a place: in its room, or for a door (which is in no
+    room), within `AT_DOOR` of its middle."""
+    door = arena.doors.get(arena.resolve(place) or place)
+    if door is not None:
+        return bool(((thing.x - door.center[0]) ** 2 + (thing.y - door.center[1]) ** 2) ** 0.5 <= AT_DOOR)
+    return bool(thing.room == _room(arena, place))
 
 
 def _objects_meant(arena: Any, word: str, scene: Scene) -> list[str]:
@@ -123,9 +136,10 @@ def robot_at(params: list[str], case: _Case) -> str | None:
     """[place], the command's last task: the robot is in the place's room."""
     if not case.last or not params:
         return None
-    want, robot = _room(case.arena, params[0]), case.scene.after.get("robot")
-    got = getattr(robot, "room", "")
-    return None if got == want else f"the robot is in {got or 'no room'!r}, not in {want!r}"
+    robot = case.scene.after.get("robot")
+    if robot is None or _at(case.arena, params[0], robot):
+        return None
+    return f"the robot is in {robot.room or 'no room'!r}, not at the {case.arena.display(params[0])}"
 
 
 def object_placed(params: list[str], case: _Case) -> str | None:
@@ -169,13 +183,13 @@ def person_guided(params: list[str], case: _Case) -> str | None:
     person = case.presumed.actors.get(case.step, "")
     if len(params) != 2 or not person:
         return None
-    want = _room(case.arena, params[1])
+    place = params[1]
     for name in sorted(case.people_meant(person)):
         was, now = case.scene.before.get(name), case.scene.after.get(name)
-        if now is not None and now.room == want and (name == person or getattr(was, "room", "") != want):
+        if now is not None and _at(case.arena, place, now) and (name == person or not _at(case.arena, place, was)):
             return None
     got = getattr(case.scene.after.get(person), "room", "")
-    return f"{person} is in {got or 'no room'!r}, not in {want!r}"
+    return f"{person} is in {got or 'no room'!r}, not at the {case.arena.display(place)}"
 
 
 def person_followed(params: list[str], case: _Case) -> str | None:
@@ -187,10 +201,11 @@ def person_followed(params: list[str], case: _Case) -> str | None:
     if robot is None or not followed:
         return None
     if len(params) == 2:
-        want = _room(case.arena, params[1])
-        if robot.room == want and any(them.room == want for them in followed):
+        place = params[1]
+        if _at(case.arena, place, robot) and any(_at(case.arena, place, them) for them in followed):
             return None
-        return f"the robot is in {robot.room or 'no room'!r} and {person} in {followed[0].room!r}, not in {want!r}"
+        return (f"the robot is in {robot.room or 'no room'!r} and {person} in {followed[0].room!r}, "
+                f"not at the {case.arena.display(place)}")
     gap = min(((robot.x - t.x) ** 2 + (robot.y - t.y) ** 2) ** 0.5 for t in followed)
     return None if gap <= FOLLOW_NEAR else f"the robot ended {gap:.1f} m from {person}"
 

@@ -108,7 +108,7 @@ def test_a_guided_person_is_judged_by_the_room_they_are_in(arena: Arena) -> None
     ok = [robot, entity("anna", "person", room="bedroom")]
     assert _judge(arena, tasks, ok, ok, job_people={"anna": "kitchen"}) == ()
     left = [robot, entity("anna", "person", room="corridor")]
-    assert "not in 'bedroom'" in _judge(arena, tasks, left, left, job_people={"anna": "kitchen"})[0]
+    assert "not at the bedroom" in _judge(arena, tasks, left, left, job_people={"anna": "kitchen"})[0]
 
 
 def test_the_info_told_must_be_the_persons(arena: Arena) -> None:
@@ -201,3 +201,13 @@ def test_a_person_lying_in_bed_stands_where_they_are_met(arena: Arena) -> None:
     assert presumed.people[lying].posture == "standing"
     counted = presume(CommandJob(0, "t", [task(1, "count_people", "office", "lying")]), arena)
     assert all(s.posture == "lying" for s in counted.people.values())
+
+
+def test_a_person_guided_to_a_door_ends_near_it(arena: Arena) -> None:
+    door = arena.doors[arena.resolve("exit") or "exit"]
+    tasks = [task(1, "find_person_in_room", "anna", "kitchen"), task(2, "guide_person", "anna", "exit")]
+    x, y = door.center
+    near = [entity("anna", "person", room="corridor", x=x + 1.0, y=y)]
+    far = [entity("anna", "person", room="corridor", x=x + 4.0, y=y)]
+    assert _judge(arena, tasks, far, near, job_people={"anna": "kitchen"}) == ()
+    assert _judge(arena, tasks, far, far, job_people={"anna": "kitchen"})
