@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from interpretation.actions import Catalogue, default_catalogue
+from interpretation.actions import EXIT, Catalogue, default_catalogue
 from world_model.attributes import GESTURE_PHRASES, Clothes, Gesture, comparison_key, parse_value
 
 from .presumed import Presumed, looks_of
@@ -95,7 +95,9 @@ def _room(arena: Any, place: str) -> str:
 def _at(arena: Any, place: str, thing: Any) -> bool:
     """Whether a truth entity is at a place: in its room, or for a door (which is in no
     room), within `AT_DOOR` of its middle."""
-    door = arena.doors.get(arena.resolve(place) or place)
+    # "the exit" is the entrance door when the arena names nothing so
+    name = arena.entrance_door if place == EXIT and arena.kind_of(place) is None else arena.resolve(place) or place
+    door = arena.doors.get(name)
     if door is not None:
         return bool(((thing.x - door.center[0]) ** 2 + (thing.y - door.center[1]) ** 2) ** 0.5 <= AT_DOOR)
     return bool(thing.room == _room(arena, place))

@@ -204,7 +204,7 @@ def test_a_person_lying_in_bed_stands_where_they_are_met(arena: Arena) -> None:
 
 
 def test_a_person_guided_to_a_door_ends_near_it(arena: Arena) -> None:
-    door = arena.doors[arena.resolve("exit") or "exit"]
+    door = arena.doors[arena.entrance_door]
     tasks = [task(1, "find_person_in_room", "anna", "kitchen"), task(2, "guide_person", "anna", "exit")]
     x, y = door.center
     near = [entity("anna", "person", room="corridor", x=x + 1.0, y=y)]
