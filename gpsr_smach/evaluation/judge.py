@@ -195,8 +195,9 @@ def person_guided(params: list[str], case: _Case) -> str | None:
 
 
 def person_followed(params: list[str], case: _Case) -> str | None:
-    """[person, place?]: the robot (and the person) in the place's room; without a place the
-    robot close to the person where they stopped."""
+    """[person, place?]: the person at the place (and the robot too, when nothing comes after);
+    without a place, the command's last task: the robot close to the person where they
+    stopped."""
     person = case.presumed.actors.get(case.step, "")
     robot = case.scene.after.get("robot")
     followed = [case.scene.after[n] for n in sorted(case.people_meant(person)) if n in case.scene.after]
@@ -204,10 +205,12 @@ def person_followed(params: list[str], case: _Case) -> str | None:
         return None
     if len(params) == 2:
         place = params[1]
-        if _at(case.arena, place, robot) and any(_at(case.arena, place, them) for them in followed):
+        if (not case.last or _at(case.arena, place, robot)) and any(_at(case.arena, place, t) for t in followed):
             return None
         return (f"the robot is in {robot.room or 'no room'!r} and {person} in {followed[0].room!r}, "
                 f"not at the {case.arena.display(place)}")
+    if not case.last:
+        return None
     gap = min(((robot.x - t.x) ** 2 + (robot.y - t.y) ** 2) ** 0.5 for t in followed)
     return None if gap <= FOLLOW_NEAR else f"the robot ended {gap:.1f} m from {person}"
 
@@ -318,7 +321,9 @@ def judge(tasks: list[dict[str, Any]], outcome_succeeded: bool, arena: Any, pres
         if check is None:
             continue
         case = _Case(arena, presumed, scene, int(task.get("step", i + 1)), last=i == len(tasks) - 1)
-        problem = check([str(p) for p in task.get("params", [])], case)
+        # a word the command left unsaid reads as what the operator answered ("the room")
+        params = [presumed.answers.get(str(p), str(p)) for p in task.get("params", [])]
+        problem = check(params, case)
         checked += 1
         if problem:
             problems.append(f"task {case.step}: {problem}")

@@ -82,6 +82,9 @@ class Presumed:
     #: a stand-in for an unnamed person -> the place and the description words the command
     #: gave (anyone else there who fits them would do as well: the judge accepts them too)
     described: dict[str, tuple[str, tuple[str, ...]]] = field(default_factory=dict)
+    #: a word the command left unsaid -> what the operator answers for it (``room`` -> the
+    #: room meant; the judge reads the task's param as that)
+    answers: dict[str, str] = field(default_factory=dict)
 
     def person_at(self, name: str, staging: PersonStaging) -> None:
         old = self.people.get(name)
@@ -250,7 +253,7 @@ def presume(job: CommandJob, arena: Any, catalogue: Catalogue | None = None) -> 
     """The world the command's truth presumes (see the module's docstring): each task's record
     names its presumption (``evaluation.presumes``)."""
     records = catalogue or default_catalogue()
-    presumed = Presumed(objects=dict(job.objects))
+    presumed = Presumed(objects=dict(job.objects), answers=dict(job.answers))
     cast = _Casting(job, arena, presumed)
     for name, place in sorted(job.people.items()):
         if name not in UNNAMED and name in arena.people:

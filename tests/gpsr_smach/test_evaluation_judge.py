@@ -211,3 +211,20 @@ def test_a_person_guided_to_a_door_ends_near_it(arena: Arena) -> None:
     far = [entity("anna", "person", room="corridor", x=x + 4.0, y=y)]
     assert _judge(arena, tasks, far, near, job_people={"anna": "kitchen"}) == ()
     assert _judge(arena, tasks, far, far, job_people={"anna": "kitchen"})
+
+
+def test_the_room_left_unsaid_is_the_one_the_operator_named(arena: Arena) -> None:
+    """Category III "guide him to the room": the judge reads "room" as the operator's answer;
+    a follow with more tasks after it is not judged by where the robot ends."""
+    tasks = [task(1, "ask_operator", "room"), task(2, "find_person_in_room", "anna", "kitchen"),
+             task(3, "guide_person", "anna", "room"), task(4, "follow_person", "anna"),
+             task(5, "go_to_location", "bedroom")]
+    job = CommandJob(0, "t", tasks, people={"anna": "kitchen"}, answers={"room": "office"})
+    presumed = presume(job, arena)
+    before = [entity("robot", "robot", room="kitchen"), entity("anna", "person", room="kitchen", x=9.0)]
+    after = [entity("robot", "robot", room="bedroom"), entity("anna", "person", room="office", x=9.0)]
+    scene = Scene({e.name: e for e in before}, {e.name: e for e in after})
+    assert judge(tasks, True, arena, presumed, scene).solved
+    after[1] = entity("anna", "person", room="kitchen")
+    scene = Scene({e.name: e for e in before}, {e.name: e for e in after})
+    assert "not at the office" in judge(tasks, True, arena, presumed, scene).problems[0]
