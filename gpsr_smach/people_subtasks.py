@@ -89,12 +89,19 @@ def _result_count(result: Any) -> int:
 
 
 def _merged(leaves: Sequence[Count]) -> Callable[[Any], int]:
-    """The number a count tells: the world model's count record over every view the leaves
-    counted from (each leaf's ``count`` is that record's total after its look, so the last
-    look's is the largest), else the count skill's own number."""
+    """The number a count tells: the things in the world model's count record that this
+    count's looks saw (the record merges every look by position, each thing once; a thing
+    only an earlier count saw there is not told), else the count skill's own number. The
+    leaves are in the order they run."""
     def number(result: Any) -> int:
-        totals = [leaf.count for leaf in leaves if leaf.count is not None]
-        return max(totals) if totals else _result_count(result)
+        looked = [leaf for leaf in leaves if leaf.looked_at is not None]
+        if not looked:
+            return _result_count(result)
+        since = min(float(leaf.looked_at or 0.0) for leaf in looked)
+        last = looked[-1]
+        if last.merged is None:
+            return int(last.count) if last.count is not None else _result_count(result)
+        return sum(1 for m in last.merged.members if m.time is not None and m.time >= since)
     return number
 
 

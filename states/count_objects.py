@@ -15,7 +15,7 @@ from states.action_state import ActionState, Lazy
 from states.errors import GoalUnavailable
 from states.skill_context import SkillContextProtocol
 from world_model.arena import Pose2D
-from world_model.beliefs import Counted, Counting
+from world_model.beliefs import Counted, Counting, Item
 from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
@@ -34,6 +34,10 @@ class CountObjectsState(ActionState):
         self.placement, self.category = self.reads(placement), self.reads(category)
         #: The total counted by the last successful call (None before).
         self.count: int | None = None
+        #: The belief time of the last successful call's look, and the count record it merged
+        #: into (None when the beliefs refused it).
+        self.looked_at: float | None = None
+        self.merged: Item | None = None
         self._asked = ("", "")
 
     def make_goal(self) -> Any:
@@ -48,7 +52,7 @@ class CountObjectsState(ActionState):
             raise GoalUnavailable(Reason.INVALID_GOAL, f"I know no kind of objects called {arena.display(what)}")
         assert placement is not None and category is not None
         self._asked = (placement, category)
-        self.count = None
+        self.count, self.looked_at, self.merged = None, None, None
         return self.action.Goal(placement=placement, category=category)
 
     def on_success(self, result: Any) -> None:
@@ -64,8 +68,10 @@ class CountObjectsState(ActionState):
                     world.seen_at(det.name, placement, now, pose=Pose2D(det.x, det.y), by_skill="count_objects")
                 except WorldModelError as exc:
                     log.warning("belief update seen_at(%s, %s) refused: %s", det.name, placement, exc)
+        self.looked_at, self.merged = now, None
         try:
-            total = world.counted(placement, Counting.objects(category), counted, now, by_skill="count_objects").num
+            self.merged = world.counted(placement, Counting.objects(category), counted, now, by_skill="count_objects")
+            total = self.merged.num
         except WorldModelError as exc:
             log.warning("belief update counted(%s) refused: %s", placement, exc)
             total = len(counted)

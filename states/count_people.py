@@ -17,7 +17,7 @@ from states.count_objects import COUNT_KEY
 from states.errors import GoalUnavailable
 from states.people import canonical, judged, standing_pose
 from states.skill_context import SkillContextProtocol
-from world_model.beliefs import Counted, Counting
+from world_model.beliefs import Counted, Counting, Item
 from world_model.reasons import Reason
 from world_model.world import OPERATOR, WorldModelError
 
@@ -36,6 +36,10 @@ class CountPeopleState(ActionState):
                                                                                           garment))
         #: The total counted by the last successful call (None before).
         self.count: int | None = None
+        #: The belief time of the last successful call's look, and the count record it merged
+        #: into (None when the beliefs refused it).
+        self.looked_at: float | None = None
+        self.merged: Item | None = None
         self._room = ""
 
     def make_goal(self) -> Any:
@@ -46,7 +50,7 @@ class CountPeopleState(ActionState):
             raise GoalUnavailable(Reason.INVALID_GOAL, f"I can only count the people in a room, "
                                                        f"not at the {world.arena.display(word)}")
         self._room = str(room or "")
-        self.count = None
+        self.count, self.looked_at, self.merged = None, None, None
         return self.action.Goal(room=self._room, gesture=self.gesture, posture=self.posture, colour=self.colour,
                                 garment=self.garment)
 
@@ -66,10 +70,12 @@ class CountPeopleState(ActionState):
                 except WorldModelError as exc:
                     log.warning("belief update person_seen(%s) refused: %s", det.name, exc)
         total = len(counted)
+        self.looked_at, self.merged = now, None
         if self._room:
             what = Counting.people(posture=self.posture, gesture=self.gesture, colour=self.colour, garment=self.garment)
             try:
-                total = world.counted(self._room, what, counted, now, by_skill="count_people").num
+                self.merged = world.counted(self._room, what, counted, now, by_skill="count_people")
+                total = self.merged.num
             except WorldModelError as exc:
                 log.warning("belief update counted(%s) refused: %s", self._room, exc)
         self.count = total

@@ -18,7 +18,7 @@ from gpsr_smach.recovery.counting import object_count_views, people_count_views
 from gpsr_smach.subtasks import BuildEnv, PlanKey, build
 from states.action_state import STEP_KEY
 from tests.gpsr_smach.test_compiler_plans import FakeContext
-from world_model.arena import load_arena
+from world_model.arena import Pose2D, load_arena
 from world_model.beliefs import Counting
 from world_model.queries import count_at
 from world_model.world import WorldModel
@@ -105,6 +105,17 @@ def test_the_objects_any_view_saw_count_once(rig: Rig) -> None:
     assert len(rig.fake.goals["count_objects"]) == 1 + len(views)
     record = count_at(rig.world, "bookcase", Counting.objects("drinks"))
     assert record.count == 3 and record.looks == 3
+
+
+def test_what_only_an_earlier_count_saw_is_not_told(rig: Rig) -> None:
+    from world_model.beliefs import Counted
+    rig.world.counted("bookcase", Counting.objects("drinks"), [Counted("milk", 4.4, 7.5)], 1.0)
+    rig.world.set_robot_pose(Pose2D(3.1, 6.5, 1.57), 5.0)   # later: the milk has gone since
+    coke, beer = detection("coke", "object", 3.2, 7.5, "bookcase"), detection("beer", "object", 3.5, 7.5, "bookcase")
+    rig.fake.script["count_objects"] = looks([coke], [beer], [coke])
+    outcome, answer = run_count(rig, Behaviours(), Subtask("count-objects", ("bookcase", "drinks")))
+    assert (outcome, answer) == ("succeeded", "I counted 2 drinks on the bookcase.")
+    assert count_at(rig.world, "bookcase", Counting.objects("drinks")).count == 3   # the record keeps all it saw
 
 
 def test_a_view_it_cannot_reach_leaves_the_count_as_it_was(rig: Rig) -> None:
