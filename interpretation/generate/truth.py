@@ -213,7 +213,8 @@ def _placement_for(obj: str, place: str, arena: Any, placements: dict[str, Any])
         default = getattr(category, "default_location", None)
         if default in placements and placements[default].room == place:
             return str(default)
-        in_room = sorted(n for n, loc in placements.items() if loc.room == place)
+        # a placement the robot may not take from (a bed) is no place to stage a thing to fetch
+        in_room = sorted(n for n, loc in placements.items() if loc.room == place and loc.manipulable)
         if in_room:
             return in_room[0]
     return place
