@@ -7,8 +7,12 @@
 # asks questions, asks for the plan once before confirming, and asks the robot
 # to check a belief after the object was moved behind its back.
 #
+# After them come commands of the 2024-2026 command set, in the official generator's
+# wording: counting, comparing, a person by gesture, pose and clothes, guiding, the trash.
+#
 # step keys: say (the operator's sentence), staging (objects: {object:
-# placement|robot|person}, people: {name: place|absent}), rules (extra
+# placement|robot|person}, people: {name: place|absent|{at, posture, gesture, clothes,
+# known, pace, stops_after}}), rules (extra
 # operator rules, as in a scenario file's operator section), title, forget.
 #
 # After a step's staging the demo calls /gpsr/executor/forget (the world was
@@ -82,5 +86,26 @@ steps:
     staging: {people: {anna: kitchen, emma: bedroom}}
   - say: find the calling person in the office and follow her to the kitchen
     staging: {people: {noah: office, anna: kitchen}}
+  - title: count the drinks on a placement (2024 command set)
+    say: tell me how many drinks there are on the bookcase
+    staging: {objects: {tea: bookcase, beer: bookcase, coconut_milk: bookcase}, people: {anna: kitchen}}
+  - title: compare them
+    say: tell me what is the heaviest drink on the bookcase
+    staging: {objects: {tea: bookcase, beer: bookcase, coconut_milk: bookcase}}
+  - title: a person described by a gesture
+    say: find a person raising their left arm in the living room and say your teams name
+    staging: {people: {robin: {at: living_room, gesture: raising_left_arm}}}
+  - title: the pose of a person, judged from the camera
+    say: tell me the pose of the person at the desk
+    staging: {people: {alfred: {at: desk, posture: sitting}}}
+  - title: a person described by clothes, guided
+    say: guide the person wearing a white blouse from the living shelf to the kitchen
+    staging: {people: {madison: {at: living_shelf, clothes: white blouse}}}
+  - title: count the people in a pose
+    say: tell me how many sitting persons are in the kitchen
+    staging: {people: {madison: bedroom, sophia: {at: kitchen, posture: sitting}, angel: {at: kitchen, posture: sitting}}}
+  - title: throw an object in the trash
+    say: take a snack from the desk and throw it in the trash
+    staging: {objects: {chips: desk, pretzels: desk}}
   - title: the end
     say: that is all

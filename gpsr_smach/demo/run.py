@@ -118,7 +118,7 @@ class Demo:
         scripts = {"operator": {"commands": [step.say] if step.say else [], "rules": step.rules}}
         req = self.Stage.Request(reset=False, clear_faults=False,
                                  objects=[f"{k}={v}" for k, v in step.objects.items()],
-                                 people=[f"{k}={v}" for k, v in step.people.items()],
+                                 people=step.people_items(),
                                  faults_yaml="", scripts_yaml=yaml.safe_dump(scripts), robot_place="")
         try:
             res = call_again(self.stage_client, req, _wait_future, CALL_WAIT)

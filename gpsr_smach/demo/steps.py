@@ -25,7 +25,9 @@ class Step:
     say: str
     title: str = ""
     objects: dict[str, str] = field(default_factory=dict)
-    people: dict[str, str] = field(default_factory=dict)
+    #: name -> a place, or a mapping with its looks ({at, posture, gesture, clothes, known, ...}:
+    #: `sim_bridge.person_staging`)
+    people: dict[str, Any] = field(default_factory=dict)
     rules: list[dict[str, Any]] = field(default_factory=list)
     #: After staging, the robot forgets what it learnt (the world was staged anew); False when
     #: the staging is the world changing behind its back for it to find out (a belief check).
@@ -34,6 +36,12 @@ class Step:
     @property
     def stages(self) -> bool:
         return bool(self.objects or self.people)
+
+    def people_items(self) -> list[str]:
+        """The Stage service's people strings (``name=place[;key=value...]``)."""
+        from sim_bridge.person_staging import format_item, parse_person
+
+        return [format_item(name, parse_person(value, f"people.{name}")) for name, value in self.people.items()]
 
 
 def load_steps(path: Path = DEMO_SESSION) -> list[Step]:

@@ -72,3 +72,21 @@ def test_printer_orders_lines_by_sim_time_across_topics():
     printer.close()
     lines = [line.strip() for line in console.export_text().splitlines() if line.strip()]
     assert lines[:2] == ["first", "second"] and "a title" in lines[2] and lines[3:] == ["ready", "no stamp"]
+
+
+def test_demo_session_goes_on_with_commands_of_the_2024_set():
+    """After the thesis's commands the session gives 2024-2026 commands in the official
+    generator's wording (its strict reader reads them): counting, a comparison, people by
+    gesture, pose and clothes, guiding, the trash."""
+    from interpretation.generate.match2024 import Matcher, NoMatch
+
+    matcher = Matcher(load_arena("leipzig_2016"))
+    structures = []
+    for step in load_steps():
+        try:
+            structures.append(matcher.read(step.say).structure)
+        except NoMatch:
+            continue
+    wanted = {"countObjOnPlcmt", "tellCatPropOnPlcmt", "findPrsInRoom+talkInfo", "tellPrsInfoInLoc",
+              "guideClothPrsFromBeacToBeac", "countPrsInRoom", "takeObjFromPlcmt+putObjInTrash"}
+    assert wanted <= set(structures), structures
