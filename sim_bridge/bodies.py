@@ -194,6 +194,33 @@ def arm_angles(gesture: Gesture | None, swing: float = 0.0) -> dict[int, float]:
     return {LEFT_UPPER: left[0], LEFT_FORE: left[1], RIGHT_UPPER: right[0], RIGHT_FORE: right[1]}
 
 
+def arm_segments(pose: Pose2D, posture: Posture, gesture: Gesture | None, swing: float = 0.0
+                 ) -> dict[str, tuple[Vec3, Vec3, Vec3]]:
+    """Where each arm a gesture moves runs (map frame): its shoulder, elbow and hand end, as
+    the body on ``pose`` shows them (`place` and `set_arms`); arms left hanging are not
+    listed. So a staging can keep an arm held out clear of walls and furniture."""
+    angles = arm_angles(gesture, swing)
+    base = hip_point(pose, posture, gesture)
+    turn = pb.getMatrixFromQuaternion(base_orientation(pose, posture, gesture))
+
+    def to_map(v: Vec3, at: Vec3 = (0.0, 0.0, 0.0)) -> Vec3:
+        return (at[0] + turn[0] * v[0] + turn[1] * v[1] + turn[2] * v[2],
+                at[1] + turn[3] * v[0] + turn[4] * v[1] + turn[5] * v[2],
+                at[2] + turn[6] * v[0] + turn[7] * v[1] + turn[8] * v[2])
+
+    arms: dict[str, tuple[Vec3, Vec3, Vec3]] = {}
+    for side, sign, (upper, fore) in (("left", 1, (LEFT_UPPER, LEFT_FORE)), ("right", -1, (RIGHT_UPPER, RIGHT_FORE))):
+        a, b = angles[upper], angles[fore]
+        if a == 0.0 and b == 0.0:
+            continue
+        # a turn of `t` about the body's x axis takes the hanging (0, 0, -1) to (0, sin t, -cos t)
+        shoulder = to_map((SHOULDER[0], sign * SHOULDER[1], SHOULDER[2]), base)
+        elbow = to_map((0.0, UPPER_ARM * math.sin(a), -UPPER_ARM * math.cos(a)), shoulder)
+        hand = to_map((0.0, FOREARM * math.sin(a + b), -FOREARM * math.cos(a + b)), elbow)
+        arms[side] = (shoulder, elbow, hand)
+    return arms
+
+
 def leg_angles(posture: Posture) -> dict[int, float]:
     """Hip and knee angles (about the body's y axis): sitting bends both by a right angle."""
     bend = math.pi / 2 if posture is Posture.SITTING else 0.0

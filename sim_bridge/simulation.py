@@ -18,7 +18,7 @@ from typing import Any
 
 import pybullet as pb
 
-from sim_bridge import fault_effects, motions, occupancy, perception, places, staging, truth
+from sim_bridge import bodies, fault_effects, motions, occupancy, perception, places, staging, truth
 from sim_bridge.clock import SimClock
 from sim_bridge.conversation import LISTEN_MEMORY, SPEECH_WORDS_PER_SECOND, Conversation, hear
 from sim_bridge.faces import FaceMemory
@@ -244,9 +244,9 @@ class Simulation:
         """Apply a staging; returns the problems (see `staging.stage`)."""
         return staging.stage(self, staging_, faults, clear_faults, scripts)
 
-    def person_spot(self, person: str, where: str) -> Pose2D | None:
+    def person_spot(self, person: str, where: str, look: bodies.Look | None = None) -> Pose2D | None:
         """Where a person stands when staged at a place (see `staging.person_spot`)."""
-        return staging.person_spot(self, person, where)
+        return staging.person_spot(self, person, where, look)
 
     def apply_faults(self) -> None:
         """Make the targeted faults true in the scene (times relative to now)."""

@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import math
 import zlib
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import pybullet as pb
 
+from sim_bridge import bodies
 from sim_bridge.people_motion import GuideStyle
 from sim_bridge.person_staging import PersonStaging
 from sim_bridge.robot import ARM_EXTEND, ARM_LIFT, HEAD_PAN, HEAD_TILT, NAMED_ARM_POSES
@@ -21,6 +23,7 @@ from sim_bridge.scenario import Staging
 from sim_bridge.scene import PERSON_RADIUS
 from world_model import standing
 from world_model.arena import Pose2D
+from world_model.attributes import Gesture
 
 if TYPE_CHECKING:  # the simulation composes this module; only its type is needed here
     from sim_bridge.simulation import Simulation
@@ -107,14 +110,18 @@ def stage(sim: Simulation, staging: Staging, faults: dict[str, Any] | None = Non
 NEAREST_ROOM_SPOTS = 3
 
 
-def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
+def person_spot(sim: Simulation, person: str, where: str, look: bodies.Look | None = None) -> Pose2D | None:
     """Where a person stands when staged at a place: their own spot if it is in that room;
     else one of the spots where a person plausibly stands there (`world_model.standing`),
     picked by a stable hash of person and place (the same every run, but not the same spot
     for everyone, so evaluations exercise the search), the next one along when someone
-    already stands there; at a piece where nobody fits, one of its room's spots nearest it;
-    where nothing fits at all, ahead of its stand pose, moved to free space."""
+    already stands there or where an arm their gesture holds out (in ``look``, else the one
+    they have) would go into a wall, a piece of furniture or another person (a referee does
+    not stage someone pointing into the wall; the body would show the arm inside it); at a
+    piece where nobody fits, one of its room's spots nearest it; where nothing fits at all,
+    ahead of its stand pose, moved to free space."""
     spec = sim.scene.people[person].spec
+    look = look or sim.scene.looks[person]
     canon = sim.arena.resolve(where) or where
     if canon in sim.arena.rooms and spec.room == canon:
         return spec.pose
@@ -135,8 +142,8 @@ def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
             others = [st.pose.point for name, st in sim.scene.people.items()
                       if name != person and st.present(sim.now)]
             order = spots[first:] + spots[:first]
-            return next((s for s in order if all(math.dist(s.point, o) >= standing.PEOPLE_GAP for o in others)),
-                        order[0])
+            free = [s for s in order if all(math.dist(s.point, o) >= standing.PEOPLE_GAP for o in others)]
+            return next((s for s in free if arms_clear(sim, person, s, look)), free[0] if free else order[0])
         sp = pose
         ahead = 1.2 if canon in sim.arena.rooms else 0.9
         side = 0.0 if canon in sim.arena.rooms else 0.7
@@ -146,6 +153,30 @@ def person_spot(sim: Simulation, person: str, where: str) -> Pose2D | None:
         spot = grid.nearest_free((px, py), PERSON_RADIUS + 0.05, 1.5) or (px, py)
         return Pose2D(spot[0], spot[1], math.atan2(sp.y - spot[1], sp.x - spot[0]))
     return pose
+
+
+#: How far past the hand (m) an arm held out keeps clear: the arm's half breadth and a little.
+ARM_CLEARANCE = 0.07
+
+
+def arms_clear(sim: Simulation, person: str, pose: Pose2D, look: bodies.Look) -> bool:
+    """Whether the arms ``look``'s gesture holds out (through the whole of a wave) run free
+    of everything solid in the scene (walls, furniture, other people) with the person on
+    ``pose``: a ray along each upper arm and forearm, on to `ARM_CLEARANCE` past the hand."""
+    swings = (-bodies.WAVE_SWING, 0.0, bodies.WAVE_SWING) if look.gesture is Gesture.WAVING else (0.0,)
+    starts: list[tuple[float, float, float]] = []
+    ends: list[tuple[float, float, float]] = []
+    for swing in swings:
+        for shoulder, elbow, hand in bodies.arm_segments(pose, look.posture, look.gesture, swing).values():
+            length = math.dist(elbow, hand)
+            past = tuple(h + (h - e) * ARM_CLEARANCE / length for h, e in zip(hand, elbow, strict=True))
+            starts += [shoulder, elbow]
+            ends += [elbow, (past[0], past[1], past[2])]
+    if not starts:
+        return True
+    own = {sim.scene.people[person].body, sim.robot.body, -1}
+    hits = pb.rayTestBatch(starts, ends, physicsClientId=sim.client)
+    return all(hit[0] in own for hit in hits)
 
 
 def _settle(sim: Simulation) -> None:
@@ -200,7 +231,12 @@ def _stage_person(sim: Simulation, person: str, entry: PersonStaging) -> list[st
         st.absent = True
         sim.scene.update_people(sim.now)
     elif where:
-        pose = sim.person_spot(name, where)
+        look = sim.scene.looks[name]
+        if entry.posture is not None:
+            look = replace(look, posture=entry.posture)
+        if entry.gesture is not None:
+            look = replace(look, gesture=entry.gesture if isinstance(entry.gesture, Gesture) else None)
+        pose = sim.person_spot(name, where, look)
         if pose is None:
             return [f"people.{person}: unknown place {where!r}"]
         st.absent = False

@@ -21,6 +21,8 @@ from sim_bridge.person_staging import (
 )
 from sim_bridge.scenario import ScenarioError, Staging, parse_scenario
 from sim_bridge.simulation import Simulation, SkillContext
+from sim_bridge.staging import arms_clear
+from world_model import standing
 from world_model.arena import load_arena
 from world_model.attributes import Clothes, Colour, Garment, Gesture, Posture
 
@@ -114,6 +116,29 @@ def test_a_staged_look_is_the_truth_and_a_reset_undoes_it(sim: Simulation) -> No
     assert (st.posture, st.gesture, st.clothes) == (spec.posture, spec.gesture, spec.clothes)
     assert sim.scene.people["anna"].clothes == sim.arena.people["anna"].clothes
     assert sim.faces.name_of("daniel") == "daniel"
+
+
+@pytest.mark.parametrize("gesture", ["pointing_right", "pointing_left", "waving"])
+def test_a_person_staged_with_an_arm_held_out_holds_it_clear_of_the_walls(sim: Simulation, gesture: str) -> None:
+    # the corridor is 1.6 m wide: facing along it, an arm held out sideways reaches a wall from
+    # most of its spots, and a body shows that arm inside the wall, where no camera sees it
+    for person in ("michael", "emma", "daniel", "jacob"):
+        assert sim.stage(Staging(reset=True, people={person: f"corridor;gesture={gesture}"})) == []
+        st = sim.scene.people[person]
+        assert st.pose in standing.spots_at(sim.arena, "corridor")   # still a spot the search covers
+        assert arms_clear(sim, person, st.pose, sim.scene.looks[person]), (person, st.pose)
+
+
+def test_a_person_pointing_right_in_the_corridor_is_seen_pointing_right(sim: Simulation) -> None:
+    # michael's first corridor spot (by the staging's hash) has his right arm in the north wall
+    assert sim.stage(Staging(reset=True, robot="corridor",
+                             people={"michael": "corridor;gesture=pointing_right"})) == []
+    michael = sim.scene.people["michael"].pose
+    assert run(sim, "navigate", x=michael.x - 1.6, y=michael.y, tolerance=0.3).success
+    assert run(sim, "look", use_target=True, target_x=michael.x, target_y=michael.y, target_z=1.2).success
+    found = run(sim, "find_people", gesture="pointing_right")
+    assert found.success, found.message
+    assert [(d["name"], d["gesture"]) for d in found.data["detections"]] == [("michael", "pointing right")]
 
 
 def guide(sim: Simulation, extra: str, place: str = "office") -> tuple[Any, list[dict[str, Any]]]:

@@ -4,6 +4,7 @@ spaces ("raising right arm")."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import pybullet as pb
@@ -110,5 +111,31 @@ def test_a_gesture_is_found_and_said_with_spaces() -> None:
         assert found.success, found.message
         assert [(d["name"], d["gesture"]) for d in found.data["detections"]] == [("oskar", "raising right arm")]
         assert not run("find_people", gesture="pointing_left").success
+    finally:
+        sim.close()
+
+
+def test_the_arms_a_gesture_holds_out_run_where_the_body_shows_them() -> None:
+    sim = Simulation(load_arena("harbour_flat"), profile="ideal", seed=1)
+    try:
+        scene = sim.scene
+        scene.people["ingrid"].absent = False
+        scene.update_people(sim.now)
+        for posture in Posture:
+            for gesture in [*Gesture, None]:
+                scene.pose_person("ingrid", Pose2D(1.0, 1.7, 0.5))
+                scene.set_person_looks("ingrid", posture=posture, gesture=gesture or "")
+                st = scene.people["ingrid"]
+                arms = bodies.arm_segments(st.pose, posture, gesture)
+                assert set(arms) == ({"left"} if "left" in (gesture or "") else set() if gesture is None
+                                     else {"right"}), gesture
+                for side, (shoulder, elbow, hand) in arms.items():
+                    upper, fore = bodies.ARM_LINKS[side][:2]
+                    at = {link: pb.getLinkState(st.body, link, computeForwardKinematics=True,
+                                                physicsClientId=sim.client) for link in (upper, fore)}
+                    turn = pb.getMatrixFromQuaternion(at[fore][5])
+                    shown_hand = [at[fore][4][i] - bodies.FOREARM * turn[3 * i + 2] for i in range(3)]
+                    for mine, shown in ((shoulder, at[upper][4]), (elbow, at[fore][4]), (hand, shown_hand)):
+                        assert math.dist(mine, shown) < 1e-4, (posture, gesture, side)
     finally:
         sim.close()
