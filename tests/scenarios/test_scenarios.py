@@ -115,6 +115,13 @@ def check_attempts(attempts: list[dict[str, Any]], expected: Any) -> list[str]:
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
 def test_scenario(path: Path) -> None:
+    run_scenario_file(path)
+
+
+def run_scenario_file(path: Path) -> None:
+    """One scenario file: a simulator node (``scenario:=FILE``) and an executor node, every
+    command run and checked; the test fails with the problems and the nodes' report, and is
+    expected to fail (xfail) when the file has a ``known_issue``."""
     scenario = yaml.safe_load(path.read_text())
     if scenario.get("known_issue"):
         pytest.xfail(str(scenario["known_issue"]))
