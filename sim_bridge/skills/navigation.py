@@ -33,6 +33,9 @@ DEFAULT_TIMEOUT = 120.0
 ATTEND_GAP = 0.12
 ATTEND_RANGE = 1.6
 NEAR_PERSON = 2.5
+#: How close (m) the robot closes up behind a followed person who stopped before it is in the
+#: room it follows them to.
+FOLLOW_CLOSE_UP = 0.6
 #: How far from an occupied goal the planner looks for free space to stop at.
 GOAL_SEARCH = 1.0
 
@@ -263,6 +266,8 @@ class FollowMotion(Motion):
     travelled: float = 0.0
     until_room: str = ""
     room_of: object = None
+    #: whether the robot stands in `until_room` (None: no room to reach)
+    robot_in_room: Callable[[], bool] | None = None
 
     def advance(self, robot: Robot, dt: float) -> bool:
         w = self.walker
@@ -273,10 +278,14 @@ class FollowMotion(Motion):
         if self.lost_at is not None and self.travelled >= self.lost_at:
             self.status = "lost"
             return True
-        if w.done and dist <= self.keep + 0.4:
+        # a person who stopped just inside the room asked for leaves the robot, at its
+        # following distance, still behind the door: it closes up until it is in the room too
+        keep = self.keep if not w.done or self.robot_in_room is None or self.robot_in_room() \
+            else FOLLOW_CLOSE_UP
+        if w.done and dist <= keep + 0.4:
             self.status = "done"
             return True
-        if dist <= self.keep:
+        if dist <= keep:
             return False
         trail = w.trail
         while trail and math.hypot(trail[0][0] - x, trail[0][1] - y) < 0.15:
@@ -329,10 +338,15 @@ def follow_person(sim: Sim, ctx: SkillContext, person: str = "", until_room: str
         def person_pose() -> Point:
             return sim.scene.people[name].pose.point
 
-        motion = FollowMotion(walker=walker, lost_at=lost, room_of=person_pose, until_room=room or "")
+        def robot_in_room() -> bool:
+            return sim.room_at(sim.robot.base_pose()[:2]) == room
+
+        motion = FollowMotion(walker=walker, lost_at=lost, room_of=person_pose, until_room=room or "",
+                              robot_in_room=robot_in_room if room else None)
 
     def until_room_reached() -> bool:
-        return bool(room) and sim.room_at(sim.scene.people[name].pose.point) == room and \
+        # both in the room: the person stepping through its door is not the robot following them in
+        return bool(room) and sim.room_at(sim.scene.people[name].pose.point) == room and robot_in_room() and \
             math.dist(sim.robot.base_pose()[:2], sim.scene.people[name].pose.point) <= 1.6
 
     def finished() -> bool:

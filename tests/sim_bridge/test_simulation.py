@@ -387,3 +387,21 @@ def test_a_round_object_put_down_stays_on_the_top() -> None:
         assert r.success and r.data["landed_on"] == "tv_stand", r.message
     finally:
         sim.close()
+
+
+def test_follow_to_a_room_ends_with_the_robot_in_it_too(arena):
+    """Followed from the kitchen table to the living room, Anna steps through the dining arch
+    while the robot is still in the kitchen: the follow goes on until the robot is in the
+    living room with her (it ended at the arch before)."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="waiting_pose", people={"anna": "kitchen_table"}))
+        anna = sim.scene.people["anna"]
+        assert run(sim, "navigate", x=anna.pose.x - 1.0, y=anna.pose.y + 0.6, tolerance=0.6).success
+        r = run(sim, "follow_person", person="anna", until_room="living_room", timeout=120.0)
+        assert r.success, r.message
+        assert sim.room_at(anna.pose.point) == "living_room"
+        assert sim.room_at(sim.robot.base_pose()[:2]) == "living_room"
+    finally:
+        sim.close()
+
