@@ -170,6 +170,8 @@ class Robot:
         self.client = client
         self.collides = lambda point: False  # set by the simulation: truth collision check
         self.grips: dict[Hand, Grip] = {}
+        # the person the arm was last held out to (move_arm handover), "" when it was not
+        self.presented_to = ""
         c = client
         base_col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=BASE_RADIUS, height=BASE_HEIGHT, physicsClientId=c)
         base_vis = pb.createVisualShapeArray(

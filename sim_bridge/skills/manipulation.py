@@ -121,6 +121,7 @@ def move_arm(sim: Sim, ctx: SkillContext, pose: str = "home", object_name: str =
     "reach" brings the hand the next grasp uses (the first free one) to the object; "place"
     brings the hand holding `object_name` (or the one holding something) over the placement."""
     pose = pose or "home"
+    presented = ""  # the person the arm is held out to, once it is
     with sim.lock:
         if pose == "home":
             motions: list[BaseMotion | JointMotion] = _home()
@@ -153,13 +154,18 @@ def move_arm(sim: Sim, ctx: SkillContext, pose: str = "home", object_name: str =
             face = math.atan2(st.pose.y - y, st.pose.x - x)
             motions = [BaseMotion(final_yaw=face), JointMotion(targets={ARM_LIFT: st.hand_point()[2]}),
                        JointMotion(targets={ARM_EXTEND: 0.3})]
+            presented = who
         else:
             return _arm_result(sim, SkillResult.fail(Reason.INVALID_GOAL, f"unknown arm pose {pose!r}; "
                                                      "known: home, reach, place, handover"))
+    with sim.lock:
+        sim.robot.presented_to = ""
     status = _run(sim, ctx, *motions)
     if status != "done":
         reason, text = _reason_of(status)
         return _arm_result(sim, SkillResult.fail(reason, f"arm motion {text}"))
+    with sim.lock:
+        sim.robot.presented_to = presented
     return _arm_result(sim, SkillResult.ok(f"arm at {pose}"))
 
 
@@ -285,8 +291,16 @@ def release(sim: Sim, ctx: SkillContext, object_name: str = "", location: str = 
             face = math.atan2(st.pose.y - y, st.pose.x - x)
             motions = [BaseMotion(final_yaw=face), JointMotion(targets={ARM_LIFT: st.hand_point()[2]}),
                        JointMotion(targets={ARM_EXTEND: 0.3})]
+        elif sim.robot.presented_to:
+            # letting go where the arm is, held out to a person (move_arm handover to whoever
+            # is in front): that person takes it, if they are still within reach
+            who, why = _handover_person(sim, sim.robot.presented_to)
+            if who is None:
+                return SkillResult.fail(Reason.OUT_OF_REACH, why, landed_on="", **hands_data(sim, hand))
+            motions = []
         else:
             motions, who = [], None
+        sim.robot.presented_to = ""
     status = _run(sim, ctx, *motions)
     if status != "done":
         reason, text = _reason_of(status)

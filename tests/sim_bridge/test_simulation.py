@@ -405,3 +405,25 @@ def test_follow_to_a_room_ends_with_the_robot_in_it_too(arena):
     finally:
         sim.close()
 
+
+def test_letting_go_with_the_arm_held_out_to_a_person_hands_it_over(arena):
+    """A handover to whoever is in front (a person the robot does not know by face): the arm
+    is held out to the nearest person, and letting go there puts the object in their hand,
+    not on the floor. Without the arm held out, letting go still drops it."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="sideshelf", objects={"apple": "sideshelf"},
+                          people={"angel": {"at": "kitchen", "posture": "sitting", "known": False}}))
+        assert run(sim, "grasp", object_name="apple").success
+        angel = sim.scene.people["angel"]
+        assert run(sim, "navigate", x=angel.pose.x + 0.8, y=angel.pose.y - 0.3, tolerance=0.3).success
+        assert run(sim, "move_arm", pose="handover").success
+        r = run(sim, "release", object_name="apple")
+        assert r.success and r.data["landed_on"] == "angel", r.message
+        assert next(e for e in sim.ground_truth() if e["name"] == "apple")["held_by"] == "angel"
+        sim.stage(Staging(robot="sideshelf", objects={"apple": "sideshelf"}))
+        assert run(sim, "grasp", object_name="apple").success
+        assert run(sim, "release", object_name="apple").data["landed_on"] == "floor"
+    finally:
+        sim.close()
+
