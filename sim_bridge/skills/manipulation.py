@@ -100,19 +100,23 @@ def _placing_hand(sim: Sim, object_name: str) -> tuple[Hand, str | None]:
 
 
 def _handover_person(sim: Sim, person: str) -> tuple[str | None, str]:
+    """Who takes a handover: the person named, else the nearest present one (one in the
+    robot's room before one behind a wall); within `HANDOVER_RANGE`."""
     x, y, _ = sim.robot.base_pose()
+    here = sim.room_at((x, y))
     best = None
     for name, st in sim.scene.people.items():
         if not st.present(sim.now) or (person and name != person):
             continue
-        d = math.hypot(st.pose.x - x, st.pose.y - y)
-        if best is None or d < best[0]:
-            best = (d, name)
+        key = (sim.room_at(st.pose.point) != here, math.hypot(st.pose.x - x, st.pose.y - y), name)
+        if best is None or key < best:
+            best = key
     if best is None:
         return None, f"{person or 'nobody'} is not here"
-    if best[0] > HANDOVER_RANGE:
-        return None, f"{sim.arena.display(best[1])} is too far away ({best[0]:.1f} m)"
-    return best[1], ""
+    _, d, name = best
+    if d > HANDOVER_RANGE:
+        return None, f"{sim.arena.display(name)} is too far away ({d:.1f} m)"
+    return name, ""
 
 
 def move_arm(sim: Sim, ctx: SkillContext, pose: str = "home", object_name: str = "", location: str = "",

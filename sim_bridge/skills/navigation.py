@@ -238,19 +238,20 @@ def _nearest_on_polygon(poly: tuple[Point, ...], p: Point) -> Point:
 
 
 def _person_near(sim: Sim, person: str, reach: float = NEAR_PERSON) -> tuple[str | None, str]:
-    """The person to follow/guide: by name, or the nearest present person; must be within
-    `reach` metres."""
+    """The person to follow/guide: by name, or the nearest present person (one in the robot's
+    room before one behind a wall); must be within `reach` metres."""
     x, y, _ = sim.robot.base_pose()
+    here = sim.room_at((x, y))
     candidates = []
     for name, st in sim.scene.people.items():
         if not st.present(sim.now) or (person and name != person) or (not person and name == "operator"):
             continue
-        candidates.append((math.hypot(st.pose.x - x, st.pose.y - y), name))
+        candidates.append((sim.room_at(st.pose.point) != here, math.hypot(st.pose.x - x, st.pose.y - y), name))
     if person and person not in sim.scene.people:
         return None, f"I know no person called {person!r}"
     if not candidates:
         return None, f"{person or 'nobody'} is not here"
-    d, name = min(candidates)
+    _, d, name = min(candidates)
     if d > reach:
         return None, f"{sim.arena.display(name)} is not near me ({d:.1f} m away)"
     return name, ""

@@ -427,3 +427,21 @@ def test_letting_go_with_the_arm_held_out_to_a_person_hands_it_over(arena):
     finally:
         sim.close()
 
+
+def test_whoever_is_in_front_is_in_the_robots_room_not_behind_a_wall(arena):
+    """At the bathroom shelf Emma, in the bedroom behind the wall, is nearer than James in the
+    bathroom: a guide or a handover to the person in front (no name) means James."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="bathroom_shelf", people={"james": "bathroom_shelf", "emma": "bedroom"}))
+        robot = sim.robot.base_pose()[:2]
+        james, emma = sim.scene.people["james"].pose, sim.scene.people["emma"].pose
+        assert math.dist(robot, emma.point) < math.dist(robot, james.point) < 1.6
+        assert run(sim, "move_arm", pose="handover").success
+        assert sim.robot.presented_to == "james"
+        r = run(sim, "guide_person", person="", place="office", timeout=120.0)
+        assert r.success, r.message
+        assert sim.room_at(sim.scene.people["james"].pose.point) == "office"
+        assert sim.room_at(sim.scene.people["emma"].pose.point) == "bedroom"
+    finally:
+        sim.close()
