@@ -40,7 +40,8 @@ def benchmark_lines(mode: ModeResult) -> list[str]:
         f"({mode.wall_s / max(m.commands, 1):.2f} s per command), {m.sim_s:.0f} s simulated "
         f"(x{rate:.1f} real time over all workers)",
         f"  robot drove: {nav.total if nav else 0} navigate attempts; perceived: {perceived} "
-        f"find_objects/find_people attempts; command success {100 * (m.command_success_rate or 0):.0f} %",
+        f"find_objects/find_people attempts; command success {100 * (m.command_success_rate or 0):.0f} %, "
+        f"solved (judged) {100 * (m.solved_rate or 0):.0f} %",
     ]
 
 
