@@ -445,3 +445,19 @@ def test_whoever_is_in_front_is_in_the_robots_room_not_behind_a_wall(arena):
         assert sim.room_at(sim.scene.people["emma"].pose.point) == "bedroom"
     finally:
         sim.close()
+
+
+def test_noah_is_seen_waving_from_the_living_rooms_stand_pose(arena):
+    """Noah waves in the arena's start: looked at from where the robot stands in the living
+    room, his waving forearm shows (his spot once put it inside the south wall, and the
+    searches of the living room saw an arm held out, never a wave)."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        sim.stage(Staging(robot="living_room", people={"william": "absent"}))
+        noah = sim.scene.people["noah"].pose
+        assert run(sim, "look", use_target=True, target_x=noah.x, target_y=noah.y, target_z=1.4).success
+        r = run(sim, "find_people", gesture="waving", room="living_room")
+        assert r.success, r.message
+        assert [d["name"] for d in r.data["detections"] if d["gesture"] == "waving"] == ["noah"]
+    finally:
+        sim.close()

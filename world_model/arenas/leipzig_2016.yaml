@@ -152,7 +152,8 @@ people:
   anna:      {gender: female, room: kitchen, pose: [5.1, 4.95, 3.1416], clothes: {colour: red, garment: blouse}}
   alfred:    {gender: male, room: office, pose: [3.0, 0.8, 3.1416], clothes: {colour: blue, garment: shirt}}
   emma:      {gender: female, room: bedroom, pose: [6.0, 0.6, 0.0], clothes: {colour: yellow, garment: sweater}}
-  noah:      {gender: male, room: living_room, pose: [6.0, 5.0, 0.0], gesture: waving, clothes: {colour: black, garment: jacket}}
+  # noah waves with his right arm held out to the side: his spot keeps it clear of the south wall
+  noah:      {gender: male, room: living_room, pose: [6.0, 5.45, 0.0], gesture: waving, clothes: {colour: black, garment: jacket}}
   james:     {gender: male, room: bathroom, pose: [4.0, 0.6, 1.5708], clothes: {colour: white, garment: t_shirt}}
   william:   {gender: male, room: living_room, pose: [9.5, 5.1, 3.1416], arrives_at: 90.0,
               route: [[9.5, 5.1], [9.5, 6.1], [9.0, 5.1]], clothes: {colour: gray, garment: coat}}
