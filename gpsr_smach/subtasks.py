@@ -242,12 +242,16 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
 
 
 def _find_person(env: BuildEnv, who: str | None, place: str | None, label: str,
-                 description: Mapping[str, str] | None = None, stranger_too: bool = False) -> AttemptBudget:
+                 description: Mapping[str, str] | None = None, stranger_too: bool = False,
+                 found_before: bool = False) -> AttemptBudget:
     """Find a person at ``place`` (a room, or a piece: searched in its room; None: the room
     the robot is in), of the ``description`` if given (gesture, posture, colour, garment:
-    `people_subtasks.description_of`); the retries look from the views that cover that place."""
+    `people_subtasks.description_of`); the retries look from the views that cover that place.
+    With ``found_before``, a ``who`` that names nobody ("man": them) is the person found
+    before, by name when the robot recognised them (`_person_arg`), not whoever is in view."""
     world = env.ctx.world
-    name = canon(env.arena, who) if is_arena_person(env.arena, who) else ""
+    name: str | FromUserdata[str] = (_person_arg(env, who) if found_before
+                                     else canon(env.arena, who) if is_arena_person(env.arena, who) else "")
     described = dict(description or {})
     if who == "man_call":
         described.setdefault("gesture", "waving")
@@ -399,7 +403,9 @@ def build_find_and_follow(env: BuildEnv, sub: Subtask, label: str) -> smach.Stat
     if given)."""
     who, to = sub.arg(0), sub.arg(1)
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
-    find = _find_person(env, who, None, "FIND_PERSON")
+    # "follow them": the person found before, not another one who is in the room too
+    find = _find_person(env, who, None, "FIND_PERSON", found_before=True)
+
     def room_of(place: str) -> str:
         return place if place in env.arena.rooms else env.arena.room_of(place) or ""
     room = mapped(place_arg(env, to), room_of) if to else ""  # a marker: the room the operator named

@@ -100,6 +100,7 @@ class FindPeopleState(ActionState):
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()
         self.found = None
+        found_by_name = False
         for det in getattr(result, "detections", []) or []:
             if det.kind and det.kind != "person":
                 continue
@@ -112,8 +113,9 @@ class FindPeopleState(ActionState):
             except WorldModelError as exc:
                 log.warning("belief update person_seen(%s) refused: %s", who, exc)
                 continue
-            if self._wanted(det) and (self.found is None or det.name):  # the named one before a stranger
-                self.found = who
+            # the first one wanted, a named one before a stranger (not the last named one seen)
+            if self._wanted(det) and (self.found is None or (det.name and not found_by_name)):
+                self.found, found_by_name = who, bool(det.name)
         if self.found is not None:
             self._found(self.found)
 

@@ -39,6 +39,13 @@ def test_anyone_is_not_the_operator(rig: Rig) -> None:
     assert state.record.outcome == A.SUCCEEDED and state.found == "james"
 
 
+def test_anyone_is_the_first_one_seen_not_the_last(rig: Rig) -> None:
+    # a named one before a stranger, but of two named ones the first: the second is not "them"
+    rig.fake.script["find_people"] = [seen("", "james", "anna")]
+    state = _find(rig)
+    assert state.record.outcome == A.SUCCEEDED and state.found == "james"
+
+
 def test_the_operator_alone_is_nobody_found(rig: Rig) -> None:
     rig.fake.script["find_people"] = [seen(OPERATOR)]
     state = _find(rig)

@@ -96,6 +96,25 @@ def test_the_next_task_reads_the_person_found(rig: Rig) -> None:
     assert rig.fake.goals["release"][0].person == "anna"
 
 
+def test_a_follow_looks_for_the_person_found_before_not_another_one_in_the_room(rig: Rig) -> None:
+    """"Look for a person pointing to the right in the kitchen and follow them": Anna is in the
+    kitchen too; the follow's search is for Michael (whom the first found), and follows him."""
+    rig.world.set_robot_pose(Pose2D(1.4, 5.4, 0.0), 1.0)
+
+    def seen(*who: tuple[str, str]) -> Any:
+        return succeed(detections=[Detection(name=n, kind="person", x=3.6 + i, y=5.0, room="kitchen", gesture=g,
+                                             face_visible=True, confidence=1.0) for i, (n, g) in enumerate(who)])
+    rig.fake.script["find_people"] = [seen(("michael", "pointing right")),
+                                      seen(("michael", "pointing right"), ("anna", ""))]
+    tasks = TaskList([Task(action_for(Role.FIND_PERSON), ("man", "kitchen", "pointing_right"), 1),
+                      Task("follow_person", ("man", "bedroom"), 2)])
+    plan = PlanCompiler(rig.ctx).compile(tasks)
+    assert plan.execute(None) == "succeeded", plan.outcomes()
+    assert [g.name for g in rig.fake.goals["find_people"]] == ["", "michael"]
+    assert rig.fake.goals["follow_person"][0].person == "michael"
+    assert plan.userdata[PlanKey.PERSON] == "michael"
+
+
 def test_a_failed_search_leaves_nobody_found_for_the_next_task(rig: Rig) -> None:
     """"Find Anna, find the waving person, and follow him": when the second search finds
     nobody, "him" is not Anna: the follow is skipped, not made to follow the wrong person."""
