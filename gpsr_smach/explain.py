@@ -47,6 +47,8 @@ BECAUSE: dict[str, str] = {
     Reason.INTERNAL: "because one of my skills is not working",
     Reason.BUSY: "because one of my skills is busy",
     Reason.INVALID_GOAL: "because I did not know how",
+    Reason.PERSON_STOPPED: "because the person stopped following me",
+    Reason.PERSON_LAGGING: "because the person fell too far behind me",
 }
 
 

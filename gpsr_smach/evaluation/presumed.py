@@ -95,7 +95,7 @@ class Presumed:
         posture said stands there: nobody lies on the floor by a cupboard to be met."""
         for name, staged in self.people.items():
             spec = arena.people.get(name)
-            if staged.posture is None and spec is not None and spec.posture == Posture.LYING:
+            if staged.posture is None and getattr(spec, "posture", None) == Posture.LYING:
                 self.people[name] = replace(staged, posture=Posture.STANDING)
 
 

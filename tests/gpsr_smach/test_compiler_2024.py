@@ -212,8 +212,9 @@ def test_a_described_persons_posture_and_clothes_are_looked_for(compiler: PlanCo
 def test_the_guide_asks_to_be_followed_then_guides(compiler: PlanCompiler) -> None:
     label, state = build(env_of(compiler), Subtask("guide", ("anna", "bedroom")))
     assert label == "GUIDE"
-    assert list(state.get_children()) == ["SAY_FOLLOW_ME", "GUIDE_PERSON"]
-    guide = state.get_children()["GUIDE_PERSON"]
+    # with recovery on the guide is an attempts budget that asks the person along again
+    assert list(state.get_children()) == ["SAY_FOLLOW_ME", "GUIDE_PERSON_ATTEMPTS"]
+    guide = state.get_children()["GUIDE_PERSON_ATTEMPTS"].leaf
     assert isinstance(guide, GuidePersonState) and guide.place == "bedroom"
     assert guide.resolve(guide.person) == "anna"
     assert state.get_children()["SAY_FOLLOW_ME"].resolve(state.get_children()["SAY_FOLLOW_ME"].text) == \
