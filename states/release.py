@@ -9,6 +9,7 @@ from states.action_state import ActionState, Lazy
 from states.grasp import result_hand
 from states.skill_context import SkillContextProtocol
 from world_model.hands import Hand
+from world_model.reasons import Reason
 from world_model.world import WorldModelError
 
 log = logging.getLogger(__name__)
@@ -39,6 +40,15 @@ class ReleaseState(ActionState):
         self._target = (location, person)
         self.hand, self.held_with, self.placed_on = None, self.ctx.world.robot.holding, ""
         return self.action.Goal(object_name=self.released, location=location, person=person)
+
+    def check_result(self, result: Any) -> tuple[str, str] | None:
+        """A handover (no placement given) whose object landed on the floor did not hand it
+        over: nobody took it."""
+        location, _ = self._target
+        if not location and str(getattr(result, "landed_on", "") or "") == "floor":
+            thing = self.released.replace("_", " ") or "object"
+            return Reason.SLIPPED, f"nobody took the {thing}: it fell on the floor"
+        return None
 
     def on_success(self, result: Any) -> None:
         world, now = self.ctx.world, self.ctx.belief_time()

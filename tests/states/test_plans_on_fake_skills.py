@@ -110,3 +110,16 @@ def test_a_third_take_is_refused_before_it_tries(rig: Rig) -> None:
     assert len(rig.fake.goals["grasp"]) == 2 and len(rig.fake.goals["navigate"]) == 2
     assert said(rig)[-1] == ("I cannot get the coke from the kitchen table because my hands are full: "
                              "I hold the soap and the tray. I will skip it.")
+
+
+def test_a_handover_whose_object_lands_on_the_floor_fails(rig: Rig) -> None:
+    """Handing the coke to the person found (a face the robot does not know: no name goes to
+    the skill) while nobody takes it: the release says it landed on the floor, and the task
+    fails instead of believing the coke handed over."""
+    rig.world.taken("coke", 1.0)
+    rig.fake.script["release"] = [succeed(landed_on="floor", hand="right")] * 4
+    compiler = PlanCompiler(rig.ctx, Behaviours.from_params({"preconditions": False}))
+    outcome, outcomes = run(compiler, TaskList.of([("handover_object", ["coke"])]))
+    assert outcome == "failed", outcomes
+    assert (outcomes[0]["outcome"], outcomes[0]["reason"]) == ("failed", "SLIPPED")
+    assert rig.fake.goals["release"][0].person == "" and rig.fake.goals["release"][0].location == ""
