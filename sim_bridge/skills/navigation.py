@@ -269,6 +269,8 @@ class FollowMotion(Motion):
     room_of: object = None
     #: whether the robot stands in `until_room` (None: no room to reach)
     robot_in_room: Callable[[], bool] | None = None
+    #: whether the robot is closing up behind a person who stopped with it outside the room
+    closing_up: bool = False
 
     def advance(self, robot: Robot, dt: float) -> bool:
         w = self.walker
@@ -281,9 +283,11 @@ class FollowMotion(Motion):
             return True
         # a person who stopped just inside the room asked for leaves the robot, at its
         # following distance, still behind the door: it closes up until it is in the room too
-        keep = self.keep if not w.done or self.robot_in_room is None or self.robot_in_room() \
-            else FOLLOW_CLOSE_UP
-        if w.done and dist <= keep + 0.4:
+        # (or as close as it comes behind them: `follow_person` then says it is not in the room)
+        self.closing_up = self.closing_up or (w.done and self.robot_in_room is not None and not self.robot_in_room())
+        closing_up = self.closing_up   # once begun, on to the close distance (not just over the door's line)
+        keep = FOLLOW_CLOSE_UP if closing_up else self.keep
+        if w.done and dist <= (keep + 0.05 if closing_up else keep + 0.4):
             self.status = "done"
             return True
         if dist <= keep:
@@ -347,8 +351,9 @@ def follow_person(sim: Sim, ctx: SkillContext, person: str = "", until_room: str
 
     def until_room_reached() -> bool:
         # both in the room: the person stepping through its door is not the robot following them in
+        # (closing up behind one who stopped, the robot goes on to the close distance)
         return bool(room) and sim.room_at(sim.scene.people[name].pose.point) == room and robot_in_room() and \
-            math.dist(sim.robot.base_pose()[:2], sim.scene.people[name].pose.point) <= 1.6
+            not motion.closing_up and math.dist(sim.robot.base_pose()[:2], sim.scene.people[name].pose.point) <= 1.6
 
     def finished() -> bool:
         if until_room_reached():
@@ -377,11 +382,18 @@ def follow_person(sim: Sim, ctx: SkillContext, person: str = "", until_room: str
         sim.robot.motion = None
         sim.walkers.pop(name, None)
         final = sim.room_at(sim.scene.people[name].pose.point)
+        robot_room = sim.room_at(sim.robot.base_pose()[:2])
     if status == "ok" and motion.status == "done" and room and final != room:
         # the person stopped (no way for them to walk there) before the room asked for
         return _follow_result(sim, SkillResult.fail(
             Reason.UNREACHABLE, f"{sim.arena.display(name)} stopped in the {sim.arena.display(final) or 'outside'}, "
             f"not in the {sim.arena.display(room)}", final_room=final), name)
+    if status == "ok" and motion.status == "done" and room and robot_room != room:
+        # they are in the room, but the robot stopped behind them outside it: not followed there
+        return _follow_result(sim, SkillResult.fail(
+            Reason.UNREACHABLE, f"I stopped behind {sim.arena.display(name)} in the "
+            f"{sim.arena.display(robot_room) or 'outside'}, not in the {sim.arena.display(room)}",
+            final_room=final), name)
     if status == "ok" and motion.status == "done":
         return _follow_result(sim, SkillResult.ok(f"followed {sim.arena.display(name)} to the "
                                                   f"{sim.arena.display(final) or 'outside'}", final_room=final), name)

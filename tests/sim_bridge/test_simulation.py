@@ -461,3 +461,23 @@ def test_noah_is_seen_waving_from_the_living_rooms_stand_pose(arena):
         assert [d["name"] for d in r.data["detections"] if d["gesture"] == "waving"] == ["noah"]
     finally:
         sim.close()
+
+
+def test_follow_to_a_room_whose_person_stops_just_inside_closes_up_into_it(arena):
+    """Jacob, met in the corridor, is followed to the kitchen: he stops at its stand pose, 0.8 m
+    inside the door, and the robot at its following distance would still stand in the
+    corridor; it closes up behind him until it is in the kitchen too (it stopped in the
+    corridor and reported the follow done before)."""
+    sim = Simulation(arena, profile="ideal", seed=1)
+    try:
+        assert sim.stage(Staging(reset=True, robot="waiting_pose", people={"jacob": "corridor;known=false"})) == []
+        jacob = sim.scene.people["jacob"]
+        ahead = jacob.pose
+        assert run(sim, "navigate", x=ahead.x + 0.8 * math.cos(ahead.yaw), y=ahead.y + 0.8 * math.sin(ahead.yaw),
+                   tolerance=0.3).success
+        r = run(sim, "follow_person", person="jacob", until_room="kitchen", timeout=120.0)
+        assert r.success, r.message
+        assert sim.room_at(jacob.pose.point) == "kitchen"
+        assert sim.room_at(sim.robot.base_pose()[:2]) == "kitchen"
+    finally:
+        sim.close()
