@@ -11,6 +11,7 @@ any view saw, once.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -41,15 +42,15 @@ from gpsr_smach.recovery.counting import (
     object_count_views,
     people_count_views,
 )
-from states.action_state import PREEMPTED, from_key
-from states.attempts import expose_keys
+from states.action_state import PREEMPTED, ActionRecord, from_key
+from states.attempts import RecoveryStep, expose_keys
 from states.count_objects import CountObjectsState
 from states.count_people import CountPeopleState
 from states.learn_person import LearnPersonState
 from states.listen import ListenState
-from states.navigate import NavigateState
+from states.navigate import NavigateState, NavTarget
 from states.say import SayState
-from world_model.arena import Arena
+from world_model.arena import Arena, Pose2D
 from world_model.attributes import Comparison, parse_value
 from world_model.queries import extreme_at
 from world_model.reasons import Reason
@@ -226,6 +227,56 @@ def build_compare_objects(env: BuildEnv, sub: Any, label: str) -> smach.State:
 
 Added = list[tuple[str, smach.State, dict[str, str]]]  # label, state, transitions
 
+#: How far (m) from the person the robot stands to see the face it did not see (close up a
+#: standing person's face is above the image).
+FACE_VIEW_DISTANCE = 1.2
+#: The turns (radians, about the person, from the side the robot first stood on) of the views
+#: a learn that saw no face tries in turn: the far side (they had their back to the robot),
+#: then each flank.
+FACE_VIEW_TURNS = (math.pi, math.pi / 2, -math.pi / 2)
+GO_TO_FACE = "GO_TO_FACE"
+
+
+class FaceToFace:
+    """Recovery of a learn_person that saw no face: the person the robot talks to (``person``:
+    who it believes that is, read when the learn fails) has their face elsewhere; stand on
+    another side of them (`FACE_VIEW_TURNS`), `FACE_VIEW_DISTANCE` away, facing them, and
+    look again. The robot believes people face it (`states.people.standing_pose`); a face
+    not in view says otherwise. Without a belief of where they are, it tries again from here."""
+
+    keys: tuple[str, ...] = ()
+
+    def __init__(self, ctx: Any, person: Callable[[], str]) -> None:
+        self.ctx, self.person = ctx, person
+        self._first_side: float | None = None
+        self._pose: Pose2D | None = None
+
+    def steps(self) -> list[RecoveryStep]:
+        def go() -> NavTarget:
+            assert self._pose is not None
+            return NavTarget(pose=self._pose, use_yaw=True, description="the person's face")
+        return [RecoveryStep(GO_TO_FACE, NavigateState(self.ctx, go, label=GO_TO_FACE))]
+
+    def reset(self) -> None:
+        self._first_side, self._pose = None, None
+
+    def choose(self, attempt: int, record: ActionRecord, ud: Any) -> str | None:
+        if record.reason != Reason.NOT_FOUND:
+            return None
+        world = self.ctx.world
+        who = self.person()
+        item = world.item(who) if who else None
+        robot = world.robot.pose
+        if item is None or item.pose is None or robot is None:
+            return None
+        p = item.pose
+        if self._first_side is None:
+            self._first_side = math.atan2(robot.y - p.y, robot.x - p.x)
+        side = self._first_side + FACE_VIEW_TURNS[(attempt - 2) % len(FACE_VIEW_TURNS)]
+        self._pose = Pose2D(p.x + FACE_VIEW_DISTANCE * math.cos(side), p.y + FACE_VIEW_DISTANCE * math.sin(side),
+                            side + math.pi)
+        return GO_TO_FACE
+
 
 def _ask_and_learn(env: BuildEnv, label: str, first: Added, last: Added) -> smach.StateMachine:
     """``first`` states (going on to "ASK_NAME"), then: ask the person in front their name,
@@ -233,12 +284,15 @@ def _ask_and_learn(env: BuildEnv, label: str, first: Added, last: Added) -> smac
     remember their face under it (learn_person), then the ``last`` states."""
     arena, run = env.arena, env.run
     question = phrases.ask_name(arena.robot_facts)
+    talking_to = [""]  # whom the robot asked (the person found: a track id), before the name heard
 
     def heard(text: str) -> str | None:
         return unsaid.heard_name(arena, text, "person")
 
-    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD], output_keys=[PlanKey.PERSON])
+    @smach.cb_interface(outcomes=["succeeded", "failed"], input_keys=[PlanKey.HEARD, PlanKey.PERSON],
+                        output_keys=[PlanKey.PERSON])
     def understand(ud: Any) -> str:
+        talking_to[0] = str(ud[PlanKey.PERSON] or "")
         said = heard(str(ud[PlanKey.HEARD]))
         if said is None:
             run.fail(label, Reason.NOT_UNDERSTOOD, "I did not understand the person's name")
@@ -250,8 +304,10 @@ def _ask_and_learn(env: BuildEnv, label: str, first: Added, last: Added) -> smac
     listen = attempts(env, ListenState(env.ctx, on_record=run.note, label="LISTEN", output_keys=(PlanKey.HEARD,),
                                        understood=lambda text: heard(text) is not None),
                       AskAgain(env.ctx, question, phrases.sorry_phrase))
+    # no face in view: look from another side of them (with the viewpoints on)
     learn = attempts(env, LearnPersonState(env.ctx, name=from_key(PlanKey.PERSON), on_record=run.note,
-                                           label="LEARN_PERSON"))
+                                           label="LEARN_PERSON"),
+                     FaceToFace(env.ctx, lambda: talking_to[0]) if env.behaviours.viewpoints else None)
     sm = smach.StateMachine(outcomes=SUB_OUTCOMES)
     with sm:
         for name, state, transitions in first:

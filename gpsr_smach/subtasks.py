@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import logging
+import math
 import re
 from collections.abc import Callable, Mapping
 from typing import Any
@@ -82,12 +83,15 @@ from states.say import SayState
 from world_model.arena import Arena, Pose2D
 from world_model.arena.model import POSTURES
 from world_model.beliefs import OBJECT, STATUS_HELD
+from world_model.geometry import angle_difference
 from world_model.reasons import Reason
 from world_model.world import WorldModel, WorldModelError
 
 log = logging.getLogger(__name__)
 
 ARRIVED = 0.35  # metres: the robot counts as already at a pose
+#: ... and, for a pose with its heading (facing a person it goes to), turned this near it.
+ARRIVED_TURN = math.radians(30.0)
 
 
 #: The words a task says a person's posture with (a description: [man, place, posture]).
@@ -133,7 +137,9 @@ def already_there(env: BuildEnv) -> Callable[[NavTarget], bool] | None:
             if place in arena.locations:
                 return robot.pose.distance_to(arena.locations[place].stand_pose) < ARRIVED
             return False
-        return target.pose is not None and robot.pose.distance_to(target.pose) < ARRIVED
+        # a pose to face something (the person it goes to) is not reached facing elsewhere
+        return target.pose is not None and robot.pose.distance_to(target.pose) < ARRIVED and \
+            (not target.use_yaw or angle_difference(robot.pose.yaw, target.pose.yaw) < ARRIVED_TURN)
     return check
 
 

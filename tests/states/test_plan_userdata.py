@@ -5,6 +5,7 @@ plan's status carries non-empty ``local_data``); every attempt is a transition e
 from __future__ import annotations
 
 import json
+import math
 import threading
 import time
 from typing import Any
@@ -21,7 +22,7 @@ from interpretation.actions import Role, action_for  # noqa: E402
 from interpretation.tasks import Task, TaskList  # noqa: E402
 from world_model.arena import Pose2D  # noqa: E402
 
-from .conftest import STOP_WORK, Rig, slow, succeed  # noqa: E402
+from .conftest import STOP_WORK, Rig, abort, slow, succeed  # noqa: E402
 
 pytestmark = pytest.mark.timeout(120)
 WAIT_S = 30.0
@@ -113,6 +114,39 @@ def test_a_follow_looks_for_the_person_found_before_not_another_one_in_the_room(
     assert [g.name for g in rig.fake.goals["find_people"]] == ["", "michael"]
     assert rig.fake.goals["follow_person"][0].person == "michael"
     assert plan.userdata[PlanKey.PERSON] == "michael"
+
+
+def test_a_person_with_their_back_to_the_robot_is_faced_and_learnt_from_their_other_side(rig: Rig) -> None:
+    """"Tell me the name of the person at the cupboard": she stands beside the robot with her
+    back to it. The robot turns to her (it stood close enough, facing the cupboard), asks her
+    name, sees no face, goes round to her far side facing her, and learns her face there."""
+    def turn(a: float, b: float) -> float:
+        return abs(math.remainder(a - b, math.tau))
+    rig.world.set_robot_pose(Pose2D(8.5, 5.4, 1.5708), 1.0)
+    rig.world.remember_command_position(1.0)
+    rig.fake.script["navigate"] = [succeed(x=0.8, y=6.9, yaw=1.5708, room="kitchen"),
+                                   succeed(x=0.82, y=6.9, yaw=-0.31, room="kitchen"),
+                                   succeed(x=2.7, y=6.3, yaw=2.83, room="kitchen"),
+                                   succeed(x=8.5, y=5.4, yaw=1.5708, room="living_room")]
+    rig.fake.script["find_people"] = [succeed(detections=[Detection(
+        name="", kind="person", x=1.58, y=6.65, room="kitchen", face_visible=False, confidence=0.5)])]
+    rig.fake.script["listen"] = [succeed(text="my name is charlotte", speaker="charlotte")]
+    rig.fake.script["learn_person"] = [abort("NOT_FOUND", "I see no face"), succeed(person=Detection(
+        name="charlotte", kind="person", x=1.58, y=6.65, room="kitchen", face_visible=True, confidence=1.0))]
+    tasks = TaskList([Task("tell_person_info", ("name", "cupboard"), 1)])
+    plan = PlanCompiler(rig.ctx).compile(tasks)
+    assert plan.execute(rig.world.robot.command_pose) == "succeeded", plan.outcomes()
+    goals = rig.fake.goals["navigate"]
+    assert [g.place for g in goals] == ["cupboard", "", "", ""]
+    # to the person: not skipped for standing near her while facing the cupboard
+    assert goals[1].use_yaw and turn(math.atan2(6.65 - goals[1].y, 1.58 - goals[1].x), goals[1].yaw) < 0.1
+    # then round her to the side away from where the robot stood, facing her
+    far = goals[2]
+    assert far.use_yaw and abs(math.dist((far.x, far.y), (1.58, 6.65)) - 1.2) < 0.01
+    assert math.dist((far.x, far.y), (0.82, 6.9)) > 2.0
+    assert turn(math.atan2(6.65 - far.y, 1.58 - far.x), far.yaw) < 0.01
+    assert len(rig.fake.goals["learn_person"]) == 2
+    assert "Charlotte" in rig.fake.goals["say"][-1].text
 
 
 def test_a_failed_search_leaves_nobody_found_for_the_next_task(rig: Rig) -> None:
