@@ -14,8 +14,10 @@ from typing import Any
 from sim_bridge.robot import (
     ANGULAR_SPEED,
     BASE_RADIUS,
+    HEAD_PAN,
     LINEAR_SPEED,
     BaseMotion,
+    JointMotion,
     Motion,
     Robot,
     wrap,
@@ -36,6 +38,8 @@ NEAR_PERSON = 2.5
 #: How close (m) the robot closes up behind a followed person who stopped before it is in the
 #: room it follows them to.
 FOLLOW_CLOSE_UP = 0.6
+#: A head panned further than this (radians) turns ahead before the robot drives off.
+HEAD_AHEAD = 0.05
 #: How far from an occupied goal the planner looks for free space to stop at.
 GOAL_SEARCH = 1.0
 
@@ -153,6 +157,15 @@ def navigate(sim: Sim, ctx: SkillContext, place: str = "", x: float = 0.0, y: fl
         if not all(math.isfinite(v) for v in (x, y, yaw)):
             return _nav_result(sim, SkillResult.fail(Reason.INVALID_GOAL, "the goal pose is not a number"), 0.0)
         goal, final_yaw = (x, y), (yaw if use_yaw else None)
+    # the robot drives looking where it goes: a head left turned (by a search's look to one
+    # side) turns ahead first, so what it sees on arrival is what lies ahead of it
+    with sim.lock:
+        turned = abs(sim.robot.joint(HEAD_PAN)) > HEAD_AHEAD
+    if turned:
+        status = sim.run_motion(JointMotion(targets={HEAD_PAN: 0.0}), 10.0, ctx, head=True)
+        if status != "done":
+            reason, text = _reason_of(status)
+            return _nav_result(sim, SkillResult.fail(reason, f"turning the head ahead {text}"), 0.0)
     drive = drive_to(sim, ctx, goal, final_yaw, tolerance, timeout)
     where = place or f"({goal[0]:.2f}, {goal[1]:.2f})"
     if drive.status == "done":

@@ -481,3 +481,20 @@ def test_follow_to_a_room_whose_person_stops_just_inside_closes_up_into_it(arena
         assert sim.room_at(sim.robot.base_pose()[:2]) == "kitchen"
     finally:
         sim.close()
+
+
+def test_the_robot_drives_with_its_head_ahead(arena):
+    """A search's look to one side (in the bedroom) leaves the head turned; the next drive
+    turns it ahead first, so the people search on arrival in the office looks where the robot
+    faces and sees Charlotte straight ahead (it looked to its right and missed her before)."""
+    from sim_bridge.robot import HEAD_PAN
+    sim = Simulation(arena, profile="ideal", seed=0)
+    try:
+        assert sim.stage(Staging(reset=True, robot="bedroom", people={"charlotte": "office"})) == []
+        assert run(sim, "look", pan=-1.6, tilt=0.15).success
+        assert run(sim, "navigate", place="office").success
+        assert abs(sim.robot.joint(HEAD_PAN)) < 0.05
+        found = run(sim, "find_people", name="charlotte")
+        assert found.success, found.message
+    finally:
+        sim.close()
