@@ -83,7 +83,8 @@ class PersonLooks:
 
 
 def judge(frame: Frame, body: int) -> PersonLooks | None:
-    """What one frame shows of the person drawn as ``body``; None if it shows too little."""
+    """What one frame shows of the person drawn as ``body``; None if it shows too little (an
+    arm alone, the body beside the image, among it)."""
     mask = frame.mask
     rows, cols = np.nonzero((mask >= 0) & ((mask & ((1 << 24) - 1)) == body))
     if len(rows) < MIN_PIXELS:
@@ -107,9 +108,12 @@ def judge(frame: Frame, body: int) -> PersonLooks | None:
     torso_rgb = frame.rgb[rows, cols][links == bodies.TORSO]
     colour = colour_of(np.median(torso_rgb.astype(float), axis=0) / 255.0) if len(torso_rgb) >= TORSO_PIXELS else None
     count = Counter(links.tolist())
-    # the body's centre, not swayed by arms held out: the median of the other parts' points
+    # the body's centre, not swayed by arms held out: the median of the other parts' points;
+    # an arm held out into view with the body beside the image tells nobody's place
     arms = np.isin(links, [k for links_ in bodies.ARM_LINKS.values() for k in links_])
-    position = np.median(points[~arms] if np.sum(~arms) >= MIN_PIXELS // 2 else points, axis=0)
+    if np.sum(~arms) < MIN_PIXELS // 2:
+        return None
+    position = np.median(points[~arms], axis=0)
     return PersonLooks(posture, gesture, colour, _garment(count), face >= HEAD_PIXELS // 2 and face > hair,
                        _vec(position), len(rows),
                        _vec(np.median(head, axis=0)) if len(head) >= HEAD_PIXELS else None,
