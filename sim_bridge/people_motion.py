@@ -61,6 +61,8 @@ class PeopleMotion:
     looks_left: dict[str, int] = field(default_factory=dict)
     #: person -> how they walk when guided (staged); people without one walk as they always did
     guide_styles: dict[str, GuideStyle] = field(default_factory=dict)
+    #: person -> the place they walk to once the robot has met them (staged ``after_met``)
+    after_met: dict[str, str] = field(default_factory=dict)
 
     def room_at(self, point: Point) -> str:
         return self.arena.room_at(point) or ""

@@ -6,7 +6,7 @@ One parser for both forms a staging comes in:
 
 - a scenario's ``staging.people`` mapping: ``name: place`` or ``name: {at: place, posture:
   sitting, gesture: waving, clothes: red jacket | {colour: red, garment: jacket}, known:
-  false, pace: 0.4, stops_after: 6}``;
+  false, pace: 0.4, stops_after: 6, after_met: living_room}``;
 - the Stage service's strings: ``"name=place"``, optionally followed by ``;key=value`` pairs
   (``"anna=kitchen;posture=lying;gesture=waving;clothes=red jacket;known=false;pace=0.5;
   stops_after=4"``).
@@ -23,7 +23,7 @@ from typing import Any
 from world_model.attributes import Clothes, Colour, Garment, Gesture, Posture, parse_value
 
 #: The keys of a person's staging besides `at`.
-LOOK_KEYS = ("posture", "gesture", "clothes", "known", "pace", "stops_after")
+LOOK_KEYS = ("posture", "gesture", "clothes", "known", "pace", "stops_after", "after_met")
 KEYS = ("at", *LOOK_KEYS)
 #: What a gesture is set to for arms hanging down.
 NO_GESTURE = "none"
@@ -39,7 +39,9 @@ class PersonStaging:
     "x,y[,yaw]") or "absent"; "" keeps them where they are. Every other field None keeps
     what the person has; ``gesture`` "" puts the arms down. ``pace``: walking speed (m/s)
     while guided; ``stops_after``: sim seconds of guiding (counted over the guides since the
-    staging) after which they stop once, until the next guide asks them along again."""
+    staging) after which they stop once, until the next guide asks them along again.
+    ``after_met``: a place they walk to once the robot has met them (learnt their face), as
+    "meet Anna at the dining table, then find her in the living room" presumes."""
 
     at: str = ""
     posture: Posture | None = None
@@ -48,6 +50,7 @@ class PersonStaging:
     known: bool | None = None
     pace: float | None = None
     stops_after: float | None = None
+    after_met: str | None = None
 
     @property
     def guided_style(self) -> bool:
@@ -110,6 +113,8 @@ def format_item(name: str, staging: PersonStaging) -> str:
         parts.append(f"pace={staging.pace:g}")
     if staging.stops_after is not None:
         parts.append(f"stops_after={staging.stops_after:g}")
+    if staging.after_met is not None:
+        parts.append(f"after_met={staging.after_met}")
     return ";".join(parts)
 
 
@@ -158,7 +163,11 @@ def _build(fields: dict[str, Any], where: str) -> PersonStaging:
     pace = _number(fields["pace"], f"{where}.pace", positive=True) if fields.get("pace") is not None else None
     stops = (_number(fields["stops_after"], f"{where}.stops_after", positive=False)
              if fields.get("stops_after") is not None else None)
-    return PersonStaging(at.strip(), posture, gesture, clothes, known, pace, stops)
+    after_met = fields.get("after_met")
+    if after_met is not None and (not isinstance(after_met, str) or not after_met.strip()):
+        raise PersonStagingError(f"{where}.after_met: expected a place name, got {after_met!r}")
+    return PersonStaging(at.strip(), posture, gesture, clothes, known, pace, stops,
+                         after_met.strip() if after_met is not None else None)
 
 
 def _bool(value: Any, where: str) -> bool:

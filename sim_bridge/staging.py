@@ -46,6 +46,7 @@ def reset(sim: Simulation) -> None:
         sim.known_obstacles.clear()
         sim.walkers.clear()
         sim.people_motion.guide_styles.clear()
+        sim.people_motion.after_met.clear()
         sim.faces.reset(sim.arena)
         for name in sim.scene.objects:
             sim.scene.remove_object(name)
@@ -253,6 +254,10 @@ def _stage_person(sim: Simulation, person: str, entry: PersonStaging) -> list[st
         sim.people_motion.guide_styles[name] = GuideStyle(
             entry.pace if entry.pace is not None else old.pace,
             entry.stops_after if entry.stops_after is not None else old.stops_after)
+    if entry.after_met is not None:
+        if sim.resolve_place(entry.after_met)[0] is None:
+            return [f"people.{person}.after_met: unknown place {entry.after_met!r}"]
+        sim.people_motion.after_met[name] = entry.after_met
     sim.scene.update_people(sim.now)
     return []
 

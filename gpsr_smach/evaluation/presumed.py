@@ -9,7 +9,8 @@ every run of the command (choices by the command's index):
   red, jacket]``) is played by an arena person the command does not name, given those looks
   (`Actor`); so is the person a ``tell_person_info`` asks about, and the one it tells;
 - a person to meet (``meet_person``) is staged unknown to the robot: meeting is learning
-  their face;
+  their face; one to be found elsewhere after (``meetNameAtLocThenFindInRm``) walks there
+  once met (``after_met``);
 - "a drink" (a category) is one object of the category put at the place;
 - a count puts one to three of the things counted there (objects of the category on the
   placement; people with the looks in the room); a comparison two or three objects.
@@ -161,7 +162,11 @@ def _person_found(params: list[str], step: int, cast: _Casting, presumed: Presum
             presumed.described[actor] = (params[1], words)
         return actor or ""
     if params and params[0] in arena.people:
-        if len(params) > 1:
+        met = presumed.people.get(params[0])
+        if met is not None and met.known is False and len(params) > 1 and met.at != params[1]:
+            # "meet Anna at the dining table then find her in the living room": she goes there
+            presumed.people[params[0]] = replace(met, after_met=params[1])
+        elif len(params) > 1:
             presumed.person_at(params[0], PersonStaging(at=params[1]))
         return params[0]
     actor = cast.person() if params else None

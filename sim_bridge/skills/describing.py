@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from sim_bridge.people_motion import Walker
 from sim_bridge.simulation import Simulation as Sim
 from sim_bridge.simulation import SkillContext, SkillResult
 from sim_bridge.skills import people_sight as sight
@@ -112,6 +113,20 @@ def describe(sim: Sim, d: dict[str, Any]) -> str:
     return ", ".join(parts)
 
 
+def _walk_off_once_met(sim: Sim, name: str) -> None:
+    """A person staged to go elsewhere once met (``after_met``) starts walking there now."""
+    place = sim.people_motion.after_met.pop(name, None)
+    spot = sim.person_spot(name, place) if place is not None else None
+    if spot is None:
+        return
+    path = sim.person_path(name, spot.point)
+    if path:
+        sim.walkers[name] = Walker(name, list(path), final_yaw=spot.yaw)
+    else:
+        sim.scene.pose_person(name, spot)
+        sim.scene.update_people(sim.now)
+
+
 def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0.0) -> SkillResult:
     """Remember the face of the nearest person whose face is in view under `name`: the robot
     recognises them by it from then on. The person is the one in front: the head looks
@@ -143,5 +158,6 @@ def learn_person(sim: Sim, ctx: SkillContext, name: str = "", timeout: float = 0
         return SkillResult.fail(Reason.NOT_FOUND, why, person=_empty())
     with sim.lock:
         sim.faces.learn(person.person, told)
+        _walk_off_once_met(sim, person.person)
     d = sight.detection(sim, person, sight.Misses.draw(sim, faces=False))
     return SkillResult.ok(f"nice to meet you, {sim.arena.display(told)}: I will know your face", person=d)

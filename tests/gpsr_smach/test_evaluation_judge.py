@@ -228,3 +228,10 @@ def test_the_room_left_unsaid_is_the_one_the_operator_named(arena: Arena) -> Non
     after[1] = entity("anna", "person", room="kitchen")
     scene = Scene({e.name: e for e in before}, {e.name: e for e in after})
     assert "not at the office" in judge(tasks, True, arena, presumed, scene).problems[0]
+
+
+def test_a_person_met_then_found_elsewhere_walks_there_once_met(arena: Arena) -> None:
+    tasks = [task(1, "meet_person", "anna", "dining_table"), task(2, "find_person_in_room", "anna", "living_room")]
+    presumed = presume(CommandJob(0, "t", tasks, people={"anna": "dining_table"}), arena)
+    staged = presumed.people["anna"]
+    assert (staged.at, staged.known, staged.after_met) == ("dining_table", False, "living_room")

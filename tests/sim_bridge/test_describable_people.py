@@ -179,3 +179,22 @@ def test_count_people_by_attribute(leipzig: Simulation) -> None:
     assert run(leipzig, "count_people", room="living_room", posture="lying").data["count"] == 0
     assert run(leipzig, "count_people", room="kitchen").data["count"] == 0
     assert run(leipzig, "count_people", room="attic").reason == "NOT_FOUND"
+
+
+def test_a_person_staged_after_met_walks_there_once_met(harbour: Simulation) -> None:
+    """"Meet Oskar at the console, then find him in another room": once the robot learnt his
+    face he walks to the room the staging named (``after_met``), and only then."""
+    other = next(r for r in sorted(harbour.arena.rooms) if r != harbour.arena.people["oskar"].room)
+    face_oskar(harbour, f";known=false;posture=standing;after_met={other}")
+    harbour.step(3.0)
+    assert harbour.room_at(harbour.scene.people["oskar"].pose.point) != other   # not before
+    o = harbour.scene.people["oskar"].pose
+    assert run(harbour, "look", use_target=True, target_x=o.x, target_y=o.y, target_z=1.5).success
+    assert run(harbour, "learn_person", name="oskar").success
+    for _ in range(120):   # he walks (bounded: 60 sim seconds)
+        if harbour.room_at(harbour.scene.people["oskar"].pose.point) == other and "oskar" not in harbour.walkers:
+            break
+        harbour.step(0.5)
+    assert harbour.room_at(harbour.scene.people["oskar"].pose.point) == other
+    bad = harbour.stage(Staging(reset=False, people={"oskar": f"{other};after_met=nowhere"}))
+    assert bad and "after_met" in bad[0]
