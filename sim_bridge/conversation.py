@@ -19,6 +19,7 @@ from sim_bridge.operator import OPERATOR, PERSON_HEARING_RANGE, Script, Utteranc
 from sim_bridge.scenario import parse_scripts
 from sim_bridge.scene import PersonState
 from world_model.arena import Question
+from world_model.camera import HALF_FOV_H
 from world_model.geometry import Point
 from world_model.reasons import Reason
 
@@ -29,6 +30,11 @@ SPEECH_WORDS_PER_SECOND = 2.5
 #: 10 s once, and the reply the operator gave meanwhile was lost).
 LISTEN_MEMORY = 3.0
 REPLY_MEMORY = 30.0
+#: Whom the robot speaks to: a listener within this of where its head points (the camera's
+#: horizontal half field of view) is faced, and answers before anyone it does not face.
+ADDRESSED_HALF_ANGLE = HALF_FOV_H
+#: How much a faced listener's distance counts beside how far they stand off that line.
+ALONG_WEIGHT = 0.1
 
 
 def _operator_only() -> dict[str, Script]:
@@ -71,23 +77,35 @@ class Conversation:
             u.heard = True
 
     def robot_says(self, text: str, now: float, end_time: float, robot_at: Point,
-                   people: Mapping[str, PersonState]) -> None:
-        """The robot said `text` (finishing at end_time): the nearest present listener in
-        hearing range whose script matches queues its reply."""
+                   people: Mapping[str, PersonState], heading: float | None = None) -> None:
+        """The robot said `text` (finishing at end_time): of the present listeners in hearing
+        range whose script matches, the one the robot faces queues its reply: with its
+        ``heading`` (where its head points) known, of those within the camera's field of view
+        (`ADDRESSED_HALF_ANGLE`) the one nearest the line it looks along (off it sideways, plus
+        `ALONG_WEIGHT` of the distance: of two on it, the nearer); the nearest of all when it
+        faces none of them (or its heading is not known)."""
         self.say_out(Utterance(now, "robot", text, heard=True))
         self.robot_done_at = end_time
         rx, ry = robot_at
-        best: tuple[float, str, str, float] | None = None
+        best: tuple[tuple[int, float], str, str, float] | None = None
         for speaker, script in self.scripts.items():
             st = people.get(speaker)
             if st is None or not st.present(now):
                 continue
-            d = math.hypot(st.pose.x - rx, st.pose.y - ry)
+            dx, dy = st.pose.x - rx, st.pose.y - ry
+            d = math.hypot(dx, dy)
             if script.hearing_range is not None and d > script.hearing_range:
                 continue
             matched, reply = script.react(text, d)
-            if matched and reply is not None and (best is None or d < best[0]):
-                best = (d, speaker, reply, script.reply_delay)
+            if not matched or reply is None:
+                continue
+            rank = (1, d)  # not faced: by distance, after everyone faced
+            if heading is not None and d > 1e-9:
+                off = math.atan2(math.sin(math.atan2(dy, dx) - heading), math.cos(math.atan2(dy, dx) - heading))
+                if abs(off) <= ADDRESSED_HALF_ANGLE:  # faced: nearest the line it looks along
+                    rank = (0, d * abs(math.sin(off)) + ALONG_WEIGHT * d)
+            if best is None or rank < best[0]:
+                best = (rank, speaker, reply, script.reply_delay)
         if best is not None:
             _, speaker, reply, delay = best
             self.scripts[speaker].last_said = reply

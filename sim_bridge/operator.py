@@ -8,9 +8,10 @@ defaults (unless `defaults: false`). A reply may use `{group}` of the regex's na
 command is left is silent. A person asked their name says it ("my name is anna"). A found person who asked a question checks the next thing the robot
 says against the answer and says whether it was right.
 
-Every listener within its hearing range tries its rules; the nearest one with a match speaks,
-`reply_delay` sim seconds after the robot finished speaking. The operator hears the robot
-anywhere (it gives commands from the waiting pose), but asks its question only as a person
+Every listener within its hearing range tries its rules; of those with a match, the one the
+robot faces speaks (of those within the camera's field of view, the one nearest the line its
+head looks along; the nearest of all when it faces none of them), `reply_delay` sim seconds
+after the robot finished speaking. The operator hears the robot anywhere (it gives commands from the waiting pose), but asks its question only as a person
 does, from within a person's hearing range: a robot that did not come to it is not asked.
 """
 

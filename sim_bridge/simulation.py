@@ -29,7 +29,7 @@ from sim_bridge.occupancy import PLAN_MARGIN
 from sim_bridge.operator import Script, Utterance
 from sim_bridge.people_motion import PeopleMotion, Walker
 from sim_bridge.planner import Obstacle, OccupancyGrid, path_length
-from sim_bridge.robot import Motion, Robot
+from sim_bridge.robot import HEAD_PAN, Motion, Robot
 from sim_bridge.scenario import Staging
 from sim_bridge.scene import Scene
 from sim_bridge.skill_io import SkillContext, SkillResult
@@ -190,8 +190,9 @@ class Simulation:
     # ------------------------------------------------------------------ speech
     def robot_says(self, text: str, end_time: float) -> None:
         """The robot said `text` (finishing at end_time): the listeners react by their rules."""
-        rx, ry, _ = self.robot.base_pose()
-        self.conversation.robot_says(text, self.now, end_time, (rx, ry), self.scene.people)
+        rx, ry, yaw = self.robot.base_pose()
+        heading = yaw + self.robot.joint(HEAD_PAN)
+        self.conversation.robot_says(text, self.now, end_time, (rx, ry), self.scene.people, heading=heading)
 
     def someone_says(self, speaker: str, text: str, delay: float = 0.0) -> None:
         """Make a speaker say something (tests, tools)."""

@@ -87,6 +87,40 @@ def test_conversation_nearest_listener_replies_after_the_robot() -> None:
     assert not talk.pending_speech and talk.next_heard(since=0.0) is None
 
 
+def test_conversation_the_listener_the_robot_faces_answers_not_the_nearest() -> None:
+    # Ava and Emma 1 m apart, the robot facing Ava from a spot a little nearer Emma (beside
+    # it, out of view): Ava says her name; facing neither, the nearest answers
+    talk = Conversation()
+    name = [Rule(re.compile("your name"), "my name is {name}")]
+    talk.scripts = {who: Script(who, rules=list(name), use_defaults=False) for who in ("ava", "emma")}
+    people = {"ava": SimpleNamespace(pose=Pose2D(6.0, 1.6), present=lambda now: True),
+              "emma": SimpleNamespace(pose=Pose2D(6.0, 0.6), present=lambda now: True)}
+    robot = (6.69, 0.99)
+    facing_ava = math.atan2(1.6 - robot[1], 6.0 - robot[0])
+    assert math.dist(robot, (6.0, 0.6)) < math.dist(robot, (6.0, 1.6))
+    talk.robot_says("What is your name?", now=1.0, end_time=2.0, robot_at=robot, people=people,  # type: ignore[arg-type]
+                    heading=facing_ava)
+    assert [(who, text) for _t, who, text in talk.pending_speech] == [("ava", "my name is ava")]
+    talk.pending_speech.clear()
+    talk.robot_says("What is your name?", now=3.0, end_time=4.0, robot_at=robot, people=people,  # type: ignore[arg-type]
+                    heading=facing_ava + math.pi)
+    assert [who for _t, who, _text in talk.pending_speech] == ["emma"]
+    talk.pending_speech.clear()
+    # both in view, 2.5 m off: the one it looks at; one behind the other: the nearer
+    far = (8.5, 1.1)
+    talk.robot_says("What is your name?", now=5.0, end_time=6.0, robot_at=far, people=people,  # type: ignore[arg-type]
+                    heading=math.atan2(0.6 - far[1], 6.0 - far[0]))
+    assert [who for _t, who, _text in talk.pending_speech] == ["emma"]
+    talk.pending_speech.clear()
+    talk.robot_says("What is your name?", now=7.0, end_time=8.0, robot_at=far, people=people,  # type: ignore[arg-type]
+                    heading=math.atan2(1.6 - far[1], 6.0 - far[0]))
+    assert [who for _t, who, _text in talk.pending_speech] == ["ava"]
+    talk.pending_speech.clear()
+    talk.robot_says("What is your name?", now=9.0, end_time=10.0, robot_at=(6.0, 3.0), people=people,  # type: ignore[arg-type]
+                    heading=-math.pi / 2)
+    assert [who for _t, who, _text in talk.pending_speech] == ["ava"]
+
+
 def test_the_operator_asks_its_question_only_when_the_robot_came_to_it(arena: Arena) -> None:
     talk = Conversation()
     talk.set_scripts({}, [OPERATOR, "anna"], arena.questions, seed=1)
