@@ -66,7 +66,7 @@ from gpsr_smach.unsaid_subtasks import (
     place_arg,
     placement_arg,
 )
-from states.action_state import FAILURES, PREEMPTED, FromUserdata, from_key
+from states.action_state import ATTEMPT_KEY, FAILURES, PREEMPTED, FromUserdata, from_key
 from states.attempts import AttemptBudget, expose_keys
 from states.attend import AttendState
 from states.errors import GoalUnavailable
@@ -236,12 +236,20 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
     named = canon(env.arena, sub.arg(0)) if is_arena_person(env.arena, sub.arg(0)) else ""
 
     def target(ud: Any) -> NavTarget:
+        """The approach spot (`WorldModel.stand_pose_of`: free, reachable, nearer them than
+        anyone else around); each attempt after a failed one the next of the person's
+        approach spots, round them, so that one the robot could not reach is not tried again."""
         who = named or str(ud[PlanKey.PERSON] or "")
         pose = world.stand_pose_of(who) if who else None
         if pose is None:
             raise GoalUnavailable(Reason.NOT_FOUND, "I do not know where the person is")
+        attempt = ud[ATTEMPT_KEY]
+        if isinstance(attempt, int) and attempt > 1:
+            spots = world.approach_poses_of(who)
+            if spots:
+                pose = spots[(attempt - 1) % len(spots)]
         return NavTarget(pose=pose, use_yaw=True, description=who or "the person")
-    return _navigate(env, label, FromUserdata((PlanKey.PERSON,), target))
+    return _navigate(env, label, FromUserdata((PlanKey.PERSON, ATTEMPT_KEY), target))
 
 
 # ---------------------------------------------------------------------------- perception

@@ -23,6 +23,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any, TypeVar, cast
 
+from world_model import approach
 from world_model.arena import Arena, Pose2D
 from world_model.beliefs import (
     ACTED,
@@ -769,8 +770,10 @@ class WorldModel:
 
     def stand_pose_of(self, name: str) -> Pose2D | None:
         """Where the robot should stand to deal with a thing: a location's stand pose, a room's
-        stand pose, the stand pose of the placement an object is on, or a spot 0.8 m in front of
-        a person, facing them."""
+        stand pose, the stand pose of the placement an object is on, or for a person an approach
+        spot facing them (`world_model.approach.approach_pose`: free and reachable on the map,
+        0.8 m from them on the side the robot saw them from where that is free, and nearer
+        them than anyone else the robot believes is around)."""
         with self._lock:
             canon = self.arena.resolve(name)
             if canon in self.arena.locations:
@@ -782,10 +785,26 @@ class WorldModel:
                 return None
             if item.type == OBJECT and item.zone is not None:
                 return self.stand_pose_of(item.zone)
-            if item.type == PERSON and item.pose is not None:
-                p = item.pose
-                return Pose2D(p.x + 0.8 * math.cos(p.yaw), p.y + 0.8 * math.sin(p.yaw), p.yaw + math.pi)
-            return None
+            if item.type != PERSON or item.pose is None:
+                return None
+            person, others = item.pose, self._people_around(item.name)
+        return approach.approach_pose(self.arena, person, others)
+
+    def approach_poses_of(self, name: str) -> list[Pose2D]:
+        """Every approach spot for a person the robot believes is somewhere, best first
+        (`world_model.approach.approach_poses`; the first is `stand_pose_of`'s when there is
+        one); [] for anyone else, or when no spot fits."""
+        with self._lock:
+            item = self.item(name)
+            if item is None or not item.known or item.type != PERSON or item.pose is None:
+                return []
+            person, others = item.pose, self._people_around(item.name)
+        return approach.approach_poses(self.arena, person, others)
+
+    def _people_around(self, name: str) -> list[tuple[float, float]]:
+        """Where everyone but ``name`` the robot believes is somewhere stands."""
+        return [it.pose.point for it in self._items.values()
+                if it.type == PERSON and it.name != name and it.known and it.pose is not None]
 
     # ------------------------------------------------------------------ forgetting
 
