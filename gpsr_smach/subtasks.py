@@ -245,9 +245,8 @@ def build_go_to_person(env: BuildEnv, sub: Subtask, label: str) -> smach.State:
             raise GoalUnavailable(Reason.NOT_FOUND, "I do not know where the person is")
         attempt = ud[ATTEMPT_KEY]
         if isinstance(attempt, int) and attempt > 1:
-            spots = world.approach_poses_of(who)
-            if spots:
-                pose = spots[(attempt - 1) % len(spots)]
+            spots = [pose] + [p for p in world.approach_poses_of(who) if p != pose]
+            pose = spots[(attempt - 1) % len(spots)]
         return NavTarget(pose=pose, use_yaw=True, description=who or "the person")
     return _navigate(env, label, FromUserdata((PlanKey.PERSON, ATTEMPT_KEY), target))
 

@@ -132,16 +132,24 @@ def approach_poses(arena: Arena, person: Pose2D, others: Iterable[Point] = ()) -
 
 
 def approach_pose(arena: Arena, person: Pose2D, others: Iterable[Point] = ()) -> Pose2D:
-    """The first of `approach_poses`; when none fits, the free and reachable spot nearest the
-    person against the others; when none is free, the spot 0.8 m from them towards the side
-    the robot saw them from, facing them."""
+    """The first of `approach_poses` within `APPROACH_DISTANCES`; when none fits, the free and
+    reachable one of those nearest the person against the others; when none is free (only far
+    spots are), the spot 0.8 m from them towards the side the robot saw them from, facing
+    them."""
     near = _around(person, others)
     spots = _free_spots(arena, person, near)
-    for _turn, _distance, point in spots:
+    for _turn, distance, point in spots:
+        if distance in FAR_DISTANCES:
+            # only spots across a table fit: first the spot 0.8 m from them, where the drive
+            # stops at the free floor nearest it, within reach of a handover (from 1.6 m across
+            # the kitchen table the arm could not hand Anna the chips); the far spots are the
+            # later attempts' (`approach_poses`)
+            break
         if _margin(point, person, near) >= NEARER_BY:
             return _facing(point, person)
-    if spots:
-        best = max(spots, key=lambda s: _margin(s[2], person, near))
+    near_spots = [sp for sp in spots if sp[1] not in FAR_DISTANCES]
+    if near_spots:
+        best = max(near_spots, key=lambda sp: _margin(sp[2], person, near))
         return _facing(best[2], person)
     d = APPROACH_DISTANCES[0]
     return Pose2D(person.x + d * math.cos(person.yaw), person.y + d * math.sin(person.yaw), person.yaw + math.pi)

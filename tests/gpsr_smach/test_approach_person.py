@@ -39,9 +39,11 @@ def test_each_attempt_after_a_failed_one_goes_to_the_next_spot_round_the_person(
     world.person_seen("anna", Pose2D(anna[0], anna[1], math.atan2(5.3 - anna[1], 3.0 - anna[0])), 10.0)
     leaf = _approach(world, "anna")
     assert ATTEMPT_KEY in leaf.get_registered_input_keys()
-    spots = world.approach_poses_of("anna")
+    # the stand pose first, then every other approach spot in turn
+    stand = world.stand_pose_of("anna")
+    spots = [stand] + [p for p in world.approach_poses_of("anna") if p != stand]
     assert len(spots) >= 2
     first, second = _target(leaf, 1), _target(leaf, 2)
-    assert first.pose == world.stand_pose_of("anna") == spots[0] and first.use_yaw
+    assert first.pose == stand and first.use_yaw
     assert second.pose == spots[1] and second.pose != first.pose
     assert _target(leaf, len(spots) + 1).pose == spots[0]  # round again
