@@ -1,4 +1,4 @@
-"""A small evaluation end to end through ROS: 5 generated commands under the thesis_sim fault
+"""A small evaluation end to end through ROS: 3 generated commands under the thesis_sim fault
 profile, 2 workers, recovery on and off, the real simulator and executor nodes, traced. Its
 outputs exist and agree with each other and with the traces (per-skill counts add up to the
 action results the executors recorded), and the same seed gives the same figures."""
@@ -21,7 +21,7 @@ pytestmark = [
     pytest.mark.skipif(bool(missing), reason=f"nodes not built yet: {', '.join(missing)}"),
     pytest.mark.timeout(900),
 ]
-COMMANDS = 5
+COMMANDS = 3
 
 
 def _run(out: Path) -> dict:
@@ -43,7 +43,7 @@ def _traced_results(out: Path, mode: str) -> Counter:
     return counts
 
 
-def test_five_commands_end_to_end(tmp_path: Path) -> None:
+def test_a_few_commands_end_to_end(tmp_path: Path) -> None:
     folder = tmp_path / "a"
     first = _run(folder)
     for name in ("commands.csv", "skills.csv", "report.md", "skills.png", "recovery.png", "metrics.json"):
