@@ -63,6 +63,8 @@ CANCEL_TIMEOUT_S = 5.0
 #: After a result, the robot's last words are awaited this long (wall seconds) at most: the
 #: speech topic and the action result travel apart.
 SPEECH_SETTLE_S = 0.3
+#: ... and no longer than this after the last word heard.
+SPEECH_QUIET_S = 0.05
 
 
 def robot_moved(before: tuple[float, float, float], after: tuple[float, float, float]) -> bool:
@@ -301,10 +303,14 @@ class RosWorker:
         return record
 
     def _settle_speech(self) -> None:
-        """Spin a moment for the robot's last words (bounded by `SPEECH_SETTLE_S`)."""
+        """Spin for the robot's last words until none has come for a moment (at most
+        `SPEECH_SETTLE_S`): a command's words travel apart from its result."""
         deadline = time.monotonic() + SPEECH_SETTLE_S
-        while time.monotonic() < deadline:
-            self._executor.spin_once(timeout_sec=0.02)
+        heard, quiet_since = self.speech.mark(), time.monotonic()
+        while time.monotonic() < deadline and time.monotonic() - quiet_since < SPEECH_QUIET_S:
+            self._executor.spin_once(timeout_sec=0.01)
+            if self.speech.mark() != heard:
+                heard, quiet_since = self.speech.mark(), time.monotonic()
 
     def _stage_world(self, job: CommandJob, presumed: Presumed) -> tuple[Wait, str]:
         """Stage the command's world; on "no room" clear the crowded placements and retry once."""
