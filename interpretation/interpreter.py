@@ -16,6 +16,7 @@ from typing import Any
 from .actions import Catalogue, default_catalogue
 from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
+from .rewording import Rewriter, restore
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
 from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet
@@ -96,6 +97,7 @@ class Interpreter:
         self._candidates: dict[frozenset[str], list[Template]] = {}
         self._slot_words = self.templates.slot_words
         self.tokenizer = Tokenizer(self.vocabulary, self._slot_words)
+        self.rewriter = Rewriter(lex)
         self._readings: dict[tuple[Any, ...], Match] = {}  # clause shape -> how one was read
 
     # -- public -----------------------------------------------------------------
@@ -139,12 +141,34 @@ class Interpreter:
                 "Please give me one to three things to do at a time.",
             )
         tokens = self.tokenizer.tokenize(stripped)
-        result = self.read_tokens(stripped, tokens)
+        result = self._read_reworded(stripped, tokens)
         if not result.ok and self.fallback is not None:
             proposal = self.fallback(self, stripped)
             if proposal is not None:
                 return proposal
         return result
+
+    def _read_reworded(self, text: str, tokens: list[Token]) -> Interpretation:
+        """Read the command in the grammars' wording (see `rewording`), else as said."""
+        rewording, nouns = self.rewriter.reword(tokens)
+        if rewording.refusal:
+            return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
+        plain = self.read_tokens(text, tokens)
+        if not rewording.changed or (plain.ok and plain.score >= 1.0):
+            # read as said, every word used: the grammars' own wording needs no rewording
+            return plain
+        restored = restore(rewording.text, nouns)
+        reworded: Interpretation | None = None
+        if restored is not None:
+            reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
+            if isinstance(reworded, InterpretationResult):
+                reworded.confidence = min(reworded.confidence, rewording.confidence)
+                reworded.reworded = restored
+                reworded.rewording = rewording.rules
+                return reworded
+        if plain.ok or reworded is None:
+            return plain
+        return reworded
 
     def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
         parts = clauses(tokens)

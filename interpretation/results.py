@@ -53,8 +53,16 @@ class InterpretationResult:
     clauses: tuple[ClauseReading, ...] = ()
     low_confidence: bool = False
     structure: str = ""  # the 2024 structure and follow-ups said ("takeObjFromPlcmt+deliverObjToMe")
+    confidence: float = 1.0  # below 1: confirm before running (see `interpretation.rewording`)
+    reworded: str = ""  # the command in the grammars' wording, when it was said in other words
+    rewording: tuple[str, ...] = ()  # the rewording rules that gave ``reworded``
 
     ok = True
+
+    @property
+    def sure(self) -> bool:
+        """Whether the reading may run without asking (full confidence, not the fallback's)."""
+        return self.confidence >= 1.0 and not self.low_confidence
 
     @functools.cached_property
     def paraphrase(self) -> str:
@@ -83,6 +91,9 @@ class InterpretationResult:
             "tokens": [t.to_dict() for t in self.tokens],
             "clauses": [c.to_dict() for c in self.clauses],
             "low_confidence": self.low_confidence,
+            "confidence": round(self.confidence, 4),
+            "reworded": self.reworded,
+            "rewording": list(self.rewording),
         }
 
 

@@ -1,0 +1,307 @@
+# Rewording rules (see interpretation/rewording.py): a reworded command is rewritten, rule by
+# rule in this order, into the wording the templates read. A rule sees the command in lower
+# case, one space between words and marks ("who 's waving , please"), every arena name
+# replaced by a placeholder that says only its kinds, so no rule can change a name.
+#
+#   name   what the rule does (`--json` lists the rules that fired)
+#   style  the kind of rewording it undoes: noise (fillers, politeness, contractions, marks:
+#          nothing is changed), casual_verb, question, relative, split, reorder, pronoun,
+#          ellipsis, described
+#   cost   how much less sure a reading is for this rule having fired, in [0, 1): the
+#          reading's confidence is the product of (1 - cost); below 1 it is confirmed first
+#   match  a Python regular expression, with these macros:
+#            {person} {described} {someone} (a person neither named nor described... see
+#            MACROS in rewording.py), {thing} (an object or a category), {object}
+#            {category} {place} (room, placement, beacon, exit, the trash) {room}
+#            {placement} {location} {talk} {question} {info} (name, pose, gesture)
+#            {comparison} {look} (a gesture, posture or clothes said apart) {noun} (any name)
+#            {verb} (any verb of the lexicon) {v:CLASS} (the lexicon's verbs of that class)
+#            {gap} (a stretch of words with no name and no sentence mark in it)
+#   to     the replacement (\1 ... for the groups)
+#   words  instead of match/to: a table of single words and what they become
+#   refuse instead of to: the command is not read, and this is the reason given
+#
+# A rule may move a placeholder but never drop or copy one: a rewriting that does is not read.
+
+rules:
+  # -- noise: marks, fillers, contractions, politeness (cost 0) --------------------------------
+  - {name: marks, style: noise, match: "(?:\\.\\.\\.+|…|!!+|\\?\\?+| -- | — | – )", to: " . "}
+  - {name: quotes, style: noise, match: "(?:^| )[\"“”()\\[\\]](?= |$)", to: " "}
+  - {name: hesitation, style: noise, match: "(?:^| )(?:u+m+|u+h+|uhm+|e+r+m*|hmm+|ah+|oh|eh|mmm+)(?: ,)?(?= |$)", to: " "}
+  - name: opening
+    style: noise
+    match: "(?:^|(?<=[.;!?] ))(?:(?:hey|hi|hello|okay|ok|alright|all right|so|well|right|now|listen|look|excuse me|dear)(?: (?:robot|there|buddy|friend))?(?: ,)? )+"
+    to: ""
+  - {name: filler_words, style: noise, match: "(?:^| )(?:okay|ok|alright|basically|actually|like , |you know ,?|i mean ,?)(?= |$)", to: " "}
+  - {name: is_contraction, style: noise, match: "(?:^| )(who|what|it|there|that|where|here|he|she|this|which|how) 's(?= |$)", to: " \\1 is"}
+  - {name: would_contraction, style: noise, match: " 'd(?= |$)", to: " would"}
+  - {name: will_contraction, style: noise, match: " 'll(?= |$)", to: " will"}
+  - {name: are_contraction, style: noise, match: " 're(?= |$)", to: " are"}
+  - {name: am_contraction, style: noise, match: " 'm(?= |$)", to: " am"}
+  - {name: have_contraction, style: noise, match: " 've(?= |$)", to: " have"}
+  - {name: not_contraction, style: noise, match: "(?:^| )(?:ca|wo|do|does|did|could|would|should|is|are) n't(?= |$)", to: " not"}
+  - {name: dont, style: noise, match: "\\bdont\\b", to: "not"}
+  - {name: why_not, style: noise, match: "\\bwhy not you\\b|\\bwhy (?:do|not) (?:not )?you\\b", to: ""}
+  - {name: forget, style: noise, match: "\\bnot forget to\\b|\\bremember to\\b|\\bmake sure (?:to|that you|you)\\b|\\bbe sure to\\b", to: ""}
+  - {name: negation, style: noise, match: "\\bnot\\b|\\bnever\\b|\\bnothing\\b|\\bno one\\b|\\bnobody\\b",
+     refuse: "I can only do what a command asks for, not what it says not to do; please tell me what to do instead."}
+  - name: i_would_like_a_thing
+    style: noise
+    match: "\\bi (?:would like|want|need|would love|would appreciate) (?:to have |to get )?((?:the|a|an|some) {thing})"
+    to: "bring me \\1"
+  - {name: can_i_have, style: noise, match: "\\b(?:can|could|may) i (?:have|get|please have|please get) ((?:the|a|an|some) {thing})", to: "bring me \\1"}
+  - name: request_frame
+    style: noise
+    match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were) you able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
+    to: ""
+  - {name: for_now, style: noise, match: "\\b(?:if you (?:can|could|would|please|do not mind)|if possible|when you (?:can|get a chance|have a moment|have a second)|as soon as (?:you can|possible)|right away|right now|at once|for a moment|quickly|carefully|thanks|thank you|for me please|thanks a lot|cheers|immediately|now)\\b", to: ""}
+
+  # -- pronouns -------------------------------------------------------------------------------
+  - {name: them_for_things, style: pronoun, match: "({thing})((?:(?!Q\\d+[A-Z]*P)[^.;!?])*?)\\b(?:them|those|these|that one|this one)\\b", to: "\\1\\2it"}
+  - {name: them_for_things_across, style: pronoun, cost: 0.01, match: "({thing})((?:(?!Q\\d+[A-Z]*P).)*?)\\b(?:them|those|these|that one|this one)\\b", to: "\\1\\2it"}
+  - {name: she_he, style: pronoun, match: "\\b(?:she|he)\\b", to: "them"}
+
+  # -- verb forms and casual verbs (cost 0: the same verb in other words) -----------------------
+  - name: verb_forms
+    style: noise
+    words: {bringing: bring, taking: take, getting: get, putting: put, placing: place,
+            finding: find, locating: locate, searching: search, looking: look, telling: tell,
+            saying: say, answering: answer, guiding: guide, escorting: escort, leading: lead,
+            fetching: fetch, meeting: meet, greeting: greet, grabbing: grab, carrying: carry,
+            delivering: deliver, giving: give, handing: hand, going: go, navigating: navigate,
+            entering: enter, reaching: reach, moving: move, picking: pick, throwing: throw,
+            counting: count, saluting: salute, grasping: grasp, introducing: introduce,
+            heading: head, walking: walk, following: follow, dropping: drop, leaving: leave,
+            returning: return, collecting: collect, retrieving: retrieve, obtaining: obtain,
+            showing: show, accompanying: accompany, informing: inform, checking: check,
+            taken: take, took: take, got: get, gotten: get, grabbed: grab, picked: pick,
+            found: find, fetched: fetch, brought: bring, given: give, delivered: deliver,
+            guided: guide, escorted: escort, met: meet, greeted: greet, reached: reach,
+            gone: go, went: go, counted: count, told: tell, collected: collect,
+            retrieved: retrieve, obtained: obtain, arrived: arrive}
+  - {name: until_you_reach, style: casual_verb, match: "\\buntil (?:you (?:reach|get to|arrive at|are in|come to|enter|have reached)|reaching|you reach|arriving at) (?:the )?({place})", to: "to the \\1"}
+  - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see)\\b)", to: ""}
+  - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
+  - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to)\\b", to: "go to"}
+  - {name: take_synonyms, style: casual_verb, match: "\\b(?:obtain|retrieve|collect|acquire|procure|snag|nab|get hold of|lift|remove|pick out|secure)\\b", to: "take"}
+  - {name: pick_it_up, style: casual_verb, match: "\\bpick ((?:the |a |an |some )?{thing}|it|them) up\\b", to: "pick up \\1"}
+  - {name: take_it, style: casual_verb, match: "\\bpick up (it|them)\\b", to: "take \\1"}
+  - {name: off_of, style: casual_verb, match: "\\b(?:off of|out of|from off|from on top of|from on|from inside|from within|from atop)\\b", to: "from"}
+  - {name: get_me, style: casual_verb, match: "\\b(?:get|fetch|grab|hand|pass|find|take) me\\b", to: "bring me"}
+  - {name: hand_over, style: casual_verb, match: "\\b(?:hand|give|pass) (it|them|(?:the |a |an |some )?{thing}) over\\b", to: "give \\1"}
+  - {name: hand_over_2, style: casual_verb, match: "\\b(?:hand over|pass|offer|present)\\b", to: "give"}
+  - {name: bring_back, style: casual_verb, match: "\\b(?:bring|carry|take|return) (it|them) back\\b", to: "bring \\1"}
+  - {name: return_it, style: casual_verb, match: "\\breturn (it|them)\\b", to: "bring \\1"}
+  - {name: put_down, style: casual_verb, match: "\\b(?:put|place|drop|leave|set|lay|rest|position|deposit|drop off|stick) (it|them|(?:the |a |an |some )?{thing}) (?:down |off |back )?(?:on top of|on|onto|at|in|inside|into|over on)\\b", to: "put \\1 on"}
+  - {name: move_thing, style: casual_verb, match: "\\b(?:move|relocate|transfer|shift) (?=(?:the |a |an |some )?{thing})", to: "put "}
+  - {name: throw_away, style: casual_verb, match: "\\b(?:toss|dump|dispose of|discard|chuck|get rid of|throw away|throw out|bin) (it|them)(?: away| out)?\\b", to: "throw \\1"}
+  - {name: throw_it_away, style: casual_verb, match: "\\bthrow (it|them) (?:away|out)\\b", to: "throw \\1"}
+  - {name: search_place_for, style: casual_verb, match: "\\b(?:search|check|look in|look around|look through|look around in|scan|inspect|explore) (?:the )?({place}) (?:for|to find) ((?:the |a |an |some )?{noun})", to: "find \\2 in the \\1"}
+  - {name: find_synonyms, style: casual_verb, match: "\\b(?:look around for|search around for|look out for|seek out|seek|track down|hunt for|hunt down|spot|search for|scan for|check for|look for|search|identify|detect|discover)\\b", to: "find"}
+  - {name: let_know, style: casual_verb, match: "\\blet ({person}|them|her|him|me) know\\b", to: "tell \\1"}
+  - {name: inform, style: casual_verb, match: "\\b(?:inform|notify|share with|communicate to|explain to)\\b", to: "tell"}
+  - {name: share, style: casual_verb, match: "\\b(?:share|mention|state|report|communicate|announce)\\b", to: "say"}
+  - {name: respond, style: casual_verb, match: "\\b(?:respond to|reply to|answer to|give an answer to|provide an answer to)\\b", to: "answer"}
+  - {name: greet_synonyms, style: casual_verb, match: "\\b(?:say hi to|say hey to|wave to|wave at|welcome|say good morning to|say good day to|give a greeting to|offer a greeting to|extend a greeting to)\\b", to: "greet"}
+  - {name: follow_synonyms, style: casual_verb, match: "\\b(?:go after|tail|trail|come along with|walk behind|stay behind|keep up with|stay with|shadow)\\b", to: "follow"}
+  - {name: show_the_way, style: casual_verb, match: "\\b(?:show|lead|take) ({person}|them|her|him) (?:the way )?(?:over |back |along )?(?:to|into|towards)\\b", to: "guide \\1 to"}
+  - {name: guide_synonyms, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}|them|her|him) (?:over |back |along )?(?:to|into|towards)\\b(?! me\\b)", to: "guide \\1 to"}
+  - {name: guide_from, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}) (from|at)\\b", to: "guide \\1 \\2"}
+  - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
+  - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me) (?:the number of|how many)\\b", to: "tell me how many"}
+
+  # -- questions in place of commands ------------------------------------------------------------
+  - name: how_many_things
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:how many|the number of) (?:of the )?({thing}) {gap}(?:on|in|at|inside|upon) (?:the )?({placement})(?: (?:are there|there are|are|is there|there is|can you see|do you see|are placed))?"
+    to: "tell me how many \\1 there are on the \\2"
+  - name: how_many_people
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are there |there are |(?:who|that) (?:are|is) )?(?:are |is )?({look} )?{gap}(?:in|at|inside) (?:the )?({room})(?: (?:are there|there are|are|is))?"
+    to: "tell me how many \\1 \\2are in the \\3"
+  - name: how_many_people_look_after
+    style: question
+    cost: 0.02
+    match: "tell me how many ({person}) are in the ({room}) (?:(?:who|that) )?(?:are |is )?({look})"
+    to: "tell me how many \\1 \\3 are in the \\2"
+  - name: extreme_object
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:which|what) (?:is |are )?(?:the )?(?:(?:one|object|item|thing|product)s? |of the (?:objects|items|things) )?(?:{gap})?(?:on|at|in|upon) (?:the )?({placement}) (?:is |would be |seems )?(?:the )?({comparison})(?: (?:one|object|item|thing))?"
+    to: "tell me what is the \\2 object on the \\1"
+  - name: extreme_of_category
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:which|what) (?:is |are )?(?:the )?({category}) (?:{gap})?(?:on|at|in|upon) (?:the )?({placement}) (?:is |would be |seems )?(?:the )?({comparison})(?: (?:one|object|item|thing))?"
+    to: "tell me what is the \\3 \\1 on the \\2"
+  - name: extreme_named_first
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:which|what) (?:is |are )?the ({comparison}) ((?:object|item|thing|one|product) |{category} )?(?:{gap})?(?:on|at|in|upon) (?:the )?({placement})"
+    to: "tell me what is the \\1 \\2on the \\3"
+  - name: extreme_object_word
+    style: question
+    match: "\\b(?:the )?({comparison}) (?:one|item|thing|product)\\b"
+    to: "the \\1 object"
+  - name: person_info_question
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:what|which) is the ({info}) of (?:the )?({person}) (?:{gap})?(in|at|by|near) (?:the )?({place})"
+    to: "tell me the \\1 of the \\2 \\3 the \\4"
+  - name: person_info_question_2
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:what|which|in which|in what) ({info}) (?:is|does|has) the ({person}) (in|at|by|near) (?:the )?({place})(?: (?:in|have|has|show|showing|make|making|doing|taking))?"
+    to: "tell me the \\1 of the \\2 \\3 the \\4"
+  - name: who_is
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?who is (?:the )?({person}) (in|at|by|near) (?:the )?({place})"
+    to: "tell me the name of the \\1 \\2 the \\3"
+  - name: person_info_name
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:what|how) is (?:the )?({person}) (in|at|by|near) (?:the )?({place}) (?:called|named)"
+    to: "tell me the name of the \\1 \\2 the \\3"
+
+  # -- relative clauses and participles ---------------------------------------------------------
+  - {name: described_relative, style: described, match: "({person}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\2"}
+  - {name: the_one, style: described, match: "\\bthe one (?:who|that) (?:is|are) ({look})", to: "the person \\1"}
+  - {name: dressed_in, style: described, match: "({person}) (?:dressed in|clad in|with|who has on|who has|who is wearing|that is wearing|sporting|in|wearing) (?:the |a |an )?({look}) ({look})", to: "\\1 wearing a \\2 \\3"}
+  - name: thing_relative
+    style: relative
+    cost: 0.01
+    match: "({thing})(?: ,)? (?:that|which) (?:is|are|you will find|you can find|you will see|you can see|should be|must be) (?:currently |now |located |placed |lying |sitting |kept |stored |resting |standing |found |waiting )?(on top of|on|in|at|inside|by|near)\\b"
+    to: "\\1 \\2"
+  - {name: you_will_find, style: relative, cost: 0.01, match: "({thing}) (?:you will find|you can find|you will see|you can see) (on|in|at|inside)\\b", to: "\\1 \\2"}
+  - {name: thing_participle, style: relative, cost: 0.01, match: "({thing}) (?:currently )?(?:located|placed|lying|sitting|kept|stored|resting|standing|found|waiting|sitting there|left) (on|in|at|inside|by|near)\\b", to: "\\1 \\2"}
+  - name: person_relative
+    style: relative
+    cost: 0.01
+    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( (?:the )?{place})(?: ,(?= and| then|$| {v:deliver}| {v:speak}))?"
+    to: "\\1 \\2\\3"
+  - {name: person_participle, style: relative, cost: 0.01, match: "({person}) (?:currently )?(?:waiting|located|staying|hanging out|found) (in|at|by|near|next to|beside)\\b", to: "\\1 \\2"}
+  - {name: on_top_of, style: noise, match: "\\bon top of\\b|\\bupon\\b", to: "on"}
+  - {name: next_to, style: noise, match: "\\b(?:next to|beside|close to|over by)\\b", to: "by"}
+
+  # -- split sentences: a statement of where something is ----------------------------------------
+  - name: thing_is_at_before
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[,.;!?] ))(?:there is |there are |you will find |you can find )?(?:a |an |the |some )?({thing}) (?:is |are )?(?:currently |located |placed |lying |sitting |waiting |resting |kept )?(on|in|at|inside) (?:the )?({place}) (?:[.,;!]|and) ({gap})\\b(?:it|them)\\b"
+    to: "\\4the \\1 from the \\3"
+  - name: thing_is_at_after
+    style: split
+    cost: 0.04
+    match: "({thing})({gap}) (?:[.;,]|and) (?:it|they) (?:is|are) (?:currently |located |placed |lying |sitting |resting |kept )?(on|in|at|inside) (?:the )?({place})"
+    to: "\\1 from the \\4\\2"
+  - name: person_is_at_then_follow
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (to|into) (?:the )?({place})"
+    to: "follow \\1 from the \\3 to the \\5"
+  - name: person_is_at_before
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!]"
+    to: "find \\1 \\2 the \\3 ."
+  - name: person_is_at_after_find
+    style: split
+    cost: 0.04
+    match: "\\b((?:find|locate|meet|greet)(?: the| a)?) ({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place})"
+    to: "\\1 \\2 \\4 the \\5\\3"
+  - name: person_is_at_after
+    style: split
+    cost: 0.04
+    match: "\\b({verb})({gap})({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place})"
+    to: "find \\3 \\5 the \\6 and \\1\\2them\\4"
+
+  # -- reordered clauses --------------------------------------------------------------------------
+  - {name: once_there, style: reorder, cost: 0.01, match: "\\b(?:once|when|after|as soon as) (?:you are |you get |you have arrived |you arrive )?there ,?|\\bwhile (?:you are )?there ,?|\\bonce arrived ,?", to: "then"}
+  - name: once_at_place
+    style: reorder
+    cost: 0.02
+    match: "(?:^|(?<=[,.;!?] ))(?:once|when|after|as soon as|upon) (?:you (?:are|get|arrive|have arrived|reach|have reached|are at|go|have gone|enter|have entered|make it)|arriving|reaching|entering|getting) (?:in |at |to |into |inside )?(?:the )?({place})(?: ,)? (?:then )?"
+    to: "go to the \\1 then "
+  - {name: after_that, style: noise, match: "\\b(?:after that|afterwards|after this|once done|once you are done|when you are done|when done|once finished|when finished|having done so|following that|subsequently|later|next|finally|lastly|at last)\\b ?,?", to: "then"}
+  - name: fronted_place
+    style: reorder
+    cost: 0.03
+    match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) (?:the )?({place})(?: ,)? ((?:(?!Q\\d)[^.;!?])*?)(Q\\d+[A-Z]+)"
+    to: "\\1\\4\\5 \\2 the \\3"
+  - name: before_first
+    style: reorder
+    cost: 0.04
+    match: "(^|[.;!?] )(?:before|prior to) (?:you )?([^,.;!?]+?) (?:,|then) ?([^.;!?]+)"
+    to: "\\1\\3 , \\2"
+  - name: but_first
+    style: reorder
+    cost: 0.04
+    match: "(^|[.;!?] )([^.;!?]+?)(?: ,)? (?:but )?(?:before that|before you do that|before doing (?:that|so)|first)(?: ,)? ([^.;!?]+)"
+    to: "\\1\\3 , \\2"
+  - name: once_you_have_it
+    style: reorder
+    cost: 0.02
+    match: "(^|[.;!?] )(?:once|when|after|as soon as) you (?:have|are holding|hold) (?=(?:the |a |an |some )?{thing})"
+    to: "\\1take "
+  - name: once_done_first
+    style: reorder
+    cost: 0.02
+    match: "(^|[.;!?] )(?:once|when|after|as soon as) (?:you )?(?:have )?([^,.;!?]+?) , (?:then )?([^.;!?]+)"
+    to: "\\1\\2 , \\3"
+  - name: after_done_last
+    style: reorder
+    cost: 0.04
+    match: "(^|[.;!?] )([^.;!?]+?)(?: ,)? (?:after|once|as soon as) (?:you )?(?:have )?([^.;!?]+)"
+    to: "\\1\\3 , \\2"
+
+  - name: pronoun_before_its_name
+    style: pronoun
+    cost: 0.02
+    match: "^((?:(?!Q\\d)[^.;!?])*?)\\b(?:it|them)\\b((?:(?!Q\\d)[^.;!?])*?[,.;!?]? ?(?:(?!Q\\d).)*?)(?:the |a |an |some )?({thing})"
+    to: "\\1the \\3\\2it"
+
+  # -- structures said another way ---------------------------------------------------------------
+  - name: bring_from_to_me
+    style: reorder
+    cost: 0.01
+    match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:from|on|off|at|in) (?:the )?({place}) (?:back )?to me\\b"
+    to: "\\1 me \\2\\3 from the \\4"
+  - {name: bring_to_me, style: reorder, cost: 0.01, match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:back )?(?:to|for) me\\b", to: "\\1 me \\2\\3"}
+  - {name: bring_me_it, style: reorder, match: "({v:deliver}) me (it|them)\\b", to: "\\1 it to me"}
+  - {name: for_me, style: casual_verb, match: "\\b{v:take} ((?:(?!Q\\d)[^.;!?])*?{thing}(?:(?!Q\\d)[^.;!?])*?(?:(?:from|on|off|at|in) (?:the )?{place})?) for me\\b", to: "bring me \\1"}
+  - name: deliver_from_to
+    style: reorder
+    cost: 0.02
+    match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:from|off|on|at|in) (?:the )?({place}) (to (?:the |a )?(?:{person}|{place}))"
+    to: "take \\2\\3 from the \\4 and \\1 it \\5"
+  - name: place_from_to
+    style: reorder
+    cost: 0.02
+    match: "\\b(?:put|place) ((?:the |a |an |some )?)({thing}) (?:from|off) (?:the )?({place}) (on|onto|in|into|at|to|inside) (?:the )?({place})"
+    to: "take \\1\\2 from the \\3 and put it on the \\5"
+  - {name: put_to, style: casual_verb, match: "\\b(put|place) ((?:the |a |an |some )?{thing}|it) to (?=(?:the )?{place})", to: "\\1 \\2 on "}
+  - {name: follow_at_to, style: relative, cost: 0.01, match: "\\bfollow ({person}) (?:at|in|by) (?:the )?({place}) (to|into) ", to: "follow \\1 from the \\2 to "}
+  - name: said_again
+    style: pronoun
+    cost: 0.01
+    match: "(Q\\d+[OC])\\b((?:(?!Q\\d+[A-Z]*P).)*?)\\b({v:deliver}|{v:place}) (me )?(?:the |a |an |some )?\\1\\b"
+    to: "\\1\\2\\3 \\4it"
+  - {name: bring_me_it_again, style: pronoun, match: "({v:deliver}) me it\\b", to: "\\1 it to me"}
+  - name: shared_source
+    style: ellipsis
+    cost: 0.03
+    match: "\\b({v:take}) ((?:the |a |an |some )?{thing}) (?:and|,|and then|, and|as well as|plus) ((?:the |a |an |some )?{thing}) (from|on|off|in|at) (?:the )?({place})"
+    to: "\\1 \\2 \\4 the \\5 and \\1 \\3 \\4 the \\5"
+  - name: follow_someone_at
+    style: reorder
+    cost: 0.03
+    match: "\\b(?:follow) ((?:the |a |an )?)({someone}) (in|at|by|near|inside) (?:the )?({place})"
+    to: "find \\1\\2 \\3 the \\4 and follow them"
+  - name: ellipsis
+    style: ellipsis
+    cost: 0.03
+    match: "\\b({verb})\\b((?:(?!{verb})[^.;!?])*?) (,|and|then|, then|and then|, and|, and then|as well as|plus) (?:also )?((?:the |a |an )?(?:{person}|{thing}) (?:in|at|on|from|near|by|inside) )"
+    to: "\\1\\2 \\3 \\1 \\4"
