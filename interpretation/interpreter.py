@@ -16,7 +16,7 @@ from typing import Any
 from .actions import Catalogue, default_catalogue
 from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
-from .rewording import Rewriter, restore
+from .rewording import LOST, Rewriter, restore
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
 from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet
@@ -149,26 +149,24 @@ class Interpreter:
         return result
 
     def _read_reworded(self, text: str, tokens: list[Token]) -> Interpretation:
-        """Read the command in the grammars' wording (see `rewording`), else as said."""
-        rewording, nouns = self.rewriter.reword(tokens)
-        if rewording.refusal:
-            return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
+        """Read the command as said when every word of it is used; else in the grammars'
+        wording (see `rewording`), with the confidence the rewording leaves."""
         plain = self.read_tokens(text, tokens)
-        if not rewording.changed or (plain.ok and plain.score >= 1.0):
-            # read as said, every word used: the grammars' own wording needs no rewording
+        if plain.ok and plain.score >= 1.0:
             return plain
-        restored = restore(rewording.text, nouns)
-        reworded: Interpretation | None = None
-        if restored is not None:
-            reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
-            if isinstance(reworded, InterpretationResult):
-                reworded.confidence = min(reworded.confidence, rewording.confidence)
-                reworded.reworded = restored
-                reworded.rewording = rewording.rules
-                return reworded
-        if plain.ok or reworded is None:
+        rewording, nouns = self.rewriter.reword(tokens, self.tokenizer.tokenize)
+        if rewording.refusal and rewording.refusal != LOST:
+            return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
+        restored = restore(rewording.text, nouns) if rewording.changed and not rewording.refusal else None
+        if restored is None:
             return plain
-        return reworded
+        reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
+        if isinstance(reworded, InterpretationResult):
+            reworded.confidence = min(reworded.confidence, rewording.confidence)
+            reworded.reworded = restored
+            reworded.rewording = rewording.rules
+            return reworded
+        return plain if plain.ok else reworded
 
     def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
         parts = clauses(tokens)

@@ -21,6 +21,7 @@ needed a structural change is below full confidence and is confirmed before it r
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -56,6 +57,9 @@ MACROS = {
 #: Macros that are not a set of letters: a person said without a name or a description
 #: ("the person": letters PH), and a stretch of words with no name and no sentence mark.
 FIXED_MACROS = {"someone": r"\bQ\d+PH\b", "gap": r"(?:(?!Q\d)[^.;!?])*?"}
+
+#: Why a rewriting is refused when a rule lost a name (a rules file's mistake, not the operator's).
+LOST = "I could not put that command in my own words without losing part of it; please say it more simply."
 
 _PLACEHOLDER = re.compile(r"Q(\d+)[A-Z]+")
 _MACRO = re.compile(r"\{([a-z_]+)(?::([a-z_]+))?\}")
@@ -110,8 +114,12 @@ class Rewriter:
             raise RewordingError(f"{path}: needs a 'rules' list")
         self.path = Path(path)
         verbs = _verb_macros(lexicon)
-        self.rules = tuple(_rule(raw, verbs, path) for raw in data["rules"])
-        self._cache: dict[str, Rewording] = {}
+        raws = data["rules"]
+        split = next((i for i, raw in enumerate(raws) if isinstance(raw, dict) and raw.get("stage") == "structure"),
+                     len(raws))
+        self.word_rules = tuple(_rule(raw, verbs, path) for raw in raws[:split])
+        self.structure_rules = tuple(_rule(raw, verbs, path) for raw in raws[split + 1:])
+        self._cache: dict[tuple[str, int], Rewording] = {}
 
     def anonymise(self, tokens: list[Token]) -> tuple[str, list[Token]]:
         """The sentence with each noun a placeholder, and the nouns by placeholder number.
@@ -137,21 +145,44 @@ class Rewriter:
                 words.append(tok.text.lower())
         return " ".join(words), nouns
 
-    def reword(self, tokens: list[Token]) -> tuple[Rewording, list[Token]]:
-        """The rewritten sentence (names restored) and the nouns it was built from."""
-        anonymous, nouns = self.anonymise(tokens)
-        known = self._cache.get(anonymous)
-        if known is None:
-            known = self._rewrite(anonymous)
-            if len(self._cache) < 20_000:
-                self._cache[anonymous] = known
-        return known, nouns
+    def reword(self, tokens: list[Token],
+               tokenize: Callable[[str], list[Token]]) -> tuple[Rewording, list[Token]]:
+        """The rewritten sentence (placeholders in it) and the nouns they stand for.
 
-    def _rewrite(self, text: str) -> Rewording:
+        Two stages: the word rules first (fillers, politeness, contractions, "whoever"), after
+        which the sentence is tokenized again, so that words they joined become one name
+        ("whoever's waving" -> "the person who is waving", one described person); then the
+        structure rules over the new placeholders."""
+        anonymous, nouns = self.anonymise(tokens)
+        first = self._stage(anonymous, self.word_rules)
+        if first.refusal:
+            return first, nouns
+        if first.changed:
+            restored = restore(first.text, nouns)
+            if restored is None:
+                return Rewording(first.text, first.rules, first.styles, 0.0, refusal=LOST), nouns
+            anonymous, nouns = self.anonymise(tokenize(restored))
+        second = self._stage(anonymous, self.structure_rules)
+        if not first.changed:
+            return second, nouns
+        return Rewording(second.text, first.rules + second.rules,
+                         tuple(dict.fromkeys(first.styles + second.styles)),
+                         round(first.confidence * second.confidence, 4), second.refusal), nouns
+
+    def _stage(self, anonymous: str, rules: tuple[Rule, ...]) -> Rewording:
+        key = (anonymous, len(rules))
+        known = self._cache.get(key)
+        if known is None:
+            known = self._rewrite(anonymous, rules)
+            if len(self._cache) < 20_000:
+                self._cache[key] = known
+        return known
+
+    def _rewrite(self, text: str, rules: tuple[Rule, ...]) -> Rewording:
         fired: list[str] = []
         styles: list[str] = []
         confidence = 1.0
-        for rule in self.rules:
+        for rule in rules:
             if rule.refuse:
                 if rule.pattern.search(text):
                     return Rewording(text.strip(), (rule.name,), (rule.style,), 0.0, refusal=rule.refuse)

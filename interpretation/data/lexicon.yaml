@@ -118,7 +118,7 @@ garments:
   coat: [coat, coats]
   jacket: [jacket, jackets]
 describe:
-  person_words: [person, persons, people]
+  person_words: [person, persons, people, someone, somebody, anyone, anybody]
   gesture: ["{value} {person}", "{person} {value}", "{person} who is {value}"]
   posture: ["{value} {person}", "{person} {value}", "{person} who is {value}"]
   clothes: ["{person} wearing {colour} {garment}", "{person} wearing a {colour} {garment}",

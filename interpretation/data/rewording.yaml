@@ -25,12 +25,13 @@
 
 rules:
   # -- noise: marks, fillers, contractions, politeness (cost 0) --------------------------------
-  - {name: marks, style: noise, match: "(?:\\.\\.\\.+|…|!!+|\\?\\?+| -- | — | – )", to: " . "}
+  - {name: marks, style: noise, match: "(?:\\.\\.\\.+|…|!!+|\\?\\?+| -- | — | – | - )", to: " . "}
+  - {name: ampersand, style: noise, match: " & ", to: " and "}
   - {name: quotes, style: noise, match: "(?:^| )[\"“”()\\[\\]](?= |$)", to: " "}
   - {name: hesitation, style: noise, match: "(?:^| )(?:u+m+|u+h+|uhm+|e+r+m*|hmm+|ah+|oh|eh|mmm+)(?: ,)?(?= |$)", to: " "}
   - name: opening
     style: noise
-    match: "(?:^|(?<=[.;!?] ))(?:(?:hey|hi|hello|okay|ok|alright|all right|so|well|right|now|listen|look|excuse me|dear)(?: (?:robot|there|buddy|friend))?(?: ,)? )+"
+    match: "(?:^|(?<=[.;!?] ))(?:(?:(?:hey|hi|hello|okay|ok|alright|all right|so|well|right|now|excuse me|dear)(?: (?:robot|there|buddy|friend))?(?: ,)?|(?:listen|look) ,) )+"
     to: ""
   - {name: filler_words, style: noise, match: "(?:^| )(?:okay|ok|alright|basically|actually|like , |you know ,?|i mean ,?)(?= |$)", to: " "}
   - {name: is_contraction, style: noise, match: "(?:^| )(who|what|it|there|that|where|here|he|she|this|which|how) 's(?= |$)", to: " \\1 is"}
@@ -40,6 +41,10 @@ rules:
   - {name: am_contraction, style: noise, match: " 'm(?= |$)", to: " am"}
   - {name: have_contraction, style: noise, match: " 've(?= |$)", to: " have"}
   - {name: not_contraction, style: noise, match: "(?:^| )(?:ca|wo|do|does|did|could|would|should|is|are) n't(?= |$)", to: " not"}
+  - {name: em, style: noise, match: "(?:^| )'em(?= |$)", to: " them"}
+  - {name: person_is, style: noise, match: "({person}) 's(?= (?:in|at|on|by|near|inside|over|calling|waiting|standing|sitting|{look})\\b)", to: "\\1 is"}
+  - {name: whoever, style: described, match: "\\b(?:whoever|whomever|anyone who|anybody who|someone who|somebody who|the one who|the one that|the person that) (?:is|'s)\\b", to: "the person who is"}
+  - {name: whoever_2, style: described, match: "\\b(?:whoever|whomever)\\b", to: "the person"}
   - {name: dont, style: noise, match: "\\bdont\\b", to: "not"}
   - {name: why_not, style: noise, match: "\\bwhy not you\\b|\\bwhy (?:do|not) (?:not )?you\\b", to: ""}
   - {name: forget, style: noise, match: "\\bnot forget to\\b|\\bremember to\\b|\\bmake sure (?:to|that you|you)\\b|\\bbe sure to\\b", to: ""}
@@ -54,6 +59,8 @@ rules:
     style: noise
     match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were) you able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
     to: ""
+  - {name: as_well, style: noise, match: "\\b(?:as well|too|also)(?= ?[,.;!?]|$)", to: ""}
+  - {name: wherever, style: noise, match: "\\bwherever (?:she|he|they|them) (?:goes|go|walks|walk|leads|lead)\\b|\\b(?:around|along)(?= ?[,.;!?]|$)", to: ""}
   - {name: for_now, style: noise, match: "\\b(?:if you (?:can|could|would|please|do not mind)|if possible|when you (?:can|get a chance|have a moment|have a second)|as soon as (?:you can|possible)|right away|right now|at once|for a moment|quickly|carefully|thanks|thank you|for me please|thanks a lot|cheers|immediately|now)\\b", to: ""}
 
   # -- pronouns -------------------------------------------------------------------------------
@@ -80,10 +87,12 @@ rules:
             gone: go, went: go, counted: count, told: tell, collected: collect,
             retrieved: retrieve, obtained: obtain, arrived: arrive}
   - {name: until_you_reach, style: casual_verb, match: "\\buntil (?:you (?:reach|get to|arrive at|are in|come to|enter|have reached)|reaching|you reach|arriving at) (?:the )?({place})", to: "to the \\1"}
+  - {stage: structure}
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see)\\b)", to: ""}
   - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
+  - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
   - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to)\\b", to: "go to"}
-  - {name: take_synonyms, style: casual_verb, match: "\\b(?:obtain|retrieve|collect|acquire|procure|snag|nab|get hold of|lift|remove|pick out|secure)\\b", to: "take"}
+  - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
   - {name: pick_it_up, style: casual_verb, match: "\\bpick ((?:the |a |an |some )?{thing}|it|them) up\\b", to: "pick up \\1"}
   - {name: take_it, style: casual_verb, match: "\\bpick up (it|them)\\b", to: "take \\1"}
   - {name: off_of, style: casual_verb, match: "\\b(?:off of|out of|from off|from on top of|from on|from inside|from within|from atop)\\b", to: "from"}
@@ -107,6 +116,21 @@ rules:
   - {name: show_the_way, style: casual_verb, match: "\\b(?:show|lead|take) ({person}|them|her|him) (?:the way )?(?:over |back |along )?(?:to|into|towards)\\b", to: "guide \\1 to"}
   - {name: guide_synonyms, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}|them|her|him) (?:over |back |along )?(?:to|into|towards)\\b(?! me\\b)", to: "guide \\1 to"}
   - {name: guide_from, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}) (from|at)\\b", to: "guide \\1 \\2"}
+  - {name: greet_them, style: casual_verb, match: "\\b(?:introduce yourself|say hello|say hi)(?! to)\\b", to: "greet them"}
+  - {name: answer_for_them, style: casual_verb, match: "\\banswer (?:the |a )?({question}) (?:for|from|of|to) (?:them|her|him)\\b", to: "answer \\1"}
+  - {name: answer_their, style: casual_verb, match: "\\banswer (?:their|his|her) ({question})", to: "answer \\1"}
+  - {name: say_to_them, style: casual_verb, match: "\\b(?:say|tell) ({talk}) to (them|her|him)\\b", to: "tell \\2 \\1"}
+  - {name: tell_person_talk, style: reorder, cost: 0.01, match: "\\b(?:tell|say) ((?:the |a |an )?{person}(?: (?:in|at|by|near) (?:the )?{place})?) ({talk})", to: "say \\2 to \\1"}
+  - {name: tell_person_info_to, style: reorder, cost: 0.02, match: "\\btell ((?:the )?{person} (?:at|in|by) (?:the )?{place}) (?:the )?({info}) of ((?:the )?{person} (?:at|in|by) (?:the )?{place})", to: "tell the \\2 of \\3 to \\1"}
+  - name: find_out_then_tell
+    style: reorder
+    cost: 0.02
+    match: "\\b(?:find out|check|figure out|determine|learn|ask|get|see|look at|observe) (?:what )?(?:the )?({info}) (?:of )?((?:the )?{person} (?:at|in|by) (?:the )?{place}) (?:is making |is doing |is in |is showing |is |has )?(?:(?:and|,|\\.|then) )+(?:then )?(?:tell|say) (?:it |this |that |them )?(?:to )?((?:the )?{person} (?:at|in|by) (?:the )?{place})"
+    to: "tell the \\1 of \\2 to \\3"
+  - {name: who_is_there, style: question, cost: 0.02, match: "\\bwho is (in|at) (?:the )?({place}) ?[?.,] (?:please )?tell me (?:their|his|her) ({info})", to: "tell me the \\3 of the person \\1 the \\2"}
+  - {name: count_them, style: casual_verb, match: "\\bcount (?:the |all the |all )?(?=(?:{person}|{thing}))", to: "tell me how many "}
+  - {name: tell_me_after, style: noise, match: "([?.]) (?:please )?tell me(?: ,)?(?: please)? ?[.!]?$", to: "\\1"}
+  - {name: tell_me_colon, style: noise, match: "\\btell me [:,] ", to: "tell me "}
   - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
   - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me) (?:the number of|how many)\\b", to: "tell me how many"}
 
@@ -116,6 +140,11 @@ rules:
     cost: 0.02
     match: "(?:tell me )?(?:how many|the number of) (?:of the )?({thing}) {gap}(?:on|in|at|inside|upon) (?:the )?({placement})(?: (?:are there|there are|are|is there|there is|can you see|do you see|are placed))?"
     to: "tell me how many \\1 there are on the \\2"
+  - name: how_many_people_wearing
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are |who are |that are )?(in|at) (?:the )?({room}) (?:are |who are |that are )?(?:have|has|with|wear|wearing|dressed in|in) (?:on )?({look}) ({look})(?: on)?"
+    to: "tell me how many \\1 \\2 the \\3 are wearing \\4 \\5"
   - name: how_many_people
     style: question
     cost: 0.02
@@ -180,10 +209,12 @@ rules:
   - name: person_relative
     style: relative
     cost: 0.01
-    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( (?:the )?{place})(?: ,(?= and| then|$| {v:deliver}| {v:speak}))?"
+    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( (?:the )?{place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
     to: "\\1 \\2\\3"
+  - {name: person_place_described, style: described, match: "({person}) ((?:in|at|by) (?:the )?{place}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\3 \\2"}
+  - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) (?:the )?({place}) (to|into)\\b", to: "\\1 \\2 from the \\3 \\4"}
   - {name: person_participle, style: relative, cost: 0.01, match: "({person}) (?:currently )?(?:waiting|located|staying|hanging out|found) (in|at|by|near|next to|beside)\\b", to: "\\1 \\2"}
-  - {name: on_top_of, style: noise, match: "\\bon top of\\b|\\bupon\\b", to: "on"}
+  - {name: on_top_of, style: noise, match: "\\bon top of\\b", to: "on"}
   - {name: next_to, style: noise, match: "\\b(?:next to|beside|close to|over by)\\b", to: "by"}
 
   # -- split sentences: a statement of where something is ----------------------------------------
@@ -202,6 +233,21 @@ rules:
     cost: 0.04
     match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (to|into) (?:the )?({place})"
     to: "follow \\1 from the \\3 to the \\5"
+  - name: person_is_at_then_deliver
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] ((?:(?!{v:deliver}).)*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
+    to: "\\4 \\1 \\2 the \\3"
+  - name: person_is_at_then_meet
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (?:then )?(meet|greet|find|locate|say hello to|introduce yourself to) (?:him|her|them)\\b"
+    to: "\\4 \\1 \\2 the \\3"
+  - name: someone_is_there
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are) )?((?:a |an |the )?{person})( {look})?(?: (?:is|are))?( {look}| calling)? (in|at|by|near|inside) (?:the )?({place})( (?:is|are) (?:{look}|calling))? ?(?:[.,;!]|and)"
+    to: "find \\1\\2\\3\\6 \\4 the \\5 ."
   - name: person_is_at_before
     style: split
     cost: 0.04
@@ -220,12 +266,13 @@ rules:
 
   # -- reordered clauses --------------------------------------------------------------------------
   - {name: once_there, style: reorder, cost: 0.01, match: "\\b(?:once|when|after|as soon as) (?:you are |you get |you have arrived |you arrive )?there ,?|\\bwhile (?:you are )?there ,?|\\bonce arrived ,?", to: "then"}
+  - {name: once_found, style: reorder, cost: 0.01, match: "(?:,|and)(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?(?:find|see|spot|locate|reach|meet|found) (?:her|him|them|it)(?: ,)?", to: " and"}
   - name: once_at_place
     style: reorder
     cost: 0.02
-    match: "(?:^|(?<=[,.;!?] ))(?:once|when|after|as soon as|upon) (?:you (?:are|get|arrive|have arrived|reach|have reached|are at|go|have gone|enter|have entered|make it)|arriving|reaching|entering|getting) (?:in |at |to |into |inside )?(?:the )?({place})(?: ,)? (?:then )?"
+    match: "(?:^|(?<=[,.;!?] ))(?:once|when|after|as soon as|upon|on) (?:you (?:are|get|arrive|have arrived|reach|have reached|are at|go|have gone|enter|have entered|make it)|arriving|reaching|entering|getting|arrive|reach|enter|get) (?:in |at |to |into |inside )?(?:the )?({place})(?: ,)? (?:then )?"
     to: "go to the \\1 then "
-  - {name: after_that, style: noise, match: "\\b(?:after that|afterwards|after this|once done|once you are done|when you are done|when done|once finished|when finished|having done so|following that|subsequently|later|next|finally|lastly|at last)\\b ?,?", to: "then"}
+  - {name: after_that, style: noise, match: "\\b(?:after that|afterwards|after this|once done|once you are done|when you are done|when done|once finished|when finished|having done so|following that|subsequently|later|next|finally|lastly|at last)\\b(?: ,)?", to: " then "}
   - name: fronted_place
     style: reorder
     cost: 0.03
