@@ -31,6 +31,8 @@ from world_model import yamlfile
 from .tokens import Token
 from .vocabulary import DATA_DIR, Lexicon
 
+ARTICLES = frozenset({"the", "a", "an"})
+
 #: People the lexicon names without a name ("a person", "the calling person").
 UNNAMED_PEOPLE = frozenset({"man", "man_call"})
 
@@ -52,7 +54,7 @@ MACROS = {
     "noun": "A-Z", "person": "P", "thing": "OC", "object": "O", "category": "C",
     "place": "RLBXU", "room": "RU", "placement": "L", "location": "LB", "talk": "T",
     "question": "A", "info": "I", "comparison": "M", "look": "GWK", "clothes": "W",
-    "described": "D",
+    "described": "D", "pose": "G", "worn": "W",
 }
 #: Macros that are not a set of letters: a person said without a name or a description
 #: ("the person": letters PH), and a stretch of words with no name and no sentence mark.
@@ -123,11 +125,14 @@ class Rewriter:
 
     def anonymise(self, tokens: list[Token]) -> tuple[str, list[Token]]:
         """The sentence with each noun a placeholder, and the nouns by placeholder number.
-        A name said twice is one placeholder twice, so a rule can tell it is the same."""
+        A name said twice is one placeholder twice, so a rule can tell it is the same; an
+        article before a name is left out."""
         words: list[str] = []
         nouns: list[Token] = []
         numbers: dict[tuple[str, frozenset[str]], int] = {}
-        for tok in tokens:
+        for i, tok in enumerate(tokens):
+            if tok.tag == "det" and tok.word in ARTICLES and i + 1 < len(tokens) and tokens[i + 1].tag == "noun":
+                continue  # "the kitchen" and "kitchen" read alike; rules need not say both
             if tok.tag == "noun":
                 key = (tok.word, tok.types)
                 number = numbers.get(key)

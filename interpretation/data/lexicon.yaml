@@ -81,7 +81,9 @@ people:
   man: [a person, person, someone, somebody, the person, persons, people]
   man_call: [the calling person, a calling person, calling person, the person who is calling,
              person who is calling, the person calling, person calling, someone calling,
-             someone who is calling, the one calling, the one who is calling]
+             someone who is calling, the one calling, the one who is calling,
+             somebody calling, somebody who is calling, a person calling, a person who is calling,
+             anyone calling, the person that is calling]
 
 # How people are described and objects compared (the 2024-2026 command set): each
 # canonical value with the phrases that say it, in the 2016 and the 2024 wordings ("rising

@@ -81,15 +81,18 @@ rules:
             heading: head, walking: walk, following: follow, dropping: drop, leaving: leave,
             returning: return, collecting: collect, retrieving: retrieve, obtaining: obtain,
             showing: show, accompanying: accompany, informing: inform, checking: check,
-            taken: take, took: take, got: get, gotten: get, grabbed: grab, picked: pick,
+            taken: take, took: take, grasped: grasp, located: locate, got: get, gotten: get, grabbed: grab, picked: pick,
             found: find, fetched: fetch, brought: bring, given: give, delivered: deliver,
             guided: guide, escorted: escort, met: meet, greeted: greet, reached: reach,
             gone: go, went: go, counted: count, told: tell, collected: collect,
             retrieved: retrieve, obtained: obtain, arrived: arrive}
   - {name: until_you_reach, style: casual_verb, match: "\\buntil (?:you (?:reach|get to|arrive at|are in|come to|enter|have reached)|reaching|you reach|arriving at) (?:the )?({place})", to: "to the \\1"}
+  - {name: having_done, style: reorder, match: "\\bhaving (?=(?:{verb})\\b)", to: ""}
+  - {name: begin_by, style: noise, match: "\\b(?:begin|start|kick off|start off) (?:by|with|off by) ", to: ""}
+  - {name: done_so, style: noise, match: "\\b(?:once|when|after) (?:you )?(?:have |'ve )?(?:done|finished|completed|do) (?:so|that|this|it)\\b(?: ,)?|\\bafter (?:doing|finishing) (?:so|that|this)\\b(?: ,)?", to: " then "}
   - {stage: structure}
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see)\\b)", to: ""}
-  - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
+  - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
   - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
   - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to)\\b", to: "go to"}
   - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
@@ -114,7 +117,7 @@ rules:
   - {name: greet_synonyms, style: casual_verb, match: "\\b(?:say hi to|say hey to|wave to|wave at|welcome|say good morning to|say good day to|give a greeting to|offer a greeting to|extend a greeting to)\\b", to: "greet"}
   - {name: follow_synonyms, style: casual_verb, match: "\\b(?:go after|tail|trail|come along with|walk behind|stay behind|keep up with|stay with|shadow)\\b", to: "follow"}
   - {name: show_the_way, style: casual_verb, match: "\\b(?:show|lead|take) ({person}|them|her|him) (?:the way )?(?:over |back |along )?(?:to|into|towards)\\b", to: "guide \\1 to"}
-  - {name: guide_synonyms, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}|them|her|him) (?:over |back |along )?(?:to|into|towards)\\b(?! me\\b)", to: "guide \\1 to"}
+  - {name: guide_synonyms, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}|them|her|him)((?: (?:from|at|in) (?:the )?{place})?) (?:over |back |along )?(?:to|into|towards)\\b(?! me\\b)", to: "guide \\1\\2 to"}
   - {name: guide_from, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}) (from|at)\\b", to: "guide \\1 \\2"}
   - {name: greet_them, style: casual_verb, match: "\\b(?:introduce yourself|say hello|say hi)(?! to)\\b", to: "greet them"}
   - {name: answer_for_them, style: casual_verb, match: "\\banswer (?:the |a )?({question}) (?:for|from|of|to) (?:them|her|him)\\b", to: "answer \\1"}
@@ -131,6 +134,12 @@ rules:
   - {name: count_them, style: casual_verb, match: "\\bcount (?:the |all the |all )?(?=(?:{person}|{thing}))", to: "tell me how many "}
   - {name: tell_me_after, style: noise, match: "([?.]) (?:please )?tell me(?: ,)?(?: please)? ?[.!]?$", to: "\\1"}
   - {name: tell_me_colon, style: noise, match: "\\btell me [:,] ", to: "tell me "}
+  - {name: dispose_by_throwing, style: casual_verb, match: "\\b(?:dispose of|get rid of|discard|throw away) (it|them) by throw (?:it|them)\\b", to: "throw \\1"}
+  - {name: find_then_greet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ((?:the |a |an )?{person}(?: (?:in|at|by) (?:the )?{place})?)(?: (?:\\.|,|and|then))+ (?:greet|meet) (?:them|her|him)\\b", to: "greet \\1"}
+  - {name: bring_him_thing, style: reorder, cost: 0.01, match: "({v:deliver}) (him|her|them) ((?:the |a |an |some )?{thing})((?: (?:from|on|off|at|in) (?:the )?{place})?)", to: "take \\3\\4 and \\1 it to \\2"}
+  - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|take|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) (?:the )?({placement})", to: "put \\1 on the \\2"}
+  - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?=(?:{verb}))", to: "\\1 and "}
+  - {name: for_me_at_end, style: noise, match: "\\bfor me(?= ?[.!?]?$)", to: ""}
   - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
   - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me) (?:the number of|how many)\\b", to: "tell me how many"}
 
@@ -209,10 +218,13 @@ rules:
   - name: person_relative
     style: relative
     cost: 0.01
-    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( (?:the )?{place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
+    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( (?:the )?{place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
     to: "\\1 \\2\\3"
-  - {name: person_place_described, style: described, match: "({person}) ((?:in|at|by) (?:the )?{place}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\3 \\2"}
+  - {name: person_place_posed, style: described, match: "({person}) ((?:in|at|by) (?:the )?{place}) (?:who|that) (?:is|are) ({pose})", to: "\\1 who is \\3 \\2"}
+  - {name: person_place_worn, style: described, match: "({person}) ((?:in|at|by) (?:the )?{place}) (?:who|that) (?:is|are) ({worn})", to: "\\1 \\3 \\2"}
   - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) (?:the )?({place}) (to|into)\\b", to: "\\1 \\2 from the \\3 \\4"}
+  - {name: person_comma_is_at, style: split, cost: 0.02, match: "({person}) (?:,|;|\\.) (?:she|he|they|them) (?:is|are) (?:also |currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place})(?: too| as well)?", to: "\\1 \\2 the \\3"}
+  - {name: there_is_at_place, style: split, match: "(?:^|(?<=[,.;!?] ))(in|at|by|near|inside|on) (?:the )?({place})(?: ,)? there (?:is|are) ((?:a |an |the |some )?(?:{person}|{thing}))", to: "there is \\3 \\1 the \\2"}
   - {name: person_participle, style: relative, cost: 0.01, match: "({person}) (?:currently )?(?:waiting|located|staying|hanging out|found) (in|at|by|near|next to|beside)\\b", to: "\\1 \\2"}
   - {name: on_top_of, style: noise, match: "\\bon top of\\b", to: "on"}
   - {name: next_to, style: noise, match: "\\b(?:next to|beside|close to|over by)\\b", to: "by"}
@@ -236,7 +248,7 @@ rules:
   - name: person_is_at_then_deliver
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] ((?:(?!{v:deliver}).)*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
     to: "\\4 \\1 \\2 the \\3"
   - name: person_is_at_then_meet
     style: split
@@ -246,8 +258,10 @@ rules:
   - name: someone_is_there
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are) )?((?:a |an |the )?{person})( {look})?(?: (?:is|are))?( {look}| calling)? (in|at|by|near|inside) (?:the )?({place})( (?:is|are) (?:{look}|calling))? ?(?:[.,;!]|and)"
-    to: "find \\1\\2\\3\\6 \\4 the \\5 ."
+    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are) )?((?:a |an |the )?{person})( {look})?(?: (?:is|are))?( {look}| calling)? (in|at|by|near|inside) (?:the )?({place})(?: (?:is|are) ({look}|calling))? ?(?:[.,;!]|and)"
+    to: "find \\1\\2\\3 \\6 \\4 the \\5 ."
+  - {name: there_find_them, style: split, cost: 0.01, match: "\\bthere (?:is|are) ((?:a |an |the )?{person}) there ?[.,;!] (?:then )?(?:find|locate|approach) (?:them|her|him)\\b", to: "find \\1"}
+  - {name: find_then_find_them, style: split, match: "(\\bfind [^.;!?]*?) [.;,] (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
   - name: person_is_at_before
     style: split
     cost: 0.04
@@ -352,3 +366,13 @@ rules:
     cost: 0.03
     match: "\\b({verb})\\b((?:(?!{verb})[^.;!?])*?) (,|and|then|, then|and then|, and|, and then|as well as|plus) (?:also )?((?:the |a |an )?(?:{person}|{thing}) (?:in|at|on|from|near|by|inside) )"
     to: "\\1\\2 \\3 \\1 \\4"
+  - {name: ellipsis_off, style: ellipsis, cost: 0.03, match: "\\b({v:take})\\b((?:(?!{verb})[^.;!?])*?) (,|and|then|, then|and then|, and) ((?:the |a |an )?{thing} (?:off|from) )", to: "\\1\\2 \\3 \\1 \\4"}
+  - name: ellipsis_goto
+    style: ellipsis
+    cost: 0.03
+    match: "\\b(go to|navigate to|move to|reach|enter) ((?:the )?{place})( (?:,|and|then|and then|, then|, and then|, and) )(?:go )?(?:to |into )?((?:the )?{place})\\b"
+    to: "\\1 \\2\\3\\1 \\4"
+  - {name: find_again, style: ellipsis, cost: 0.03, match: "\\bfind ({person}) (at|in) (?:the )?({place}) (,|and|then|and then|, and|, then) (?:again |also |too )?(at|in) (?:the )?({place})", to: "find \\1 \\2 the \\3 \\4 find \\1 \\5 the \\6"}
+  - {name: then_for, style: ellipsis, cost: 0.03, match: "\\b(find)\\b((?:(?!{verb})[^.;!?])*?) (and then|then|and|,|, then|, and then) for ", to: "\\1\\2 \\3 \\1 "}
+  - {name: another_person, style: ellipsis, cost: 0.03, match: "\\b({v:find}) ((?:a |an |the )?)({person}) ((?:at|in) (?:the )?{place})( ,| and| then|, then| and then|, and then) (?:another|one more|a second|then one|one|someone else)(?: {person}| one)? ((?:at|in) (?:the )?{place})", to: "\\1 \\2\\3 \\4\\5 \\1 \\2\\3 \\6"}
+  - {name: two_talks, style: ellipsis, cost: 0.02, match: "\\b({v:speak}) ((?:them |her |him |me )?)({talk}) (?:and|as well as|,|plus|and also) ({talk})", to: "\\1 \\2\\3 and \\1 \\2\\4"}
