@@ -64,6 +64,7 @@ FIXED_MACROS = {"someone": r"\bQ\d+PH\b", "gap": r"(?:(?!Q\d)[^.;!?])*?"}
 LOST = "I could not put that command in my own words without losing part of it; please say it more simply."
 
 _PLACEHOLDER = re.compile(r"Q(\d+)[A-Z]+")
+_ARTICLE = re.compile(r"\b(?:the|a|an) (?=Q\d)")
 _MACRO = re.compile(r"\{([a-z_]+)(?::([a-z_]+))?\}")
 
 
@@ -168,6 +169,14 @@ class Rewriter:
                 return Rewording(first.text, first.rules, first.styles, 0.0, refusal=LOST), nouns
             anonymous, nouns = self.anonymise(tokenize(restored))
         second = self._stage(anonymous, self.structure_rules)
+        if second.changed and not second.refusal:
+            # a rule late in the list may leave what an earlier one reads ("who is at" gone,
+            # "find out the name of ... and tell it to ..." is seen): one more pass
+            again = self._stage(second.text, self.structure_rules)
+            if again.changed:
+                second = Rewording(again.text, second.rules + again.rules,
+                                   tuple(dict.fromkeys(second.styles + again.styles)),
+                                   round(second.confidence * again.confidence, 4), again.refusal)
         if not first.changed:
             return second, nouns
         return Rewording(second.text, first.rules + second.rules,
@@ -193,8 +202,15 @@ class Rewriter:
                     return Rewording(text.strip(), (rule.name,), (rule.style,), 0.0, refusal=rule.refuse)
                 continue
             new = rule.apply(text)
+            for _ in range(3):  # a rule may apply again where it left what it matches
+                if new == text:
+                    break
+                again = rule.apply(new)
+                if again == new:
+                    break
+                new = again
             if new != text:
-                text = " ".join(new.split())
+                text = _ARTICLE.sub("", " ".join(new.split()))
                 fired.append(rule.name)
                 if rule.style not in styles:
                     styles.append(rule.style)

@@ -293,7 +293,7 @@ class Vocabulary:
         for kind, table in (("gesture", lex.gestures), ("posture", lex.postures)):
             for value, phrases in table.items():
                 for phrase in phrases:
-                    for form in getattr(d, kind):
+                    for form in _with_articles(getattr(d, kind)):
                         for who in d.person_words:
                             self.add(form.format(person=who, value=phrase), "man", "noun", person,
                                      attrs=(value,))
@@ -301,7 +301,7 @@ class Vocabulary:
             for garment, garment_phrases in lex.garments.items():
                 for cp in colour_phrases:
                     for gp in garment_phrases:
-                        for form in d.clothes:
+                        for form in _with_articles(d.clothes):
                             for who in d.person_words:
                                 self.add(form.format(person=who, colour=cp, garment=gp), "man",
                                          "noun", person, attrs=(colour, garment))
@@ -312,3 +312,12 @@ class Vocabulary:
     def types_of(self, word: str) -> frozenset[str]:
         """The noun types of a canonical noun word (empty if unknown)."""
         return self.kinds.get(word, frozenset())
+
+
+def _with_articles(forms: Iterable[str]) -> list[str]:
+    """The forms, and those that begin with the person word also after "a" and "the": "a
+    person sitting" is one described person, not "a person" and then "sitting" (the longest
+    phrase wins, and "a person" alone is as long as "person sitting")."""
+    out = list(forms)
+    out += [f"{article} {form}" for form in forms if form.startswith("{person}") for article in ("a", "the")]
+    return out

@@ -152,7 +152,7 @@ unsaid:
 trash: [trash, trash bin, trash can, bin, garbage]
 
 # Function words the syntax tags.
-prepositions: [to, from, in, at, on, into, inside, of, onto, off, for, with]
+prepositions: [to, from, in, at, on, into, inside, of, onto, off, for, with, by, near]
 pronouns:
   it: [it]
   her: [her]

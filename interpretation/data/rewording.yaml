@@ -33,7 +33,7 @@ rules:
     style: noise
     match: "(?:^|(?<=[.;!?] ))(?:(?:(?:hey|hi|hello|okay|ok|alright|all right|so|well|right|now|excuse me|dear)(?: (?:robot|there|buddy|friend))?(?: ,)?|(?:listen|look) ,) )+"
     to: ""
-  - {name: filler_words, style: noise, match: "(?:^| )(?:okay|ok|alright|basically|actually|like , |you know ,?|i mean ,?)(?= |$)", to: " "}
+  - {name: filler_words, style: noise, match: "(?:^| )(?:' kay|'kay|okay|ok|alright|basically|actually|like , |you know ,?|i mean ,?)(?= |$)", to: " "}
   - {name: is_contraction, style: noise, match: "(?:^| )(who|what|it|there|that|where|here|he|she|this|which|how) 's(?= |$)", to: " \\1 is"}
   - {name: would_contraction, style: noise, match: " 'd(?= |$)", to: " would"}
   - {name: will_contraction, style: noise, match: " 'll(?= |$)", to: " will"}
@@ -86,12 +86,22 @@ rules:
             guided: guide, escorted: escort, met: meet, greeted: greet, reached: reach,
             gone: go, went: go, counted: count, told: tell, collected: collect,
             retrieved: retrieve, obtained: obtain, arrived: arrive}
-  - {name: until_you_reach, style: casual_verb, match: "\\buntil (?:you (?:reach|get to|arrive at|are in|come to|enter|have reached)|reaching|you reach|arriving at) (?:the )?({place})", to: "to the \\1"}
+  - {name: until_you_reach, style: casual_verb, match: "\\buntil (?:(?:you|she|he|they|them) (?:reach|reaches|get to|gets to|arrive at|arrives at|arrive in|arrives in|are in|is in|come to|comes to|enter|enters|have reached|has reached)|reaching|arriving at) ({place})", to: "to the \\1"}
   - {name: having_done, style: reorder, match: "\\bhaving (?=(?:{verb})\\b)", to: ""}
   - {name: begin_by, style: noise, match: "\\b(?:begin|start|kick off|start off) (?:by|with|off by) ", to: ""}
   - {name: done_so, style: noise, match: "\\b(?:once|when|after) (?:you )?(?:have |'ve )?(?:done|finished|completed|do) (?:so|that|this|it)\\b(?: ,)?|\\bafter (?:doing|finishing) (?:so|that|this)\\b(?: ,)?", to: " then "}
+  - {name: once_more, style: noise, match: "\\b(?:once more|once again|again|one more time)(?= ?[,.;!?]|$| and| then)", to: ""}
+  - {name: over_to, style: noise, match: "\\bover (?=to\\b|into\\b|on\\b|onto\\b|here\\b)", to: ""}
+  - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b", to: "and then"}
+  - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)\\b", to: "\\1"}
+  - {name: tell_me_the_number, style: noise, match: "\\band (?:then )?(?:tell|give) me (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)\\b", to: ""}
   - {stage: structure}
-  - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see)\\b)", to: ""}
+  - name: fronted_place
+    style: reorder
+    cost: 0.03
+    match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) ({place})(?: ,)? ((?:(?!Q\\d)[^.;!?])*?)(Q\\d+[A-Z]+)"
+    to: "\\1\\4\\5 \\2 the \\3"
+  - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see|introduce|say|ask|salute|put|place|drop|give|hand|deliver)\\b)", to: ""}
   - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
   - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
   - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to)\\b", to: "go to"}
@@ -99,45 +109,53 @@ rules:
   - {name: pick_it_up, style: casual_verb, match: "\\bpick ((?:the |a |an |some )?{thing}|it|them) up\\b", to: "pick up \\1"}
   - {name: take_it, style: casual_verb, match: "\\bpick up (it|them)\\b", to: "take \\1"}
   - {name: off_of, style: casual_verb, match: "\\b(?:off of|out of|from off|from on top of|from on|from inside|from within|from atop)\\b", to: "from"}
-  - {name: get_me, style: casual_verb, match: "\\b(?:get|fetch|grab|hand|pass|find|take) me\\b", to: "bring me"}
+  - {name: get_me, style: casual_verb, match: "\\b(?:get|fetch|grab|hand|pass|take) me\\b", to: "bring me"}
+  - {name: find_me, style: casual_verb, match: "\\bfind me\\b", to: "find"}
+  - {name: bring_it_here, style: casual_verb, match: "\\b({v:deliver}) (it|them) (?:back )?(?:here|over here|to me here|back to me|to where i am)\\b", to: "\\1 \\2 to me"}
+  - {name: drop_off_with, style: casual_verb, match: "\\b(?:drop|leave|hand) (it|them) (?:off )?with\\b", to: "give \\1 to"}
+  - {name: see_the, style: casual_verb, match: "(?:^|(?<=[,.;!?] ))(?:do you )?see (?=(?:{person}|{thing}))", to: "find "}
   - {name: hand_over, style: casual_verb, match: "\\b(?:hand|give|pass) (it|them|(?:the |a |an |some )?{thing}) over\\b", to: "give \\1"}
   - {name: hand_over_2, style: casual_verb, match: "\\b(?:hand over|pass|offer|present)\\b", to: "give"}
   - {name: bring_back, style: casual_verb, match: "\\b(?:bring|carry|take|return) (it|them) back\\b", to: "bring \\1"}
   - {name: return_it, style: casual_verb, match: "\\breturn (it|them)\\b", to: "bring \\1"}
-  - {name: put_down, style: casual_verb, match: "\\b(?:put|place|drop|leave|set|lay|rest|position|deposit|drop off|stick) (it|them|(?:the |a |an |some )?{thing}) (?:down |off |back )?(?:on top of|on|onto|at|in|inside|into|over on)\\b", to: "put \\1 on"}
+  - {name: put_down, style: casual_verb, match: "\\b(?:put|place|drop|leave|set|lay|rest|position|deposit|drop off|stick|pop|plop|plonk) (it|them|(?:the |a |an |some )?{thing}) (?:down |off |back )?(?:on top of|on|onto|at|in|inside|into|over on)\\b", to: "put \\1 on"}
   - {name: move_thing, style: casual_verb, match: "\\b(?:move|relocate|transfer|shift) (?=(?:the |a |an |some )?{thing})", to: "put "}
   - {name: throw_away, style: casual_verb, match: "\\b(?:toss|dump|dispose of|discard|chuck|get rid of|throw away|throw out|bin) (it|them)(?: away| out)?\\b", to: "throw \\1"}
+  - {name: toss_thing, style: casual_verb, match: "\\b(?:toss|dump|discard|chuck|throw away|throw out|bin|throw|dispose of|get rid of) ((?:some )?{thing})((?: (?:from|off) {place})?) (?:in|into|to) ({place})", to: "take \\1\\2 and throw it in \\3"}
   - {name: throw_it_away, style: casual_verb, match: "\\bthrow (it|them) (?:away|out)\\b", to: "throw \\1"}
-  - {name: search_place_for, style: casual_verb, match: "\\b(?:search|check|look in|look around|look through|look around in|scan|inspect|explore) (?:the )?({place}) (?:for|to find) ((?:the |a |an |some )?{noun})", to: "find \\2 in the \\1"}
+  - {name: search_place_for, style: casual_verb, match: "\\b(?:search|check|look in|look around|look through|look around in|scan|inspect|explore) ({place}) (?:for|to find) ((?:the |a |an |some )?{noun})", to: "find \\2 in the \\1"}
   - {name: find_synonyms, style: casual_verb, match: "\\b(?:look around for|search around for|look out for|seek out|seek|track down|hunt for|hunt down|spot|search for|scan for|check for|look for|search|identify|detect|discover)\\b", to: "find"}
   - {name: let_know, style: casual_verb, match: "\\blet ({person}|them|her|him|me) know\\b", to: "tell \\1"}
   - {name: inform, style: casual_verb, match: "\\b(?:inform|notify|share with|communicate to|explain to)\\b", to: "tell"}
   - {name: share, style: casual_verb, match: "\\b(?:share|mention|state|report|communicate|announce)\\b", to: "say"}
   - {name: respond, style: casual_verb, match: "\\b(?:respond to|reply to|answer to|give an answer to|provide an answer to)\\b", to: "answer"}
   - {name: greet_synonyms, style: casual_verb, match: "\\b(?:say hi to|say hey to|wave to|wave at|welcome|say good morning to|say good day to|give a greeting to|offer a greeting to|extend a greeting to)\\b", to: "greet"}
-  - {name: follow_synonyms, style: casual_verb, match: "\\b(?:go after|tail|trail|come along with|walk behind|stay behind|keep up with|stay with|shadow)\\b", to: "follow"}
+  - {name: follow_synonyms, style: casual_verb, match: "\\b(?:go after|tail|trail|tag along with|tag along behind|come along with|walk behind|stay behind|keep up with|stay with|shadow)\\b", to: "follow"}
+  - {name: tag_along, style: casual_verb, match: "\\b(?:tag along|come along|follow along|go along)(?= to\\b| into\\b)", to: "follow them"}
+  - {name: track_down, style: casual_verb, match: "\\b(?:track|hunt|seek) (her|him|them|it) (?:down|out)\\b", to: "find \\1"}
   - {name: show_the_way, style: casual_verb, match: "\\b(?:show|lead|take) ({person}|them|her|him) (?:the way )?(?:over |back |along )?(?:to|into|towards)\\b", to: "guide \\1 to"}
-  - {name: guide_synonyms, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}|them|her|him)((?: (?:from|at|in) (?:the )?{place})?) (?:over |back |along )?(?:to|into|towards)\\b(?! me\\b)", to: "guide \\1\\2 to"}
+  - {name: guide_synonyms, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}|them|her|him)((?: (?:from|at|in) {place})?) (?:over |back |along )?(?:to|into|towards)\\b(?! me\\b)", to: "guide \\1\\2 to"}
   - {name: guide_from, style: casual_verb, match: "\\b(?:accompany|walk|usher|bring|conduct|direct|steer) ({person}) (from|at)\\b", to: "guide \\1 \\2"}
   - {name: greet_them, style: casual_verb, match: "\\b(?:introduce yourself|say hello|say hi)(?! to)\\b", to: "greet them"}
   - {name: answer_for_them, style: casual_verb, match: "\\banswer (?:the |a )?({question}) (?:for|from|of|to) (?:them|her|him)\\b", to: "answer \\1"}
   - {name: answer_their, style: casual_verb, match: "\\banswer (?:their|his|her) ({question})", to: "answer \\1"}
   - {name: say_to_them, style: casual_verb, match: "\\b(?:say|tell) ({talk}) to (them|her|him)\\b", to: "tell \\2 \\1"}
-  - {name: tell_person_talk, style: reorder, cost: 0.01, match: "\\b(?:tell|say) ((?:the |a |an )?{person}(?: (?:in|at|by|near) (?:the )?{place})?) ({talk})", to: "say \\2 to \\1"}
-  - {name: tell_person_info_to, style: reorder, cost: 0.02, match: "\\btell ((?:the )?{person} (?:at|in|by) (?:the )?{place}) (?:the )?({info}) of ((?:the )?{person} (?:at|in|by) (?:the )?{place})", to: "tell the \\2 of \\3 to \\1"}
+  - {name: tell_person_talk, style: reorder, cost: 0.01, match: "\\b(?:tell|say) ((?:the |a |an )?{person}(?: (?:in|at|by|near) {place})?) ({talk})", to: "say \\2 to \\1"}
+  - {name: tell_person_info_to, style: reorder, cost: 0.02, match: "\\btell ({person} (?:at|in|by) {place}) ({info}) of ({person} (?:at|in|by) {place})", to: "tell the \\2 of \\3 to \\1"}
   - name: find_out_then_tell
     style: reorder
     cost: 0.02
-    match: "\\b(?:find out|check|figure out|determine|learn|ask|get|see|look at|observe) (?:what )?(?:the )?({info}) (?:of )?((?:the )?{person} (?:at|in|by) (?:the )?{place}) (?:is making |is doing |is in |is showing |is |has )?(?:(?:and|,|\\.|then) )+(?:then )?(?:tell|say) (?:it |this |that |them )?(?:to )?((?:the )?{person} (?:at|in|by) (?:the )?{place})"
+    match: "\\b(?:find out|check|figure out|determine|learn|ask|get|see|look at|observe|ask for) (?:what )?({info}) (?:of )?({person} (?:at|in|by) {place}) (?:is making |is doing |is in |is showing |is |has )?(?:(?:and|,|\\.|then) )+(?:then )?(?:tell|say) (?:it |this |that |them )?(?:to )?({person} (?:at|in|by) {place})"
     to: "tell the \\1 of \\2 to \\3"
-  - {name: who_is_there, style: question, cost: 0.02, match: "\\bwho is (in|at) (?:the )?({place}) ?[?.,] (?:please )?tell me (?:their|his|her) ({info})", to: "tell me the \\3 of the person \\1 the \\2"}
+  - {name: who_is_there, style: question, cost: 0.02, match: "\\bwho is (in|at) ({place}) ?[?.,] (?:please )?tell me (?:their|his|her) ({info})", to: "tell me the \\3 of the person \\1 the \\2"}
   - {name: count_them, style: casual_verb, match: "\\bcount (?:the |all the |all )?(?=(?:{person}|{thing}))", to: "tell me how many "}
   - {name: tell_me_after, style: noise, match: "([?.]) (?:please )?tell me(?: ,)?(?: please)? ?[.!]?$", to: "\\1"}
   - {name: tell_me_colon, style: noise, match: "\\btell me [:,] ", to: "tell me "}
   - {name: dispose_by_throwing, style: casual_verb, match: "\\b(?:dispose of|get rid of|discard|throw away) (it|them) by throw (?:it|them)\\b", to: "throw \\1"}
-  - {name: find_then_greet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ((?:the |a |an )?{person}(?: (?:in|at|by) (?:the )?{place})?)(?: (?:\\.|,|and|then))+ (?:greet|meet) (?:them|her|him)\\b", to: "greet \\1"}
-  - {name: bring_him_thing, style: reorder, cost: 0.01, match: "({v:deliver}) (him|her|them) ((?:the |a |an |some )?{thing})((?: (?:from|on|off|at|in) (?:the )?{place})?)", to: "take \\3\\4 and \\1 it to \\2"}
-  - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|take|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) (?:the )?({placement})", to: "put \\1 on the \\2"}
+  - {name: bring_him_thing, style: reorder, cost: 0.01, match: "({v:deliver}) (him|her|them) ((?:the |a |an |some )?{thing})((?: (?:from|on|off|at|in) {place})?)", to: "take \\3\\4 and \\1 it to \\2"}
+  - {name: hand_person_thing, style: reorder, cost: 0.01, match: "({v:deliver}) ({person})((?: (?:at|in|by) {place})?) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)", to: "take \\4\\5 and \\1 it to \\2\\3"}
+  - {name: person_needs_thing, style: reorder, cost: 0.02, match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like|is waiting for|asked for|asks for|has asked for|is asking for) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)(?:(?: ,| \\.| and| so)+ (?:please )?(?:{v:deliver}) (?:it|them) to (?:him|her|them))?", to: "take \\3\\4 and give it to \\1\\2"}
+  - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) ({placement})", to: "put \\1 on the \\2"}
   - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?=(?:{verb}))", to: "\\1 and "}
   - {name: for_me_at_end, style: noise, match: "\\bfor me(?= ?[.!?]?$)", to: ""}
   - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
@@ -147,67 +165,103 @@ rules:
   - name: how_many_things
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:how many|the number of) (?:of the )?({thing}) {gap}(?:on|in|at|inside|upon) (?:the )?({placement})(?: (?:are there|there are|are|is there|there is|can you see|do you see|are placed))?"
+    match: "(?:tell me )?(?:how many|the number of) (?:of the )?({thing}) {gap}(?:on|in|at|inside|upon) ({placement})(?: (?:are there|there are|are|is there|there is|can you see|do you see|are placed))?"
     to: "tell me how many \\1 there are on the \\2"
   - name: how_many_people_wearing
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are |who are |that are )?(in|at) (?:the )?({room}) (?:are |who are |that are )?(?:have|has|with|wear|wearing|dressed in|in) (?:on )?({look}) ({look})(?: on)?"
+    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are |who are |that are )?(in|at) ({room}) (?:are |who are |that are )?(?:have|has|with|wear|wearing|dressed in|in) (?:on )?({look}) ({look})(?: on)?"
     to: "tell me how many \\1 \\2 the \\3 are wearing \\4 \\5"
   - name: how_many_people
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are there |there are |(?:who|that) (?:are|is) )?(?:are |is )?({look} )?{gap}(?:in|at|inside) (?:the )?({room})(?: (?:are there|there are|are|is))?"
+    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are there |there are |(?:who|that) (?:are|is) )?(?:are |is )?({look} )?{gap}(?:in|at|inside) ({room})(?: (?:are there|there are|are|is))?"
     to: "tell me how many \\1 \\2are in the \\3"
   - name: how_many_people_look_after
     style: question
     cost: 0.02
-    match: "tell me how many ({person}) are in the ({room}) (?:(?:who|that) )?(?:are |is )?({look})"
+    match: "tell me how many ({person}) are in ({room}) (?:(?:who|that) )?(?:are |is )?({look})"
     to: "tell me how many \\1 \\3 are in the \\2"
+  - name: find_extreme
+    style: question
+    cost: 0.02
+    match: "\\b(?:find|identify|determine|figure out|find out|check|see|look for|locate|tell me) (?:which|what)?(?: is)? ?({comparison}) ((?:object|item|thing|one) |{category} )?(?:on|at) ({placement})(?: and tell me(?: (?:what|which)(?: one)? (?:it|that) is)?)?"
+    to: "tell me what is the \\1 \\2on the \\3"
+  - name: look_at_then_extreme
+    style: question
+    cost: 0.02
+    match: "\\b(?:look at|check|inspect|examine|see) (?:the )?(?:objects|items|things)(?: that are| which are)? (?:on|at) ({placement})(?: and| ,)+ tell me (?:which|what)(?: one| object| item)? is ({comparison})"
+    to: "tell me what is the \\2 object on the \\1"
+  - name: extreme_then_place
+    style: question
+    cost: 0.02
+    match: "(?:tell me )?(?:which|what) (?:object |one |item |thing )?(?:is |'s )?({comparison})(?: one| object| item| thing)? (?:on|at) ({placement})"
+    to: "tell me what is the \\1 object on the \\2"
+  - name: extreme_topic_first
+    style: question
+    cost: 0.02
+    match: "(?:^|(?<=[.;!?] ))({comparison}) ((?:object|one|item|thing) |{category} )?(?:on|at) ({placement})(?: [.?:,])? (?:what|which) (?:is it|one is it|one)"
+    to: "tell me what is the \\1 \\2on the \\3"
   - name: extreme_object
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:which|what) (?:is |are )?(?:the )?(?:(?:one|object|item|thing|product)s? |of the (?:objects|items|things) )?(?:{gap})?(?:on|at|in|upon) (?:the )?({placement}) (?:is |would be |seems )?(?:the )?({comparison})(?: (?:one|object|item|thing))?"
+    match: "(?:tell me )?(?:which|what) (?:is |are )?(?:the )?(?:(?:one|object|item|thing|product)s? |of the (?:objects|items|things) )?(?:{gap})?(?:on|at|in|upon) ({placement}) (?:is |would be |seems )?({comparison})(?: (?:one|object|item|thing))?"
     to: "tell me what is the \\2 object on the \\1"
   - name: extreme_of_category
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:which|what) (?:is |are )?(?:the )?({category}) (?:{gap})?(?:on|at|in|upon) (?:the )?({placement}) (?:is |would be |seems )?(?:the )?({comparison})(?: (?:one|object|item|thing))?"
+    match: "(?:tell me )?(?:which|what) (?:is |are )?({category}) (?:{gap})?(?:on|at|in|upon) ({placement}) (?:is |would be |seems )?({comparison})(?: (?:one|object|item|thing))?"
     to: "tell me what is the \\3 \\1 on the \\2"
   - name: extreme_named_first
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:which|what) (?:is |are )?the ({comparison}) ((?:object|item|thing|one|product) |{category} )?(?:{gap})?(?:on|at|in|upon) (?:the )?({placement})"
+    match: "(?:tell me )?(?:which|what) (?:is |are )?({comparison}) ((?:object|item|thing|one|product) |{category} )?(?:{gap})?(?:on|at|in|upon) ({placement})"
     to: "tell me what is the \\1 \\2on the \\3"
   - name: extreme_object_word
     style: question
-    match: "\\b(?:the )?({comparison}) (?:one|item|thing|product)\\b"
+    match: "\\b({comparison}) (?:one|item|thing|product)\\b"
     to: "the \\1 object"
+  - name: ask_person_for_info
+    style: reorder
+    cost: 0.02
+    match: "\\b(?:ask|get|find out|learn|check|figure out) ({person} (?:at|in|by) {place}) (?:for|about) (?:their|his|her) ({info})(?: \\.| and| ,)+ (?:then )?(?:tell|give|pass|share|say)(?: it| this| that)?(?: on)?(?: to)? ({person} (?:at|in|by) {place})(?: what it is| it)?"
+    to: "tell the \\2 of \\1 to \\3"
+  - name: person_topic_info
+    style: question
+    cost: 0.02
+    match: "(?:^|(?<=[.;!?] ))({person} (?:at|in|by) {place})(?: \\.| ,| :| \\?)* (?:tell me )?(?:what|which) is (?:their|his|her) ({info})"
+    to: "tell me the \\2 of \\1"
+  - name: room_topic_count
+    style: question
+    cost: 0.02
+    match: "(?:^|(?<=[.;!?] ))({room}) (?::|,|\\.|-) (?:tell me )?how many ({person})"
+    to: "tell me how many \\2 are in the \\1"
   - name: person_info_question
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:what|which) is the ({info}) of (?:the )?({person}) (?:{gap})?(in|at|by|near) (?:the )?({place})"
+    match: "(?:tell me )?(?:what|which) is ({info}) of ({person}) (?:{gap})?(in|at|by|near) ({place})"
     to: "tell me the \\1 of the \\2 \\3 the \\4"
   - name: person_info_question_2
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:what|which|in which|in what) ({info}) (?:is|does|has) the ({person}) (in|at|by|near) (?:the )?({place})(?: (?:in|have|has|show|showing|make|making|doing|taking))?"
+    match: "(?:tell me )?(?:what|which|in which|in what) ({info}) (?:is|does|has) ({person}) (in|at|by|near) ({place})(?: (?:in|have|has|show|showing|make|making|doing|taking))?"
     to: "tell me the \\1 of the \\2 \\3 the \\4"
   - name: who_is
     style: question
     cost: 0.02
-    match: "(?:tell me )?who is (?:the )?({person}) (in|at|by|near) (?:the )?({place})"
+    match: "(?:tell me )?who is ({person}) (in|at|by|near) ({place})"
     to: "tell me the name of the \\1 \\2 the \\3"
   - name: person_info_name
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:what|how) is (?:the )?({person}) (in|at|by|near) (?:the )?({place}) (?:called|named)"
+    match: "(?:tell me )?(?:what|how) is ({person}) (in|at|by|near) ({place}) (?:called|named)"
     to: "tell me the name of the \\1 \\2 the \\3"
 
   # -- relative clauses and participles ---------------------------------------------------------
   - {name: described_relative, style: described, match: "({person}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\2"}
   - {name: the_one, style: described, match: "\\bthe one (?:who|that) (?:is|are) ({look})", to: "the person \\1"}
   - {name: dressed_in, style: described, match: "({person}) (?:dressed in|clad in|with|who has on|who has|who is wearing|that is wearing|sporting|in|wearing) (?:the |a |an )?({look}) ({look})", to: "\\1 wearing a \\2 \\3"}
+  - {name: take_thing_relative, style: relative, cost: 0.01, match: "({v:take}) ((?:some )?{thing})(?: ,)? (?:that|which) (?:is|are) (?:currently |now |located |placed |lying |sitting |kept |stored |resting |standing |found |waiting )?(?:on top of|on|in|at|inside)\\b", to: "\\1 \\2 from"}
   - name: thing_relative
     style: relative
     cost: 0.01
@@ -218,13 +272,13 @@ rules:
   - name: person_relative
     style: relative
     cost: 0.01
-    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( (?:the )?{place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
+    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( {place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
     to: "\\1 \\2\\3"
-  - {name: person_place_posed, style: described, match: "({person}) ((?:in|at|by) (?:the )?{place}) (?:who|that) (?:is|are) ({pose})", to: "\\1 who is \\3 \\2"}
-  - {name: person_place_worn, style: described, match: "({person}) ((?:in|at|by) (?:the )?{place}) (?:who|that) (?:is|are) ({worn})", to: "\\1 \\3 \\2"}
-  - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) (?:the )?({place}) (to|into)\\b", to: "\\1 \\2 from the \\3 \\4"}
-  - {name: person_comma_is_at, style: split, cost: 0.02, match: "({person}) (?:,|;|\\.) (?:she|he|they|them) (?:is|are) (?:also |currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place})(?: too| as well)?", to: "\\1 \\2 the \\3"}
-  - {name: there_is_at_place, style: split, match: "(?:^|(?<=[,.;!?] ))(in|at|by|near|inside|on) (?:the )?({place})(?: ,)? there (?:is|are) ((?:a |an |the |some )?(?:{person}|{thing}))", to: "there is \\3 \\1 the \\2"}
+  - {name: person_place_posed, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({pose})", to: "\\1 who is \\3 \\2"}
+  - {name: person_place_worn, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({worn})", to: "\\1 \\3 \\2"}
+  - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) ({place}) (to|into)\\b", to: "\\1 \\2 from the \\3 \\4"}
+  - {name: person_comma_is_at, style: split, cost: 0.02, match: "({person}) (?:,|;|\\.) (?:she|he|they|them) (?:is|are) (?:also |currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place})(?: too| as well)?", to: "\\1 \\2 the \\3"}
+  - {name: there_is_at_place, style: split, match: "(?:^|(?<=[,.;!?] ))(in|at|by|near|inside|on) ({place})(?: ,)? there (?:is|are) ((?:a |an |the |some )?(?:{person}|{thing}))", to: "there is \\3 \\1 the \\2"}
   - {name: person_participle, style: relative, cost: 0.01, match: "({person}) (?:currently )?(?:waiting|located|staying|hanging out|found) (in|at|by|near|next to|beside)\\b", to: "\\1 \\2"}
   - {name: on_top_of, style: noise, match: "\\bon top of\\b", to: "on"}
   - {name: next_to, style: noise, match: "\\b(?:next to|beside|close to|over by)\\b", to: "by"}
@@ -233,65 +287,83 @@ rules:
   - name: thing_is_at_before
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))(?:there is |there are |you will find |you can find )?(?:a |an |the |some )?({thing}) (?:is |are )?(?:currently |located |placed |lying |sitting |waiting |resting |kept )?(on|in|at|inside) (?:the )?({place}) (?:[.,;!]|and) ({gap})\\b(?:it|them)\\b"
+    match: "(?:^|(?<=[,.;!?] ))(?:there is |there are |there should be |there might be |there will be |there may be |you should find |you will find |you can find |you might find )?(?:a |an |the |some )?({thing}) (?:is |are |should be |might be )?(?:currently |located |placed |lying |sitting |waiting |resting |kept )?(on|in|at|inside) ({place}) (?:[.,;!]|and) ({gap})\\b(?:it|them)\\b"
     to: "\\4the \\1 from the \\3"
   - name: thing_is_at_after
     style: split
     cost: 0.04
-    match: "({thing})({gap}) (?:[.;,]|and) (?:it|they) (?:is|are) (?:currently |located |placed |lying |sitting |resting |kept )?(on|in|at|inside) (?:the )?({place})"
+    match: "({thing})({gap}) (?:[.;,]|and) (?:it|they) (?:is|are) (?:currently |located |placed |lying |sitting |resting |kept )?(on|in|at|inside) ({place})"
     to: "\\1 from the \\4\\2"
   - name: person_is_at_then_follow
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (to|into) (?:the )?({place})"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (to|into) ({place})"
     to: "follow \\1 from the \\3 to the \\5"
   - name: person_is_at_then_deliver
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
     to: "\\4 \\1 \\2 the \\3"
   - name: person_is_at_then_meet
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!] (?:then )?(meet|greet|find|locate|say hello to|introduce yourself to) (?:him|her|them)\\b"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?(?:go there(?: ,| and)? )?(meet|greet|find|locate|say hello to|introduce yourself to) (?:him|her|them)\\b"
     to: "\\4 \\1 \\2 the \\3"
   - name: someone_is_there
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are) )?((?:a |an |the )?{person})( {look})?(?: (?:is|are))?( {look}| calling)? (in|at|by|near|inside) (?:the )?({place})(?: (?:is|are) ({look}|calling))? ?(?:[.,;!]|and)"
-    to: "find \\1\\2\\3 \\6 \\4 the \\5 ."
-  - {name: there_find_them, style: split, cost: 0.01, match: "\\bthere (?:is|are) ((?:a |an |the )?{person}) there ?[.,;!] (?:then )?(?:find|locate|approach) (?:them|her|him)\\b", to: "find \\1"}
+    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are|should be|might be) ({person})( {look})?( {look}| calling)? (in|at|by|near|inside) ({place})|({person})( {look})? (?:is|are)( {look}| calling)? (in|at|by|near|inside) ({place})|({person}) (in|at|by|near|inside) ({place}) (?:is|are) ({look}|calling)) ?(?:[.,;!]|and)"
+    to: "find \\1 \\2 \\3 \\6 \\7 \\8 \\11 \\14 \\4\\9\\12 the \\5\\10\\13 ."
+  - name: topic_person_first
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))({person})(?:(?: ,)? ((?:in|at|by|near) {place})| , ({place}))(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
+    to: "find \\1 \\2 in \\3 and "
+  - name: topic_thing_first
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) ((?:from|on|in|at) {place})(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
+    to: "take \\1 \\2 and "
+  - name: topic_place_first
+    style: split
+    cost: 0.02
+    match: "(?:^|(?<=[.;!?] ))({place})(?: :| \\.| ,)+ (?=(?:{verb}|how many)\\b)"
+    to: "in the \\1 , "
+  - {name: there_find_them, style: split, cost: 0.01, match: "\\bthere (?:is|are) ({person}) there ?[.,;!] (?:then )?(?:find|locate|approach) (?:them|her|him)\\b", to: "find \\1"}
   - {name: find_then_find_them, style: split, match: "(\\bfind [^.;!?]*?) [.;,] (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
+  - name: has_a_question
+    style: split
+    cost: 0.03
+    match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?)(?: there)?(?: ,)? (?:has|have|has got|wants to ask you|would like to ask you|is asking) ({question})(?: for you)?(?: ,| \\.| ;| so| and)+ (?:please )?(?:(meet|greet) (?:him|her|them) and )?answer (?:it|them|that|this)\\b"
+    to: "find \\1\\2 and \\4 them and answer \\3"
+  - {name: ingrid_heading, style: split, cost: 0.04, match: "({person}) ((?:at|in) {place})(?: ,)? (?:is|are) (?:go to|heading to|going to|walking to|moving to|on the way to|on her way to|on his way to|on their way to|headed to) ({place})(?: \\.| ;| ,)+ (?:please )?follow (?:her|him|them)(?: there)?", to: "follow \\1 from \\2 to the \\3"}
+  - {name: starting_from, style: reorder, cost: 0.02, match: "(?:^|(?<=[.;!?] ))(?:starting|beginning|start|begin) (?:from|at) ({place})(?: ,)? follow ({person})", to: "follow \\2 from the \\1"}
   - name: person_is_at_before
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place}) ?[.,;!]"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!]"
     to: "find \\1 \\2 the \\3 ."
   - name: person_is_at_after_find
     style: split
     cost: 0.04
-    match: "\\b((?:find|locate|meet|greet)(?: the| a)?) ({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place})"
+    match: "\\b((?:find|locate|meet|greet)(?: the| a)?) ({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place})"
     to: "\\1 \\2 \\4 the \\5\\3"
   - name: person_is_at_after
     style: split
     cost: 0.04
-    match: "\\b({verb})({gap})({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) (?:the )?({place})"
+    match: "\\b({verb})({gap})({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place})"
     to: "find \\3 \\5 the \\6 and \\1\\2them\\4"
 
   # -- reordered clauses --------------------------------------------------------------------------
   - {name: once_there, style: reorder, cost: 0.01, match: "\\b(?:once|when|after|as soon as) (?:you are |you get |you have arrived |you arrive )?there ,?|\\bwhile (?:you are )?there ,?|\\bonce arrived ,?", to: "then"}
-  - {name: once_found, style: reorder, cost: 0.01, match: "(?:,|and)(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?(?:find|see|spot|locate|reach|meet|found) (?:her|him|them|it)(?: ,)?", to: " and"}
+  - {name: when_found, style: reorder, cost: 0.01, match: "(?:^|(?<=[.;!?] ))(?:once|when|after|as soon as) (?:you )?(?:have |'ve )?(?:find|see|spot|locate|reach|meet|found|got|get|have|hold|grab|take|pick up) (?:her|him|them|it)(?: ,)?", to: "then"}
+  - {name: once_found, style: reorder, cost: 0.01, match: "(?:;|,|and)(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?(?:find|see|spot|locate|reach|meet|found|got|get|have|hold|grab|take|pick up) (?:her|him|them|it)(?: ,)?", to: " and"}
   - name: once_at_place
     style: reorder
     cost: 0.02
-    match: "(?:^|(?<=[,.;!?] ))(?:once|when|after|as soon as|upon|on) (?:you (?:are|get|arrive|have arrived|reach|have reached|are at|go|have gone|enter|have entered|make it)|arriving|reaching|entering|getting|arrive|reach|enter|get) (?:in |at |to |into |inside )?(?:the )?({place})(?: ,)? (?:then )?"
+    match: "(?:^|(?<=[,.;!?] ))(?:once|when|after|as soon as|upon|on) (?:you (?:are|get|arrive|have arrived|reach|have reached|are at|go|have gone|enter|have entered|make it)|arriving|reaching|entering|getting|arrive|reach|enter|get) (?:in |at |to |into |inside )?({place})(?: ,)? (?:then )?"
     to: "go to the \\1 then "
   - {name: after_that, style: noise, match: "\\b(?:after that|afterwards|after this|once done|once you are done|when you are done|when done|once finished|when finished|having done so|following that|subsequently|later|next|finally|lastly|at last)\\b(?: ,)?", to: " then "}
-  - name: fronted_place
-    style: reorder
-    cost: 0.03
-    match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) (?:the )?({place})(?: ,)? ((?:(?!Q\\d)[^.;!?])*?)(Q\\d+[A-Z]+)"
-    to: "\\1\\4\\5 \\2 the \\3"
   - name: before_first
     style: reorder
     cost: 0.04
@@ -328,38 +400,38 @@ rules:
   - name: bring_from_to_me
     style: reorder
     cost: 0.01
-    match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:from|on|off|at|in) (?:the )?({place}) (?:back )?to me\\b"
+    match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:from|on|off|at|in) ({place}) (?:back )?to me\\b"
     to: "\\1 me \\2\\3 from the \\4"
   - {name: bring_to_me, style: reorder, cost: 0.01, match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:back )?(?:to|for) me\\b", to: "\\1 me \\2\\3"}
   - {name: bring_me_it, style: reorder, match: "({v:deliver}) me (it|them)\\b", to: "\\1 it to me"}
-  - {name: for_me, style: casual_verb, match: "\\b{v:take} ((?:(?!Q\\d)[^.;!?])*?{thing}(?:(?!Q\\d)[^.;!?])*?(?:(?:from|on|off|at|in) (?:the )?{place})?) for me\\b", to: "bring me \\1"}
+  - {name: for_me, style: casual_verb, match: "\\b{v:take} ((?:(?!Q\\d)[^.;!?])*?{thing}(?:(?!Q\\d)[^.;!?])*?(?:(?:from|on|off|at|in) {place})?) for me\\b", to: "bring me \\1"}
   - name: deliver_from_to
     style: reorder
     cost: 0.02
-    match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:from|off|on|at|in) (?:the )?({place}) (to (?:the |a )?(?:{person}|{place}))"
+    match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:from|off|on|at|in) ({place}) (to (?:the |a )?(?:{person}|{place}))"
     to: "take \\2\\3 from the \\4 and \\1 it \\5"
   - name: place_from_to
     style: reorder
     cost: 0.02
-    match: "\\b(?:put|place) ((?:the |a |an |some )?)({thing}) (?:from|off) (?:the )?({place}) (on|onto|in|into|at|to|inside) (?:the )?({place})"
+    match: "\\b(?:put|place) ((?:the |a |an |some )?)({thing}) (?:from|off) ({place}) (on|onto|in|into|at|to|inside) ({place})"
     to: "take \\1\\2 from the \\3 and put it on the \\5"
-  - {name: put_to, style: casual_verb, match: "\\b(put|place) ((?:the |a |an |some )?{thing}|it) to (?=(?:the )?{place})", to: "\\1 \\2 on "}
-  - {name: follow_at_to, style: relative, cost: 0.01, match: "\\bfollow ({person}) (?:at|in|by) (?:the )?({place}) (to|into) ", to: "follow \\1 from the \\2 to "}
+  - {name: put_to, style: casual_verb, match: "\\b(put|place) ((?:the |a |an |some )?{thing}|it) to (?={place})", to: "\\1 \\2 on "}
+  - {name: follow_at_to, style: relative, cost: 0.01, match: "\\bfollow ({person}) (?:at|in|by) ({place}) (to|into) ", to: "follow \\1 from the \\2 to "}
   - name: said_again
     style: pronoun
     cost: 0.01
-    match: "(Q\\d+[OC])\\b((?:(?!Q\\d+[A-Z]*P).)*?)\\b({v:deliver}|{v:place}) (me )?(?:the |a |an |some )?\\1\\b"
+    match: "(Q\\d+[OC])\\b((?:(?!Q\\d+[A-Z]*P).)*?)\\b(bring|give|hand|deliver|carry|put|place|throw) (me )?(?:the |a |an |some )?\\1\\b(?! (?:from|off|in|at) )"
     to: "\\1\\2\\3 \\4it"
   - {name: bring_me_it_again, style: pronoun, match: "({v:deliver}) me it\\b", to: "\\1 it to me"}
   - name: shared_source
     style: ellipsis
     cost: 0.03
-    match: "\\b({v:take}) ((?:the |a |an |some )?{thing}) (?:and|,|and then|, and|as well as|plus) ((?:the |a |an |some )?{thing}) (from|on|off|in|at) (?:the )?({place})"
+    match: "\\b({v:take}) ((?:the |a |an |some )?{thing}) (?:and|,|and then|, and|as well as|plus) ((?:the |a |an |some )?{thing}) (from|on|off|in|at) ({place})"
     to: "\\1 \\2 \\4 the \\5 and \\1 \\3 \\4 the \\5"
   - name: follow_someone_at
     style: reorder
     cost: 0.03
-    match: "\\b(?:follow) ((?:the |a |an )?)({someone}) (in|at|by|near|inside) (?:the )?({place})"
+    match: "\\b(?:follow) ((?:the |a |an )?)({someone}) (in|at|by|near|inside) ({place})"
     to: "find \\1\\2 \\3 the \\4 and follow them"
   - name: ellipsis
     style: ellipsis
@@ -370,9 +442,11 @@ rules:
   - name: ellipsis_goto
     style: ellipsis
     cost: 0.03
-    match: "\\b(go to|navigate to|move to|reach|enter) ((?:the )?{place})( (?:,|and|then|and then|, then|, and then|, and) )(?:go )?(?:to |into )?((?:the )?{place})\\b"
+    match: "\\b(go to|navigate to|move to|reach|enter) ({place})( (?:,|and|then|and then|, then|, and then|, and) )(?!go )(?:to |into )?({place})\\b"
     to: "\\1 \\2\\3\\1 \\4"
-  - {name: find_again, style: ellipsis, cost: 0.03, match: "\\bfind ({person}) (at|in) (?:the )?({place}) (,|and|then|and then|, and|, then) (?:again |also |too )?(at|in) (?:the )?({place})", to: "find \\1 \\2 the \\3 \\4 find \\1 \\5 the \\6"}
+  - {name: find_again, style: ellipsis, cost: 0.03, match: "\\bfind ({person}) (at|in) ({place}) (,|and|then|and then|, and|, then) (?:again |also |too )?(at|in) ({place})", to: "find \\1 \\2 the \\3 \\4 find \\1 \\5 the \\6"}
   - {name: then_for, style: ellipsis, cost: 0.03, match: "\\b(find)\\b((?:(?!{verb})[^.;!?])*?) (and then|then|and|,|, then|, and then) for ", to: "\\1\\2 \\3 \\1 "}
-  - {name: another_person, style: ellipsis, cost: 0.03, match: "\\b({v:find}) ((?:a |an |the )?)({person}) ((?:at|in) (?:the )?{place})( ,| and| then|, then| and then|, and then) (?:another|one more|a second|then one|one|someone else)(?: {person}| one)? ((?:at|in) (?:the )?{place})", to: "\\1 \\2\\3 \\4\\5 \\1 \\2\\3 \\6"}
+  - {name: another_person, style: ellipsis, cost: 0.03, match: "\\b({v:find}) ((?:a |an |the )?)({person}) ((?:at|in) {place})( ,| and| then|, then| and then|, and then) (?:another|one more|a second|then one|one|someone else)(?: {person}| one)? ((?:at|in) {place})", to: "\\1 \\2\\3 \\4\\5 \\1 \\2\\3 \\6"}
   - {name: two_talks, style: ellipsis, cost: 0.02, match: "\\b({v:speak}) ((?:them |her |him |me )?)({talk}) (?:and|as well as|,|plus|and also) ({talk})", to: "\\1 \\2\\3 and \\1 \\2\\4"}
+  - {name: find_then_greet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ({person}(?: (?:in|at|by) {place})?)(?: (?:\\.|,|and|then))+ greet (?:them|her|him)\\b", to: "greet \\1"}
+  - {name: find_then_meet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ({person}(?: (?:in|at|by) {place})?)(?: (?:\\.|,|and|then))+ meet (?:them|her|him)\\b", to: "meet \\1"}
