@@ -59,6 +59,43 @@ def _structure(matches: list[Match]) -> str:
     return "+".join(names)
 
 
+#: What the robot does with an object it took: it holds it until one of these tasks.
+_LETS_GO = frozenset({"deliver_in_position", "handover_object", "put_object_in_location"})
+
+
+def _said_again(tokens: list[Token]) -> frozenset[str]:
+    """The names said a second time with "the" ("... bring the comb to me": that comb)."""
+    seen: set[str] = set()
+    again: set[str] = set()
+    for i, tok in enumerate(tokens):
+        if tok.tag != "noun":
+            continue
+        if tok.word in seen and i > 0 and tokens[i - 1].word == "the":
+            again.add(tok.word)
+        seen.add(tok.word)
+    return frozenset(again)
+
+
+def _without_retaking(pairs: list[tuple[str, tuple[str, ...]]],
+                      again: frozenset[str]) -> list[tuple[str, tuple[str, ...]]]:
+    """The task list without a second ``get_object`` of an object the robot still holds and
+    the command names again as that one ("take the comb from the desk and bring the comb to
+    me": one taking, not two; "a comb" again is another one)."""
+    if not again:
+        return pairs
+    held: set[str] = set()
+    out = []
+    for action_type, params in pairs:
+        if action_type == "get_object" and params:
+            if params[0] in held and params[0] in again and len(params) == 1:
+                continue
+            held.add(params[0])
+        elif action_type in _LETS_GO:
+            held.difference_update(params)
+        out.append((action_type, params))
+    return out
+
+
 class Interpreter:
     """Understands commands with one arena's vocabulary.
 
@@ -149,8 +186,8 @@ class Interpreter:
         return result
 
     def _read_reworded(self, text: str, tokens: list[Token]) -> Interpretation:
-        """Read the command as said when every word of it is used; else in the grammars'
-        wording (see `rewording`), with the confidence the rewording leaves."""
+        """Read the command as said when every word of it is used (the grammars' own wording);
+        else in the grammars' wording (see `rewording`), with the confidence that leaves."""
         plain = self.read_tokens(text, tokens)
         if plain.ok and plain.score >= 1.0:
             return plain
@@ -199,7 +236,8 @@ class Interpreter:
                             context.pop(stale, None)
         readings = [ClauseReading(c.text, o.match.template.name, o.match.score, o.absorbed)
                     for c, o in zip(parts, outcomes, strict=True)]
-        pairs = [task for o in outcomes if not o.absorbed for task in o.tasks]
+        pairs = _without_retaking([task for o in outcomes if not o.absorbed for task in o.tasks],
+                                  _said_again(tokens))
         pairs[:0] = self.templates.ahead(pairs)
         task_list = TaskList.of(pairs)
         return InterpretationResult(

@@ -220,9 +220,11 @@ class Rewriter:
 
 def restore(text: str, nouns: list[Token]) -> str | None:
     """The rewritten sentence with the names as said; None when a name was lost (a rule may
-    move a name, or say it again where the sentence left it understood, never drop one)."""
+    move a name, or say it again where the sentence left it understood, never drop one; "that
+    person", said again for someone already described, may become "them")."""
     seen = {int(m.group(1)) for m in _PLACEHOLDER.finditer(text)}
-    if seen != set(range(len(nouns))):
+    needed = {i for i, tok in enumerate(nouns) if tok.attrs or tok.word not in UNNAMED_PEOPLE}
+    if not needed <= seen or not seen <= set(range(len(nouns))):
         return None
     return _PLACEHOLDER.sub(lambda m: nouns[int(m.group(1))].text, text)
 

@@ -26,6 +26,7 @@
 rules:
   # -- noise: marks, fillers, contractions, politeness (cost 0) --------------------------------
   - {name: marks, style: noise, match: "(?:\\.\\.\\.+|…|!!+|\\?\\?+| -- | — | – | - )", to: " . "}
+  - {name: arrow, style: noise, match: " (?:- >|->|= >|=>|→) ", to: " to "}
   - {name: ampersand, style: noise, match: " & ", to: " and "}
   - {name: quotes, style: noise, match: "(?:^| )[\"“”()\\[\\]](?= |$)", to: " "}
   - {name: hesitation, style: noise, match: "(?:^| )(?:u+m+|u+h+|uhm+|e+r+m*|hmm+|ah+|oh|eh|mmm+)(?: ,)?(?= |$)", to: " "}
@@ -33,6 +34,7 @@ rules:
     style: noise
     match: "(?:^|(?<=[.;!?] ))(?:(?:(?:hey|hi|hello|okay|ok|alright|all right|so|well|right|now|excuse me|dear)(?: (?:robot|there|buddy|friend))?(?: ,)?|(?:listen|look) ,) )+"
     to: ""
+  - {name: tag_question, style: noise, match: " (?:,)? ?(?:yeah|right|ok|okay|alright|all right|got it|will you|would you|can you|thanks|please)(?= ?[?.!]? ?$)", to: " "}
   - {name: filler_words, style: noise, match: "(?:^| )(?:' kay|'kay|okay|ok|alright|basically|actually|like , |you know ,?|i mean ,?)(?= |$)", to: " "}
   - {name: is_contraction, style: noise, match: "(?:^| )(who|what|it|there|that|where|here|he|she|this|which|how) 's(?= |$)", to: " \\1 is"}
   - {name: would_contraction, style: noise, match: " 'd(?= |$)", to: " would"}
@@ -55,6 +57,7 @@ rules:
     match: "\\bi (?:would like|want|need|would love|would appreciate) (?:to have |to get )?((?:the|a|an|some) {thing})"
     to: "bring me \\1"
   - {name: can_i_have, style: noise, match: "\\b(?:can|could|may) i (?:have|get|please have|please get) ((?:the|a|an|some) {thing})", to: "bring me \\1"}
+  - {name: appreciate_if, style: noise, match: "\\bi (?:would |will )?(?:really )?(?:appreciate it|appreciate|love it|like it|be grateful|be glad|be happy|be thankful) if you\\b|\\bi would ask (?:that )?you(?: to)?\\b|\\bi ask (?:that )?you(?: to)?\\b|\\bi (?:would|will) ask you to\\b|\\bi ask you to\\b", to: ""}
   - name: request_frame
     style: noise
     match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were) you able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
@@ -92,7 +95,8 @@ rules:
   - {name: done_so, style: noise, match: "\\b(?:once|when|after) (?:you )?(?:have |'ve )?(?:done|finished|completed|do) (?:so|that|this|it)\\b(?: ,)?|\\bafter (?:doing|finishing) (?:so|that|this)\\b(?: ,)?", to: " then "}
   - {name: once_more, style: noise, match: "\\b(?:once more|once again|again|one more time)(?= ?[,.;!?]|$| and| then)", to: ""}
   - {name: over_to, style: noise, match: "\\bover (?=to\\b|into\\b|on\\b|onto\\b|here\\b)", to: ""}
-  - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b", to: "and then"}
+  - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b|(?:,)? after which(?: you (?:should|can|will|must|need to|are to))?", to: " and then "}
+  - {name: once_found_bare, style: noise, match: "\\b(?:once|when) (?:found|located|spotted|met)\\b(?: ,)?", to: " then "}
   - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)\\b", to: "\\1"}
   - {name: tell_me_the_number, style: noise, match: "\\band (?:then )?(?:tell|give) me (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)\\b", to: ""}
   - {stage: structure}
@@ -104,7 +108,7 @@ rules:
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see|introduce|say|ask|salute|put|place|drop|give|hand|deliver)\\b)", to: ""}
   - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
   - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
-  - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to)\\b", to: "go to"}
+  - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to|hit)\\b(?= (?:the )?Q\\d)", to: "go to"}
   - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
   - {name: pick_it_up, style: casual_verb, match: "\\bpick ((?:the |a |an |some )?{thing}|it|them) up\\b", to: "pick up \\1"}
   - {name: take_it, style: casual_verb, match: "\\bpick up (it|them)\\b", to: "take \\1"}
@@ -139,7 +143,7 @@ rules:
   - {name: greet_them, style: casual_verb, match: "\\b(?:introduce yourself|say hello|say hi)(?! to)\\b", to: "greet them"}
   - {name: answer_for_them, style: casual_verb, match: "\\banswer (?:the |a )?({question}) (?:for|from|of|to) (?:them|her|him)\\b", to: "answer \\1"}
   - {name: answer_their, style: casual_verb, match: "\\banswer (?:their|his|her) ({question})", to: "answer \\1"}
-  - {name: say_to_them, style: casual_verb, match: "\\b(?:say|tell) ({talk}) to (them|her|him)\\b", to: "tell \\2 \\1"}
+  - {name: say_to_them, style: casual_verb, match: "\\b(?:say|tell|speak) ({talk}) to (them|her|him)\\b", to: "tell \\2 \\1"}
   - {name: tell_person_talk, style: reorder, cost: 0.01, match: "\\b(?:tell|say) ((?:the |a |an )?{person}(?: (?:in|at|by|near) {place})?) ({talk})", to: "say \\2 to \\1"}
   - {name: tell_person_info_to, style: reorder, cost: 0.02, match: "\\btell ({person} (?:at|in|by) {place}) ({info}) of ({person} (?:at|in|by) {place})", to: "tell the \\2 of \\3 to \\1"}
   - name: find_out_then_tell
@@ -151,12 +155,12 @@ rules:
   - {name: count_them, style: casual_verb, match: "\\bcount (?:the |all the |all )?(?=(?:{person}|{thing}))", to: "tell me how many "}
   - {name: tell_me_after, style: noise, match: "([?.]) (?:please )?tell me(?: ,)?(?: please)? ?[.!]?$", to: "\\1"}
   - {name: tell_me_colon, style: noise, match: "\\btell me [:,] ", to: "tell me "}
-  - {name: dispose_by_throwing, style: casual_verb, match: "\\b(?:dispose of|get rid of|discard|throw away) (it|them) by throw (?:it|them)\\b", to: "throw \\1"}
+  - {name: dispose_by_throwing, style: casual_verb, match: "\\b(?:dispose of|get rid of|discard|throw away|throw) (it|them) by throw (?:it|them)\\b", to: "throw \\1"}
   - {name: bring_him_thing, style: reorder, cost: 0.01, match: "({v:deliver}) (him|her|them) ((?:the |a |an |some )?{thing})((?: (?:from|on|off|at|in) {place})?)", to: "take \\3\\4 and \\1 it to \\2"}
   - {name: hand_person_thing, style: reorder, cost: 0.01, match: "({v:deliver}) ({person})((?: (?:at|in|by) {place})?) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)", to: "take \\4\\5 and \\1 it to \\2\\3"}
   - {name: person_needs_thing, style: reorder, cost: 0.02, match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like|is waiting for|asked for|asks for|has asked for|is asking for) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)(?:(?: ,| \\.| and| so)+ (?:please )?(?:{v:deliver}) (?:it|them) to (?:him|her|them))?", to: "take \\3\\4 and give it to \\1\\2"}
   - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) ({placement})", to: "put \\1 on the \\2"}
-  - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?=(?:{verb}))", to: "\\1 and "}
+  - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?:you (?:are to|should|can|will|must|need to|have to|are going to) )?(?=(?:{verb}))", to: "\\1 and "}
   - {name: for_me_at_end, style: noise, match: "\\bfor me(?= ?[.!?]?$)", to: ""}
   - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
   - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me) (?:the number of|how many)\\b", to: "tell me how many"}
@@ -200,8 +204,13 @@ rules:
   - name: extreme_topic_first
     style: question
     cost: 0.02
-    match: "(?:^|(?<=[.;!?] ))({comparison}) ((?:object|one|item|thing) |{category} )?(?:on|at) ({placement})(?: [.?:,])? (?:what|which) (?:is it|one is it|one)"
+    match: "(?:^|(?<=[.;!?] ))({comparison}) ((?:object|one|item|thing) |{category} )?(?:on|at) ({placement})(?: [.?:,])?(?: (?:what|which) (?:is it|one is it|one))?(?= ?[?.!]? ?$| ?[?.!] )"
     to: "tell me what is the \\1 \\2on the \\3"
+  - name: look_at_extreme_there
+    style: question
+    cost: 0.02
+    match: "\\b(?:look at|check|inspect|examine|go to) ({placement})(?: and| ,)+ (?:tell me )?(?:what|which) is ({comparison}) ((?:object|one|item|thing) |{category} )?there"
+    to: "tell me what is the \\2 \\3on the \\1"
   - name: extreme_object
     style: question
     cost: 0.02
@@ -297,7 +306,7 @@ rules:
   - name: person_is_at_then_follow
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (to|into) ({place})"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (?:from there )?(to|into) ({place})"
     to: "follow \\1 from the \\3 to the \\5"
   - name: person_is_at_then_deliver
     style: split
@@ -317,8 +326,23 @@ rules:
   - name: topic_person_first
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[.;!?] ))({person})(?:(?: ,)? ((?:in|at|by|near) {place})| , ({place}))(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
-    to: "find \\1 \\2 in \\3 and "
+    match: "(?:^|(?<=[.;!?] ))({person})(?: ,)? ((?:in|at|by|near) {place})(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
+    to: "find \\1 \\2 and "
+  - name: topic_person_place
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))(?:({person}) , ({place})|({place}) , ({person}))(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
+    to: "find \\1 \\4 in \\2 \\3 and "
+  - name: topic_thing_to_place
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (from {place}) (?:onto|on|to|into|in) ({placement})(?= ?[,.!?]|$)"
+    to: "take \\1 \\2 and put it on \\3"
+  - name: topic_thing_to_person
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (from {place}) to ({person}(?: (?:in|at|by) {place})?)(?= ?[,.!?]|$)"
+    to: "take \\1 \\2 and bring it to \\3"
   - name: topic_thing_first
     style: split
     cost: 0.04
@@ -330,12 +354,21 @@ rules:
     match: "(?:^|(?<=[.;!?] ))({place})(?: :| \\.| ,)+ (?=(?:{verb}|how many)\\b)"
     to: "in the \\1 , "
   - {name: there_find_them, style: split, cost: 0.01, match: "\\bthere (?:is|are) ({person}) there ?[.,;!] (?:then )?(?:find|locate|approach) (?:them|her|him)\\b", to: "find \\1"}
-  - {name: find_then_find_them, style: split, match: "(\\bfind [^.;!?]*?) [.;,] (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
+  - {name: find_then_find_them, style: split, match: "(\\bfind [^.;!?]*?) (?:[.;,]|and) (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
   - name: has_a_question
     style: split
     cost: 0.03
     match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?)(?: there)?(?: ,)? (?:has|have|has got|wants to ask you|would like to ask you|is asking) ({question})(?: for you)?(?: ,| \\.| ;| so| and)+ (?:please )?(?:(meet|greet) (?:him|her|them) and )?answer (?:it|them|that|this)\\b"
     to: "find \\1\\2 and \\4 them and answer \\3"
+  - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
+  - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
+  - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then)+ find ({person})(?: ,| and| then)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
+  - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:what|which) is (?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
+  - name: needs_then_fetch
+    style: split
+    cost: 0.04
+    match: "({person})((?: (?:in|at|by) {place})?)(?: ,)? (?:needs|wants|should receive|should get|would like|is to receive|must receive|is waiting for) ((?:some )?{thing})(?: ;| ,| \\.| and)+ (?:please )?(?:{v:take}) (?:it|them) ((?:from|off|on|at) {place}) and (?:{v:deliver}) (?:it|them) to (?:him|her|them)"
+    to: "take \\3 \\4 and give it to \\1\\2"
   - {name: ingrid_heading, style: split, cost: 0.04, match: "({person}) ((?:at|in) {place})(?: ,)? (?:is|are) (?:go to|heading to|going to|walking to|moving to|on the way to|on her way to|on his way to|on their way to|headed to) ({place})(?: \\.| ;| ,)+ (?:please )?follow (?:her|him|them)(?: there)?", to: "follow \\1 from \\2 to the \\3"}
   - {name: starting_from, style: reorder, cost: 0.02, match: "(?:^|(?<=[.;!?] ))(?:starting|beginning|start|begin) (?:from|at) ({place})(?: ,)? follow ({person})", to: "follow \\2 from the \\1"}
   - name: person_is_at_before
@@ -357,7 +390,7 @@ rules:
   # -- reordered clauses --------------------------------------------------------------------------
   - {name: once_there, style: reorder, cost: 0.01, match: "\\b(?:once|when|after|as soon as) (?:you are |you get |you have arrived |you arrive )?there ,?|\\bwhile (?:you are )?there ,?|\\bonce arrived ,?", to: "then"}
   - {name: when_found, style: reorder, cost: 0.01, match: "(?:^|(?<=[.;!?] ))(?:once|when|after|as soon as) (?:you )?(?:have |'ve )?(?:find|see|spot|locate|reach|meet|found|got|get|have|hold|grab|take|pick up) (?:her|him|them|it)(?: ,)?", to: "then"}
-  - {name: once_found, style: reorder, cost: 0.01, match: "(?:;|,|and)(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?(?:find|see|spot|locate|reach|meet|found|got|get|have|hold|grab|take|pick up) (?:her|him|them|it)(?: ,)?", to: " and"}
+  - {name: once_found, style: reorder, cost: 0.01, match: "(?:;|,|and)(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?(?:find|see|spot|locate|reach|meet|found|got|get|have|hold|grab|take|pick up) (?:her|him|them|it|one)(?: ,)?", to: " and"}
   - name: once_at_place
     style: reorder
     cost: 0.02
@@ -397,6 +430,8 @@ rules:
     to: "\\1the \\3\\2it"
 
   # -- structures said another way ---------------------------------------------------------------
+  - {name: that_person, style: pronoun, cost: 0.01, match: "\\b(?:that|this|the same|said) (Q\\d+PH)\\b", to: "them"}
+  - {name: once_fetched_it, style: reorder, match: "\\b(?:once|after|when) (?:you )?(?:have )?(?:fetch|take|grab|get|pick up|find|found|got|fetched|taken|grabbed|picked up|collect|collected) (?:it|them)(?= ?[.?!]|$)", to: ""}
   - name: bring_from_to_me
     style: reorder
     cost: 0.01
