@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .actions import Catalogue, default_catalogue
+from .actions import Catalogue, Role, default_catalogue
 from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
 from .rewording import LOST, Rewriter, restore
@@ -59,10 +59,6 @@ def _structure(matches: list[Match]) -> str:
     return "+".join(names)
 
 
-#: What the robot does with an object it took: it holds it until one of these tasks.
-_LETS_GO = frozenset({"deliver_in_position", "handover_object", "put_object_in_location"})
-
-
 def _said_again(tokens: list[Token]) -> frozenset[str]:
     """The names said a second time with "the" ("... bring the comb to me": that comb)."""
     seen: set[str] = set()
@@ -76,9 +72,9 @@ def _said_again(tokens: list[Token]) -> frozenset[str]:
     return frozenset(again)
 
 
-def _without_retaking(pairs: list[tuple[str, tuple[str, ...]]],
-                      again: frozenset[str]) -> list[tuple[str, tuple[str, ...]]]:
-    """The task list without a second ``get_object`` of an object the robot still holds and
+def _without_retaking(pairs: list[tuple[str, tuple[str, ...]]], again: frozenset[str],
+                      catalogue: Catalogue) -> list[tuple[str, tuple[str, ...]]]:
+    """The task list without a second taking of an object the robot still holds and
     the command names again as that one ("take the comb from the desk and bring the comb to
     me": one taking, not two; "a comb" again is another one)."""
     if not again:
@@ -86,11 +82,11 @@ def _without_retaking(pairs: list[tuple[str, tuple[str, ...]]],
     held: set[str] = set()
     out = []
     for action_type, params in pairs:
-        if action_type == "get_object" and params:
+        if catalogue.has_role(action_type, Role.TAKE_OBJECT) and params:
             if params[0] in held and params[0] in again and len(params) == 1:
                 continue
             held.add(params[0])
-        elif action_type in _LETS_GO:
+        elif catalogue.has_role(action_type, Role.RELEASE_OBJECT):
             held.difference_update(params)
         out.append((action_type, params))
     return out
@@ -203,7 +199,7 @@ class Interpreter:
             reworded.reworded = restored
             reworded.rewording = rewording.rules
             return reworded
-        return plain if plain.ok else reworded
+        return plain  # both failed: the reason speaks of the words as said
 
     def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
         parts = clauses(tokens)
@@ -237,7 +233,7 @@ class Interpreter:
         readings = [ClauseReading(c.text, o.match.template.name, o.match.score, o.absorbed)
                     for c, o in zip(parts, outcomes, strict=True)]
         pairs = _without_retaking([task for o in outcomes if not o.absorbed for task in o.tasks],
-                                  _said_again(tokens))
+                                  _said_again(tokens), self.catalogue)
         pairs[:0] = self.templates.ahead(pairs)
         task_list = TaskList.of(pairs)
         return InterpretationResult(

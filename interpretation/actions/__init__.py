@@ -11,6 +11,7 @@ from .catalogue import (
     ACTIONS_DIR,
     MEETING_ROLES,
     ONLY_IF,
+    SHARED_ROLES,
     STYLES,
     ActionType,
     Catalogue,
@@ -37,7 +38,7 @@ from .kinds import COMMAND_POSITION, EXIT, PERSON_WORDS, Marker, is_marker, para
 
 __all__ = [
     "ACTIONS_DIR", "STYLES", "ActionType", "Catalogue", "CatalogueError", "Evaluation", "Form", "KindOf", "MEETING_ROLES", "ONLY_IF",
-    "Phrase", "Ref", "Role", "StagingRule", "Subtask", "Variant", "When", "WordStyle", "action_for",
+    "Phrase", "Ref", "Role", "SHARED_ROLES", "StagingRule", "Subtask", "Variant", "When", "WordStyle", "action_for",
     "default_catalogue", "first_phrase", "load_catalogue", "load_record", "parse_record",
     "COMMAND_POSITION", "EXIT", "PERSON_WORDS", "Marker", "is_marker", "param_kinds", "word_kinds",
 ]

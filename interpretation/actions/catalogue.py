@@ -74,7 +74,13 @@ class Role(enum.StrEnum):
     #: talks with the person an earlier task found (listens to them, answers them), who must
     #: then be approached so they are heard (a subtask with ``only_if: meets``).
     TALK_TO = "talk_to"
+    #: the robot no longer holds the object once the task succeeded (delivered, handed over,
+    #: put down): a later taking of that object is a new one (the interpreter relies on it).
+    RELEASE_OBJECT = "release_object"
 
+
+#: Roles several action types play (code asks `Catalogue.has_role`, never `with_role`).
+SHARED_ROLES = frozenset({Role.RELEASE_OBJECT})
 
 #: The conditions a subtask may be kept on (``only_if``): ``meets`` — a later task of the plan
 #: deals with the person this task finds in person (a role `MEETING_ROLES`).

@@ -1,6 +1,7 @@
 # deliver_in_position: hand the held object over where the command was given (thesis
 # Appendix D.1).
 name: deliver_in_position
+roles: [release_object]
 from: thesis
 forms:
   - params: "[object, current_loc]"

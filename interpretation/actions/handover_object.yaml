@@ -1,7 +1,7 @@
 # handover_object: hand the held object to the person found before (thesis Appendix D.1).
 name: handover_object
 from: thesis
-roles: [hand_over]
+roles: [hand_over, release_object]
 forms:
   - params: "[object]"
     meaning: hand the held object to the person found by the preceding `find_person_in_room [person, place]`

@@ -1,5 +1,6 @@
 # put_object_in_location: put the held object on a placement (thesis Appendix D.1).
 name: put_object_in_location
+roles: [release_object]
 from: thesis
 forms:
   - params: "[placement, object]"

@@ -13,6 +13,7 @@ import yaml
 from gpsr_smach.dialogue.open_challenge import explain_plan
 from interpretation.actions import (
     ACTIONS_DIR,
+    SHARED_ROLES,
     CatalogueError,
     Role,
     action_for,
@@ -76,6 +77,9 @@ def test_roles_name_one_action_type_each() -> None:
     catalogue = default_catalogue()
     for role in Role:
         found = [r.name for r in catalogue if role in r.roles]
+        if role in SHARED_ROLES:
+            assert found, role
+            continue
         assert len(found) == 1, (role, found)
         assert action_for(role) == found[0]
 

@@ -18,10 +18,10 @@ def with_fallback(leipzig: Arena) -> Interpreter:
 
 
 def test_out_of_grammar_verb_gives_a_low_confidence_reading(with_fallback: Interpreter) -> None:
-    result = with_fallback.interpret("could you retrieve the coke from the bar and bring it to me")
-    assert result.ok and result.low_confidence
-    assert result.tasks.compact()[:2] == [["update_object_location", ["coke", "bar"]],
-                                          ["get_object", ["coke", "bar"]]]
+    # "chase" is neither a grammar verb nor one the rewording rules know; the parser's lemma is
+    result = with_fallback.interpret("find anna in the kitchen and chase her")
+    assert result.ok and result.low_confidence and not result.sure
+    assert result.tasks.compact()[0] == ["update_object_location", ["anna", "kitchen"]]
 
 
 def test_grammar_readings_stay_high_confidence(with_fallback: Interpreter) -> None:
