@@ -58,7 +58,7 @@ MACROS = {
 }
 #: Macros that are not a set of letters: a person said without a name or a description
 #: ("the person": letters PH), and a stretch of words with no name and no sentence mark.
-FIXED_MACROS = {"someone": r"\bQ\d+PH\b", "gap": r"(?:(?!Q\d)[^.;!?])*?"}
+FIXED_MACROS = {"someone": r"\bQ\d+PH\b", "named": r"\bQ\d+P\b", "gap": r"(?:(?!Q\d)[^.;!?])*?"}
 
 #: Why a rewriting is refused when a rule lost a name (a rules file's mistake, not the operator's).
 LOST = "I could not put that command in my own words without losing part of it; please say it more simply."
@@ -130,14 +130,14 @@ class Rewriter:
         article before a name is left out."""
         words: list[str] = []
         nouns: list[Token] = []
-        numbers: dict[tuple[str, frozenset[str]], int] = {}
+        numbers: dict[tuple[str, frozenset[str], tuple[str, ...]], int] = {}
         for i, tok in enumerate(tokens):
             if tok.tag == "det" and tok.word in ARTICLES and i + 1 < len(tokens) and tokens[i + 1].tag == "noun":
                 continue  # "the kitchen" and "kitchen" read alike; rules need not say both
             if tok.tag == "noun":
-                key = (tok.word, tok.types)
+                key = (tok.word, tok.types, tok.attrs)
                 number = numbers.get(key)
-                if number is None or tok.attrs:
+                if number is None:
                     number = numbers[key] = len(nouns)
                     nouns.append(tok)
                 letters = "".join(dict.fromkeys(KIND_LETTERS.get(t, OTHER_LETTER)

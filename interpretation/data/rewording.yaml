@@ -25,8 +25,8 @@
 
 rules:
   # -- noise: marks, fillers, contractions, politeness (cost 0) --------------------------------
-  - {name: marks, style: noise, match: "(?:\\.\\.\\.+|…|!!+|\\?\\?+| -- | — | – | - )", to: " . "}
   - {name: arrow, style: noise, match: " (?:- >|->|= >|=>|→) ", to: " to "}
+  - {name: marks, style: noise, match: "(?:\\.\\.\\.+|…|!!+|\\?\\?+| -- | — | – | - )", to: " . "}
   - {name: ampersand, style: noise, match: " & ", to: " and "}
   - {name: quotes, style: noise, match: "(?:^| )[\"“”()\\[\\]](?= |$)", to: " "}
   - {name: hesitation, style: noise, match: "(?:^| )(?:u+m+|u+h+|uhm+|e+r+m*|hmm+|ah+|oh|eh|mmm+)(?: ,)?(?= |$)", to: " "}
@@ -34,7 +34,8 @@ rules:
     style: noise
     match: "(?:^|(?<=[.;!?] ))(?:(?:(?:hey|hi|hello|okay|ok|alright|all right|so|well|right|now|excuse me|dear)(?: (?:robot|there|buddy|friend))?(?: ,)?|(?:listen|look) ,) )+"
     to: ""
-  - {name: tag_question, style: noise, match: " (?:,)? ?(?:yeah|right|ok|okay|alright|all right|got it|will you|would you|can you|thanks|please)(?= ?[?.!]? ?$)", to: " "}
+  - {name: tag_question, style: noise, match: " (?:,)? ?(?:yeah|right|ok|okay|alright|all right|got it|will you|would you|can you|would ya|will ya|ya|thanks|please)(?= ?[?.!]? ?$)", to: " "}
+  - {name: like_filler, style: noise, match: "(?:^|(?<=[ ,]))like ,", to: " "}
   - {name: filler_words, style: noise, match: "(?:^| )(?:' kay|'kay|okay|ok|alright|basically|actually|like , |you know ,?|i mean ,?)(?= |$)", to: " "}
   - {name: is_contraction, style: noise, match: "(?:^| )(who|what|it|there|that|where|here|he|she|this|which|how) 's(?= |$)", to: " \\1 is"}
   - {name: would_contraction, style: noise, match: " 'd(?= |$)", to: " would"}
@@ -57,7 +58,11 @@ rules:
     match: "\\bi (?:would like|want|need|would love|would appreciate) (?:to have |to get )?((?:the|a|an|some) {thing})"
     to: "bring me \\1"
   - {name: can_i_have, style: noise, match: "\\b(?:can|could|may) i (?:have|get|please have|please get) ((?:the|a|an|some) {thing})", to: "bring me \\1"}
-  - {name: appreciate_if, style: noise, match: "\\bi (?:would |will )?(?:really )?(?:appreciate it|appreciate|love it|like it|be grateful|be glad|be happy|be thankful) if you\\b|\\bi would ask (?:that )?you(?: to)?\\b|\\bi ask (?:that )?you(?: to)?\\b|\\bi (?:would|will) ask you to\\b|\\bi ask you to\\b", to: ""}
+  - {name: appreciate_if, style: noise, match: "\\bi (?:would |will )?(?:really |kindly )?(?:appreciate it|appreciate|love it|like it|be grateful|be glad|be happy|be thankful) if you\\b|\\bi (?:would )?(?:kindly )?ask (?:that )?you(?: to)?\\b|\\bi ask (?:that )?you(?: to)?\\b|\\bi (?:would|will) ask you to\\b|\\bi ask you to\\b", to: ""}
+  - {name: which_you_find, style: noise, match: "(?: ,)? (?:which|that) you (?:will|'ll|can|should|may|might|would) (?:find|see|spot|locate)(?= (?:on|in|at|inside)\\b)", to: ""}
+  - {name: who_is_there_already, style: noise, match: "(?: ,)? (?:who|which|that) (?:is|should be|will be|must be|would be|'ll be|ought to be) (?:already |waiting )?there(?: ,)?", to: " "}
+  - {name: making_sure, style: noise, match: "(?: ,)? (?:making sure|and make sure|ensuring|so) (?:that )?(?:she|he|they|it) (?:arrives?|gets? there|is|are|gets? to (?:the )?\\w+) ?(?:safely|safe|ok|okay|in one piece|fine)?(?= ?[.!?]|$)", to: ""}
+  - {name: all_the_way, style: noise, match: "\\ball the way\\b", to: ""}
   - name: request_frame
     style: noise
     match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were) you able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
@@ -96,17 +101,22 @@ rules:
   - {name: once_more, style: noise, match: "\\b(?:once more|once again|again|one more time)(?= ?[,.;!?]|$| and| then)", to: ""}
   - {name: over_to, style: noise, match: "\\bover (?=to\\b|into\\b|on\\b|onto\\b|here\\b)", to: ""}
   - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b|(?:,)? after which(?: you (?:should|can|will|must|need to|are to))?", to: " and then "}
-  - {name: once_found_bare, style: noise, match: "\\b(?:once|when) (?:found|located|spotted|met)\\b(?: ,)?", to: " then "}
-  - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)\\b", to: "\\1"}
+  - {name: meet_up_with, style: noise, match: "\\bmeet up with\\b|\\bmeet with\\b", to: "meet"}
+  - {name: off_to, style: noise, match: "(?:^|(?<=[.;!?] ))(?:off to|onward to|on to|now to)\\b", to: "go to"}
+  - {name: crack_joke, style: noise, match: "\\b(?:crack|share|make) (?=(?:a )?joke\\b)", to: "tell "}
+  - {name: once_found_bare, style: noise, match: "\\b(?:once|when) (?:found|located|spotted|met|find|locate|spot|meet)(?= ?[,.;]| then| and)(?: ,)?", to: " then "}
+  - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:have get|have got|has got|got|get|have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)\\b", to: "\\1"}
   - {name: tell_me_the_number, style: noise, match: "\\band (?:then )?(?:tell|give) me (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)\\b", to: ""}
+  - {name: once_fetched_it, style: reorder, match: "\\b(?:once|after|when) (?:you )?(?:have )?(?:fetch|take|grab|get|pick up|find|found|got|fetched|taken|grabbed|picked up|collect|collected) (?:it|them)(?= ?[.?!]|$)", to: ""}
   - {stage: structure}
+  - {name: from_to_guide, style: reorder, cost: 0.03, match: "(?:^|(?<=[.;!?] ))from ({place}) to ({place})(?: :| ,| \\.)+ ({v:guide}) ({person})", to: "\\3 \\4 from \\1 to \\2"}
   - name: fronted_place
     style: reorder
     cost: 0.03
     match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) ({place})(?: ,)? ((?:(?!Q\\d)[^.;!?])*?)(Q\\d+[A-Z]+)"
     to: "\\1\\4\\5 \\2 the \\3"
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see|introduce|say|ask|salute|put|place|drop|give|hand|deliver)\\b)", to: ""}
-  - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
+  - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step|hop|zip|dash|rush|scoot)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
   - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
   - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to|hit)\\b(?= (?:the )?Q\\d)", to: "go to"}
   - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
@@ -116,6 +126,8 @@ rules:
   - {name: get_me, style: casual_verb, match: "\\b(?:get|fetch|grab|hand|pass|take) me\\b", to: "bring me"}
   - {name: find_me, style: casual_verb, match: "\\bfind me\\b", to: "find"}
   - {name: bring_it_here, style: casual_verb, match: "\\b({v:deliver}) (it|them) (?:back )?(?:here|over here|to me here|back to me|to where i am)\\b", to: "\\1 \\2 to me"}
+  - {name: you_find_them, style: pronoun, cost: 0.01, match: "\\b(Q\\d+PH) (?:that |whom |who )?you (?:will )?(?:find|found|meet|met|see|locate|saw|spot|spotted)\\b", to: "them"}
+  - {name: run_it_to, style: casual_verb, match: "\\b(?:run|rush|whisk|zip|ferry|shuttle|carry) (it|them) (?:over |across )?to\\b", to: "bring \\1 to"}
   - {name: drop_off_with, style: casual_verb, match: "\\b(?:drop|leave|hand) (it|them) (?:off )?with\\b", to: "give \\1 to"}
   - {name: see_the, style: casual_verb, match: "(?:^|(?<=[,.;!?] ))(?:do you )?see (?=(?:{person}|{thing}))", to: "find "}
   - {name: hand_over, style: casual_verb, match: "\\b(?:hand|give|pass) (it|them|(?:the |a |an |some )?{thing}) over\\b", to: "give \\1"}
@@ -306,17 +318,17 @@ rules:
   - name: person_is_at_then_follow
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (?:from there )?(to|into) ({place})"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are|will be|should be|is waiting|waits|is standing|is sitting) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?follow (?:her|him|them) (?:from there )?(to|into) ({place})"
     to: "follow \\1 from the \\3 to the \\5"
   - name: person_is_at_then_deliver
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are|will be|should be|is waiting|waits|is standing|is sitting) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
     to: "\\4 \\1 \\2 the \\3"
   - name: person_is_at_then_meet
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?(?:go there(?: ,| and)? )?(meet|greet|find|locate|say hello to|introduce yourself to) (?:him|her|them)\\b"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are|will be|should be|is waiting|waits|is standing|is sitting) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (?:then )?(?:go there(?: ,| and)? )?(meet|greet|find|locate|say hello to|introduce yourself to) (?:him|her|them)\\b"
     to: "\\4 \\1 \\2 the \\3"
   - name: someone_is_there
     style: split
@@ -333,6 +345,16 @@ rules:
     cost: 0.04
     match: "(?:^|(?<=[.;!?] ))(?:({person}) , ({place})|({place}) , ({person}))(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
     to: "find \\1 \\4 in \\2 \\3 and "
+  - name: topic_clothes_count
+    style: question
+    cost: 0.03
+    match: "(?:^|(?<=[.;!?] ))({look}) ({look}) (in|at) ({room})(?: \\.| ,| :| -)+ (?:tell me )?how many ({person}) (?:are )?(?:wearing|in|dressed in|have on|with) (?:them|those|these|one|it)"
+    to: "tell me how many \\5 in the \\4 are wearing \\1 \\2"
+  - name: topic_thing_count
+    style: question
+    cost: 0.03
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (?:on|in|at) ({placement})(?: \\.| ,| :| -)+ (?:tell me )?how many(?: are there| of them| are on it| are there on it)?(?= ?[?.!]? ?$)"
+    to: "tell me how many \\1 there are on the \\2"
   - name: topic_thing_to_place
     style: split
     cost: 0.04
@@ -358,8 +380,8 @@ rules:
   - name: has_a_question
     style: split
     cost: 0.03
-    match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?)(?: there)?(?: ,)? (?:has|have|has got|wants to ask you|would like to ask you|is asking) ({question})(?: for you)?(?: ,| \\.| ;| so| and)+ (?:please )?(?:(meet|greet) (?:him|her|them) and )?answer (?:it|them|that|this)\\b"
-    to: "find \\1\\2 and \\4 them and answer \\3"
+    match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?)(?: there)?(?: ,)? (?:has|have|has got|wants to ask you|would like to ask you|is asking) ({question})(?: for you)?(?: ,| \\.| ;| so| and)+ (?:please )?(?:(?:meet|greet|find|approach) (?:him|her|them) and )?answer (?:it|them|that|this)\\b"
+    to: "find \\1\\2 and answer \\3"
   - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
   - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
   - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then)+ find ({person})(?: ,| and| then)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
@@ -369,12 +391,24 @@ rules:
     cost: 0.04
     match: "({person})((?: (?:in|at|by) {place})?)(?: ,)? (?:needs|wants|should receive|should get|would like|is to receive|must receive|is waiting for) ((?:some )?{thing})(?: ;| ,| \\.| and)+ (?:please )?(?:{v:take}) (?:it|them) ((?:from|off|on|at) {place}) and (?:{v:deliver}) (?:it|them) to (?:him|her|them)"
     to: "take \\3 \\4 and give it to \\1\\2"
+  - {name: find_follow_to, style: split, cost: 0.03, match: "\\b(?:find|go to|locate|look for) ({named}) (at|in|by) ({place})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them)(?: from there)? (to|into) ({place})", to: "follow \\1 from \\3 to \\5"}
+  - name: tell_info_to_other
+    style: reorder
+    cost: 0.02
+    match: "\\b(?:look at|observe|check|watch|find|see|go to) ({person} (?:at|in|by) {place})(?: and| ,)? (?:note|see|check|get|find out|learn|remember|figure out|look at) (?:what )?({info})(?: they are making| they make| they are in| they have)?(?: \\.| ,| and| then)+ (?:then )?(?:tell|say|give|pass|share|report)(?: it| this| that)?(?: on)?(?: to)? ({person} (?:at|in|by) {place})"
+    to: "tell the \\2 of \\1 to \\3"
+  - {name: asked_then_tell, style: reorder, cost: 0.02, match: "\\btell me ({info}) of ({person} (?:at|in|by) {place}) ?[?.;,] (?:then )?(?:tell|say it to|tell it to|report it to|pass it on to|pass it to) ({person} (?:at|in|by) {place})", to: "tell the \\1 of \\2 to \\3"}
+  - name: thing_needs_finding
+    style: split
+    cost: 0.03
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (?:needs to be|must be|has to be|should be|is to be) (?:find|found|located|fetched|picked up|grabbed|taken|brought|locate|fetch|take|grab)(?: :| \\.| ,| ;)+ (.*?)\\bit\\b"
+    to: "\\2\\1"
   - {name: ingrid_heading, style: split, cost: 0.04, match: "({person}) ((?:at|in) {place})(?: ,)? (?:is|are) (?:go to|heading to|going to|walking to|moving to|on the way to|on her way to|on his way to|on their way to|headed to) ({place})(?: \\.| ;| ,)+ (?:please )?follow (?:her|him|them)(?: there)?", to: "follow \\1 from \\2 to the \\3"}
   - {name: starting_from, style: reorder, cost: 0.02, match: "(?:^|(?<=[.;!?] ))(?:starting|beginning|start|begin) (?:from|at) ({place})(?: ,)? follow ({person})", to: "follow \\2 from the \\1"}
   - name: person_is_at_before
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!]"
+    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are|will be|should be|is waiting|waits|is standing|is sitting) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!]"
     to: "find \\1 \\2 the \\3 ."
   - name: person_is_at_after_find
     style: split
@@ -431,7 +465,6 @@ rules:
 
   # -- structures said another way ---------------------------------------------------------------
   - {name: that_person, style: pronoun, cost: 0.01, match: "\\b(?:that|this|the same|said) (Q\\d+PH)\\b", to: "them"}
-  - {name: once_fetched_it, style: reorder, match: "\\b(?:once|after|when) (?:you )?(?:have )?(?:fetch|take|grab|get|pick up|find|found|got|fetched|taken|grabbed|picked up|collect|collected) (?:it|them)(?= ?[.?!]|$)", to: ""}
   - name: bring_from_to_me
     style: reorder
     cost: 0.01
@@ -483,5 +516,7 @@ rules:
   - {name: then_for, style: ellipsis, cost: 0.03, match: "\\b(find)\\b((?:(?!{verb})[^.;!?])*?) (and then|then|and|,|, then|, and then) for ", to: "\\1\\2 \\3 \\1 "}
   - {name: another_person, style: ellipsis, cost: 0.03, match: "\\b({v:find}) ((?:a |an |the )?)({person}) ((?:at|in) {place})( ,| and| then|, then| and then|, and then) (?:another|one more|a second|then one|one|someone else)(?: {person}| one)? ((?:at|in) {place})", to: "\\1 \\2\\3 \\4\\5 \\1 \\2\\3 \\6"}
   - {name: two_talks, style: ellipsis, cost: 0.02, match: "\\b({v:speak}) ((?:them |her |him |me )?)({talk}) (?:and|as well as|,|plus|and also) ({talk})", to: "\\1 \\2\\3 and \\1 \\2\\4"}
-  - {name: find_then_greet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ({person}(?: (?:in|at|by) {place})?)(?: (?:\\.|,|and|then))+ greet (?:them|her|him)\\b", to: "greet \\1"}
+  - {name: find_then_greet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ({person}(?: (?:in|at|by) {place})?)(?: (?:\\.|,|and|then))+ {v:greet} (?:them|her|him)\\b", to: "greet \\1"}
   - {name: find_then_meet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ({person}(?: (?:in|at|by) {place})?)(?: (?:\\.|,|and|then))+ meet (?:them|her|him)\\b", to: "meet \\1"}
+  - {name: ellipsis_next_sentence, style: ellipsis, cost: 0.03, match: "\\b({verb})\\b((?:(?!{verb})[^.;!?])*?) ([.;]) (then|and then|and|also|next) ((?:{person}|{thing}) (?:in|at|on|from|near|by|inside) )", to: "\\1\\2 \\3 \\4 \\1 \\5"}
+  - {name: take_off_onto, style: reorder, cost: 0.02, match: "({v:take}) ((?:some )?{thing}) ((?:off|from) {place}) (?:and )?(?:onto|on to|over to|to) ({placement})", to: "take \\2 \\3 and put it on \\4"}
