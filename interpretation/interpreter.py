@@ -59,6 +59,14 @@ def _structure(matches: list[Match]) -> str:
     return "+".join(names)
 
 
+def _kept(token: Token, params: set[str]) -> bool:
+    """Whether a task list keeps what a name said: the name itself (a person without one
+    needs none), and all of a description ("wearing red shirts": red and shirt)."""
+    if token.attrs:
+        return set(token.attrs) <= params
+    return token.word in params or token.word in UNNAMED_PEOPLE
+
+
 def _said_again(tokens: list[Token]) -> frozenset[str]:
     """The names said a second time with "the" ("... bring the comb to me": that comb)."""
     seen: set[str] = set()
@@ -183,23 +191,41 @@ class Interpreter:
 
     def _read_reworded(self, text: str, tokens: list[Token]) -> Interpretation:
         """Read the command as said when every word of it is used (the grammars' own wording);
-        else in the grammars' wording (see `rewording`), with the confidence that leaves."""
+        else in the grammars' wording (see `rewording`), with the confidence that leaves. A
+        reading whose tasks leave out a name the command said is an error, never a plan."""
         plain = self.read_tokens(text, tokens)
-        if plain.ok and plain.score >= 1.0:
-            return plain
+        if isinstance(plain, InterpretationResult):
+            plain.confidence = plain.score  # a word left over: not sure of the reading
+            if plain.score >= 1.0:
+                return self._names_kept(plain, tokens)
         rewording, nouns = self.rewriter.reword(tokens, self.tokenizer.tokenize)
         if rewording.refusal and rewording.refusal != LOST:
             return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
         restored = restore(rewording.text, nouns) if rewording.changed and not rewording.refusal else None
         if restored is None:
-            return plain
+            return self._names_kept(plain, tokens)
         reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
         if isinstance(reworded, InterpretationResult):
-            reworded.confidence = min(reworded.confidence, rewording.confidence)
+            reworded.confidence = round(reworded.score * rewording.confidence, 4)
             reworded.reworded = restored
             reworded.rewording = rewording.rules
-            return reworded
-        return plain  # both failed: the reason speaks of the words as said
+            return self._names_kept(reworded, tokens)
+        return self._names_kept(plain, tokens)  # both failed: the reason speaks of the words as said
+
+    @staticmethod
+    def _names_kept(result: Interpretation, said: list[Token]) -> Interpretation:
+        """The result, or an error when its tasks leave out a name the command said (or a
+        described person's description): a shorter plan than was asked is never run."""
+        if not isinstance(result, InterpretationResult):
+            return result
+        params = {p for task in result.tasks.tasks for p in task.params}
+        lost = [t for t in said if t.tag == "noun" and not _kept(t, params)]
+        if not lost:
+            return result
+        shown = ", ".join(f"'{t.text}'" for t in dict.fromkeys(lost))
+        return InterpretationError(result.text, f"I understood part of that, but not what {shown} "
+                                   f"{'is' if len(lost) == 1 else 'are'} for in it; please say it another way.",
+                                   result.tokens, result.syntax, result.clauses)
 
     def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
         parts = clauses(tokens)
@@ -298,11 +324,15 @@ class Interpreter:
             raise _Failure(f"I understood '{clause.text}' only in part.")
         self._check_pronouns(clause, best)
         tied = False
+        margin = self.templates.ambiguity_margin
         for m in matches:
-            if m is not best and m.score == best.score and m.weight == best.weight:
+            if m is best:
+                continue
+            same = m.score == best.score and m.weight == best.weight
+            close = 0.0 < best.score - m.score < margin and m.score >= self.templates.threshold
+            if same or close:
                 tied = True
-                other = m.tasks()
-                if other != tasks:
+                if m.tasks() != tasks:
                     raise _Failure(
                         f"'{clause.text}' can mean two things to me ({best.template.name} or "
                         f"{m.template.name}); please say it another way."

@@ -191,6 +191,8 @@ class TemplateSet:
     tied: dict[str, tuple[str, ...]] = field(default_factory=dict)
     #: a param word -> the tasks a task list with it begins with (asking the operator)
     first: dict[str, tuple[tuple[str, tuple[str, ...]], ...]] = field(default_factory=dict)
+    #: a reading of other tasks scoring within this much of the best makes a clause ambiguous
+    ambiguity_margin: float = 0.1
 
     @classmethod
     def load(cls, path: Path | str = TEMPLATES_PATH) -> TemplateSet:
@@ -207,6 +209,7 @@ class TemplateSet:
             tied={str(k): tuple(str(v) for v in vs) for k, vs in (data.get("tied") or {}).items()},
             first={str(word): tuple((str(a), tuple(str(p) for p in ps)) for a, ps in tasks)
                    for word, tasks in (data.get("first") or {}).items()},
+            ambiguity_margin=float(data.get("ambiguity_margin", 0.1)),
         )
 
     @property

@@ -377,6 +377,32 @@ rules:
     to: "in the \\1 , "
   - {name: there_find_them, style: split, cost: 0.01, match: "\\bthere (?:is|are) ({person}) there ?[.,;!] (?:then )?(?:find|locate|approach) (?:them|her|him)\\b", to: "find \\1"}
   - {name: find_then_find_them, style: split, match: "(\\bfind [^.;!?]*?) (?:[.;,]|and) (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
+  - name: has_a_question_meet
+    style: split
+    cost: 0.03
+    match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?)(?: there)?(?: ,)? (?:has|have|has got|wants to ask you|would like to ask you|is asking) ({question})(?: for you)?(?: ,| \\.| ;| so| and)+ (?:please )?(meet|greet) (?:him|her|them) and answer (?:it|them|that|this)\\b"
+    to: "\\4 \\1\\2 and answer \\3"
+  - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
+  - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
+  - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then)+ find ({person})(?: ,| and| then)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
+  - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:what|which) is (?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
+  - name: needs_then_fetch
+    style: split
+    cost: 0.04
+    match: "({person})((?: (?:in|at|by) {place})?)(?: ,)? (?:needs|wants|should receive|should get|would like|is to receive|must receive|is waiting for) ((?:some )?{thing})(?: ;| ,| \\.| and)+ (?:please )?(?:{v:take}) (?:it|them) ((?:from|off|on|at) {place}) and (?:{v:deliver}) (?:it|them) to (?:him|her|them)"
+    to: "take \\3 \\4 and give it to \\1\\2"
+  - {name: find_follow_to, style: split, cost: 0.03, match: "\\b(?:find|go to|locate|look for) ({named}) (at|in|by) ({place})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them)(?: from there)? (to|into) ({place})", to: "follow \\1 from \\3 to \\5"}
+  - name: tell_info_to_other
+    style: reorder
+    cost: 0.02
+    match: "\\b(?:look at|observe|check|watch|find|see|go to) ({person} (?:at|in|by) {place})(?: and| ,)? (?:note|see|check|get|find out|learn|remember|figure out|look at) (?:what )?({info})(?: they are making| they make| they are in| they have)?(?: \\.| ,| and| then)+ (?:then )?(?:tell|say|give|pass|share|report)(?: it| this| that)?(?: on)?(?: to)? ({person} (?:at|in|by) {place})"
+    to: "tell the \\2 of \\1 to \\3"
+  - {name: asked_then_tell, style: reorder, cost: 0.02, match: "\\btell me ({info}) of ({person} (?:at|in|by) {place}) ?[?.;,] (?:then )?(?:tell|say it to|tell it to|report it to|pass it on to|pass it to) ({person} (?:at|in|by) {place})", to: "tell the \\1 of \\2 to \\3"}
+  - name: thing_needs_finding
+    style: split
+    cost: 0.03
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (?:needs to be|must be|has to be|should be|is to be) (?:find|found|located|fetched|picked up|grabbed|taken|brought|locate|fetch|take|grab)(?: :| \\.| ,| ;)+ (.*?)\\bit\\b"
+    to: "\\2\\1"
   - name: has_a_question
     style: split
     cost: 0.03

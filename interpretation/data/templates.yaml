@@ -46,9 +46,13 @@
 # tokens no slot used; unknown words 1, a spare preposition 0.25). A clause's
 # best template must score at least `threshold`; among equal scores the one
 # that used more of the command (higher matched weight) wins; equal score and
-# weight with different tasks is an ambiguity, hence an interpretation error.
+# weight with different tasks is an ambiguity, hence an interpretation error (as is another
+# reading with other tasks within `ambiguity_margin` of the best).
 
 threshold: 0.75
+# another reading of the clause with other tasks that scores within this much of the best (and
+# at least the threshold) makes the clause ambiguous: an error, never a guess between the two
+ambiguity_margin: 0.1
 # what a provided key's companions are: a clause that provides `person` (a new person to deal
 # with) without saying where they are or how they were met leaves nothing of the person before
 tied:
