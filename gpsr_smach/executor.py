@@ -92,13 +92,18 @@ class CommandSummary:
     #: Every skill attempt, in order: ``{"step", "skill", "success", "reason"}`` (release adds
     #: ``"mode"``: "place" or "handover"); the evaluation counts table 5-14 from it.
     attempts: list[dict[str, Any]] = field(default_factory=list)
+    #: How sure the reading of ``text`` was (1: read as said; below: reworded or words left
+    #: over), and the command in the grammars' wording when it was reworded.
+    confidence: float = 1.0
+    reworded: str = ""
 
     def to_dict(self) -> dict[str, Any]:
-        """``{"text", "tasks", "outcomes", "outcome"}`` (and ``message``, ``attempts``, and the
-        plan shown: ``explanation``)."""
+        """``{"text", "tasks", "outcomes", "outcome"}`` (and ``message``, ``attempts``, the
+        plan shown: ``explanation``, and the reading's ``confidence`` and ``reworded``)."""
         return {"text": self.text, "tasks": self.tasks, "outcomes": self.outcomes,
                 "outcome": self.outcome, "message": self.message, "attempts": list(self.attempts),
-                "explanation": self.explanation}
+                "explanation": self.explanation, "confidence": self.confidence,
+                "reworded": self.reworded}
 
 
 class Executor:
@@ -163,8 +168,14 @@ class Executor:
     def compile(self, tasks: Iterable[TaskProtocol]) -> CompiledPlan:
         return self.compiler.compile(tasks)
 
-    def execute_command(self, text: str, on_feedback: FeedbackCallback | None = None) -> CommandSummary:
-        """Interpret, compile and run one command; raises `BusyError` while another runs."""
+    def execute_command(self, text: str, on_feedback: FeedbackCallback | None = None,
+                        accept_unsure: bool = False) -> CommandSummary:
+        """Interpret, compile and run one command; raises `BusyError` while another runs.
+
+        With no dialogue to confirm it, a reading that is not sure (a reworded command, a
+        word left over, the fallback's) runs only with ``accept_unsure``; otherwise the
+        summary is NOT_UNDERSTOOD with the reading's question ("Did you mean: ...?"), its
+        tasks and its confidence, and nothing moves."""
         self._claim(text)
         try:
             started = time.monotonic()
@@ -174,7 +185,18 @@ class Executor:
                 reason = str(getattr(result, "reason", "I did not understand the command"))
                 summary = CommandSummary(text, outcome=CommandOutcome.NOT_UNDERSTOOD, message=reason)
                 return self._finish(summary, started)
-            return self._execute(text, list(result.tasks), on_feedback, started)
+            confidence = float(getattr(result, "confidence", 1.0))
+            reworded = str(getattr(result, "reworded", ""))
+            if not getattr(result, "sure", True) and not accept_unsure:
+                summary = CommandSummary(text, [_task_dict(t) for t in result.tasks],
+                                         outcome=CommandOutcome.NOT_UNDERSTOOD,
+                                         message=f"{result.paraphrase} (confidence {confidence:.2f}; "
+                                                 "send the goal with accept_unsure to run it)",
+                                         confidence=confidence, reworded=reworded)
+                return self._finish(summary, started)
+            summary = self._execute(text, list(result.tasks), on_feedback, started)
+            summary.confidence, summary.reworded = confidence, reworded
+            return summary
         finally:
             self._release()
 

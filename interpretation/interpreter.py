@@ -67,6 +67,10 @@ def _kept(token: Token, params: set[str]) -> bool:
     return token.word in params or token.word in UNNAMED_PEOPLE
 
 
+#: Words before a name said again that make it the same one ("the comb", "that comb").
+_DEFINITE = frozenset({"the", "that", "this", "those", "these", "said"})
+
+
 def _said_again(tokens: list[Token]) -> frozenset[str]:
     """The names said a second time with "the" ("... bring the comb to me": that comb)."""
     seen: set[str] = set()
@@ -74,7 +78,7 @@ def _said_again(tokens: list[Token]) -> frozenset[str]:
     for i, tok in enumerate(tokens):
         if tok.tag != "noun":
             continue
-        if tok.word in seen and i > 0 and tokens[i - 1].word == "the":
+        if tok.word in seen and i > 0 and tokens[i - 1].text.lower() in _DEFINITE:
             again.add(tok.word)
         seen.add(tok.word)
     return frozenset(again)
@@ -210,6 +214,12 @@ class Interpreter:
             reworded.reworded = restored
             reworded.rewording = rewording.rules
             return self._names_kept(reworded, tokens)
+        if plain.ok and rewording.confidence < 1.0:
+            # the sentence was built otherwise than the grammars build theirs ("... after you
+            # take it"), and read as said it leaves words out: that reading is not to be trusted
+            return InterpretationError(text, f"I understood part of that, but not how it fits "
+                                       f"together: {reworded.reason} Please say it more simply.",
+                                       reworded.tokens, reworded.syntax, reworded.clauses)
         return self._names_kept(plain, tokens)  # both failed: the reason speaks of the words as said
 
     @staticmethod

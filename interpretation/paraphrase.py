@@ -108,8 +108,13 @@ def join(parts: list[str]) -> str:
     return ", ".join(parts[:-1]) + " and " + parts[-1]
 
 
-def paraphrase(tasks: TaskList, vocab: Vocabulary | None = None, catalogue: Catalogue | None = None) -> str:
-    """The confirmation question for a task list."""
+def paraphrase(tasks: TaskList, vocab: Vocabulary | None = None, catalogue: Catalogue | None = None,
+               sure: bool = True) -> str:
+    """The confirmation question for a task list; ``sure=False`` (a reading below full
+    confidence, e.g. of a reworded command) asks whether that is what was meant."""
     if not len(tasks):
         return "I have nothing to do. Is that right?"
-    return f"You want me to {join(phrases(tasks, vocab, catalogue))}. Is that right?"
+    said = join(phrases(tasks, vocab, catalogue))
+    if not sure:
+        return f"I am not sure I understood. Did you mean: {said}?"
+    return f"You want me to {said}. Is that right?"

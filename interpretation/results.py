@@ -41,6 +41,9 @@ class InterpretationResult:
     a value all the same.
     ``low_confidence`` is set when the task list comes from the trained-parser
     fallback rather than the grammar: the executor must always confirm it.
+    ``confidence`` is 1 for a command read as said with every word used; below 1 when words
+    were left over or the command was reworded into the grammars' wording (``reworded``, by
+    the rules ``rewording``): such a reading is confirmed before it runs.
     """
 
     text: str
@@ -49,7 +52,7 @@ class InterpretationResult:
     score: float
     tokens: tuple[Token, ...]
     syntax: tuple[str, ...]
-    wording: Callable[[], str] = field(default=lambda: "", repr=False, compare=False)
+    wording: Callable[..., str] = field(default=lambda sure=True: "", repr=False, compare=False)
     clauses: tuple[ClauseReading, ...] = ()
     low_confidence: bool = False
     structure: str = ""  # the 2024 structure and follow-ups said ("takeObjFromPlcmt+deliverObjToMe")
@@ -66,9 +69,10 @@ class InterpretationResult:
 
     @functools.cached_property
     def paraphrase(self) -> str:
-        """The confirmation question ("You want me to ... Is that right?"), worded by
-        ``wording`` when first asked for: understanding a command does not wait for it."""
-        return self.wording()
+        """The confirmation question ("You want me to ... Is that right?"; "Did you mean:
+        ...?" when the reading is not `sure`), worded by ``wording`` when first asked for:
+        understanding a command does not wait for it."""
+        return self.wording(sure=self.sure)
 
     @property
     def words(self) -> list[str]:

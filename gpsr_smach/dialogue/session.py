@@ -279,8 +279,9 @@ class Understand(_DialogueState):
         d.pending = result
         d.emit("plan", result.text, paraphrase=result.paraphrase, tasks=result.tasks.to_list(),
                sexpr=result.tasks.to_sexpr(),
-               template=result.template, score=result.score, low_confidence=result.low_confidence)
-        if d.config.confirm or result.low_confidence:
+               template=result.template, score=result.score, low_confidence=result.low_confidence,
+               confidence=result.confidence, reworded=result.reworded)
+        if d.config.confirm or not result.sure:
             return "command"
         return "execute"
 

@@ -16,7 +16,7 @@ class SessionConfig:
     wait_for_door: bool = False
     go_to_waiting_pose: bool = True
     return_to_operator: bool = True  # back to the waiting pose after each command and check
-    confirm: bool = True            # False: batch runs execute without asking (low confidence still asks)
+    confirm: bool = True            # False: batch runs execute without asking (a reading not sure still asks)
     attempts: int = 3               # tries to understand one command (gpsr_2016_rules)
     max_silences: int = 3           # silent listens in a row that end the session (0: never)
     max_turns: int = 60             # listens in all, a hard bound on the session (0: none)

@@ -486,7 +486,7 @@ rules:
   - name: pronoun_before_its_name
     style: pronoun
     cost: 0.02
-    match: "^((?:(?!Q\\d)[^.;!?])*?)\\b(?:it|them)\\b((?:(?!Q\\d)[^.;!?])*?[,.;!?]? ?(?:(?!Q\\d).)*?)(?:the |a |an |some )?({thing})"
+    match: "^((?:(?!Q\\d)[^.;!?])*?)\\b(?:it|them)\\b((?:(?!Q\\d+[A-Z]*[OC])[^.;!?])*?[,.;!?]? ?(?:(?!Q\\d+[A-Z]*[OC]).)*?)(?:the |a |an |some )?({thing})"
     to: "\\1the \\3\\2it"
 
   # -- structures said another way ---------------------------------------------------------------
@@ -514,7 +514,7 @@ rules:
   - name: said_again
     style: pronoun
     cost: 0.01
-    match: "(Q\\d+[OC])\\b((?:(?!Q\\d+[A-Z]*P).)*?)\\b(bring|give|hand|deliver|carry|put|place|throw) (me )?(?:the |a |an |some )?\\1\\b(?! (?:from|off|in|at) )"
+    match: "(Q\\d+[OC])\\b((?:(?!Q\\d+[A-Z]*P).)*?)\\b(bring|give|hand|deliver|carry|put|place|throw) (me )?(?:the |a |an |some |that |this |those |these |said |the same )?\\1\\b(?! (?:from|off|in|at) )"
     to: "\\1\\2\\3 \\4it"
   - {name: bring_me_it_again, style: pronoun, match: "({v:deliver}) me it\\b", to: "\\1 it to me"}
   - name: shared_source

@@ -91,14 +91,16 @@ class ExecutorClient:
         return future.result()
 
     def send(self, text: str, timeout: float = 10.0,
-             on_feedback: Callable[[str], None] | None = None) -> tuple[Any, CommandRun]:
+             on_feedback: Callable[[str], None] | None = None,
+             accept_unsure: bool = False) -> tuple[Any, CommandRun]:
         run = CommandRun(False)
 
         def fb(msg: Any) -> None:
             run.feedback.append(msg.feedback.active_path)
             if on_feedback is not None:
                 on_feedback(msg.feedback.active_path)
-        handle = self._wait(self.action.send_goal_async(ExecuteCommand.Goal(text=text), feedback_callback=fb),
+        handle = self._wait(self.action.send_goal_async(ExecuteCommand.Goal(text=text, accept_unsure=accept_unsure),
+                                                            feedback_callback=fb),
                             timeout)
         run.accepted = bool(handle.accepted)
         return handle, run
@@ -111,8 +113,8 @@ class ExecutorClient:
         run.summary = json.loads(response.result.summary_json) if response.result.summary_json else {}
         return run
 
-    def execute(self, text: str, timeout: float = 600.0) -> CommandRun:
-        handle, run = self.send(text)
+    def execute(self, text: str, timeout: float = 600.0, accept_unsure: bool = False) -> CommandRun:
+        handle, run = self.send(text, accept_unsure=accept_unsure)
         if not run.accepted:
             return run
         return self.result(handle, run, timeout)
