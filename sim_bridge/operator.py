@@ -57,7 +57,7 @@ class Rule:
         return Rule(pattern, None if silent else str(raw["reply"]), None if times is None else int(times))
 
 
-CONFIRM = r"(did you say|do you want me to|you want me to|should i|is (that|this) (right|correct)|robot yes or robot no|say robot yes)"
+CONFIRM = r"(did you say|did you mean|do you want me to|you want me to|should i|is (that|this) (right|correct)|robot yes or robot no|say robot yes)"
 # "I am ready for your question" is not a call for a command
 READY = (r"((i am|i'm) ready(?! for (a|your|the) question)|ready for (a|your|the next) command|"
          r"what can i do for you|how can i help|"

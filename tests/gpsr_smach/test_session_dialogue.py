@@ -143,8 +143,20 @@ def test_low_confidence_is_confirmed_even_in_batch_runs(leipzig, interpreter, re
 operator:
   commands: [go to the kitchen]
 """, config=SessionConfig(confirm=False, listen_timeout=1.0))
-    assert any("Is that right?" in s for s in robot.said)
+    assert any("Did you mean: go to the kitchen?" in s for s in robot.said)
     assert runner.ran == ["go to the kitchen"]
+
+
+def test_a_reworded_command_is_asked_about_even_in_batch_runs(leipzig, interpreter, requests):
+    """Read in the grammars' wording after a rewording that moved words: below full
+    confidence, so the robot asks "Did you mean ...?" before it runs, confirmation off or on."""
+    robot, runner, report = run(leipzig, interpreter, requests, """
+operator:
+  commands: ["In the kitchen, find Anna"]
+""", config=SessionConfig(confirm=False, listen_timeout=1.0))
+    assert any("did you mean: find anna in the kitchen?" in s.lower() for s in robot.said)
+    assert "robot yes" in robot.heard
+    assert runner.ran == ["In the kitchen, find Anna"]
 
 
 def test_that_is_all_ends_the_session(leipzig, interpreter, requests):
