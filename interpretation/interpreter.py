@@ -197,28 +197,41 @@ class Interpreter:
         """Read the command as said when every word of it is used (the grammars' own wording);
         else in the grammars' wording (see `rewording`), with the confidence that leaves. A
         reading whose tasks leave out a name the command said is an error, never a plan."""
-        plain = self.read_tokens(text, tokens)
-        if isinstance(plain, InterpretationResult):
-            plain.confidence = plain.score  # a word left over: not sure of the reading
-            if plain.score >= 1.0:
-                return self._names_kept(plain, tokens)
+        plain: Interpretation | None = None
+        if not any(t.tag == "unk" for t in tokens):  # an unknown word is never used: score < 1
+            plain = self.read_tokens(text, tokens)
+            if isinstance(plain, InterpretationResult):
+                plain.confidence = plain.score  # a word left over: not sure of the reading
+                if plain.score >= 1.0:
+                    return self._names_kept(plain, tokens)
         rewording, nouns = self.rewriter.reword(tokens, self.tokenizer.tokenize)
         if rewording.refusal and rewording.refusal != LOST:
             return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
-        restored = restore(rewording.text, nouns) if rewording.changed and not rewording.refusal else None
-        if restored is None:
-            return self._names_kept(plain, tokens)
-        reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
-        if isinstance(reworded, InterpretationResult):
-            reworded.confidence = round(reworded.score * rewording.confidence, 4)
-            reworded.reworded = restored
-            reworded.rewording = rewording.rules
-            return self._names_kept(reworded, tokens)
-        if plain.ok and rewording.confidence < 1.0:
+        reworded: Interpretation | None = None
+        for attempt in (rewording, None):
+            if attempt is None:  # the first rewording did not read: one more pass of the rules
+                more = self.rewriter.again(rewording)
+                if more is rewording:
+                    break
+                attempt = rewording = more
+            restored = restore(attempt.text, nouns) if attempt.changed and not attempt.refusal else None
+            if restored is None:
+                break
+            reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
+            if isinstance(reworded, InterpretationResult):
+                reworded.confidence = round(reworded.score * attempt.confidence, 4)
+                reworded.reworded = restored
+                reworded.rewording = attempt.rules
+                return self._names_kept(reworded, tokens)
+        if plain is None:
+            plain = self.read_tokens(text, tokens)
+            if isinstance(plain, InterpretationResult):
+                plain.confidence = plain.score
+        if plain.ok and reworded is not None and rewording.confidence < 1.0:
             # the sentence was built otherwise than the grammars build theirs ("... after you
             # take it"), and read as said it leaves words out: that reading is not to be trusted
             return InterpretationError(text, f"I understood part of that, but not how it fits "
-                                       f"together: {reworded.reason} Please say it more simply.",
+                                       f"together: {reworded.reason} Please say it more simply.",  # type: ignore[union-attr]
                                        reworded.tokens, reworded.syntax, reworded.clauses)
         return self._names_kept(plain, tokens)  # both failed: the reason speaks of the words as said
 

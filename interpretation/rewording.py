@@ -20,7 +20,10 @@ needed a structural change is below full confidence and is confirmed before it r
 
 from __future__ import annotations
 
+import functools
 import re
+import re._constants as sre_c  # the standard library's own parse of a pattern (see `_needs`)
+import re._parser as sre_parse
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -72,6 +75,9 @@ class RewordingError(ValueError):
     """A rewording file that does not have the documented form."""
 
 
+_WORD = re.compile(r"[a-z']+")
+
+
 @dataclass(frozen=True)
 class Rule:
     """One rewriting: a regular expression and its replacement (a template, or a table of
@@ -84,6 +90,35 @@ class Rule:
     replace: str = ""
     words: dict[str, str] | None = None
     refuse: str = ""
+    #: sets of strings, each of which has one string in every match (empty: none known): a
+    #: sentence missing a set is not tried, which is most rules for most sentences
+    needs: tuple[tuple[str, ...], ...] = ()
+
+    @functools.cached_property
+    def _needed(self) -> tuple[tuple[frozenset[str], re.Pattern[str] | None], ...]:
+        """Each set of needs as whole words (looked up in the sentence's words) and the rest
+        (one search of the text for any of them). A need of several words is there only if
+        each of its words is: its longest word stands for it (the rules' words begin and end
+        at word boundaries; a test compares the rewritings with and without this shortcut)."""
+        out = []
+        for needs in self.needs:
+            words: set[str] = set()
+            rest: set[str] = set()
+            for need in needs:
+                whole = _whole_words(need)
+                if whole:
+                    words.add(max(whole, key=len))
+                else:
+                    rest.add(need.replace(_EDGE, ""))
+            pattern = "|".join(map(re.escape, sorted(rest, key=len, reverse=True)))
+            out.append((frozenset(words), re.compile(pattern) if rest else None))
+        return tuple(out)
+
+    def may_match(self, text: str, words: frozenset[str]) -> bool:
+        for whole, rest in self._needed:
+            if whole.isdisjoint(words) and (rest is None or rest.search(text) is None):
+                return False
+        return True
 
     def apply(self, text: str) -> str:
         table = self.words
@@ -123,6 +158,11 @@ class Rewriter:
         self.word_rules = tuple(_rule(raw, verbs, path) for raw in raws[:split])
         self.structure_rules = tuple(_rule(raw, verbs, path) for raw in raws[split + 1:])
         self._cache: dict[tuple[str, int], Rewording] = {}
+        self._indexes: dict[int, tuple[dict[str, list[int]], list[int]]] = {}
+
+    def forget(self) -> None:
+        """Drop the rewritings kept so far (a benchmark reads each sentence as new)."""
+        self._cache.clear()
 
     def anonymise(self, tokens: list[Token]) -> tuple[str, list[Token]]:
         """The sentence with each noun a placeholder, and the nouns by placeholder number.
@@ -169,19 +209,18 @@ class Rewriter:
                 return Rewording(first.text, first.rules, first.styles, 0.0, refusal=LOST), nouns
             anonymous, nouns = self.anonymise(tokenize(restored))
         second = self._stage(anonymous, self.structure_rules)
-        if second.changed and not second.refusal:
-            # a rule late in the list may leave what an earlier one reads ("who is at" gone,
-            # "find out the name of ... and tell it to ..." is seen): one more pass
-            again = self._stage(second.text, self.structure_rules)
-            if again.changed:
-                second = Rewording(again.text, second.rules + again.rules,
-                                   tuple(dict.fromkeys(second.styles + again.styles)),
-                                   round(second.confidence * again.confidence, 4), again.refusal)
         if not first.changed:
             return second, nouns
-        return Rewording(second.text, first.rules + second.rules,
-                         tuple(dict.fromkeys(first.styles + second.styles)),
-                         round(first.confidence * second.confidence, 4), second.refusal), nouns
+        return _then(first, second), nouns
+
+    def again(self, rewording: Rewording) -> Rewording:
+        """One more pass of the structure rules over a rewording (a rule late in the list may
+        leave what an earlier one reads: "who is at" gone, "find out the name of ... and tell
+        it to ..." is seen); the interpreter asks for it when the first reading fails."""
+        if rewording.refusal or not rewording.changed:
+            return rewording
+        more = self._stage(rewording.text, self.structure_rules)
+        return _then(rewording, more) if more.changed else rewording
 
     def _stage(self, anonymous: str, rules: tuple[Rule, ...]) -> Rewording:
         key = (anonymous, len(rules))
@@ -196,7 +235,13 @@ class Rewriter:
         fired: list[str] = []
         styles: list[str] = []
         confidence = 1.0
-        for rule in rules:
+        index = self._index(rules)
+        queue = self._candidates(index, text, 0)
+        while queue:
+            rule_at = queue.pop()
+            rule = rules[rule_at]
+            if not rule.may_match(text, frozenset(text.split())):
+                continue
             if rule.refuse:
                 if rule.pattern.search(text):
                     return Rewording(text.strip(), (rule.name,), (rule.style,), 0.0, refusal=rule.refuse)
@@ -215,7 +260,43 @@ class Rewriter:
                 if rule.style not in styles:
                     styles.append(rule.style)
                 confidence *= 1.0 - rule.cost
+                queue = self._candidates(index, text, rule_at + 1)
         return Rewording(text, tuple(fired), tuple(styles), round(confidence, 4))
+
+    def _index(self, rules: tuple[Rule, ...]) -> tuple[dict[str, list[int]], list[int]]:
+        """The rules by the words their first set of needs has (a rule whose needs are not
+        words is always a candidate), so a sentence looks up its own few words."""
+        known = self._indexes.get(id(rules))
+        if known is not None:
+            return known
+        by_word: dict[str, list[int]] = {}
+        always: list[int] = []
+        for i, rule in enumerate(rules):
+            needed = rule._needed
+            if not needed or needed[0][1] is not None:
+                always.append(i)
+                continue
+            for word in needed[0][0]:
+                by_word.setdefault(word, []).append(i)
+        self._indexes[id(rules)] = (by_word, always)
+        return by_word, always
+
+    @staticmethod
+    def _candidates(index: tuple[dict[str, list[int]], list[int]], text: str, start: int) -> list[int]:
+        """The rules from ``start`` on that the sentence's words make candidates, the first
+        last (a stack)."""
+        by_word, always = index
+        found = {i for i in always if i >= start}
+        for word in set(text.split()):
+            found.update(i for i in by_word.get(word, ()) if i >= start)
+        return sorted(found, reverse=True)
+
+
+def _then(first: Rewording, second: Rewording) -> Rewording:
+    """Two rewordings one after the other."""
+    return Rewording(second.text, first.rules + second.rules,
+                     tuple(dict.fromkeys(first.styles + second.styles)),
+                     round(first.confidence * second.confidence, 4), second.refusal)
 
 
 def restore(text: str, nouns: list[Token]) -> str | None:
@@ -275,7 +356,7 @@ def _rule(raw: Any, verbs: dict[str, str], path: Path | str) -> Rule:
         words = {str(k): str(v) for k, v in table.items()}
         pattern = re.compile(r"(?<![\w'])(?:" + "|".join(map(re.escape, sorted(words, key=len, reverse=True)))
                              + r")(?![\w'])")
-        return Rule(name, str(raw["style"]), cost, pattern, words=words)
+        return Rule(name, str(raw["style"]), cost, pattern, words=words, needs=_needs(pattern.pattern))
     if "match" not in raw or not ("to" in raw or "refuse" in raw):
         raise RewordingError(f"{path}: rule {name}: needs match with to (or refuse), or words")
     try:
@@ -283,4 +364,106 @@ def _rule(raw: Any, verbs: dict[str, str], path: Path | str) -> Rule:
     except re.error as exc:
         raise RewordingError(f"{path}: rule {name}: {exc}") from exc
     return Rule(name, str(raw["style"]), cost, pattern, str(raw.get("to", "")),
-                refuse=str(raw.get("refuse", "")))
+                refuse=str(raw.get("refuse", "")), needs=_needs(pattern.pattern))
+
+
+def _needs(pattern: str) -> tuple[tuple[str, ...], ...]:
+    """Sets of strings, each with one string in every match of ``pattern``, read from the
+    standard library's parse of it (the most telling few); empty when it cannot tell (the
+    rule is then always tried)."""
+    try:
+        found = _needs_of(sre_parse.parse(pattern))
+    except Exception:  # noqa: BLE001 - an unusual construct: no shortcut, not a wrong one
+        return ()
+    found.sort(key=lambda ss: -min(map(len, ss)))
+    return tuple(tuple(sorted(ss)) for ss in found[:3])
+
+
+def _needs_of(items: Any) -> list[set[str]]:
+    """For a sequence: sets of strings, one of each set in its every match. A stretch of the
+    sequence made of literals and of alternatives of literals spells a set of strings (one is
+    there); a required group, alternative or lookahead is looked into."""
+    found: list[set[str]] = []
+
+    def consider(strings: set[str] | None) -> None:
+        if strings and not any(x.strip(" " + _EDGE) == "" for x in strings):
+            found.append(strings)
+
+    span: set[str] | None = None
+    for op, arg in list(items) + [(None, None)]:
+        spelled = _strings(op, arg) if op is not None else None
+        if spelled is not None:
+            span = {a + b for a in (span or {""}) for b in spelled}
+            if len(span) <= _MAX_STRINGS:
+                continue
+            spelled = None
+        if span:
+            consider(span)
+        span = None
+        if op is sre_c.SUBPATTERN:
+            found.extend(_needs_of(arg[-1]))
+        elif op is sre_c.BRANCH:
+            branches = [_needs_of(b) for b in arg[1]]
+            if all(branches):  # each branch's most telling set: one of their union is there
+                consider(set().union(*(max(b, key=lambda ss: min(map(len, ss))) for b in branches)))
+        elif op in (sre_c.MAX_REPEAT, sre_c.MIN_REPEAT) and arg[0] >= 1:
+            found.extend(_needs_of(arg[2]))
+        elif op is sre_c.ASSERT and arg[0] == 1:  # a lookahead: what it sees is there
+            found.extend(_needs_of(arg[1]))
+    return found
+
+
+_MAX_STRINGS = 256
+_EDGE = "\x01"
+
+
+def _whole_words(need: str) -> list[str]:
+    """The words of a spelled need that are whole words of any text it is in: those with a
+    space or a word edge on both sides (a need's first and last pieces may be parts of a
+    word, as "u" is of "um" in ``u+m+``)."""
+    pieces = re.split(f"([ {_EDGE}])", need)
+    out = []
+    for i in range(0, len(pieces), 2):
+        before = i > 0
+        after = i + 1 < len(pieces)
+        if before and after and _WORD.fullmatch(pieces[i]):
+            out.append(pieces[i])
+    return out
+
+
+def _strings(op: Any, arg: Any) -> set[str] | None:
+    """The strings one parsed item spells, when it is made of literals only (else None)."""
+    if op is sre_c.LITERAL:
+        return {chr(arg)}
+    if op is sre_c.AT:  # a word's edge or the text's: spelled as a mark (see `_whole_words`)
+        return {_EDGE}
+    if op in (sre_c.ASSERT, sre_c.ASSERT_NOT):  # zero-width: spells nothing
+        return {""}
+    if op is sre_c.SUBPATTERN:
+        return _spell(arg[-1])
+    if op is sre_c.BRANCH:
+        out: set[str] = set()
+        for branch in arg[1]:
+            spelled = _spell(branch)
+            if spelled is None:
+                return None
+            out |= spelled
+        return out if len(out) <= _MAX_STRINGS else None
+    if op is sre_c.MAX_REPEAT and arg[0] == 0 and arg[1] == 1:  # optional
+        spelled = _spell(arg[2])
+        return None if spelled is None else spelled | {""}
+    if op is sre_c.IN and all(o is sre_c.LITERAL for o, _ in arg):
+        return {chr(a) for _, a in arg}
+    return None
+
+
+def _spell(items: Any) -> set[str] | None:
+    out = {""}
+    for op, arg in items:
+        spelled = _strings(op, arg)
+        if spelled is None:
+            return None
+        out = {a + b for a in out for b in spelled}
+        if len(out) > _MAX_STRINGS:
+            return None
+    return out

@@ -15,6 +15,14 @@ their ratio (absolute rates move with the machine, the ratio much less).
 
 The 2016 Categories II and III (``cat23_...``: 2,000 commands of each grammar, the same arena)
 are timed apart too: their commands chain three tasks, with vaguer words in Category III.
+
+Reworded commands (the 2026 rule): every rewording of the sets in
+``tests/interpretation/rephrased/`` is read in its set's arena; ``rephrased_exact_percent`` is
+the share that gives exactly the task list of the command it rewords (``rephrased_wrong``: how
+many gave another one), and ``rephrased_by`` the same by set, grammar, level and style. The
+leipzig sets' rewordings mixed with as many generated commands are timed against the matcher
+floor as above (``rephrased_vs_matcher``), the rewording rules' memory emptied before each
+round so each rewording is rewritten anew (``rephrased_p99_ms``).
 """
 
 from __future__ import annotations
@@ -29,6 +37,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 import spacy  # noqa: E402
+import yaml  # noqa: E402
 from spacy.matcher import PhraseMatcher  # noqa: E402
 
 from interpretation.generate import GPSR2024, generate  # noqa: E402
@@ -112,6 +121,77 @@ def time_set(interpreter: Interpreter, commands: list[Any], rounds: int, name: s
             f"{name}_commands": len(texts), f"{name}_exact": exact}
 
 
+REPHRASED = Path(__file__).resolve().parent.parent / "tests" / "interpretation" / "rephrased"
+
+
+def rephrased_sets() -> list[tuple[str, str, dict[str, Any]]]:
+    """(set name, arena, item) for every item of the rewording sets."""
+    out = []
+    for path in sorted(REPHRASED.glob("*.yaml")):
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        for item in data["items"]:
+            out.append((path.stem, str(item.get("arena", data.get("arena"))), item))
+    return out
+
+
+def rephrased_exactness(sets: list[tuple[str, str, dict[str, Any]]]) -> dict[str, Any]:
+    """How many rewordings give exactly their command's task list, overall and by kind."""
+    readers: dict[str, Interpreter] = {}
+    totals: dict[str, list[int]] = {}
+    wrong = 0
+    for name, arena, item in sets:
+        if arena not in readers:
+            path = Path(__file__).resolve().parent.parent / arena
+            readers[arena] = Interpreter(load_arena(str(path) if path.suffix == ".yaml" else arena))
+        for rw in item["rewordings"]:
+            result = readers[arena].interpret(rw["text"])
+            good = result.ok and result.tasks.compact() == item["tasks"]
+            wrong += result.ok and not good
+            for key in ("all", f"set:{name}", f"grammar:{item['grammar']}", f"level:{rw['level']}",
+                        *(f"style:{style}" for style in rw["styles"])):
+                totals.setdefault(key, [0, 0])
+                totals[key][0] += good
+                totals[key][1] += 1
+    by = {k: round(100 * good / n, 1) for k, (good, n) in sorted(totals.items()) if k != "all"}
+    good, n = totals["all"]
+    return {"rephrased_commands": n, "rephrased_exact_percent": round(100 * good / n, 1),
+            "rephrased_wrong": wrong, "rephrased_by": by}
+
+
+def time_rephrased(interpreter: Interpreter, arena: object, reworded: list[str], generated: list[str],
+                   rounds: int) -> dict[str, float]:
+    """The rewordings mixed with generated commands against the matcher floor (as `time_2024`),
+    each rewording rewritten anew every round."""
+    nlp, matcher = floor_matcher(arena)
+    make_doc = nlp.make_doc  # type: ignore[attr-defined]
+    mix = [t for pair in zip(reworded, generated, strict=False) for t in pair]
+    clock = time.perf_counter
+    latencies: list[float] = []
+    reading = floor = 0.0
+    for _ in range(rounds):
+        interpreter.rewriter.forget()
+        for k in range(0, len(mix), BLOCK):
+            block = mix[k:k + BLOCK]
+            start = clock()
+            for text in block:
+                matcher(make_doc(text))  # type: ignore[operator]
+            floor += clock() - start
+            start = clock()
+            for text in block:
+                t = clock()
+                interpreter.interpret(text)
+                latencies.append(clock() - t)
+            reading += clock() - start
+    latencies.sort()
+    n = len(latencies)
+    return {"rephrased_mix_per_second": round(n / reading, 1),
+            "rephrased_p50_ms": round(percentile(latencies, 0.50) * 1000, 4),
+            "rephrased_p99_ms": round(percentile(latencies, 0.99) * 1000, 4),
+            "rephrased_max_ms": round(latencies[-1] * 1000, 4),
+            "rephrased_matcher_per_second": round(n / floor, 1),
+            "rephrased_vs_matcher": round(floor / reading, 4)}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--json", action="store_true")
@@ -163,6 +243,12 @@ def main() -> int:
         if (r := interpreter.interpret(c.text)).ok and r.tasks.compact() == c.tasks.compact())
     commands_2016 = [c for g in ("2016-cat2", "2016-cat3") for c in generate(g, arena, args.count, seed=12345)]
     figures.update(time_set(interpreter, commands_2016, args.rounds, "cat23"))
+    sets = rephrased_sets()
+    reworded = [rw["text"] for _, set_arena, item in sets if set_arena == args.arena
+                for rw in item["rewordings"]]
+    generated = [c.text for c in commands_2024[:len(reworded) // 2]] + texts[:len(reworded) - len(reworded) // 2]
+    figures.update(time_rephrased(interpreter, arena, reworded, generated, args.rounds))
+    figures.update(rephrased_exactness(sets))
     if args.json:
         print(json.dumps(figures))
     else:
@@ -170,8 +256,14 @@ def main() -> int:
               "cat23: 2016 Categories II and III; gpsr2024: the 2024-2026 set; "
               f"arena {arena.name})")
         for key, value in figures.items():
-            print(f"  {key:<22} {value}")
-        print("  target                 >= 5000 commands/s, p99 < 2 ms; gpsr2024_vs_matcher >= 0.1")
+            if isinstance(value, dict):
+                print(f"  {key}:")
+                for k, v in value.items():
+                    print(f"    {k:<28} {v}")
+            else:
+                print(f"  {key:<22} {value}")
+        print("  target                 >= 5000 commands/s, p99 < 2 ms; gpsr2024_vs_matcher >= 0.1; "
+              "rephrased_vs_matcher >= 0.1, rephrased_p99_ms < 2")
     return 0
 
 
