@@ -63,12 +63,20 @@ rules:
   - {name: who_is_there_already, style: noise, match: "(?: ,)? (?:who|which|that) (?:is|should be|will be|must be|would be|'ll be|ought to be) (?:already |waiting )?there(?: ,)?", to: " "}
   - {name: making_sure, style: noise, match: "(?: ,)? (?:making sure|and make sure|ensuring|so) (?:that )?(?:she|he|they|it) (?:arrives?|gets? there|is|are|gets? to (?:the )?\\w+) ?(?:safely|safe|ok|okay|in one piece|fine)?(?= ?[.!?]|$)", to: ""}
   - {name: all_the_way, style: noise, match: "\\ball the way\\b", to: ""}
+  - {name: you_are_asked, style: noise, match: "\\byou (?:are|'re|were|have been) (?:asked|requested|required|expected|instructed|kindly asked|kindly requested) to\\b|\\byou (?:have|need|must|should|ought) to\\b", to: ""}
+  - {name: it_would_be_nice, style: noise, match: "\\bit (?:would|will|'d) be (?:really |very |so |much )?(?:great|nice|helpful|lovely|good|wonderful|awesome|perfect|appreciated|fantastic|kind|brilliant) if you(?: could| would| can)?\\b", to: ""}
+  - {name: to_begin, style: noise, match: "(?:^|(?<=[.;!?] ))(?:to begin|to start|to start with|first of all|first off|for starters|to begin with)(?: ,)?", to: ""}
+  - {name: thereafter, style: noise, match: "\\b(?:thereafter|after which|and to finish|and conclude by|conclude by|to finish|to conclude|and finish by|finish by|and end by|end by)\\b(?: ,)?", to: " then "}
+  - {name: thats_all, style: noise, match: "(?: ,| and)? (?:that is all|that is it|that 's all|that 's it|nothing else|and that is all)(?= ?[.!?]?$)", to: ""}
+  - {name: participle_at, style: relative, match: "(?: ,)? (?:located|positioned|waiting|found|sitting over|standing over|hanging out) (at|in|by|near|on)\\b", to: " \\1"}
+  - {name: once_you_have_both, style: noise, match: "\\b(?:once|when|after) you (?:have|'ve got|hold|have got) (?:both|them all|all of them|everything|both of them)(?: ,)?", to: " then "}
+  - {name: follow_alone, style: noise, match: "\\bfollow(?= ?[.!?]?$)", to: "follow them"}
   - name: request_frame
     style: noise
     match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were) you able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
     to: ""
   - {name: as_well, style: noise, match: "\\b(?:as well|too|also)(?= ?[,.;!?]|$)", to: ""}
-  - {name: wherever, style: noise, match: "\\bwherever (?:she|he|they|them) (?:goes|go|walks|walk|leads|lead)\\b|\\b(?:around|along)(?= ?[,.;!?]|$)", to: ""}
+  - {name: wherever, style: noise, match: "\\bwherever (?:she|he|they|them) (?:is |are )?(?:goes|go|going|walks|walk|walking|leads|lead|heads|head|headed)\\b|\\b(?:around|along)(?= ?[,.;!?]|$)", to: ""}
   - {name: for_now, style: noise, match: "\\b(?:if you (?:can|could|would|please|do not mind)|if possible|when you (?:can|get a chance|have a moment|have a second)|as soon as (?:you can|possible)|right away|right now|at once|for a moment|quickly|carefully|thanks|thank you|for me please|thanks a lot|cheers|immediately|now)\\b", to: ""}
 
   # -- pronouns -------------------------------------------------------------------------------
@@ -89,7 +97,9 @@ rules:
             heading: head, walking: walk, following: follow, dropping: drop, leaving: leave,
             returning: return, collecting: collect, retrieving: retrieve, obtaining: obtain,
             showing: show, accompanying: accompany, informing: inform, checking: check,
-            taken: take, took: take, grasped: grasp, located: locate, got: get, gotten: get, grabbed: grab, picked: pick,
+            taken: take, took: take, grasped: grasp, located: locate, looked: look, searched: search,
+            carried: carry, handed: hand, placed: place, answered: answer,
+            said: say, pulled: pull, fished: fish, greeted_them: greet, went_to: go, got: get, gotten: get, grabbed: grab, picked: pick,
             found: find, fetched: fetch, brought: bring, given: give, delivered: deliver,
             guided: guide, escorted: escort, met: meet, greeted: greet, reached: reach,
             gone: go, went: go, counted: count, told: tell, collected: collect,
@@ -103,29 +113,31 @@ rules:
   - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b|(?:,)? after which(?: you (?:should|can|will|must|need to|are to))?", to: " and then "}
   - {name: meet_up_with, style: noise, match: "\\bmeet up with\\b|\\bmeet with\\b", to: "meet"}
   - {name: off_to, style: noise, match: "(?:^|(?<=[.;!?] ))(?:off to|onward to|on to|now to)\\b", to: "go to"}
-  - {name: crack_joke, style: noise, match: "\\b(?:crack|share|make) (?=(?:a )?joke\\b)", to: "tell "}
+  - {name: crack_joke, style: noise, match: "\\b(?:crack|share|make) (?=(?:a )?joke\\b|Q\\d+T\\b)", to: "tell "}
+  - {name: to_onto, style: noise, match: "\\bto (?=onto\\b|into\\b)", to: ""}
   - {name: once_found_bare, style: noise, match: "\\b(?:once|when) (?:found|located|spotted|met|find|locate|spot|meet)(?= ?[,.;]| then| and)(?: ,)?", to: " then "}
-  - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:have get|have got|has got|got|get|have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)\\b", to: "\\1"}
-  - {name: tell_me_the_number, style: noise, match: "\\band (?:then )?(?:tell|give) me (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)\\b", to: ""}
+  - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:is |has |have |'s )?(?:get|got|have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)(?: for you| to you| you)?\\b", to: "\\1"}
+  - {name: tell_me_the_number, style: noise, match: "(?: ,)? ?\\band (?:then )?(?:tell|give|report|say|let)(?: me)? (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)(?: to me)?(?: know)?\\b", to: ""}
   - {name: once_fetched_it, style: reorder, match: "\\b(?:once|after|when) (?:you )?(?:have )?(?:fetch|take|grab|get|pick up|find|found|got|fetched|taken|grabbed|picked up|collect|collected) (?:it|them)(?= ?[.?!]|$)", to: ""}
   - {stage: structure}
   - {name: from_to_guide, style: reorder, cost: 0.03, match: "(?:^|(?<=[.;!?] ))from ({place}) to ({place})(?: :| ,| \\.)+ ({v:guide}) ({person})", to: "\\3 \\4 from \\1 to \\2"}
   - name: fronted_place
     style: reorder
     cost: 0.03
-    match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) ({place})(?: ,)? ((?:(?!Q\\d)[^.;!?])*?)(Q\\d+[A-Z]+)"
+    match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) ({place})(?: ,)? ((?:(?!Q\\d+[A-Z]*[POC])[^.;!?])*?)(Q\\d+[A-Z]*[POC][A-Z]*)"
     to: "\\1\\4\\5 \\2 the \\3"
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see|introduce|say|ask|salute|put|place|drop|give|hand|deliver)\\b)", to: ""}
   - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step|hop|zip|dash|rush|scoot)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
   - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
   - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to|hit)\\b(?= (?:the )?Q\\d)", to: "go to"}
-  - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
+  - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|fish|pull|pluck|snatch|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
   - {name: pick_it_up, style: casual_verb, match: "\\bpick ((?:the |a |an |some )?{thing}|it|them) up\\b", to: "pick up \\1"}
   - {name: take_it, style: casual_verb, match: "\\bpick up (it|them)\\b", to: "take \\1"}
   - {name: off_of, style: casual_verb, match: "\\b(?:off of|out of|from off|from on top of|from on|from inside|from within|from atop)\\b", to: "from"}
   - {name: get_me, style: casual_verb, match: "\\b(?:get|fetch|grab|hand|pass|take) me\\b", to: "bring me"}
   - {name: find_me, style: casual_verb, match: "\\bfind me\\b", to: "find"}
-  - {name: bring_it_here, style: casual_verb, match: "\\b({v:deliver}) (it|them) (?:back )?(?:here|over here|to me here|back to me|to where i am)\\b", to: "\\1 \\2 to me"}
+  - {name: bring_it_here, style: casual_verb, match: "\\b({v:deliver}) (it|them) (?:back )?(?:here|over here|to me here|back to me|to where i am)(?: to me)?\\b", to: "\\1 \\2 to me"}
+  - {name: you_find_at, style: relative, cost: 0.01, match: "({person}|{thing}) (?:that |whom |who |which )?you (?:will |can |might )?(?:find|meet|see|locate|spot) ((?:in|at|on) {place})", to: "\\1 \\2"}
   - {name: you_find_them, style: pronoun, cost: 0.01, match: "\\b(Q\\d+PH) (?:that |whom |who )?you (?:will )?(?:find|found|meet|met|see|locate|saw|spot|spotted)\\b", to: "them"}
   - {name: run_it_to, style: casual_verb, match: "\\b(?:run|rush|whisk|zip|ferry|shuttle|carry) (it|them) (?:over |across )?to\\b", to: "bring \\1 to"}
   - {name: drop_off_with, style: casual_verb, match: "\\b(?:drop|leave|hand) (it|them) (?:off )?with\\b", to: "give \\1 to"}
@@ -141,7 +153,8 @@ rules:
   - {name: throw_it_away, style: casual_verb, match: "\\bthrow (it|them) (?:away|out)\\b", to: "throw \\1"}
   - {name: search_place_for, style: casual_verb, match: "\\b(?:search|check|look in|look around|look through|look around in|scan|inspect|explore) ({place}) (?:for|to find) ((?:the |a |an |some )?{noun})", to: "find \\2 in the \\1"}
   - {name: find_synonyms, style: casual_verb, match: "\\b(?:look around for|search around for|look out for|seek out|seek|track down|hunt for|hunt down|spot|search for|scan for|check for|look for|search|identify|detect|discover)\\b", to: "find"}
-  - {name: let_know, style: casual_verb, match: "\\blet ({person}|them|her|him|me) know\\b", to: "tell \\1"}
+  - {name: let_know, style: casual_verb, match: "\\blet ({person}(?: (?:at|in|by) {place})?|them|her|him|me) know\\b", to: "tell \\1"}
+  - {name: place_is_making, style: noise, match: "({place}) 's (?=making|doing|showing|in\\b)", to: "\\1 is "}
   - {name: inform, style: casual_verb, match: "\\b(?:inform|notify|share with|communicate to|explain to)\\b", to: "tell"}
   - {name: share, style: casual_verb, match: "\\b(?:share|mention|state|report|communicate|announce)\\b", to: "say"}
   - {name: respond, style: casual_verb, match: "\\b(?:respond to|reply to|answer to|give an answer to|provide an answer to)\\b", to: "answer"}
@@ -156,7 +169,10 @@ rules:
   - {name: answer_for_them, style: casual_verb, match: "\\banswer (?:the |a )?({question}) (?:for|from|of|to) (?:them|her|him)\\b", to: "answer \\1"}
   - {name: answer_their, style: casual_verb, match: "\\banswer (?:their|his|her) ({question})", to: "answer \\1"}
   - {name: say_to_them, style: casual_verb, match: "\\b(?:say|tell|speak) ({talk}) to (them|her|him)\\b", to: "tell \\2 \\1"}
+  - {name: to_person_say, style: reorder, cost: 0.02, match: "(?:^|(?<=[.;!?] ))to ({person}(?: (?:in|at|by) {place})?)(?: ,)? (say|tell) ({talk})", to: "\\2 \\3 to \\1"}
   - {name: tell_person_talk, style: reorder, cost: 0.01, match: "\\b(?:tell|say) ((?:the |a |an )?{person}(?: (?:in|at|by|near) {place})?) ({talk})", to: "say \\2 to \\1"}
+  - {name: tell_what_info, style: reorder, cost: 0.02, match: "\\btell ({person} (?:at|in|by) {place}) (?:what|which) ({info}) ({person} (?:at|in|by) {place}) (?:is|has) (?:making|doing|showing|in|taking)", to: "tell the \\2 of \\3 to \\1"}
+  - {name: check_info_tell_me, style: question, cost: 0.02, match: "\\b(?:check|find out|see|look at|determine|get|learn|figure out) (?:what )?({info}) of ({person} (?:in|at|by) {place})(?: and (?:then )?(?:say|tell|report|give|share) (?:it|this|that) (?:to me|back to me|back))", to: "tell me the \\1 of \\2"}
   - {name: tell_person_info_to, style: reorder, cost: 0.02, match: "\\btell ({person} (?:at|in|by) {place}) ({info}) of ({person} (?:at|in|by) {place})", to: "tell the \\2 of \\3 to \\1"}
   - name: find_out_then_tell
     style: reorder
@@ -170,6 +186,16 @@ rules:
   - {name: dispose_by_throwing, style: casual_verb, match: "\\b(?:dispose of|get rid of|discard|throw away|throw) (it|them) by throw (?:it|them)\\b", to: "throw \\1"}
   - {name: bring_him_thing, style: reorder, cost: 0.01, match: "({v:deliver}) (him|her|them) ((?:the |a |an |some )?{thing})((?: (?:from|on|off|at|in) {place})?)", to: "take \\3\\4 and \\1 it to \\2"}
   - {name: hand_person_thing, style: reorder, cost: 0.01, match: "({v:deliver}) ({person})((?: (?:at|in|by) {place})?) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)", to: "take \\4\\5 and \\1 it to \\2\\3"}
+  - name: needs_found_elsewhere
+    style: split
+    cost: 0.04
+    match: "({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like) ((?:some )?{thing})(?: ;| ,| \\.)+ (?:please )?(?:find|locate|get|grab|take) (?:one|it) ((?:in|at|from|on) {place})(?: ,| and)+ (?:(?:take|grab|pick up|get) it(?: up)?(?: ,| and)+ )?(?:{v:deliver}) it to (?:her|him|them)"
+    to: "find \\3 \\4 , take it and deliver it to \\1\\2"
+  - name: needs_then_take_it
+    style: split
+    cost: 0.04
+    match: "({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like) ((?:some )?{thing}) ((?:from|on|in|at) {place})(?: ;| ,| \\.)+ (?:please )?(?:take|pick up|grab|get|fetch) it(?: up)?(?: ,| and)+ (?:{v:deliver}) it to (?:her|him|them)"
+    to: "take \\3 \\4 and give it to \\1\\2"
   - {name: person_needs_thing, style: reorder, cost: 0.02, match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like|is waiting for|asked for|asks for|has asked for|is asking for) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)(?:(?: ,| \\.| and| so)+ (?:please )?(?:{v:deliver}) (?:it|them) to (?:him|her|them))?", to: "take \\3\\4 and give it to \\1\\2"}
   - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) ({placement})", to: "put \\1 on the \\2"}
   - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?:you (?:are to|should|can|will|must|need to|have to|are going to) )?(?=(?:{verb}))", to: "\\1 and "}
@@ -223,6 +249,11 @@ rules:
     cost: 0.02
     match: "\\b(?:look at|check|inspect|examine|go to) ({placement})(?: and| ,)+ (?:tell me )?(?:what|which) is ({comparison}) ((?:object|one|item|thing) |{category} )?there"
     to: "tell me what is the \\2 \\3on the \\1"
+  - name: fronted_extreme
+    style: question
+    cost: 0.02
+    match: "(?:^|(?<=[.;!?] ))(?:on|at) ({placement})(?: ,)? (?:tell me )?(?:which|what) (?:object |one |item |thing )?(?:is |'s )?({comparison})( (?:object|one|item|thing)| {category})?"
+    to: "tell me what is the \\2 \\3 on the \\1"
   - name: extreme_object
     style: question
     cost: 0.02
@@ -283,6 +314,7 @@ rules:
   - {name: the_one, style: described, match: "\\bthe one (?:who|that) (?:is|are) ({look})", to: "the person \\1"}
   - {name: dressed_in, style: described, match: "({person}) (?:dressed in|clad in|with|who has on|who has|who is wearing|that is wearing|sporting|in|wearing) (?:the |a |an )?({look}) ({look})", to: "\\1 wearing a \\2 \\3"}
   - {name: take_thing_relative, style: relative, cost: 0.01, match: "({v:take}) ((?:some )?{thing})(?: ,)? (?:that|which) (?:is|are) (?:currently |now |located |placed |lying |sitting |kept |stored |resting |standing |found |waiting )?(?:on top of|on|in|at|inside)\\b", to: "\\1 \\2 from"}
+  - {name: thing_has_been, style: relative, cost: 0.01, match: "({thing})(?: ,)? (?:that|which) (?:has|have)(?: been)? (?:(?!Q\\d)\\w+ ){0,2}?(on|in|at|inside)\\b", to: "\\1 \\2"}
   - name: thing_relative
     style: relative
     cost: 0.01
@@ -293,13 +325,14 @@ rules:
   - name: person_relative
     style: relative
     cost: 0.01
-    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( {place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
+    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|can be find|is to be find|will be find|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( {place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
     to: "\\1 \\2\\3"
   - {name: person_place_posed, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({pose})", to: "\\1 who is \\3 \\2"}
   - {name: person_place_worn, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({worn})", to: "\\1 \\3 \\2"}
-  - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) ({place}) (to|into)\\b", to: "\\1 \\2 from the \\3 \\4"}
+  - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) ({place})(?: ,)? (to|into)\\b", to: "\\1 \\2 from \\3 \\4"}
   - {name: person_comma_is_at, style: split, cost: 0.02, match: "({person}) (?:,|;|\\.) (?:she|he|they|them) (?:is|are) (?:also |currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place})(?: too| as well)?", to: "\\1 \\2 the \\3"}
   - {name: there_is_at_place, style: split, match: "(?:^|(?<=[,.;!?] ))(in|at|by|near|inside|on) ({place})(?: ,)? there (?:is|are) ((?:a |an |the |some )?(?:{person}|{thing}))", to: "there is \\3 \\1 the \\2"}
+  - {name: take_on_from, style: relative, match: "({v:take}) ((?:some )?{thing}) (?:on|in|at) ({place})(?! (?:to|onto|into)\\b)", to: "\\1 \\2 from \\3"}
   - {name: person_participle, style: relative, cost: 0.01, match: "({person}) (?:currently )?(?:waiting|located|staying|hanging out|found) (in|at|by|near|next to|beside)\\b", to: "\\1 \\2"}
   - {name: on_top_of, style: noise, match: "\\bon top of\\b", to: "on"}
   - {name: next_to, style: noise, match: "\\b(?:next to|beside|close to|over by)\\b", to: "by"}
@@ -333,8 +366,8 @@ rules:
   - name: someone_is_there
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are|should be|might be) ({person})( {look})?( {look}| calling)? (in|at|by|near|inside) ({place})|({person})( {look})? (?:is|are)( {look}| calling)? (in|at|by|near|inside) ({place})|({person}) (in|at|by|near|inside) ({place}) (?:is|are) ({look}|calling)) ?(?:[.,;!]|and)"
-    to: "find \\1 \\2 \\3 \\6 \\7 \\8 \\11 \\14 \\4\\9\\12 the \\5\\10\\13 ."
+    match: "(?:^|(?<=[,.;!?] ))(?:there (?:is|are|should be|might be) ({person})( {look})?( {look}| calling)? (in|at|by|near|inside) ({place})( {look})?|({person})( {look})? (?:is|are)( {look}| calling)? (in|at|by|near|inside) ({place})|({person}) (in|at|by|near|inside) ({place}) (?:is|are) ({look}|calling)) ?(?:[.,;!]|and)"
+    to: "find \\1 \\2 \\3 \\6 \\7 \\8 \\9 \\12 \\15 \\4\\10\\13 the \\5\\11\\14 ."
   - name: topic_person_first
     style: split
     cost: 0.04
@@ -384,7 +417,7 @@ rules:
     to: "\\4 \\1\\2 and answer \\3"
   - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
   - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
-  - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then)+ find ({person})(?: ,| and| then)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
+  - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then| \\.)+ find ({person})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
   - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:what|which) is (?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
   - name: needs_then_fetch
     style: split
@@ -410,7 +443,7 @@ rules:
     to: "find \\1\\2 and answer \\3"
   - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
   - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
-  - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then)+ find ({person})(?: ,| and| then)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
+  - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then| \\.)+ find ({person})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
   - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:what|which) is (?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
   - name: needs_then_fetch
     style: split
@@ -457,6 +490,12 @@ rules:
     match: "(?:^|(?<=[,.;!?] ))(?:once|when|after|as soon as|upon|on) (?:you (?:are|get|arrive|have arrived|reach|have reached|are at|go|have gone|enter|have entered|make it)|arriving|reaching|entering|getting|arrive|reach|enter|get) (?:in |at |to |into |inside )?({place})(?: ,)? (?:then )?"
     to: "go to the \\1 then "
   - {name: after_that, style: noise, match: "\\b(?:after that|afterwards|after this|once done|once you are done|when you are done|when done|once finished|when finished|having done so|following that|subsequently|later|next|finally|lastly|at last)\\b(?: ,)?", to: " then "}
+  - {name: once_found_at_end, style: reorder, cost: 0.01, match: "(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?(?:find|found|locate|see|spot|meet|look for|search for|find) (?:her|him|them)(?= ?[.!?]?$)", to: ""}
+  - {name: and_on_to, style: ellipsis, cost: 0.02, match: "(?: and| ,| then)+ (?:then )?on to ({place})", to: " and then go to \\1"}
+  - {name: go_in_there, style: noise, match: "\\bgo (?:in |over |out )?there (?:and |, |then )+(?=(?:{verb}))", to: ""}
+  - {name: then_go_there, style: reorder, cost: 0.02, match: "({place})((?:(?!Q\\d)[^.;!?])*?)\\bgo there\\b(?= ?[.!?]?$)", to: "\\1\\2go to \\1"}
+  - {name: go_to_person, style: casual_verb, cost: 0.01, match: "\\bgo to ({person}) ((?:in|at|by) {place})", to: "find \\1 \\2"}
+  - {name: same_person_again, style: pronoun, cost: 0.01, match: "\\b((?:find|meet|greet|locate) ({named})[^.;!?]*?)(?: \\.| ;| ,| and)+ (?:then )?(follow|guide|escort|lead|tell|answer|greet|meet) \\2\\b", to: "\\1 and \\3 them"}
   - name: before_first
     style: reorder
     cost: 0.04
@@ -527,6 +566,8 @@ rules:
     cost: 0.03
     match: "\\b(?:follow) ((?:the |a |an )?)({someone}) (in|at|by|near|inside) ({place})"
     to: "find \\1\\2 \\3 the \\4 and follow them"
+  - {name: say_to_someone_at, style: reorder, cost: 0.02, match: "\\b(?:say|tell) ({talk}) to ({someone}) ((?:in|at|by) {place})", to: "find \\2 \\3 and tell them \\1"}
+  - {name: answer_someone_at, style: reorder, cost: 0.02, match: "\\banswer ({question}) (?:from|of|for) ({someone}) ((?:in|at|by) {place})", to: "find \\2 \\3 and answer \\1"}
   - name: ellipsis
     style: ellipsis
     cost: 0.03
