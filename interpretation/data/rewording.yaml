@@ -117,8 +117,12 @@ rules:
   - {name: to_onto, style: noise, match: "\\bto (?=onto\\b|into\\b)", to: ""}
   - {name: once_found_bare, style: noise, match: "\\b(?:once|when) (?:found|located|spotted|met|find|locate|spot|meet)(?= ?[,.;]| then| and)(?: ,)?", to: " then "}
   - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:is |has |have |'s )?(?:get|got|have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)(?: for you| to you| you)?\\b", to: "\\1"}
-  - {name: tell_me_the_number, style: noise, match: "(?: ,)? ?\\band (?:then )?(?:tell|give|report|say|let)(?: me)? (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)(?: to me)?(?: know)?\\b", to: ""}
+  - {name: tell_me_the_number, style: noise, match: "(?: ,)? ?\\band (?:then )?(?:tell|give|report|say|let)(?: me| to me)? (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)(?: to me)?(?: know)?\\b", to: ""}
   - {name: once_fetched_it, style: reorder, match: "\\b(?:once|after|when) (?:you )?(?:have )?(?:fetch|take|grab|get|pick up|find|found|got|fetched|taken|grabbed|picked up|collect|collected) (?:it|them)(?= ?[.?!]|$)", to: ""}
+  - {name: pls, style: noise, match: "\\b(?:pls|plz|thx|ty)\\b", to: ""}
+  - {name: first_then, style: noise, match: "\\bfirst(?: ,)? then\\b", to: ", then"}
+  - {name: and_tell_me_at_end, style: noise, match: "(?: ,)? and (?:then )?(?:tell|let) me(?: know)?(?= ?[.!?]?$)", to: ""}
+  - {name: posed_by, style: noise, match: "\\b(Q\\d+A) (?:posed|asked|given|set|put) by\\b", to: "\\1 of"}
   - {stage: structure}
   - {name: from_to_guide, style: reorder, cost: 0.03, match: "(?:^|(?<=[.;!?] ))from ({place}) to ({place})(?: :| ,| \\.)+ ({v:guide}) ({person})", to: "\\3 \\4 from \\1 to \\2"}
   - name: fronted_place
@@ -128,6 +132,8 @@ rules:
     to: "\\1\\4\\5 \\2 the \\3"
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see|introduce|say|ask|salute|put|place|drop|give|hand|deliver)\\b)", to: ""}
   - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step|hop|zip|dash|rush|scoot)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
+  - {name: go_there_to_do, style: casual_verb, match: "\\bgo to ({place}) (?:to|and) (?=(?:meet|find|greet|see|pick up|get|grab|take|fetch|answer|tell|count)\\b)", to: "go to \\1 and "}
+  - {name: persons_question, style: casual_verb, match: "({person}) 's ({question})((?: (?:in|at|by) {place})?)", to: "\\2 of \\1\\3"}
   - {name: go_to_do, style: casual_verb, match: "\\bgo to (?=(?:find|locate|look|search|bring|take|get|grab|meet|greet|follow|guide|tell|answer|count|put|place|fetch)\\b)", to: ""}
   - {name: visit, style: casual_verb, match: "\\b(?:visit|swing by|stop by|drop by|pop by|pass by|drive to|hit)\\b(?= (?:the )?Q\\d)", to: "go to"}
   - {name: take_synonyms, style: casual_verb, match: "\\b(?:take hold of|get hold of|fish|pull|pluck|snatch|obtain|retrieve|collect|acquire|procure|snag|nab|lift|remove|pick out|secure)\\b", to: "take"}
@@ -143,7 +149,7 @@ rules:
   - {name: drop_off_with, style: casual_verb, match: "\\b(?:drop|leave|hand) (it|them) (?:off )?with\\b", to: "give \\1 to"}
   - {name: see_the, style: casual_verb, match: "(?:^|(?<=[,.;!?] ))(?:do you )?see (?=(?:{person}|{thing}))", to: "find "}
   - {name: hand_over, style: casual_verb, match: "\\b(?:hand|give|pass) (it|them|(?:the |a |an |some )?{thing}) over\\b", to: "give \\1"}
-  - {name: hand_over_2, style: casual_verb, match: "\\b(?:hand over|pass|offer|present)\\b", to: "give"}
+  - {name: hand_over_2, style: casual_verb, match: "\\b(?:hand over|pass|offer)\\b", to: "give"}
   - {name: bring_back, style: casual_verb, match: "\\b(?:bring|carry|take|return) (it|them) back\\b", to: "bring \\1"}
   - {name: return_it, style: casual_verb, match: "\\breturn (it|them)\\b", to: "bring \\1"}
   - {name: put_down, style: casual_verb, match: "\\b(?:put|place|drop|leave|set|lay|rest|position|deposit|drop off|stick|pop|plop|plonk) (it|them|(?:the |a |an |some )?{thing}) (?:down |off |back )?(?:on top of|on|onto|at|in|inside|into|over on)\\b", to: "put \\1 on"}
@@ -325,7 +331,7 @@ rules:
   - name: person_relative
     style: relative
     cost: 0.01
-    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|can be find|is to be find|will be find|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( {place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
+    match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|can be find|is to be find|will be find|can be|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( {place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
     to: "\\1 \\2\\3"
   - {name: person_place_posed, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({pose})", to: "\\1 who is \\3 \\2"}
   - {name: person_place_worn, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({worn})", to: "\\1 \\3 \\2"}
@@ -398,10 +404,20 @@ rules:
     cost: 0.04
     match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (from {place}) to ({person}(?: (?:in|at|by) {place})?)(?= ?[,.!?]|$)"
     to: "take \\1 \\2 and bring it to \\3"
+  - name: topic_thing_to_me
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) (from {place})(?: ,)? (?:to me|for me|here)(?= ?[,.!?]|$)"
+    to: "bring me \\1 \\2"
+  - name: topic_people_count
+    style: question
+    cost: 0.03
+    match: "(?:^|(?<=[.;!?] ))({person}) ((?:in|at) {room}) ({look})(?: \\.| ,| :| -| \\?)+ (?:tell me )?how many"
+    to: "tell me how many \\1 \\2 are \\3"
   - name: topic_thing_first
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) ((?:from|on|in|at) {place})(?: \\?| :| \\.| ,)+ (?:please )?(?=(?:{verb})\\b)"
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) ((?:from|on|in|at) {place})(?: \\?| :| \\.| ,)+ (?:please )?(?:then )?(?=(?:{verb})\\b)"
     to: "take \\1 \\2 and "
   - name: topic_place_first
     style: split
@@ -424,6 +440,12 @@ rules:
     cost: 0.04
     match: "({person})((?: (?:in|at|by) {place})?)(?: ,)? (?:needs|wants|should receive|should get|would like|is to receive|must receive|is waiting for) ((?:some )?{thing})(?: ;| ,| \\.| and)+ (?:please )?(?:{v:take}) (?:it|them) ((?:from|off|on|at) {place}) and (?:{v:deliver}) (?:it|them) to (?:him|her|them)"
     to: "take \\3 \\4 and give it to \\1\\2"
+  - {name: find_follow_from_same, style: split, cost: 0.03, match: "\\bfind ({named}) (?:at|in) ({place})(?: \\.| ;| ,| and)+ (?:then )?follow (?:him|her|them) from \\2 (to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
+  - name: passive_take_to
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) ((?:on|in|at|from) {place}) (?:should|must|needs to|has to|is to|is going to) be (?:grasp|take|get|grab|pick up|fetch|collect|find|taken|grasped|picked up|fetched) (?:and )?(?:then )?(?:take|bring|carry|deliver|taken|brought|carried|delivered) to ({place}|{person}(?: (?:in|at) {place})?)"
+    to: "take \\1 \\2 and bring it to \\3"
   - {name: find_follow_to, style: split, cost: 0.03, match: "\\b(?:find|go to|locate|look for) ({named}) (at|in|by) ({place})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them)(?: from there)? (to|into) ({place})", to: "follow \\1 from \\3 to \\5"}
   - name: tell_info_to_other
     style: reorder
@@ -450,6 +472,12 @@ rules:
     cost: 0.04
     match: "({person})((?: (?:in|at|by) {place})?)(?: ,)? (?:needs|wants|should receive|should get|would like|is to receive|must receive|is waiting for) ((?:some )?{thing})(?: ;| ,| \\.| and)+ (?:please )?(?:{v:take}) (?:it|them) ((?:from|off|on|at) {place}) and (?:{v:deliver}) (?:it|them) to (?:him|her|them)"
     to: "take \\3 \\4 and give it to \\1\\2"
+  - {name: find_follow_from_same, style: split, cost: 0.03, match: "\\bfind ({named}) (?:at|in) ({place})(?: \\.| ;| ,| and)+ (?:then )?follow (?:him|her|them) from \\2 (to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
+  - name: passive_take_to
+    style: split
+    cost: 0.04
+    match: "(?:^|(?<=[.;!?] ))((?:some )?{thing}) ((?:on|in|at|from) {place}) (?:should|must|needs to|has to|is to|is going to) be (?:grasp|take|get|grab|pick up|fetch|collect|find|taken|grasped|picked up|fetched) (?:and )?(?:then )?(?:take|bring|carry|deliver|taken|brought|carried|delivered) to ({place}|{person}(?: (?:in|at) {place})?)"
+    to: "take \\1 \\2 and bring it to \\3"
   - {name: find_follow_to, style: split, cost: 0.03, match: "\\b(?:find|go to|locate|look for) ({named}) (at|in|by) ({place})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them)(?: from there)? (to|into) ({place})", to: "follow \\1 from \\3 to \\5"}
   - name: tell_info_to_other
     style: reorder
@@ -496,6 +524,8 @@ rules:
   - {name: then_go_there, style: reorder, cost: 0.02, match: "({place})((?:(?!Q\\d)[^.;!?])*?)\\bgo there\\b(?= ?[.!?]?$)", to: "\\1\\2go to \\1"}
   - {name: go_to_person, style: casual_verb, cost: 0.01, match: "\\bgo to ({person}) ((?:in|at|by) {place})", to: "find \\1 \\2"}
   - {name: same_person_again, style: pronoun, cost: 0.01, match: "\\b((?:find|meet|greet|locate) ({named})[^.;!?]*?)(?: \\.| ;| ,| and)+ (?:then )?(follow|guide|escort|lead|tell|answer|greet|meet) \\2\\b", to: "\\1 and \\3 them"}
+  - {name: and_once_done, style: reorder, cost: 0.02, match: "(?: ,| ;)? and(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?([^,.;!?]+?) , ", to: " and \\1 , then "}
+  - {name: before_doing_at_end, style: reorder, cost: 0.01, match: "(?: ,)? before (?:you )?(?=(?:{verb})\\b)", to: " , then "}
   - name: before_first
     style: reorder
     cost: 0.04
@@ -504,7 +534,7 @@ rules:
   - name: but_first
     style: reorder
     cost: 0.04
-    match: "(^|[.;!?] )([^.;!?]+?)(?: ,)? (?:but )?(?:before that|before you do that|before doing (?:that|so)|first)(?: ,)? ([^.;!?]+)"
+    match: "(^|[.;!?] )([^.;!?]+?)(?: ,)? (?:but )?(?:before that|before you do that|before doing (?:that|so)|first)(?: ,)? (?!then\\b|, then\\b)([^.;!?]+)"
     to: "\\1\\3 , \\2"
   - name: once_you_have_it
     style: reorder
@@ -587,3 +617,4 @@ rules:
   - {name: find_then_meet, style: reorder, cost: 0.01, match: "\\b(?:find|locate) ({person}(?: (?:in|at|by) {place})?)(?: (?:\\.|,|and|then))+ meet (?:them|her|him)\\b", to: "meet \\1"}
   - {name: ellipsis_next_sentence, style: ellipsis, cost: 0.03, match: "\\b({verb})\\b((?:(?!{verb})[^.;!?])*?) ([.;]) (then|and then|and|also|next) ((?:{person}|{thing}) (?:in|at|on|from|near|by|inside) )", to: "\\1\\2 \\3 \\4 \\1 \\5"}
   - {name: take_off_onto, style: reorder, cost: 0.02, match: "({v:take}) ((?:some )?{thing}) ((?:off|from) {place}) (?:and )?(?:onto|on to|over to|to) ({placement})", to: "take \\2 \\3 and put it on \\4"}
+  - {name: ellipsis_talk, style: ellipsis, cost: 0.02, match: "\\b({v:speak}) ((?:me |them |her |him )?)({talk})((?: (?:,|and|then|and then|, and then|, then|, and))+) ({talk})", to: "\\1 \\2\\3\\4 \\1 \\2\\5"}
