@@ -73,6 +73,9 @@ _DEFINITE = frozenset({"the", "that", "this", "those", "these", "said"})
 
 def _said_again(tokens: list[Token]) -> frozenset[str]:
     """The names said a second time with "the" ("... bring the comb to me": that comb)."""
+    nouns = [t.word for t in tokens if t.tag == "noun"]
+    if len(set(nouns)) == len(nouns):
+        return frozenset()
     seen: set[str] = set()
     again: set[str] = set()
     for i, tok in enumerate(tokens):
@@ -242,7 +245,7 @@ class Interpreter:
         if not isinstance(result, InterpretationResult):
             return result
         params = {p for task in result.tasks.tasks for p in task.params}
-        lost = [t for t in said if t.tag == "noun" and not _kept(t, params)]
+        lost = [t for t in said if t.tag == "noun" and t.word not in params and not _kept(t, params)]
         if not lost:
             return result
         shown = ", ".join(f"'{t.text}'" for t in dict.fromkeys(lost))

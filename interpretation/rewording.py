@@ -114,8 +114,9 @@ class Rule:
             out.append((frozenset(words), re.compile(pattern) if rest else None))
         return tuple(out)
 
-    def may_match(self, text: str, words: frozenset[str]) -> bool:
-        for whole, rest in self._needed:
+    def may_match(self, text: str, words: frozenset[str], first: int = 0) -> bool:
+        """Whether each set of needs (from the ``first`` on) has a string in the sentence."""
+        for whole, rest in self._needed[first:]:
             if whole.isdisjoint(words) and (rest is None or rest.search(text) is None):
                 return False
         return True
@@ -157,8 +158,13 @@ class Rewriter:
                      len(raws))
         self.word_rules = tuple(_rule(raw, verbs, path) for raw in raws[:split])
         self.structure_rules = tuple(_rule(raw, verbs, path) for raw in raws[split + 1:])
+        for rule in self.word_rules + self.structure_rules:
+            _ = rule._needed  # built now, not by the first command that reaches the rule
         self._cache: dict[tuple[str, int], Rewording] = {}
         self._indexes: dict[int, tuple[dict[str, list[int]], list[int]]] = {}
+        self._always: dict[int, frozenset[int]] = {}
+        for rules in (self.word_rules, self.structure_rules):
+            self._index(rules)
 
     def forget(self) -> None:
         """Drop the rewritings kept so far (a benchmark reads each sentence as new)."""
@@ -236,11 +242,13 @@ class Rewriter:
         styles: list[str] = []
         confidence = 1.0
         index = self._index(rules)
-        queue = self._candidates(index, text, 0)
+        always = self._always[id(rules)]
+        words = frozenset(text.split())
+        queue = self._candidates(index, words, 0)
         while queue:
             rule_at = queue.pop()
             rule = rules[rule_at]
-            if not rule.may_match(text, frozenset(text.split())):
+            if not rule.may_match(text, words, 0 if rule_at in always else 1):
                 continue
             if rule.refuse:
                 if rule.pattern.search(text):
@@ -260,7 +268,8 @@ class Rewriter:
                 if rule.style not in styles:
                     styles.append(rule.style)
                 confidence *= 1.0 - rule.cost
-                queue = self._candidates(index, text, rule_at + 1)
+                words = frozenset(text.split())
+                queue = self._candidates(index, words, rule_at + 1)
         return Rewording(text, tuple(fired), tuple(styles), round(confidence, 4))
 
     def _index(self, rules: tuple[Rule, ...]) -> tuple[dict[str, list[int]], list[int]]:
@@ -279,16 +288,20 @@ class Rewriter:
             for word in needed[0][0]:
                 by_word.setdefault(word, []).append(i)
         self._indexes[id(rules)] = (by_word, always)
+        self._always[id(rules)] = frozenset(always)
         return by_word, always
 
     @staticmethod
-    def _candidates(index: tuple[dict[str, list[int]], list[int]], text: str, start: int) -> list[int]:
+    def _candidates(index: tuple[dict[str, list[int]], list[int]], words: frozenset[str],
+                    start: int) -> list[int]:
         """The rules from ``start`` on that the sentence's words make candidates, the first
         last (a stack)."""
         by_word, always = index
         found = {i for i in always if i >= start}
-        for word in set(text.split()):
-            found.update(i for i in by_word.get(word, ()) if i >= start)
+        for word in words:
+            rules = by_word.get(word)
+            if rules:
+                found.update(i for i in rules if i >= start)
         return sorted(found, reverse=True)
 
 
