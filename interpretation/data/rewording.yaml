@@ -60,7 +60,7 @@ rules:
   - {name: can_i_have, style: noise, match: "\\b(?:can|could|may) i (?:have|get|please have|please get) ((?:the|a|an|some) {thing})", to: "bring me \\1"}
   - {name: appreciate_if, style: noise, match: "\\bi (?:would |will )?(?:really |kindly )?(?:appreciate it|appreciate|love it|like it|be grateful|be glad|be happy|be thankful) if you\\b|\\bi (?:would )?(?:kindly )?ask (?:that )?you(?: to)?\\b|\\bi ask (?:that )?you(?: to)?\\b|\\bi (?:would|will) ask you to\\b|\\bi ask you to\\b", to: ""}
   - {name: which_you_find, style: noise, match: "(?: ,)? (?:which|that) you (?:will|'ll|can|should|may|might|would) (?:find|see|spot|locate)(?= (?:on|in|at|inside)\\b)", to: ""}
-  - {name: who_is_there_already, style: noise, match: "(?: ,)? (?:who|which|that) (?:is|should be|will be|must be|would be|'ll be|ought to be) (?:already |waiting )?there(?: ,)?", to: " "}
+  - {name: who_is_there_already, style: noise, match: "(?: ,)? (?:who|which|that) (?:is|should be|will be|must be|would be|'ll be|ought to be) (?:already |waiting )?there( ,)?", to: "\\1"}
   - {name: making_sure, style: noise, match: "(?: ,)? (?:making sure|and make sure|ensuring|so) (?:that )?(?:she|he|they|it) (?:arrives?|gets? there|is|are|gets? to (?:the )?\\w+) ?(?:safely|safe|ok|okay|in one piece|fine)?(?= ?[.!?]|$)", to: ""}
   - {name: all_the_way, style: noise, match: "\\ball the way\\b", to: ""}
   - {name: you_are_asked, style: noise, match: "\\byou (?:are|'re|were|have been) (?:asked|requested|required|expected|instructed|kindly asked|kindly requested) to\\b|\\byou (?:have|need|must|should|ought) to\\b", to: ""}
@@ -73,7 +73,7 @@ rules:
   - {name: follow_alone, style: noise, match: "\\bfollow(?= ?[.!?]?$)", to: "follow them"}
   - name: request_frame
     style: noise
-    match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were) you able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
+    match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were|would you) (?:you )?(?:be )?able to|be able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
     to: ""
   - {name: as_well, style: noise, match: "\\b(?:as well|too|also)(?= ?[,.;!?]|$)", to: ""}
   - {name: wherever, style: noise, match: "\\bwherever (?:she|he|they|them) (?:is |are )?(?:goes|go|going|walks|walk|walking|leads|lead|heads|head|headed)\\b|\\b(?:around|along)(?= ?[,.;!?]|$)", to: ""}
@@ -85,6 +85,7 @@ rules:
   - {name: she_he, style: pronoun, match: "\\b(?:she|he)\\b", to: "them"}
 
   # -- verb forms and casual verbs (cost 0: the same verb in other words) -----------------------
+  - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b|(?:,)? after which(?: you (?:should|can|will|must|need to|are to))?", to: " and then "}
   - name: verb_forms
     style: noise
     words: {bringing: bring, taking: take, getting: get, putting: put, placing: place,
@@ -98,7 +99,7 @@ rules:
             returning: return, collecting: collect, retrieving: retrieve, obtaining: obtain,
             showing: show, accompanying: accompany, informing: inform, checking: check,
             taken: take, took: take, grasped: grasp, located: locate, looked: look, searched: search,
-            carried: carry, handed: hand, placed: place, answered: answer,
+            carried: carry, handed: hand, placed: place, answered: answer, followed: follow, navigated: navigate,
             said: say, pulled: pull, fished: fish, greeted_them: greet, went_to: go, got: get, gotten: get, grabbed: grab, picked: pick,
             found: find, fetched: fetch, brought: bring, given: give, delivered: deliver,
             guided: guide, escorted: escort, met: meet, greeted: greet, reached: reach,
@@ -109,20 +110,28 @@ rules:
   - {name: begin_by, style: noise, match: "\\b(?:begin|start|kick off|start off) (?:by|with|off by) ", to: ""}
   - {name: done_so, style: noise, match: "\\b(?:once|when|after) (?:you )?(?:have |'ve )?(?:done|finished|completed|do) (?:so|that|this|it)\\b(?: ,)?|\\bafter (?:doing|finishing) (?:so|that|this)\\b(?: ,)?", to: " then "}
   - {name: once_more, style: noise, match: "\\b(?:once more|once again|again|one more time)(?= ?[,.;!?]|$| and| then)", to: ""}
-  - {name: over_to, style: noise, match: "\\bover (?=to\\b|into\\b|on\\b|onto\\b|here\\b)", to: ""}
-  - {name: followed_by, style: noise, match: "\\b(?:followed by|and after that|and afterwards)\\b|(?:,)? after which(?: you (?:should|can|will|must|need to|are to))?", to: " and then "}
+  - {name: over_to, style: noise, match: "\\bover (?=to\\b|into\\b|on\\b|onto\\b|here\\b|from\\b)", to: ""}
   - {name: meet_up_with, style: noise, match: "\\bmeet up with\\b|\\bmeet with\\b", to: "meet"}
   - {name: off_to, style: noise, match: "(?:^|(?<=[.;!?] ))(?:off to|onward to|on to|now to)\\b", to: "go to"}
   - {name: crack_joke, style: noise, match: "\\b(?:crack|share|make) (?=(?:a )?joke\\b|Q\\d+T\\b)", to: "tell "}
   - {name: to_onto, style: noise, match: "\\bto (?=onto\\b|into\\b)", to: ""}
   - {name: once_found_bare, style: noise, match: "\\b(?:once|when) (?:found|located|spotted|met|find|locate|spot|meet)(?= ?[,.;]| then| and)(?: ,)?", to: " then "}
   - {name: their_question, style: noise, match: "\\b({question}) (?:that |which )?(?:they|them|she|he|her|him|the person|this person) (?:is |has |have |'s )?(?:get|got|have|has|ask|asks|will ask|give you|gives you|will give you|ask you|asks you|pose|poses|poses to you|may have|might have|would like to ask|wants to ask|want to ask)(?: for you| to you| you)?\\b", to: "\\1"}
-  - {name: tell_me_the_number, style: noise, match: "(?: ,)? ?\\band (?:then )?(?:tell|give|report|say|let)(?: me| to me)? (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is)(?: to me)?(?: know)?\\b", to: ""}
+  - {name: tell_me_the_number, style: noise, match: "(?: ,)? ?\\band (?:then )?(?:tell|give|report|say|let)(?: me| to me)?(?: know)? (?:the number|the count|the total|how many there are|how many|the result|the answer|what it is|which one it is|which it is|what you get|what you find|what you found|how many you find|how many you see|how many you count|what you counted)(?: to me)?(?: know)?\\b", to: ""}
   - {name: once_fetched_it, style: reorder, match: "\\b(?:once|after|when) (?:you )?(?:have )?(?:fetch|take|grab|get|pick up|find|found|got|fetched|taken|grabbed|picked up|collect|collected) (?:it|them)(?= ?[.?!]|$)", to: ""}
   - {name: pls, style: noise, match: "\\b(?:pls|plz|thx|ty)\\b", to: ""}
   - {name: first_then, style: noise, match: "\\bfirst(?: ,)? then\\b", to: ", then"}
   - {name: and_tell_me_at_end, style: noise, match: "(?: ,)? and (?:then )?(?:tell|let) me(?: know)?(?= ?[.!?]?$)", to: ""}
   - {name: posed_by, style: noise, match: "\\b(Q\\d+A) (?:posed|asked|given|set|put) by\\b", to: "\\1 of"}
+  - {name: thatd_be_great, style: noise, match: "(?: ,)? that (?:would|will) be (?:great|nice|perfect|lovely|awesome|helpful|ideal|good|appreciated|brilliant)(?= ?[.!?]? ?$)", to: ""}
+  - {name: short_praise, style: noise, match: "([.!]) (?:easy|simple|cool|great|perfect|done|got it|thanks|cheers|that is it)(?= ?[.!?]? ?$)", to: "\\1"}
+  - {name: somewhere, style: noise, match: "\\b(?:somewhere|around here|over there)\\b", to: ""}
+  - {name: in_that_room, style: noise, match: "(?: ,)? (?:which|that|who) (?:should|must|might|may|will|is|are) be (?:in|at|inside) (?:that|this|the same) (?:Q\\d+U|place|room|spot)\\b", to: ""}
+  - {name: right_back, style: noise, match: "\\b(?:right )?back (?=on\\b|onto\\b|in\\b|into\\b)", to: ""}
+  - {name: name_again, style: noise, match: "(Q\\d+[A-Z]+) (?:again|too|also|as well) (?=(?:in|at|on|from|by|near)\\b)", to: "\\1 "}
+  - {name: once_inside, style: noise, match: "\\b(?:once|when) (?:you are |you 're )?(?:inside|in there|in)(?: ,)(?= )", to: " then "}
+  - {name: and_once_arrived, style: noise, match: "(?: ,)? and (?:once|when|after) (?:you )?(?:have |are )?(?:arrive|arrived|get there|got there|there|reach it|reached it)(?: there)?(?: ,)?", to: " and then "}
+  - {name: so_after_comma, style: noise, match: "(?:,|\\band) so\\b", to: ","}
   - {stage: structure}
   - {name: from_to_guide, style: reorder, cost: 0.03, match: "(?:^|(?<=[.;!?] ))from ({place}) to ({place})(?: :| ,| \\.)+ ({v:guide}) ({person})", to: "\\3 \\4 from \\1 to \\2"}
   - name: fronted_place
@@ -130,6 +139,13 @@ rules:
     cost: 0.03
     match: "(^|[,.;!?] |\\band |\\bthen )(from|in|at|on|inside|off) ({place})(?: ,)? ((?:(?!Q\\d+[A-Z]*[POC])[^.;!?])*?)(Q\\d+[A-Z]*[POC][A-Z]*)"
     to: "\\1\\4\\5 \\2 the \\3"
+  - {name: hop_in, style: casual_verb, match: "\\b(?:hop|pop|jump|step|head|go|get) in(?:to)?(?= Q\\d)", to: "go to"}
+  - {name: get_yourself_to, style: casual_verb, match: "\\b(?:get|take|bring|drag) yourself (?:over )?to\\b", to: "go to"}
+  - {name: return_to, style: casual_verb, match: "\\b(?:return|come back|go back|head back|get back|walk back) to\\b", to: "go to"}
+  - {name: tag_along_after, style: casual_verb, match: "\\b(?:tag along|go|come|run|walk) after (her|him|them)\\b", to: "follow \\1"}
+  - {name: stick_with, style: casual_verb, match: "\\b(?:stick with|stick close to|stay close to|keep close to|stay right behind|stick by)\\b", to: "follow"}
+  - {name: dig_up, style: casual_verb, match: "\\b(?:dig up|dig out|rustle up|scare up|hunt up)\\b", to: "find"}
+  - {name: move_it_to, style: casual_verb, match: "\\bmove (it|them) (?:to|onto|on|over to)\\b", to: "put \\1 on"}
   - {name: go_and, style: casual_verb, match: "\\b(?:go|come|head|run|hurry) (?:and |to |over and |over to )?(?=(?:find|locate|look for|search|fetch|get|grab|take|bring|meet|greet|follow|guide|tell|count|pick up|answer|check|see|introduce|say|ask|salute|put|place|drop|give|hand|deliver)\\b)", to: ""}
   - {name: go_to, style: casual_verb, match: "\\b(?:head|walk|drive|travel|proceed|move|run|hurry|come|go|get|roll|make your way|make way|pop|swing|wander|step|hop|zip|dash|rush|scoot)(?: (?:over|on over|back|straight|down|up|out|along|right|ahead|on|first|then|next|now))? (?:to|towards|toward|into|in to|inside)\\b", to: "go to"}
   - {name: go_there_to_do, style: casual_verb, match: "\\bgo to ({place}) (?:to|and) (?=(?:meet|find|greet|see|pick up|get|grab|take|fetch|answer|tell|count)\\b)", to: "go to \\1 and "}
@@ -164,7 +180,7 @@ rules:
   - {name: inform, style: casual_verb, match: "\\b(?:inform|notify|share with|communicate to|explain to)\\b", to: "tell"}
   - {name: share, style: casual_verb, match: "\\b(?:share|mention|state|report|communicate|announce)\\b", to: "say"}
   - {name: respond, style: casual_verb, match: "\\b(?:respond to|reply to|answer to|give an answer to|provide an answer to)\\b", to: "answer"}
-  - {name: greet_synonyms, style: casual_verb, match: "\\b(?:say hi to|say hey to|wave to|wave at|welcome|say good morning to|say good day to|give a greeting to|offer a greeting to|extend a greeting to)\\b", to: "greet"}
+  - {name: greet_synonyms, style: casual_verb, match: "\\b(?:say hi to|say hey to|wave hi to|wave hello to|wave to|wave at|welcome|say good morning to|say good day to|give a greeting to|offer a greeting to|extend a greeting to)\\b", to: "greet"}
   - {name: follow_synonyms, style: casual_verb, match: "\\b(?:go after|tail|trail|tag along with|tag along behind|come along with|walk behind|stay behind|keep up with|stay with|shadow)\\b", to: "follow"}
   - {name: tag_along, style: casual_verb, match: "\\b(?:tag along|come along|follow along|go along)(?= to\\b| into\\b)", to: "follow them"}
   - {name: track_down, style: casual_verb, match: "\\b(?:track|hunt|seek) (her|him|them|it) (?:down|out)\\b", to: "find \\1"}
@@ -202,12 +218,12 @@ rules:
     cost: 0.04
     match: "({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like) ((?:some )?{thing}) ((?:from|on|in|at) {place})(?: ;| ,| \\.)+ (?:please )?(?:take|pick up|grab|get|fetch) it(?: up)?(?: ,| and)+ (?:{v:deliver}) it to (?:her|him|them)"
     to: "take \\3 \\4 and give it to \\1\\2"
-  - {name: person_needs_thing, style: reorder, cost: 0.02, match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like|is waiting for|asked for|asks for|has asked for|is asking for) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)(?:(?: ,| \\.| and| so)+ (?:please )?(?:{v:deliver}) (?:it|them) to (?:him|her|them))?", to: "take \\3\\4 and give it to \\1\\2"}
+  - {name: person_needs_thing, style: reorder, cost: 0.02, match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like|is waiting for|asked for|asks for|has asked for|is asking for|gets|should get|is getting|receives|will get|should receive) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)(?:(?: ,| \\.| and| so)+ (?:please )?(?:{v:deliver}) (?:it|them) to (?:him|her|them))?", to: "take \\3\\4 and give it to \\1\\2"}
   - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) ({placement})", to: "put \\1 on the \\2"}
   - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?:you (?:are to|should|can|will|must|need to|have to|are going to) )?(?=(?:{verb}))", to: "\\1 and "}
   - {name: for_me_at_end, style: noise, match: "\\bfor me(?= ?[.!?]?$)", to: ""}
   - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
-  - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me) (?:the number of|how many)\\b", to: "tell me how many"}
+  - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me)(?: to me)? (?:the number of|how many)\\b", to: "tell me how many"}
 
   # -- questions in place of commands ------------------------------------------------------------
   - name: how_many_things
@@ -218,7 +234,7 @@ rules:
   - name: how_many_people_wearing
     style: question
     cost: 0.02
-    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are |who are |that are )?(in|at) ({room}) (?:are |who are |that are )?(?:have|has|with|wear|wearing|dressed in|in) (?:on )?({look}) ({look})(?: on)?"
+    match: "(?:tell me )?(?:how many|the number of) ({person}) (?:are |who are |that are )?(in|at) ({room}) (?:are |who are |that are |who |that )?(?:have get|have got|has got|have|has|with|wear|wearing|dressed in|in) (?:on )?({look}) ({look})(?: on)?"
     to: "tell me how many \\1 \\2 the \\3 are wearing \\4 \\5"
   - name: how_many_people
     style: question
@@ -253,7 +269,7 @@ rules:
   - name: look_at_extreme_there
     style: question
     cost: 0.02
-    match: "\\b(?:look at|check|inspect|examine|go to) ({placement})(?: and| ,)+ (?:tell me )?(?:what|which) is ({comparison}) ((?:object|one|item|thing) |{category} )?there"
+    match: "\\b(?:look at|check|inspect|examine|go to) ({placement})(?: and| ,| \\.)+ (?:tell me )?(?:what|which) is ({comparison}) ((?:object|one|item|thing) |{category} )?there"
     to: "tell me what is the \\2 \\3on the \\1"
   - name: fronted_extreme
     style: question
@@ -352,7 +368,7 @@ rules:
   - name: thing_is_at_after
     style: split
     cost: 0.04
-    match: "({thing})({gap}) (?:[.;,]|and) (?:it|they) (?:is|are) (?:currently |located |placed |lying |sitting |resting |kept )?(on|in|at|inside) ({place})"
+    match: "({thing})({gap}) (?:[.;,?]|and) (?:it|they) (?:is|are) (?:currently |located |placed |lying |sitting |resting |kept )?(on|in|at|inside) ({place})"
     to: "\\1 from the \\4\\2"
   - name: person_is_at_then_follow
     style: split
@@ -362,7 +378,7 @@ rules:
   - name: person_is_at_then_deliver
     style: split
     cost: 0.04
-    match: "(?:^|(?<=[,.;!?] ))({person}) (?:is|are|will be|should be|is waiting|waits|is standing|is sitting) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
+    match: "(?:^|(?<=[,.;!?] )|(?<=\\band ))({person}) (?:is|are|will be|should be|is waiting|waits|is standing|is sitting) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place}) ?[.,;!] (.*?\\b(?:{v:deliver}) (?:it|them) to) (?:him|her|them)\\b"
     to: "\\4 \\1 \\2 the \\3"
   - name: person_is_at_then_meet
     style: split
@@ -425,7 +441,7 @@ rules:
     match: "(?:^|(?<=[.;!?] ))({place})(?: :| \\.| ,)+ (?=(?:{verb}|how many)\\b)"
     to: "in the \\1 , "
   - {name: there_find_them, style: split, cost: 0.01, match: "\\bthere (?:is|are) ({person}) there ?[.,;!] (?:then )?(?:find|locate|approach) (?:them|her|him)\\b", to: "find \\1"}
-  - {name: find_then_find_them, style: split, match: "(\\bfind [^.;!?]*?) (?:[.;,]|and) (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
+  - {name: find_then_find_them, style: split, match: "(\\b(?:find|locate) [^.;!?]*?)(?: [.;,]| and)+ (?:then )?(?:find|locate|approach|go to) (?:them|her|him)(?: (?:and|,))?", to: "\\1 and"}
   - name: has_a_question_meet
     style: split
     cost: 0.03
@@ -434,7 +450,7 @@ rules:
   - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
   - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
   - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then| \\.)+ find ({person})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
-  - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:what|which) is (?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
+  - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:(?:what|which) is |tell me )(?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
   - name: needs_then_fetch
     style: split
     cost: 0.04
@@ -453,6 +469,15 @@ rules:
     match: "\\b(?:look at|observe|check|watch|find|see|go to) ({person} (?:at|in|by) {place})(?: and| ,)? (?:note|see|check|get|find out|learn|remember|figure out|look at) (?:what )?({info})(?: they are making| they make| they are in| they have)?(?: \\.| ,| and| then)+ (?:then )?(?:tell|say|give|pass|share|report)(?: it| this| that)?(?: on)?(?: to)? ({person} (?:at|in|by) {place})"
     to: "tell the \\2 of \\1 to \\3"
   - {name: asked_then_tell, style: reorder, cost: 0.02, match: "\\btell me ({info}) of ({person} (?:at|in|by) {place}) ?[?.;,] (?:then )?(?:tell|say it to|tell it to|report it to|pass it on to|pass it to) ({person} (?:at|in|by) {place})", to: "tell the \\1 of \\2 to \\3"}
+  - {name: topic_thing_it, style: split, cost: 0.03, match: "(?:^|(?<=[.;!?] ))((?:some )?{thing})(?: :| ,| \\.| -)+ (.*?)\\bit\\b", to: "\\2\\1"}
+  - name: put_there_get_it_from
+    style: split
+    cost: 0.03
+    match: "({v:place}|{v:deliver}) ((?:some )?{thing}) ((?:on|to|onto|in|into) {place})(?: \\.| ,| ;)+ (?:you will |then )?(?:get|take|grab|find|pick up|fetch) it (?:from|off|in|at|on) ({place})(?: first)?"
+    to: "take \\2 from \\4 and \\1 it \\3"
+  - {name: which_goes_to, style: split, cost: 0.03, match: "({thing}) ((?:from|off) {place})(?: ,)? (?:which|that) (?:goes|is going|should go|needs to go|has to go|is for|is meant for) to ({person}(?: (?:on|in|at|by) {place})?)", to: "\\1 \\2 and bring it to \\3"}
+  - {name: follow_starting_from, style: reorder, cost: 0.02, match: "\\bfollow ({named})(?: ,)? (?:starting|beginning|start) (?:from|at) ({place}) and (?:go|going|end|ending|ending up|continue|continuing) (?:all the way )?(?:to|at|in) ({place})", to: "follow \\1 from \\2 to \\3"}
+  - {name: look_there_first, style: noise, match: "(?: \\.| ,| ;)? (?:find|look for|search for|locate) (?:one|it) there first(?= ?[.!?]?$)", to: ""}
   - name: thing_needs_finding
     style: split
     cost: 0.03
@@ -466,7 +491,7 @@ rules:
   - {name: there_should_be, style: split, cost: 0.03, match: "\\bthere (?:is|are|should be|might be|will be) ({person})(?: there)? ?[.;,!] ", to: "find \\1 . "}
   - {name: find_then_follow_from_there, style: split, cost: 0.03, match: "\\bfind ({person}) ((?:at|in|by) {place})(?: \\.| ,| and| ;| then)+ follow (?:him|her|them) (?:from there )(to|into) ({place})", to: "follow \\1 from \\2 to \\4"}
   - {name: go_find_follow_from_there, style: split, cost: 0.03, match: "\\bgo to ({place})(?: ,| and| then| \\.)+ find ({person})(?: ,| and| then| \\.| ;)+ follow (?:him|her|them) from there (to|into) ({place})", to: "follow \\2 from \\1 to \\4"}
-  - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:what|which) is (?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
+  - {name: find_then_info, style: question, cost: 0.02, match: "\\bfind ({person} (?:at|in|by) {place})(?: \\.| ,| and| ;)+ (?:tell me )?(?:(?:what|which) is |tell me )(?:their|his|her) ({info})", to: "tell me the \\2 of \\1"}
   - name: needs_then_fetch
     style: split
     cost: 0.04
@@ -485,6 +510,15 @@ rules:
     match: "\\b(?:look at|observe|check|watch|find|see|go to) ({person} (?:at|in|by) {place})(?: and| ,)? (?:note|see|check|get|find out|learn|remember|figure out|look at) (?:what )?({info})(?: they are making| they make| they are in| they have)?(?: \\.| ,| and| then)+ (?:then )?(?:tell|say|give|pass|share|report)(?: it| this| that)?(?: on)?(?: to)? ({person} (?:at|in|by) {place})"
     to: "tell the \\2 of \\1 to \\3"
   - {name: asked_then_tell, style: reorder, cost: 0.02, match: "\\btell me ({info}) of ({person} (?:at|in|by) {place}) ?[?.;,] (?:then )?(?:tell|say it to|tell it to|report it to|pass it on to|pass it to) ({person} (?:at|in|by) {place})", to: "tell the \\1 of \\2 to \\3"}
+  - {name: topic_thing_it, style: split, cost: 0.03, match: "(?:^|(?<=[.;!?] ))((?:some )?{thing})(?: :| ,| \\.| -)+ (.*?)\\bit\\b", to: "\\2\\1"}
+  - name: put_there_get_it_from
+    style: split
+    cost: 0.03
+    match: "({v:place}|{v:deliver}) ((?:some )?{thing}) ((?:on|to|onto|in|into) {place})(?: \\.| ,| ;)+ (?:you will |then )?(?:get|take|grab|find|pick up|fetch) it (?:from|off|in|at|on) ({place})(?: first)?"
+    to: "take \\2 from \\4 and \\1 it \\3"
+  - {name: which_goes_to, style: split, cost: 0.03, match: "({thing}) ((?:from|off) {place})(?: ,)? (?:which|that) (?:goes|is going|should go|needs to go|has to go|is for|is meant for) to ({person}(?: (?:on|in|at|by) {place})?)", to: "\\1 \\2 and bring it to \\3"}
+  - {name: follow_starting_from, style: reorder, cost: 0.02, match: "\\bfollow ({named})(?: ,)? (?:starting|beginning|start) (?:from|at) ({place}) and (?:go|going|end|ending|ending up|continue|continuing) (?:all the way )?(?:to|at|in) ({place})", to: "follow \\1 from \\2 to \\3"}
+  - {name: look_there_first, style: noise, match: "(?: \\.| ,| ;)? (?:find|look for|search for|locate) (?:one|it) there first(?= ?[.!?]?$)", to: ""}
   - name: thing_needs_finding
     style: split
     cost: 0.03
@@ -505,7 +539,7 @@ rules:
   - name: person_is_at_after
     style: split
     cost: 0.04
-    match: "\\b({verb})({gap})({person})({gap}) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place})"
+    match: "\\b({verb})({gap})({person})((?:(?!Q\\d+[A-Z]*P)[^.;!?])*?) ?[.;,] (?:she|he|they) (?:is|are) (?:currently |now |waiting |standing |located |staying )?(in|at|by|near|inside) ({place})"
     to: "find \\3 \\5 the \\6 and \\1\\2them\\4"
 
   # -- reordered clauses --------------------------------------------------------------------------
@@ -526,6 +560,7 @@ rules:
   - {name: same_person_again, style: pronoun, cost: 0.01, match: "\\b((?:find|meet|greet|locate) ({named})[^.;!?]*?)(?: \\.| ;| ,| and)+ (?:then )?(follow|guide|escort|lead|tell|answer|greet|meet) \\2\\b", to: "\\1 and \\3 them"}
   - {name: and_once_done, style: reorder, cost: 0.02, match: "(?: ,| ;)? and(?: ,)? (?:once|when|after|as soon as) (?:you )?(?:have )?([^,.;!?]+?) , ", to: " and \\1 , then "}
   - {name: before_doing_at_end, style: reorder, cost: 0.01, match: "(?: ,)? before (?:you )?(?=(?:{verb})\\b)", to: " , then "}
+  - {name: done_first_at_end, style: reorder, cost: 0.04, match: "(^|[.;!?] )([^.;!?]+?) [.;,] ([^.;!?]+?) first(?= ?[.!?]?$)", to: "\\1\\3 , \\2"}
   - name: before_first
     style: reorder
     cost: 0.04
@@ -552,6 +587,11 @@ rules:
     match: "(^|[.;!?] )([^.;!?]+?)(?: ,)? (?:after|once|as soon as) (?:you )?(?:have )?([^.;!?]+)"
     to: "\\1\\3 , \\2"
 
+  - name: person_pronoun_before_name
+    style: pronoun
+    cost: 0.02
+    match: "^((?:(?!Q\\d)[^.;!?])*?)\\b(?:her|him|them)\\b((?:(?!Q\\d+[A-Z]*P)[^.;!?])*?[,.;!?]? ?(?:(?!Q\\d+[A-Z]*P).)*?)({named})"
+    to: "\\1\\3\\2them"
   - name: pronoun_before_its_name
     style: pronoun
     cost: 0.02
@@ -607,7 +647,7 @@ rules:
   - name: ellipsis_goto
     style: ellipsis
     cost: 0.03
-    match: "\\b(go to|navigate to|move to|reach|enter) ({place})( (?:,|and|then|and then|, then|, and then|, and) )(?!go )(?:to |into )?({place})\\b"
+    match: "\\b(go to|navigate to|move to|reach|enter) ({place})( (?:,|and|then|and then|, then|, and then|, and) )(?!go )(?:back )?(?:to |into )?({place})\\b"
     to: "\\1 \\2\\3\\1 \\4"
   - {name: find_again, style: ellipsis, cost: 0.03, match: "\\bfind ({person}) (at|in) ({place}) (,|and|then|and then|, and|, then) (?:again |also |too )?(at|in) ({place})", to: "find \\1 \\2 the \\3 \\4 find \\1 \\5 the \\6"}
   - {name: then_for, style: ellipsis, cost: 0.03, match: "\\b(find)\\b((?:(?!{verb})[^.;!?])*?) (and then|then|and|,|, then|, and then) for ", to: "\\1\\2 \\3 \\1 "}

@@ -32,7 +32,8 @@ ROOT = HERE.parent.parent
 
 #: set file -> the share of its rewordings that must give exactly their command's task list
 FLOORS = {"dev_leipzig.yaml": 0.97, "holdout_lakeside.yaml": 0.97, "holdout_harbour.yaml": 0.97,
-          "holdout_birchwood.yaml": 0.97, "final_leipzig.yaml": 0.97, "final_lakeside.yaml": 0.97}
+          "holdout_birchwood.yaml": 0.97, "final_leipzig.yaml": 0.97, "final_lakeside.yaml": 0.97,
+          "final_harbour.yaml": 0.97}
 
 
 #: Rewordings read as another task list that does the same, each with why it is left so.
