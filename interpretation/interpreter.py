@@ -206,7 +206,7 @@ class Interpreter:
             if isinstance(plain, InterpretationResult):
                 plain.confidence = plain.score  # a word left over: not sure of the reading
                 if plain.score >= 1.0:
-                    return self._names_kept(plain, tokens)
+                    return plain
         rewording, nouns = self.rewriter.reword(tokens, self.tokenizer.tokenize)
         if rewording.refusal and rewording.refusal != LOST:
             return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
@@ -225,7 +225,7 @@ class Interpreter:
                 reworded.confidence = round(reworded.score * attempt.confidence, 4)
                 reworded.reworded = restored
                 reworded.rewording = attempt.rules
-                return self._names_kept(reworded, tokens)
+                return reworded
         if plain is None:
             plain = self.read_tokens(text, tokens)
             if isinstance(plain, InterpretationResult):
@@ -236,22 +236,7 @@ class Interpreter:
             return InterpretationError(text, f"I understood part of that, but not how it fits "
                                        f"together: {reworded.reason} Please say it more simply.",  # type: ignore[union-attr]
                                        reworded.tokens, reworded.syntax, reworded.clauses)
-        return self._names_kept(plain, tokens)  # both failed: the reason speaks of the words as said
-
-    @staticmethod
-    def _names_kept(result: Interpretation, said: list[Token]) -> Interpretation:
-        """The result, or an error when its tasks leave out a name the command said (or a
-        described person's description): a shorter plan than was asked is never run."""
-        if not isinstance(result, InterpretationResult):
-            return result
-        params = {p for task in result.tasks.tasks for p in task.params}
-        lost = [t for t in said if t.tag == "noun" and t.word not in params and not _kept(t, params)]
-        if not lost:
-            return result
-        shown = ", ".join(f"'{t.text}'" for t in dict.fromkeys(lost))
-        return InterpretationError(result.text, f"I understood part of that, but not what {shown} "
-                                   f"{'is' if len(lost) == 1 else 'are'} for in it; please say it another way.",
-                                   result.tokens, result.syntax, result.clauses)
+        return plain  # both failed: the reason speaks of the words as said
 
     def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
         parts = clauses(tokens)
@@ -286,6 +271,15 @@ class Interpreter:
                     for c, o in zip(parts, outcomes, strict=True)]
         pairs = _without_retaking([task for o in outcomes if not o.absorbed for task in o.tasks],
                                   _said_again(tokens), self.catalogue)
+        params = {p for _, ps in pairs for p in ps}
+        lost = [t for t in tokens if t.tag == "noun" and t.word not in params and not _kept(t, params)]
+        if lost:
+            # a shorter plan than was asked is never run: every name said is in the tasks
+            shown = ", ".join(f"'{t.text}'" for t in dict.fromkeys(lost))
+            raise _Failure(f"I understood part of that, but not what {shown} "
+                           f"{'is' if len(lost) == 1 else 'are'} for in it; please say it another way.",
+                           [ClauseReading(c.text, o.match.template.name, o.match.score)
+                            for c, o in zip(parts, outcomes, strict=True)])
         pairs[:0] = self.templates.ahead(pairs)
         task_list = TaskList.of(pairs)
         return InterpretationResult(
