@@ -9,19 +9,34 @@
 #          ellipsis, described
 #   cost   how much less sure a reading is for this rule having fired, in [0, 1): the
 #          reading's confidence is the product of (1 - cost); below 1 it is confirmed first
-#   match  a Python regular expression, with these macros:
-#            {person} {described} {someone} (a person neither named nor described... see
-#            MACROS in rewording.py), {thing} (an object or a category), {object}
-#            {category} {place} (room, placement, beacon, exit, the trash) {room}
-#            {placement} {location} {talk} {question} {info} (name, pose, gesture)
-#            {comparison} {look} (a gesture, posture or clothes said apart) {noun} (any name)
-#            {verb} (any verb of the lexicon) {v:CLASS} (the lexicon's verbs of that class)
-#            {gap} (a stretch of words with no name and no sentence mark in it)
+#   match  a Python regular expression, with these macros (a placeholder is Q, its number and
+#          its kinds' letters, see KIND_LETTERS in rewording.py: Q3LB is a placement that is
+#          also a beacon; the same name said twice is one placeholder twice; an article before
+#          a name is left out):
+#            {noun} any name; {person} a person (named, described or not); {named} a person
+#            by name; {someone} a person with neither a name nor a description ("a person");
+#            {described} a described person; {thing} an object or a category; {object}
+#            {category}; {place} a room, placement, beacon, the exit or the trash; {room}
+#            {placement} {location} (placement or beacon); {talk} a thing to say; {question}
+#            {info} (name, pose, gesture); {comparison}; {look} a gesture, posture or clothes
+#            said apart from a person; {pose} a gesture or posture; {worn} clothes
+#            ("wearing a red shirt"); {verb} any verb of the lexicon; {v:CLASS} the lexicon's
+#            verbs of that class; {gap} a stretch of words with no name and no sentence mark
 #   to     the replacement (\1 ... for the groups)
 #   words  instead of match/to: a table of single words and what they become
 #   refuse instead of to: the command is not read, and this is the reason given
 #
-# A rule may move a placeholder but never drop or copy one: a rewriting that does is not read.
+# A rule may move a placeholder, or say it again where the sentence left it understood
+# ("take the mango and the kiwi from the desk"), but never drop one (only a person said
+# without a name, "that person" said again, or "that room"): a rewriting that does is not read.
+#
+# The rules come in two stages, split by the `stage: structure` line: the word rules first;
+# then the command is tokenized again (words they joined may now be one name: "the person
+# who is waving"), and the structure rules run over the new placeholders (once more when the
+# first reading fails). A rule is tried only when its pattern's literal words are in the
+# command (read from the pattern itself): a new rule needs nothing for that.
+# Adding a rule: write it where its kind of rewording is, add the rewording it reads to a test
+# (tests/interpretation/test_rephrased.py), and run the sets: none may give another plan.
 
 rules:
   # -- noise: marks, fillers, contractions, politeness (cost 0) --------------------------------

@@ -206,3 +206,25 @@ def test_a_rules_file_with_an_unknown_macro_is_an_error(tmp_path: Path) -> None:
     path.write_text('rules:\n  - {name: bad, style: noise, match: "{nowhere}", to: ""}\n', encoding="utf-8")
     with pytest.raises(ValueError, match="unknown macro"):
         Rewriter(Lexicon.load(), path)
+
+
+def test_the_needs_shortcut_changes_no_rewriting() -> None:
+    """A rule is skipped when the words its pattern needs are not in the command (read from
+    the pattern); every set's rewritings must be the same with every rule tried."""
+    interpreter = Interpreter(load_arena("leipzig_2016"))
+    shortcut = interpreter.rewriter
+    every = Rewriter(Lexicon.load())
+    for rules in (every.word_rules, every.structure_rules):
+        for rule in rules:
+            object.__setattr__(rule, "needs", ())
+            rule.__dict__.pop("_needed", None)
+    every._indexes.clear()
+    every._always.clear()
+    for rules in (every.word_rules, every.structure_rules):
+        every._index(rules)
+    texts = [rw.text for name in ("dev_leipzig.yaml", "final_leipzig.yaml") for rw in rewordings(name)]
+    for text in texts:
+        anonymous, _ = shortcut.anonymise(interpreter.tokenize(text))
+        for fast, slow in ((shortcut.word_rules, every.word_rules),
+                           (shortcut.structure_rules, every.structure_rules)):
+            assert shortcut._rewrite(anonymous, fast) == every._rewrite(anonymous, slow), text
