@@ -86,6 +86,7 @@ rules:
   - {name: participle_at, style: relative, match: "(?: ,)? (?:located|positioned|waiting|found|sitting over|standing over|hanging out) (at|in|by|near|on)\\b", to: " \\1"}
   - {name: once_you_have_both, style: noise, match: "\\b(?:once|when|after) you (?:have|'ve got|hold|have got) (?:both|them all|all of them|everything|both of them)(?: ,)?", to: " then "}
   - {name: follow_alone, style: noise, match: "\\bfollow(?= ?[.!?]?$)", to: "follow them"}
+  - {name: thatd_be_great, style: noise, match: "(?: ,)? that (?:would|will) be (?:great|nice|perfect|lovely|awesome|helpful|ideal|good|appreciated|brilliant)(?= ?[.!?]? ?$)", to: ""}
   - name: request_frame
     style: noise
     match: "\\b(?:i (?:would|will|really) (?:like|love|want|need) (?:for )?you to|i (?:want|need) you to|i (?:would|will) like to ask you to|i am asking you to|i (?:would )?(?:love|appreciate) (?:it )?if you (?:could|would|can)|it would be (?:great|nice|helpful|lovely|good|wonderful|awesome|perfect) if you (?:could|would|can)|(?:do|would) you (?:think you )?(?:could|can|would) (?:you )?|do you think you (?:could|can)|(?:are|were|would you) (?:you )?(?:be )?able to|be able to|is it possible (?:for you )?to|would it be possible (?:for you )?to|(?:your|the) (?:task|job|mission|next task) (?:is|will be) to|i have a (?:task|job|request|favour|favor) for you ?[,:.]?|i need|go ahead and|see if you can|try to|try and|be so kind as to|be kind enough to|kindly|please|would you mind|do you mind|will you|would you|could you|can you|you could|you can|you should|you will|you must|you need to|you have to|i want|could|would)\\b"
@@ -138,7 +139,6 @@ rules:
   - {name: first_then, style: noise, match: "\\bfirst(?: ,)? then\\b", to: ", then"}
   - {name: and_tell_me_at_end, style: noise, match: "(?: ,)? and (?:then )?(?:tell|let) me(?: know)?(?= ?[.!?]?$)", to: ""}
   - {name: posed_by, style: noise, match: "\\b(Q\\d+A) (?:posed|asked|given|set|put) by\\b", to: "\\1 of"}
-  - {name: thatd_be_great, style: noise, match: "(?: ,)? that (?:would|will) be (?:great|nice|perfect|lovely|awesome|helpful|ideal|good|appreciated|brilliant)(?= ?[.!?]? ?$)", to: ""}
   - {name: short_praise, style: noise, match: "([.!]) (?:easy|simple|cool|great|perfect|done|got it|thanks|cheers|that is it)(?= ?[.!?]? ?$)", to: "\\1"}
   - {name: somewhere, style: noise, match: "\\b(?:somewhere|around here|over there)\\b", to: ""}
   - {name: in_that_room, style: noise, match: "(?: ,)? (?:which|that|who) (?:should|must|might|may|will|is|are) be (?:in|at|inside) (?:that|this|the same) (?:Q\\d+U|place|room|spot)\\b", to: ""}
@@ -147,6 +147,9 @@ rules:
   - {name: once_inside, style: noise, match: "\\b(?:once|when) (?:you are |you 're )?(?:inside|in there|in)(?: ,)(?= )", to: " then "}
   - {name: and_once_arrived, style: noise, match: "(?: ,)? and (?:once|when|after) (?:you )?(?:have |are )?(?:arrive|arrived|get there|got there|there|reach it|reached it)(?: there)?(?: ,)?", to: " and then "}
   - {name: so_after_comma, style: noise, match: "(?:,|\\band) so\\b", to: ","}
+  - {name: described_relative, style: described, match: "({person}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\2"}
+  - {name: the_one, style: described, match: "\\bthe one (?:who|that) (?:is|are) ({look})", to: "the person \\1"}
+  - {name: dressed_in, style: described, match: "({person}) (?:dressed in|clad in|with|who has on|who has|who is wearing|that is wearing|sporting|in|wearing) (?:the |a |an )?({look}) ({look})", to: "\\1 wearing a \\2 \\3"}
   - {stage: structure}
   - {name: from_to_guide, style: reorder, cost: 0.03, match: "(?:^|(?<=[.;!?] ))from ({place}) to ({place})(?: :| ,| \\.)+ ({v:guide}) ({person})", to: "\\3 \\4 from \\1 to \\2"}
   - name: fronted_place
@@ -186,7 +189,7 @@ rules:
   - {name: put_down, style: casual_verb, match: "\\b(?:put|place|drop|leave|set|lay|rest|position|deposit|drop off|stick|pop|plop|plonk) (it|them|(?:the |a |an |some )?{thing}) (?:down |off |back )?(?:on top of|on|onto|at|in|inside|into|over on)\\b", to: "put \\1 on"}
   - {name: move_thing, style: casual_verb, match: "\\b(?:move|relocate|transfer|shift) (?=(?:the |a |an |some )?{thing})", to: "put "}
   - {name: throw_away, style: casual_verb, match: "\\b(?:toss|dump|dispose of|discard|chuck|get rid of|throw away|throw out|bin) (it|them)(?: away| out)?\\b", to: "throw \\1"}
-  - {name: toss_thing, style: casual_verb, match: "\\b(?:toss|dump|discard|chuck|throw away|throw out|bin|throw|dispose of|get rid of) ((?:some )?{thing})((?: (?:from|off) {place})?) (?:in|into|to) ({place})", to: "take \\1\\2 and throw it in \\3"}
+  - {name: toss_thing, style: casual_verb, match: "\\b(?:toss|dump|discard|chuck|throw away|throw out|bin|throw|dispose of|get rid of) ((?:some )?{thing})((?: (?:from|off|on|at) {place})?) (?:in|into|to) ({place})", to: "take \\1\\2 and throw it in \\3"}
   - {name: throw_it_away, style: casual_verb, match: "\\bthrow (it|them) (?:away|out)\\b", to: "throw \\1"}
   - {name: search_place_for, style: casual_verb, match: "\\b(?:search|check|look in|look around|look through|look around in|scan|inspect|explore) ({place}) (?:for|to find) ((?:the |a |an |some )?{noun})", to: "find \\2 in the \\1"}
   - {name: find_synonyms, style: casual_verb, match: "\\b(?:look around for|search around for|look out for|seek out|seek|track down|hunt for|hunt down|spot|search for|scan for|check for|look for|search|identify|detect|discover)\\b", to: "find"}
@@ -347,9 +350,6 @@ rules:
     to: "tell me the name of the \\1 \\2 the \\3"
 
   # -- relative clauses and participles ---------------------------------------------------------
-  - {name: described_relative, style: described, match: "({person}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\2"}
-  - {name: the_one, style: described, match: "\\bthe one (?:who|that) (?:is|are) ({look})", to: "the person \\1"}
-  - {name: dressed_in, style: described, match: "({person}) (?:dressed in|clad in|with|who has on|who has|who is wearing|that is wearing|sporting|in|wearing) (?:the |a |an )?({look}) ({look})", to: "\\1 wearing a \\2 \\3"}
   - {name: take_thing_relative, style: relative, cost: 0.01, match: "({v:take}) ((?:some )?{thing})(?: ,)? (?:that|which) (?:is|are) (?:currently |now |located |placed |lying |sitting |kept |stored |resting |standing |found |waiting )?(?:on top of|on|in|at|inside)\\b", to: "\\1 \\2 from"}
   - {name: thing_has_been, style: relative, cost: 0.01, match: "({thing})(?: ,)? (?:that|which) (?:has|have)(?: been)? (?:(?!Q\\d)\\w+ ){0,2}?(on|in|at|inside)\\b", to: "\\1 \\2"}
   - name: thing_relative
@@ -364,6 +364,7 @@ rules:
     cost: 0.01
     match: "({person})(?: ,)? (?:who|that) (?:is|are|can be found|can be find|is to be find|will be find|can be|should be|will be|you will find) (?:also |currently |now |waiting |standing |located |staying |hanging out |found |right )?(in|at|on|by|near|next to|inside|beside)( {place})(?: ,(?= and| then|$| to| {v:deliver}| {v:speak}))?"
     to: "\\1 \\2\\3"
+  - {name: described_relative_again, style: described, match: "({person}) (?:who|that) (?:is|are) ({look})", to: "\\1 \\2"}
   - {name: person_place_posed, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({pose})", to: "\\1 who is \\3 \\2"}
   - {name: person_place_worn, style: described, match: "({person}) ((?:in|at|by) {place}) (?:who|that) (?:is|are) ({worn})", to: "\\1 \\3 \\2"}
   - {name: guide_at_to, style: relative, cost: 0.01, match: "({v:guide}) ({person}) (?:at|in) ({place})(?: ,)? (to|into)\\b", to: "\\1 \\2 from \\3 \\4"}

@@ -33,7 +33,7 @@ ROOT = HERE.parent.parent
 #: set file -> the share of its rewordings that must give exactly their command's task list
 FLOORS = {"dev_leipzig.yaml": 0.97, "holdout_lakeside.yaml": 0.97, "holdout_harbour.yaml": 0.97,
           "holdout_birchwood.yaml": 0.97, "final_leipzig.yaml": 0.97, "final_lakeside.yaml": 0.97,
-          "final_harbour.yaml": 0.97}
+          "final_harbour.yaml": 0.97, "final_birchwood.yaml": 0.97}
 
 
 #: Rewordings read as another task list that does the same, each with why it is left so.
@@ -41,6 +41,10 @@ SAME_PLAN = {
     "go to the bar, grab the egg there and hand it to jacob at the desk":
         "'there' is the bar said before, so going there is part of taking the egg (one task "
         "fewer, the same driving); the command it rewords names the bar twice",
+    "Go to the writing desk and find Omar. Then follow him to the living room.":
+        "read as the thesis grammar's 'find omar ... and follow him to the living room', whose "
+        "task list writes following as get_object of the person (the 2024 set writes "
+        "follow_person): the same find and follow, in the older notation",
 }
 
 
