@@ -239,7 +239,6 @@ rules:
   - {name: person_needs_thing, style: reorder, cost: 0.02, match: "(?:^|(?<=[,.;!?] ))({person})((?: (?:in|at|by) {place})?) (?:needs|wants|would like|is waiting for|asked for|asks for|has asked for|is asking for|gets|should get|is getting|receives|will get|should receive) ((?:some )?{thing})((?: (?:from|on|off|at|in) {place})?)(?:(?: ,| \\.| and| so)+ (?:please )?(?:{v:deliver}) (?:it|them) to (?:him|her|them))?", to: "take \\3\\4 and give it to \\1\\2"}
   - {name: deliver_to_placement, style: casual_verb, match: "\\b(?:deliver|bring|carry) ((?:the |a |an |some )?{thing}) (?:to|on|onto|at) ({placement})", to: "put \\1 on the \\2"}
   - {name: where_then, style: reorder, cost: 0.01, match: "({place})(?: ,)? where (?:you (?:are to|should|can|will|must|need to|have to|are going to) )?(?=(?:{verb}))", to: "\\1 and "}
-  - {name: for_me_at_end, style: noise, match: "\\bfor me(?= ?[.!?]?$)", to: ""}
   - {name: meet_synonyms, style: casual_verb, match: "\\b(?:get to know|make the acquaintance of)\\b", to: "meet"}
   - {name: count_verb, style: casual_verb, match: "\\b(?:count|determine|figure out|find out|work out|check|say|report|give me|let me know|tell me)(?: to me)? (?:the number of|how many)\\b", to: "tell me how many"}
 
@@ -624,6 +623,7 @@ rules:
   - {name: bring_to_me, style: reorder, cost: 0.01, match: "({v:deliver}) ((?:the |a |an |some )?)({thing}) (?:back )?(?:to|for) me\\b", to: "\\1 me \\2\\3"}
   - {name: bring_me_it, style: reorder, match: "({v:deliver}) me (it|them)\\b", to: "\\1 it to me"}
   - {name: for_me, style: casual_verb, match: "\\b{v:take} ((?:(?!Q\\d)[^.;!?])*?{thing}(?:(?!Q\\d)[^.;!?])*?(?:(?:from|on|off|at|in) {place})?) for me\\b", to: "bring me \\1"}
+  - {name: for_me_at_end, style: casual_verb, cost: 0.01, match: "\\bfor me(?= ?[.!?]?$)", to: ""}
   - name: deliver_from_to
     style: reorder
     cost: 0.02
