@@ -64,17 +64,18 @@ def floor_matcher(arena: object) -> tuple[object, object]:
     return nlp, matcher
 
 
-def time_2024(interpreter: Interpreter, arena: object, texts: list[str], rounds: int) -> dict[str, float]:
-    """The 2024 set against the matcher floor, in alternating blocks."""
+def against_floor(interpreter: Interpreter, arena: object, texts: list[str], rounds: int,
+                  each_round: Any = None) -> tuple[list[float], float, float]:
+    """Latencies, reading time and floor time of ``texts`` read in alternating blocks with
+    the matcher floor (``each_round`` is called before each round)."""
     nlp, matcher = floor_matcher(arena)
     make_doc = nlp.make_doc  # type: ignore[attr-defined]
-    for text in texts[:200]:  # warm-up
-        interpreter.interpret(text)
-        matcher(make_doc(text))  # type: ignore[operator]
     clock = time.perf_counter
     latencies: list[float] = []
     reading = floor = 0.0
     for _ in range(rounds):
+        if each_round is not None:
+            each_round()
         for k in range(0, len(texts), BLOCK):
             block = texts[k:k + BLOCK]
             start = clock()
@@ -88,6 +89,14 @@ def time_2024(interpreter: Interpreter, arena: object, texts: list[str], rounds:
                 latencies.append(clock() - t)
             reading += clock() - start
     latencies.sort()
+    return latencies, reading, floor
+
+
+def time_2024(interpreter: Interpreter, arena: object, texts: list[str], rounds: int) -> dict[str, float]:
+    """The 2024 set against the matcher floor, in alternating blocks."""
+    for text in texts[:200]:  # warm-up
+        interpreter.interpret(text)
+    latencies, reading, floor = against_floor(interpreter, arena, texts, rounds)
     n = len(latencies)
     return {
         "gpsr2024_commands_per_second": round(n / reading, 1),
@@ -162,27 +171,9 @@ def time_rephrased(interpreter: Interpreter, arena: object, reworded: list[str],
                    rounds: int) -> dict[str, float]:
     """The rewordings mixed with generated commands against the matcher floor (as `time_2024`),
     each rewording rewritten anew every round."""
-    nlp, matcher = floor_matcher(arena)
-    make_doc = nlp.make_doc  # type: ignore[attr-defined]
     mix = [t for pair in zip(reworded, generated, strict=False) for t in pair]
-    clock = time.perf_counter
-    latencies: list[float] = []
-    reading = floor = 0.0
-    for _ in range(rounds):
-        interpreter.rewriter.forget()
-        for k in range(0, len(mix), BLOCK):
-            block = mix[k:k + BLOCK]
-            start = clock()
-            for text in block:
-                matcher(make_doc(text))  # type: ignore[operator]
-            floor += clock() - start
-            start = clock()
-            for text in block:
-                t = clock()
-                interpreter.interpret(text)
-                latencies.append(clock() - t)
-            reading += clock() - start
-    latencies.sort()
+    latencies, reading, floor = against_floor(interpreter, arena, mix, rounds,
+                                              each_round=interpreter.rewriter.forget)
     n = len(latencies)
     return {"rephrased_mix_per_second": round(n / reading, 1),
             "rephrased_p50_ms": round(percentile(latencies, 0.50) * 1000, 4),
