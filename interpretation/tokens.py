@@ -109,10 +109,12 @@ class Tokenizer:
             self._entries[self.nlp.vocab.strings[key]] = entry
         self._function = vocabulary.lexicon.function_words()
         # slips are corrected to content-bearing function words only
-        self._slip_targets = [
+        # sorted: the lexicon's word lists are sets, and which slip a word is taken for must
+        # not depend on the process's hash seed
+        self._slip_targets = sorted(
             w for w, (tag, _) in self._function.items()
             if (tag in ("prep", "pron", "seq") and len(w) >= 2) or w == "the"
-        ]
+        )
         self._slips: dict[str, str | None] = {}
         self._tokens: dict[object, Token] = {}
 
@@ -122,10 +124,11 @@ class Tokenizer:
             return self._slips[lower]
         found = None
         if len(lower) >= self.MIN_SLIP_LENGTH and lower.isalpha():
-            for target in self._slip_targets:
-                if target[0] == lower[0] and _damerau1(lower, target):
-                    found = target
-                    break
+            # of the words one edit away, one as long as the word said wins (a swap or a
+            # changed letter: "form" is "from", not "for")
+            near = [t for t in self._slip_targets if t[0] == lower[0] and _damerau1(lower, t)]
+            if near:
+                found = min(near, key=lambda t: (abs(len(t) - len(lower)), t))
         if len(self._slips) < 10_000:
             self._slips[lower] = found
         return found

@@ -235,3 +235,11 @@ def test_the_needs_shortcut_changes_no_rewriting() -> None:
         for fast, slow in ((shortcut.word_rules, every.word_rules),
                            (shortcut.structure_rules, every.structure_rules)):
             assert shortcut._rewrite(anonymous, fast) == every._rewrite(anonymous, slow), text
+
+
+def test_a_slip_is_taken_for_the_same_word_in_every_process(interpreter: Interpreter) -> None:
+    """"form" is one edit from "from" and from "for": the swap wins, whatever order the
+    lexicon's word sets iterate in (it once depended on the hash seed)."""
+    token = next(t for t in interpreter.tokenize("take the soup form the desk") if t.corrected)
+    assert token.word == "from"
+    assert interpreter.interpret("take the soup form the desk and bring it to the desk").sure
