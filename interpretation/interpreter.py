@@ -16,7 +16,7 @@ from typing import Any
 from .actions import Catalogue, Role, default_catalogue
 from .paraphrase import UNNAMED_PEOPLE, paraphrase
 from .results import ClauseReading, Interpretation, InterpretationError, InterpretationResult
-from .rewording import LOST, Rewriter, restore
+from .rewording import LOST, Rewording, Rewriter, restore
 from .syntax import Clause, clauses, syntax_tags
 from .tasks import TaskList
 from .templates import ContextValue, Match, Miss, Template, TemplateError, TemplateSet
@@ -202,34 +202,22 @@ class Interpreter:
         reading whose tasks leave out a name the command said is an error, never a plan."""
         plain: Interpretation | None = None
         if not any(t.tag == "unk" for t in tokens):  # an unknown word is never used: score < 1
-            plain = self.read_tokens(text, tokens)
-            if isinstance(plain, InterpretationResult):
-                plain.confidence = plain.score  # a word left over: not sure of the reading
-                if plain.score >= 1.0:
-                    return plain
+            plain = self._read_as_said(text, tokens)
+            if plain.ok and plain.score >= 1.0:  # type: ignore[union-attr]
+                return plain
         rewording, nouns = self.rewriter.reword(tokens, self.tokenizer.tokenize)
         if rewording.refusal and rewording.refusal != LOST:
             return InterpretationError(text, rewording.refusal, tuple(tokens), tuple(syntax_tags(tokens)))
-        reworded: Interpretation | None = None
-        for attempt in (rewording, None):
-            if attempt is None:  # the first rewording did not read: one more pass of the rules
-                more = self.rewriter.again(rewording)
-                if more is rewording:
-                    break
-                attempt = rewording = more
-            restored = restore(attempt.text, nouns) if attempt.changed and not attempt.refusal else None
-            if restored is None:
-                break
-            reworded = self.read_tokens(text, self.tokenizer.tokenize(restored))
-            if isinstance(reworded, InterpretationResult):
-                reworded.confidence = round(reworded.score * attempt.confidence, 4)
-                reworded.reworded = restored
-                reworded.rewording = attempt.rules
-                return reworded
+        reworded = self._read_rewording(text, rewording, nouns)
+        if reworded is not None and not reworded.ok:
+            more = self.rewriter.again(rewording)  # one more pass of the rules, then read again
+            if more is not rewording:
+                rewording = more
+                reworded = self._read_rewording(text, rewording, nouns) or reworded
+        if reworded is not None and reworded.ok:
+            return reworded
         if plain is None:
-            plain = self.read_tokens(text, tokens)
-            if isinstance(plain, InterpretationResult):
-                plain.confidence = plain.score
+            plain = self._read_as_said(text, tokens)
         if plain.ok and reworded is not None and rewording.confidence < 1.0:
             # the sentence was built otherwise than the grammars build theirs ("... after you
             # take it"), and read as said it leaves words out: that reading is not to be trusted
@@ -237,6 +225,28 @@ class Interpreter:
                                        f"together: {reworded.reason} Please say it more simply.",  # type: ignore[union-attr]
                                        reworded.tokens, reworded.syntax, reworded.clauses)
         return plain  # both failed: the reason speaks of the words as said
+
+    def _read_as_said(self, text: str, tokens: list[Token]) -> Interpretation:
+        """The reading of the words as said; a word left over makes it less than sure."""
+        result = self.read_tokens(text, tokens)
+        if isinstance(result, InterpretationResult):
+            result.confidence = result.score
+        return result
+
+    def _read_rewording(self, text: str, rewording: Rewording, nouns: list[Token]) -> Interpretation | None:
+        """The reading of a rewording with its names restored (None: nothing to read, the
+        rules changed nothing or a name would be lost)."""
+        if not rewording.changed or rewording.refusal:
+            return None
+        restored = restore(rewording.text, nouns)
+        if restored is None:
+            return None
+        result = self.read_tokens(text, self.tokenizer.tokenize(restored))
+        if isinstance(result, InterpretationResult):
+            result.confidence = round(result.score * rewording.confidence, 4)
+            result.reworded = restored
+            result.rewording = rewording.rules
+        return result
 
     def _read(self, text: str, tokens: list[Token], syntax: tuple[str, ...]) -> Interpretation:
         parts = clauses(tokens)
@@ -278,8 +288,7 @@ class Interpreter:
             shown = ", ".join(f"'{t.text}'" for t in dict.fromkeys(lost))
             raise _Failure(f"I understood part of that, but not what {shown} "
                            f"{'is' if len(lost) == 1 else 'are'} for in it; please say it another way.",
-                           [ClauseReading(c.text, o.match.template.name, o.match.score)
-                            for c, o in zip(parts, outcomes, strict=True)])
+                           readings)
         pairs[:0] = self.templates.ahead(pairs)
         task_list = TaskList.of(pairs)
         return InterpretationResult(

@@ -6,12 +6,12 @@ entities kept exactly. This module maps such a sentence back onto the wording th
 read, without a trained model:
 
 1. **Anonymise**: after keyword substitution every arena name (a noun token) becomes a
-   placeholder that says only its kinds (``Q3L`` is the third token, a placement), so the
-   rules never see, and can never change, an arena's names.
+   placeholder that says only its kinds (``Q3L``: the fourth name said, a placement), so
+   the rules never see, and can never change, an arena's names.
 2. **Rewrite**: the rules of ``data/rewording.yaml``, in order, rewrite the anonymised
    sentence (regular expressions over lower-case words and placeholders).
 3. **Restore**: the placeholders become the names as said, and the sentence is read as
-   usual. A rewriting that loses or repeats a name is refused, never read.
+   usual. A rewriting that loses a name is refused, never read.
 
 Each rule has a cost; the reading's confidence is the product of ``1 - cost`` of the
 rules that fired (noise such as fillers and politeness costs nothing), so a reading that
@@ -31,13 +31,11 @@ from typing import Any
 
 from world_model import yamlfile
 
+from .paraphrase import UNNAMED_PEOPLE
 from .tokens import Token
 from .vocabulary import DATA_DIR, Lexicon
 
 ARTICLES = frozenset({"the", "a", "an"})
-
-#: People the lexicon names without a name ("a person", "the calling person").
-UNNAMED_PEOPLE = frozenset({"man", "man_call"})
 
 REWORDING_PATH = DATA_DIR / "rewording.yaml"
 
@@ -134,13 +132,30 @@ class Rewording:
 
     text: str
     rules: tuple[str, ...]
-    styles: tuple[str, ...]
     confidence: float
     refusal: str = ""  # why the sentence is not to be read at all (a negation, ...)
 
     @property
     def changed(self) -> bool:
         return bool(self.rules)
+
+
+@dataclass(frozen=True)
+class _Index:
+    """One stage's rules by the words that make them candidates (see `Rewriter._index_rules`)."""
+
+    by_word: dict[str, list[int]]
+    always: frozenset[int]
+
+    def candidates(self, words: frozenset[str], start: int) -> list[int]:
+        """The rules from ``start`` on that the sentence's words make candidates, the first
+        last (a stack)."""
+        found = {i for i in self.always if i >= start}
+        for word in words:
+            rules = self.by_word.get(word)
+            if rules:
+                found.update(i for i in rules if i >= start)
+        return sorted(found, reverse=True)
 
 
 class Rewriter:
@@ -151,20 +166,31 @@ class Rewriter:
             data = yamlfile.safe_load(fh)
         if not isinstance(data, dict) or not isinstance(data.get("rules"), list):
             raise RewordingError(f"{path}: needs a 'rules' list")
-        self.path = Path(path)
         verbs = _verb_macros(lexicon)
         raws = data["rules"]
         split = next((i for i, raw in enumerate(raws) if isinstance(raw, dict) and raw.get("stage") == "structure"),
                      len(raws))
         self.word_rules = tuple(_rule(raw, verbs, path) for raw in raws[:split])
         self.structure_rules = tuple(_rule(raw, verbs, path) for raw in raws[split + 1:])
-        for rule in self.word_rules + self.structure_rules:
-            _ = rule._needed  # built now, not by the first command that reaches the rule
         self._cache: dict[tuple[str, int], Rewording] = {}
-        self._indexes: dict[int, tuple[dict[str, list[int]], list[int]]] = {}
-        self._always: dict[int, frozenset[int]] = {}
+        self._index_rules()
+
+    def _index_rules(self) -> None:
+        """Each stage's rules by the words their first set of needs has (a rule whose needs
+        are not words is always a candidate), so a sentence looks up its own few words;
+        built with the rules, not by the first command that reaches one."""
+        self._indexes: dict[int, _Index] = {}
         for rules in (self.word_rules, self.structure_rules):
-            self._index(rules)
+            by_word: dict[str, list[int]] = {}
+            always: set[int] = set()
+            for i, rule in enumerate(rules):
+                needed = rule._needed
+                if not needed or needed[0][1] is not None:
+                    always.add(i)
+                    continue
+                for word in needed[0][0]:
+                    by_word.setdefault(word, []).append(i)
+            self._indexes[id(rules)] = _Index(by_word, frozenset(always))
 
     def forget(self) -> None:
         """Drop the rewritings kept so far (a benchmark reads each sentence as new)."""
@@ -212,7 +238,7 @@ class Rewriter:
         if first.changed:
             restored = restore(first.text, nouns)
             if restored is None:
-                return Rewording(first.text, first.rules, first.styles, 0.0, refusal=LOST), nouns
+                return Rewording(first.text, first.rules, 0.0, refusal=LOST), nouns
             anonymous, nouns = self.anonymise(tokenize(restored))
         second = self._stage(anonymous, self.structure_rules)
         if not first.changed:
@@ -229,7 +255,7 @@ class Rewriter:
         return _then(rewording, more) if more.changed else rewording
 
     def _stage(self, anonymous: str, rules: tuple[Rule, ...]) -> Rewording:
-        key = (anonymous, len(rules))
+        key = (anonymous, id(rules))
         known = self._cache.get(key)
         if known is None:
             known = self._rewrite(anonymous, rules)
@@ -239,20 +265,19 @@ class Rewriter:
 
     def _rewrite(self, text: str, rules: tuple[Rule, ...]) -> Rewording:
         fired: list[str] = []
-        styles: list[str] = []
         confidence = 1.0
-        index = self._index(rules)
-        always = self._always[id(rules)]
+        index = self._indexes[id(rules)]
         words = frozenset(text.split())
-        queue = self._candidates(index, words, 0)
+        queue = index.candidates(words, 0)
         while queue:
             rule_at = queue.pop()
             rule = rules[rule_at]
-            if not rule.may_match(text, words, 0 if rule_at in always else 1):
+            # an indexed rule's first set of needs is met already: its word is in the sentence
+            if not rule.may_match(text, words, 0 if rule_at in index.always else 1):
                 continue
             if rule.refuse:
                 if rule.pattern.search(text):
-                    return Rewording(text.strip(), (rule.name,), (rule.style,), 0.0, refusal=rule.refuse)
+                    return Rewording(text.strip(), (rule.name,), 0.0, refusal=rule.refuse)
                 continue
             new = rule.apply(text)
             for _ in range(3):  # a rule may apply again where it left what it matches
@@ -265,50 +290,14 @@ class Rewriter:
             if new != text:
                 text = _ARTICLE.sub("", " ".join(new.split()))
                 fired.append(rule.name)
-                if rule.style not in styles:
-                    styles.append(rule.style)
                 confidence *= 1.0 - rule.cost
                 words = frozenset(text.split())
-                queue = self._candidates(index, words, rule_at + 1)
-        return Rewording(text, tuple(fired), tuple(styles), round(confidence, 4))
-
-    def _index(self, rules: tuple[Rule, ...]) -> tuple[dict[str, list[int]], list[int]]:
-        """The rules by the words their first set of needs has (a rule whose needs are not
-        words is always a candidate), so a sentence looks up its own few words."""
-        known = self._indexes.get(id(rules))
-        if known is not None:
-            return known
-        by_word: dict[str, list[int]] = {}
-        always: list[int] = []
-        for i, rule in enumerate(rules):
-            needed = rule._needed
-            if not needed or needed[0][1] is not None:
-                always.append(i)
-                continue
-            for word in needed[0][0]:
-                by_word.setdefault(word, []).append(i)
-        self._indexes[id(rules)] = (by_word, always)
-        self._always[id(rules)] = frozenset(always)
-        return by_word, always
-
-    @staticmethod
-    def _candidates(index: tuple[dict[str, list[int]], list[int]], words: frozenset[str],
-                    start: int) -> list[int]:
-        """The rules from ``start`` on that the sentence's words make candidates, the first
-        last (a stack)."""
-        by_word, always = index
-        found = {i for i in always if i >= start}
-        for word in words:
-            rules = by_word.get(word)
-            if rules:
-                found.update(i for i in rules if i >= start)
-        return sorted(found, reverse=True)
-
+                queue = index.candidates(words, rule_at + 1)
+        return Rewording(text, tuple(fired), round(confidence, 4))
 
 def _then(first: Rewording, second: Rewording) -> Rewording:
     """Two rewordings one after the other."""
     return Rewording(second.text, first.rules + second.rules,
-                     tuple(dict.fromkeys(first.styles + second.styles)),
                      round(first.confidence * second.confidence, 4), second.refusal)
 
 

@@ -245,7 +245,7 @@ class ExecutorNode(Node):
                 summary = CommandSummary(text, outcome=CommandOutcome.CANCELLED, message="cancelled before it started")
             else:
                 summary = self.core.execute_command(text, on_feedback=feedback,
-                                                    accept_unsure=bool(getattr(handle.request, "accept_unsure", False)))
+                                                    accept_unsure=bool(handle.request.accept_unsure))
         except BusyError as exc:
             summary = CommandSummary(text, outcome=CommandOutcome.FAILED, message=str(exc))
         except Exception as exc:  # never let a command take the node down

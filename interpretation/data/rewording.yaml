@@ -28,7 +28,7 @@
 #
 # A rule may move a placeholder, or say it again where the sentence left it understood
 # ("take the mango and the kiwi from the desk"), but never drop one (only a person said
-# without a name, "that person" said again, or "that room"): a rewriting that does is not read.
+# without a name, as "that person" said again): a rewriting that does is not read.
 #
 # The rules come in two stages, split by the `stage: structure` line: the word rules first;
 # then the command is tokenized again (words they joined may now be one name: "the person
@@ -141,7 +141,6 @@ rules:
   - {name: posed_by, style: noise, match: "\\b(Q\\d+A) (?:posed|asked|given|set|put) by\\b", to: "\\1 of"}
   - {name: short_praise, style: noise, match: "([.!]) (?:easy|simple|cool|great|perfect|done|got it|thanks|cheers|that is it)(?= ?[.!?]? ?$)", to: "\\1"}
   - {name: somewhere, style: noise, match: "\\b(?:somewhere|around here|over there)\\b", to: ""}
-  - {name: in_that_room, style: noise, match: "(?: ,)? (?:which|that|who) (?:should|must|might|may|will|is|are) be (?:in|at|inside) (?:that|this|the same) (?:Q\\d+U|place|room|spot)\\b", to: ""}
   - {name: right_back, style: noise, match: "\\b(?:right )?back (?=on\\b|onto\\b|in\\b|into\\b)", to: ""}
   - {name: name_again, style: noise, match: "(Q\\d+[A-Z]+) (?:again|too|also|as well) (?=(?:in|at|on|from|by|near)\\b)", to: "\\1 "}
   - {name: once_inside, style: noise, match: "\\b(?:once|when) (?:you are |you 're )?(?:inside|in there|in)(?: ,)(?= )", to: " then "}

@@ -158,12 +158,11 @@ def test_a_negation_is_refused_not_dropped(interpreter: Interpreter) -> None:
     assert "not what it says not to do" in result.reason
 
 
-def test_generated_commands_stay_exact_and_sure(leipzig: object) -> None:
-    reader_ = Interpreter(leipzig)
+def test_generated_commands_stay_exact_and_sure(interpreter: Interpreter, leipzig: object) -> None:
     unsure = total = 0
     for grammar in ("thesis", "2016-cat1", "2016-cat2", "2016-cat3", GPSR2024):
         for command in generate(grammar, leipzig, 150, seed=31):
-            result = reader_.interpret(command.text)
+            result = interpreter.interpret(command.text)
             assert result.ok and result.tasks.compact() == command.tasks.compact(), command.text
             total += 1
             unsure += not result.sure
@@ -225,10 +224,7 @@ def test_the_needs_shortcut_changes_no_rewriting() -> None:
         for rule in rules:
             object.__setattr__(rule, "needs", ())
             rule.__dict__.pop("_needed", None)
-    every._indexes.clear()
-    every._always.clear()
-    for rules in (every.word_rules, every.structure_rules):
-        every._index(rules)
+    every._index_rules()
     texts = [rw.text for name in ("dev_leipzig.yaml", "final_leipzig.yaml") for rw in rewordings(name)]
     for text in texts:
         anonymous, _ = shortcut.anonymise(interpreter.tokenize(text))
